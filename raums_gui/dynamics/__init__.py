@@ -1,0 +1,4 @@
+"""Manipulator dynamics: Lagrange–Euler (the seed paper's method) and recursive Newton–Euler."""
+from .rigid import DynamicsError, forward_dynamics, inverse_dynamics, mass_matrix
+
+__all__ = ["inverse_dynamics", "forward_dynamics", "mass_matrix", "DynamicsError"]

@@ -1,0 +1,99 @@
+"""The rigid-body dynamics functions of the public API (CONTRACT.md), for either method.
+
+``q, qd, qdd, tau`` are (n,) for one sample or (S, n) for a batch; the mass matrix is (n, n) or
+(S, n, n). Rigid bodies only: no drive terms, no loads (those enter the problems).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..model.robot import RobotModel, as_model
+from . import kernels
+
+METHODS = {"lagrange-euler": kernels.METHOD_LE, "newton-euler": kernels.METHOD_NE}
+
+
+class DynamicsError(ValueError):
+    """A configuration in which the dynamics are undefined (singular mass matrix, NaN input)."""
+
+
+def method_code(method: str) -> int:
+    try:
+        return METHODS[method]
+    except KeyError:
+        raise ValueError(f"unknown method {method!r}: use one of {', '.join(METHODS)}") from None
+
+
+def model_args(model: RobotModel):
+    """Inertial and kinematic arrays in the order the kernels take them."""
+    return (model.joint_type, model.parent_T_joint, model.pseudo_inertia, model.mass, model.com, model.inertia)
+
+
+def _batch(model: RobotModel, name: str, x) -> tuple[np.ndarray, bool]:
+    a = np.asarray(x, dtype=float)
+    single = a.ndim == 1
+    a = np.ascontiguousarray(np.atleast_2d(a))
+    if a.ndim != 2 or a.shape[1] != model.n:
+        raise ValueError(f"{name}: expected shape (n,) or (S, n) with n = {model.n}, got {np.shape(x)}")
+    if not np.all(np.isfinite(a)):
+        bad = np.argwhere(~np.isfinite(a))[0]
+        raise DynamicsError(f"{name}: sample {bad[0]}, joint {bad[1] + 1} is not finite ({a[tuple(bad)]})")
+    return a, single
+
+
+def _gravity(gravity) -> np.ndarray:
+    g = np.asarray(gravity, dtype=float).reshape(3)
+    if not np.all(np.isfinite(g)):
+        raise DynamicsError(f"gravity must be finite, got {g.tolist()}")
+    return g
+
+
+def _broadcast(arrays):
+    S = max(a.shape[0] for a in arrays)
+    out = []
+    for a in arrays:
+        if a.shape[0] not in (1, S):
+            raise ValueError(f"batch sizes differ: {[b.shape[0] for b in arrays]}")
+        out.append(np.ascontiguousarray(np.broadcast_to(a, (S, a.shape[1]))))
+    return out
+
+
+def inverse_dynamics(robot, q, qd, qdd, gravity=(0.0, 0.0, -9.81), method="lagrange-euler"):
+    """Generalized forces τ = D(q) q̈ + h(q, q̇) + c(q) (N·m for revolute, N for prismatic)."""
+    model = as_model(robot)
+    (q, s1), (qd, s2), (qdd, s3) = (_batch(model, k, v) for k, v in (("q", q), ("qd", qd), ("qdd", qdd)))
+    q, qd, qdd = _broadcast([q, qd, qdd])
+    out = np.empty_like(q)
+    kernels.batch_tau(method_code(method), *model_args(model), q, qd, qdd, _gravity(gravity), out)
+    return out[0] if (s1 and s2 and s3) else out
+
+
+def mass_matrix(robot, q, method="lagrange-euler"):
+    """Joint-space inertia (mass) matrix D(q), (n, n) or (S, n, n)."""
+    model = as_model(robot)
+    q, single = _batch(model, "q", q)
+    out = np.empty((q.shape[0], model.n, model.n))
+    kernels.batch_mass(method_code(method), *model_args(model), q, out)
+    return out[0] if single else out
+
+
+def forward_dynamics(robot, q, qd, tau, gravity=(0.0, 0.0, -9.81), method="lagrange-euler"):
+    """Joint accelerations solving D(q) q̈ = τ − h(q, q̇) − c(q). Raises :class:`DynamicsError`
+    where D is singular (a massless chain end, for instance)."""
+    model = as_model(robot)
+    (q, s1), (qd, s2), (tau, s3) = (_batch(model, k, v) for k, v in (("q", q), ("qd", qd), ("tau", tau)))
+    q, qd, tau = _broadcast([q, qd, tau])
+    out = np.empty_like(q)
+    bad = kernels.batch_forward(method_code(method), *model_args(model), q, qd, tau, _gravity(gravity), out)
+    if bad >= 0:
+        raise DynamicsError(singular_message(model, q[bad], bad))
+    return out[0] if (s1 and s2 and s3) else out
+
+
+def singular_message(model: RobotModel, q, sample=None) -> str:
+    """Say why the mass matrix is singular at q, naming the links that carry no inertia."""
+    where = f" at sample {sample}" if sample is not None else ""
+    massless = [model.link_names[i] for i in range(model.n) if model.mass[i] == 0 and not np.any(model.inertia[i])]
+    why = f"; links without mass or inertia: {', '.join(massless)}" if massless else ""
+    return (f"the mass matrix is singular{where} (q = {np.round(np.asarray(q), 6).tolist()}), so the "
+            f"accelerations are undefined{why}")

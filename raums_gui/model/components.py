@@ -1,0 +1,272 @@
+"""The scene as editable, Qt-free components.
+
+These mirror the scene file (CONTRACT.md, version 1) one to one. They are plain mutable
+dataclasses: the GUI edits them through undo commands, the algorithms never read them directly
+but a :class:`~raums_gui.model.robot.RobotModel` compiled from them.
+
+Units: SI throughout (m, kg, kg·m², s, rad, N, N·m). Poses are URDF-style (xyz, rpy).
+"""
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+from typing import Optional
+
+import numpy as np
+
+from ..spatial import pose_matrix
+
+Vec3 = tuple  # (x, y, z)
+
+
+@dataclass
+class Pose:
+    """A frame: translation ``xyz`` (m), then rotation ``rpy`` (rad, URDF order)."""
+
+    xyz: tuple = (0.0, 0.0, 0.0)
+    rpy: tuple = (0.0, 0.0, 0.0)
+
+    def matrix(self) -> np.ndarray:
+        """``parent_T_frame`` as a 4x4 array."""
+        return pose_matrix(self.xyz, self.rpy)
+
+    def is_identity(self) -> bool:
+        return not any(self.xyz) and not any(self.rpy)
+
+
+@dataclass
+class Inertia:
+    """Inertia tensor entries (kg·m²) about the centre of mass, in the link frame's axes."""
+
+    ixx: float = 0.0
+    iyy: float = 0.0
+    izz: float = 0.0
+    ixy: float = 0.0
+    ixz: float = 0.0
+    iyz: float = 0.0
+
+    def matrix(self) -> np.ndarray:
+        return np.array(
+            [
+                [self.ixx, self.ixy, self.ixz],
+                [self.ixy, self.iyy, self.iyz],
+                [self.ixz, self.iyz, self.izz],
+            ],
+            dtype=float,
+        )
+
+    @classmethod
+    def from_matrix(cls, I) -> "Inertia":
+        I = np.asarray(I, dtype=float)
+        return cls(I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2])
+
+
+SHAPE_TYPES = ("box", "sphere", "cylinder", "capsule", "mesh")
+
+
+@dataclass
+class Shape:
+    """A solid: box (``size``), sphere (``radius``), cylinder/capsule (``radius``, ``length``,
+    along z, centred) or mesh (``file`` relative to the scene file, ``scale``).
+    ``origin`` places it in its link or object frame."""
+
+    type: str = "box"
+    size: Optional[tuple] = None
+    radius: Optional[float] = None
+    length: Optional[float] = None
+    file: Optional[str] = None
+    scale: tuple = (1.0, 1.0, 1.0)
+    origin: Pose = field(default_factory=Pose)
+
+
+@dataclass
+class DH:
+    """Denavit–Hartenberg parameters (m, rad). The joint variable adds to ``theta`` (revolute)
+    or to ``d`` (prismatic); the convention is the manipulator's ``dh_convention``."""
+
+    a: float = 0.0
+    alpha: float = 0.0
+    d: float = 0.0
+    theta: float = 0.0
+
+
+@dataclass
+class Limits:
+    """Joint limits: position (rad or m), velocity (rad/s or m/s), effort (N·m or N)."""
+
+    lower: Optional[float] = None
+    upper: Optional[float] = None
+    velocity: Optional[float] = None
+    effort: Optional[float] = None
+
+
+JOINT_TYPES = ("revolute", "prismatic")
+
+
+@dataclass
+class Joint:
+    """A joint, given either by ``dh`` or URDF-style by ``origin`` (parent link frame -> joint
+    frame) and ``axis`` (unit vector in the joint frame)."""
+
+    type: str = "revolute"
+    dh: Optional[DH] = field(default_factory=DH)
+    origin: Optional[Pose] = None
+    axis: Optional[tuple] = None
+    limits: Limits = field(default_factory=Limits)
+
+
+@dataclass
+class Drive:
+    """Drive data of a joint.
+
+    ``gear_ratio`` G (motor turns per joint turn); ``rotor_inertia`` Jm (kg·m², motor side,
+    reflected to the joint as G²·Jm); ``viscous_friction`` (N·m·s/rad, joint side);
+    ``coulomb_friction`` (N·m, joint side); ``torque_limit`` (N·m, joint side) and
+    ``velocity_limit`` (rad/s, joint side), ``None`` when unlimited.
+    """
+
+    gear_ratio: float = 1.0
+    rotor_inertia: float = 0.0
+    viscous_friction: float = 0.0
+    coulomb_friction: float = 0.0
+    torque_limit: Optional[float] = None
+    velocity_limit: Optional[float] = None
+
+
+@dataclass
+class Link:
+    """A link of the serial chain with the joint that moves it (joint i moves link i)."""
+
+    name: str = "link"
+    joint: Joint = field(default_factory=Joint)
+    mass: float = 0.0
+    com: tuple = (0.0, 0.0, 0.0)
+    inertia: Inertia = field(default_factory=Inertia)
+    shapes: list = field(default_factory=list)
+    drive: Drive = field(default_factory=Drive)
+
+
+DH_CONVENTIONS = ("standard", "modified")
+
+
+@dataclass
+class Manipulator:
+    """A serial manipulator: ``base`` (world -> base frame), links base to tip, ``tool``
+    (last link frame -> tool point)."""
+
+    name: str = "manipulator"
+    base: Pose = field(default_factory=Pose)
+    dh_convention: str = "standard"
+    links: list = field(default_factory=list)
+    tool: Pose = field(default_factory=Pose)
+
+    @property
+    def n(self) -> int:
+        """Number of joints."""
+        return len(self.links)
+
+    def link_index(self, name: str) -> int:
+        for i, link in enumerate(self.links):
+            if link.name == name:
+                return i
+        raise KeyError(name)
+
+
+@dataclass
+class EnvironmentObject:
+    """A fixed object of the working environment: ``shape`` placed at ``pose`` in the world."""
+
+    name: str = "object"
+    shape: Shape = field(default_factory=Shape)
+    pose: Pose = field(default_factory=Pose)
+
+
+LOAD_TYPES = ("force", "moment")
+LOAD_FRAMES = ("world", "link")
+
+
+@dataclass
+class Load:
+    """An external force (N) at ``point`` (m, link frame) or a moment (N·m) acting ON a link,
+    its ``vector`` given in the ``world`` or ``link`` frame, active for start <= t <= end."""
+
+    name: str = "load"
+    type: str = "force"
+    link: str = ""
+    vector: tuple = (0.0, 0.0, 0.0)
+    point: tuple = (0.0, 0.0, 0.0)
+    frame: str = "world"
+    start: Optional[float] = None
+    end: Optional[float] = None
+
+
+MOTION_TYPES = ("quintic", "trapezoidal", "via-points", "table")
+
+
+@dataclass
+class Motion:
+    """Input of the inverse-dynamics problem (the paper's "direct problem").
+
+    quintic / trapezoidal: ``duration``, ``dt``, ``start``, ``goal``;
+    via-points: ``dt``, ``points`` = [(t, q), ...]; table: ``t``, ``q`` rows.
+    """
+
+    type: str = "quintic"
+    duration: Optional[float] = None
+    dt: Optional[float] = None
+    start: Optional[list] = None
+    goal: Optional[list] = None
+    points: Optional[list] = None  # list of (t, [q...])
+    t: Optional[list] = None
+    q: Optional[list] = None
+
+
+TORQUE_TYPES = ("zero", "constant", "table", "from-motion", "pd")
+
+
+@dataclass
+class TorqueInput:
+    """Drive torques of a forward simulation (see CONTRACT ``SIMULATION.torques``)."""
+
+    type: str = "zero"
+    tau: Optional[list] = None  # constant: [n]; table: rows [T][n]
+    t: Optional[list] = None  # table times
+    kp: Optional[list] = None
+    kd: Optional[list] = None
+    target: Optional[list] = None
+    gravity_compensation: bool = True
+
+
+INTEGRATORS = ("euler", "semi-implicit-euler", "rk4")
+ON_CONTACT = ("stop", "continue")
+
+
+@dataclass
+class Simulation:
+    """Input of the forward-dynamics problem (the paper's "inverse problem")."""
+
+    duration: float = 1.0
+    dt: float = 1e-3
+    integrator: str = "rk4"
+    initial_q: Optional[list] = None
+    initial_qd: Optional[list] = None
+    torques: TorqueInput = field(default_factory=TorqueInput)
+    on_contact: str = "continue"
+
+
+@dataclass
+class Scene:
+    """A whole scene: the manipulator, its environment, loads and the two problems' inputs."""
+
+    name: str = "scene"
+    gravity: tuple = (0.0, 0.0, -9.81)
+    manipulator: Manipulator = field(default_factory=Manipulator)
+    environment: list = field(default_factory=list)
+    loads: list = field(default_factory=list)
+    motion: Optional[Motion] = None
+    simulation: Optional[Simulation] = None
+    source_path: Optional[str] = field(default=None, compare=False)
+
+    def copy(self) -> "Scene":
+        """A deep copy (a snapshot for a worker thread)."""
+        return copy.deepcopy(self)

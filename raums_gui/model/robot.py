@@ -1,0 +1,162 @@
+"""The compiled, immutable robot model that the algorithms read.
+
+Every joint, whatever way the scene gives it (standard DH, modified DH, URDF origin + axis), is
+compiled to one form:
+
+    world_T_body[i] = world_T_body[i-1] @ parent_T_joint[i] @ M_z(q[i])
+
+where ``M_z`` is a rotation about (revolute) or a translation along (prismatic) the local z axis
+of the joint frame; ``world_T_body[-1]`` is the identity (the world), and ``parent_T_joint[0]``
+includes the manipulator's base pose. The *body frame* i is the joint frame after the motion.
+The scene's *link frame* i (where centre of mass, inertia and shapes are given — the DH frame for
+DH joints) is ``world_T_link[i] = world_T_body[i] @ body_T_link[i]``.
+
+Inertial data are stored in body frames: ``mass[i]``, ``com[i]`` (m), ``inertia[i]`` (3x3 about
+the centre of mass, kg·m²) and ``pseudo_inertia[i]`` (4x4 ``J = ∫ r r^T dm`` about the body origin,
+the ``J_j`` of the Lagrange–Euler equations).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..spatial import dh_modified, dh_standard, rot_x_h, rot_z_h, rotation_z_to, trans_x, trans_z, transform
+from .components import Manipulator
+
+REVOLUTE = 0
+PRISMATIC = 1
+
+
+def pseudo_inertia(mass: float, com, inertia_com) -> np.ndarray:
+    """4x4 pseudo-inertia ``J = ∫ r̄ r̄ᵀ dm`` about the frame origin from the mass, the centre of
+    mass (m) and the inertia tensor about the centre of mass (kg·m²), all in one frame.
+
+    With I_o the inertia tensor about the origin (parallel axis), ∫ r rᵀ dm = ½ tr(I_o)·1 − I_o:
+    diagonal (−Ixx+Iyy+Izz)/2 …, off-diagonal ∫xy dm = −I_o,xy; last column m·r_c; corner m.
+    """
+    c = np.asarray(com, dtype=float)
+    I_o = np.asarray(inertia_com, dtype=float) + mass * (float(c @ c) * np.eye(3) - np.outer(c, c))
+    J = np.zeros((4, 4))
+    J[:3, :3] = 0.5 * np.trace(I_o) * np.eye(3) - I_o
+    J[:3, 3] = mass * c
+    J[3, :3] = mass * c
+    J[3, 3] = mass
+    return J
+
+
+def _nan_if_none(v) -> float:
+    return np.nan if v is None else float(v)
+
+
+@dataclass(frozen=True, eq=False)
+class RobotModel:
+    """Immutable arrays of a serial manipulator (see the module docstring for the frames)."""
+
+    name: str
+    link_names: tuple
+    joint_type: np.ndarray  # (n,) int64: REVOLUTE or PRISMATIC
+    parent_T_joint: np.ndarray  # (n, 4, 4)
+    body_T_link: np.ndarray  # (n, 4, 4)
+    body_T_tool: np.ndarray  # (4, 4), in the last body frame
+    mass: np.ndarray  # (n,)
+    com: np.ndarray  # (n, 3), body frame
+    inertia: np.ndarray  # (n, 3, 3), about the centre of mass, body axes
+    pseudo_inertia: np.ndarray  # (n, 4, 4), body frame
+    q_lower: np.ndarray  # (n,), -inf when none
+    q_upper: np.ndarray  # (n,), +inf when none
+    gear_ratio: np.ndarray  # (n,)
+    rotor_inertia: np.ndarray  # (n,), motor side
+    viscous_friction: np.ndarray  # (n,), joint side
+    coulomb_friction: np.ndarray  # (n,), joint side
+    torque_limit: np.ndarray  # (n,), nan when none
+    velocity_limit: np.ndarray  # (n,), nan when none
+
+    @property
+    def n(self) -> int:
+        return len(self.link_names)
+
+    @property
+    def reflected_inertia(self) -> np.ndarray:
+        """Rotor inertia reflected to the joints, G²·Jm (kg·m² or kg)."""
+        return self.gear_ratio**2 * self.rotor_inertia
+
+    @property
+    def has_drive_terms(self) -> bool:
+        return bool(
+            np.any(self.reflected_inertia) or np.any(self.viscous_friction) or np.any(self.coulomb_friction)
+        )
+
+
+def _joint_pre_post(link, convention: str):
+    """The joint's ``A = pre @ M_z(q) @ post`` split (parent link frame -> link frame)."""
+    j = link.joint
+    if j.dh is not None:
+        a, alpha, d, theta = j.dh.a, j.dh.alpha, j.dh.d, j.dh.theta
+        # Rz(theta) and Tz(d) commute with M_z(q), so the motion can be put first (standard)
+        # or right after Rx(alpha) Tx(a) (modified) for both joint types.
+        if convention == "standard":
+            return np.eye(4), dh_standard(a, alpha, d, theta)
+        return rot_x_h(alpha) @ trans_x(a), rot_z_h(theta) @ trans_z(d)
+    R_axis = rotation_z_to(j.axis if j.axis is not None else (0.0, 0.0, 1.0))
+    origin = j.origin.matrix() if j.origin is not None else np.eye(4)
+    return origin @ transform(R_axis), transform(R_axis.T)
+
+
+def compile_manipulator(manipulator: Manipulator) -> RobotModel:
+    """Compile the (validated) manipulator components into a :class:`RobotModel`."""
+    links = manipulator.links
+    n = len(links)
+    parent_T_joint = np.zeros((n, 4, 4))
+    body_T_link = np.zeros((n, 4, 4))
+    link_T_prev = manipulator.base.matrix()  # previous link frame (world -> base for joint 1)
+    for i, link in enumerate(links):
+        pre, post = _joint_pre_post(link, manipulator.dh_convention)
+        parent_T_joint[i] = link_T_prev @ pre
+        body_T_link[i] = post
+        link_T_prev = post
+    mass = np.array([float(l.mass) for l in links])
+    com = np.zeros((n, 3))
+    inertia = np.zeros((n, 3, 3))
+    J = np.zeros((n, 4, 4))
+    for i, link in enumerate(links):
+        R, p = body_T_link[i][:3, :3], body_T_link[i][:3, 3]
+        com[i] = R @ np.asarray(link.com, dtype=float) + p
+        inertia[i] = R @ link.inertia.matrix() @ R.T
+        J[i] = pseudo_inertia(mass[i], com[i], inertia[i])
+    tool = body_T_link[n - 1] @ manipulator.tool.matrix() if n else manipulator.tool.matrix()
+
+    def limit(i, attr, default):
+        v = getattr(links[i].joint.limits, attr)
+        return default if v is None else float(v)
+
+    arrays = dict(
+        joint_type=np.array([REVOLUTE if l.joint.type == "revolute" else PRISMATIC for l in links], dtype=np.int64),
+        parent_T_joint=parent_T_joint,
+        body_T_link=body_T_link,
+        body_T_tool=tool,
+        mass=mass,
+        com=com,
+        inertia=inertia,
+        pseudo_inertia=J,
+        q_lower=np.array([limit(i, "lower", -np.inf) for i in range(n)]),
+        q_upper=np.array([limit(i, "upper", np.inf) for i in range(n)]),
+        gear_ratio=np.array([float(l.drive.gear_ratio) for l in links]),
+        rotor_inertia=np.array([float(l.drive.rotor_inertia) for l in links]),
+        viscous_friction=np.array([float(l.drive.viscous_friction) for l in links]),
+        coulomb_friction=np.array([float(l.drive.coulomb_friction) for l in links]),
+        torque_limit=np.array([_nan_if_none(l.drive.torque_limit) for l in links]),
+        velocity_limit=np.array([_nan_if_none(l.drive.velocity_limit) for l in links]),
+    )
+    for a in arrays.values():
+        a.setflags(write=False)
+    return RobotModel(name=manipulator.name, link_names=tuple(l.name for l in links), **arrays)
+
+
+def as_model(robot) -> RobotModel:
+    """A :class:`RobotModel` from a model or a :class:`Manipulator` (compiled on the fly)."""
+    if isinstance(robot, RobotModel):
+        return robot
+    if isinstance(robot, Manipulator):
+        return compile_manipulator(robot)
+    raise TypeError(f"expected a Manipulator or RobotModel, got {type(robot).__name__}")

@@ -1,0 +1,326 @@
+"""Validation of scene components, with messages that name the place and the problem.
+
+Places are written as in the scene file, e.g. ``manipulator.links[2].inertia.ixx``. The same
+checks serve the file loader, the command line and the GUI's property editor.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from .components import (
+    DH_CONVENTIONS,
+    INTEGRATORS,
+    JOINT_TYPES,
+    LOAD_FRAMES,
+    LOAD_TYPES,
+    MOTION_TYPES,
+    ON_CONTACT,
+    SHAPE_TYPES,
+    TORQUE_TYPES,
+    Link,
+    Scene,
+    Shape,
+)
+
+
+class SceneError(ValueError):
+    """A wrong value in a scene: ``file`` (may be None), ``place`` and ``problem``."""
+
+    def __init__(self, place: str, problem: str, file: Optional[str] = None):
+        self.place = place
+        self.problem = problem
+        self.file = file
+        super().__init__(self.message())
+
+    def message(self) -> str:
+        where = ": ".join(p for p in (self.file, self.place) if p)
+        return f"{where}: {self.problem}" if where else self.problem
+
+    def with_file(self, file: str) -> "SceneError":
+        return SceneError(self.place, self.problem, file)
+
+
+@dataclass(frozen=True)
+class Finding:
+    """A validation finding: ``severity`` is "error" or "warning"."""
+
+    severity: str
+    place: str
+    problem: str
+
+    def __str__(self) -> str:
+        return f"{self.place}: {self.problem}"
+
+
+class _Collector:
+    def __init__(self):
+        self.findings: list[Finding] = []
+
+    def error(self, place, problem):
+        self.findings.append(Finding("error", place, problem))
+
+    def warning(self, place, problem):
+        self.findings.append(Finding("warning", place, problem))
+
+    def finite(self, place, value, *, positive=False, nonnegative=False) -> bool:
+        if value is None or isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+            self.error(place, f"expected a number, got {value!r}")
+            return False
+        if not math.isfinite(value):
+            self.error(place, f"must be finite, got {value}")
+            return False
+        if positive and not value > 0:
+            self.error(place, f"must be positive, got {value}")
+            return False
+        if nonnegative and value < 0:
+            self.error(place, f"must not be negative, got {value}")
+            return False
+        return True
+
+    def vector(self, place, value, length=3) -> bool:
+        if value is None or len(value) != length:
+            self.error(place, f"expected {length} numbers, got {value!r}")
+            return False
+        return all(self.finite(f"{place}[{k}]", v) for k, v in enumerate(value))
+
+    def choice(self, place, value, allowed) -> bool:
+        if value not in allowed:
+            self.error(place, f"must be one of {', '.join(repr(a) for a in allowed)}, got {value!r}")
+            return False
+        return True
+
+
+def check_shape(c: _Collector, place: str, shape: Shape) -> None:
+    if not c.choice(f"{place}.type", shape.type, SHAPE_TYPES):
+        return
+    if shape.type == "box":
+        if shape.size is None or len(shape.size) != 3:
+            c.error(f"{place}.size", f"a box needs size [lx, ly, lz], got {shape.size!r}")
+        else:
+            for k, v in enumerate(shape.size):
+                c.finite(f"{place}.size[{k}]", v, positive=True)
+    elif shape.type == "sphere":
+        c.finite(f"{place}.radius", shape.radius, positive=True)
+    elif shape.type in ("cylinder", "capsule"):
+        c.finite(f"{place}.radius", shape.radius, positive=True)
+        c.finite(f"{place}.length", shape.length, nonnegative=shape.type == "capsule", positive=shape.type == "cylinder")
+    elif shape.type == "mesh":
+        if not shape.file:
+            c.error(f"{place}.file", "a mesh needs a file")
+        if c.vector(f"{place}.scale", shape.scale):
+            for k, v in enumerate(shape.scale):
+                if v == 0:
+                    c.error(f"{place}.scale[{k}]", "must not be zero")
+    _check_pose(c, f"{place}.origin", shape.origin)
+
+
+def _check_pose(c: _Collector, place: str, pose) -> None:
+    c.vector(f"{place}.xyz", pose.xyz)
+    c.vector(f"{place}.rpy", pose.rpy)
+
+
+def check_inertia(c: _Collector, place: str, link: Link) -> None:
+    I = link.inertia
+    names = ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")
+    if not all(c.finite(f"{place}.{k}", getattr(I, k)) for k in names):
+        return
+    for k in ("ixx", "iyy", "izz"):
+        if getattr(I, k) < 0:
+            c.error(f"{place}.{k}", f"a principal moment must not be negative, got {getattr(I, k)}")
+            return
+    M = I.matrix()
+    scale = max(1.0, float(np.abs(M).max()))
+    eig = np.linalg.eigvalsh(M)
+    if eig[0] < -1e-12 * scale:
+        c.error(place, f"the inertia tensor is not positive semi-definite (eigenvalues {np.round(eig, 12).tolist()})")
+        return
+    d = (I.ixx, I.iyy, I.izz)
+    tol = 1e-9 * scale
+    for k in range(3):
+        if d[k] > d[(k + 1) % 3] + d[(k + 2) % 3] + tol:
+            c.warning(
+                place,
+                f"{names[k]} = {d[k]} exceeds the sum of the other two principal moments "
+                "(triangle inequality): no real body has it, lumped published models do",
+            )
+            break
+
+
+def check_link(c: _Collector, place: str, link: Link, convention: str) -> None:
+    if not isinstance(link.name, str) or not link.name:
+        c.error(f"{place}.name", "a link needs a non-empty name")
+    j = link.joint
+    c.choice(f"{place}.joint.type", j.type, JOINT_TYPES)
+    if j.dh is not None:
+        for k in ("a", "alpha", "d", "theta"):
+            c.finite(f"{place}.joint.dh.{k}", getattr(j.dh, k))
+        if j.origin is not None or j.axis is not None:
+            c.error(f"{place}.joint", "give either 'dh' or 'origin'/'axis', not both")
+    else:
+        if j.origin is not None:
+            _check_pose(c, f"{place}.joint.origin", j.origin)
+        if j.axis is None:
+            c.error(f"{place}.joint.axis", "a joint without 'dh' needs an 'axis'")
+        elif c.vector(f"{place}.joint.axis", j.axis) and np.linalg.norm(j.axis) < 1e-12:
+            c.error(f"{place}.joint.axis", "the axis must not be the zero vector")
+    lim = j.limits
+    for k in ("lower", "upper", "velocity", "effort"):
+        v = getattr(lim, k)
+        if v is not None:
+            c.finite(f"{place}.joint.limits.{k}", v, positive=k in ("velocity", "effort"))
+    if lim.lower is not None and lim.upper is not None and _num(lim.lower) and _num(lim.upper) and lim.lower > lim.upper:
+        c.error(f"{place}.joint.limits", f"lower ({lim.lower}) is above upper ({lim.upper})")
+    c.finite(f"{place}.mass", link.mass, nonnegative=True)
+    c.vector(f"{place}.com", link.com)
+    check_inertia(c, f"{place}.inertia", link)
+    for k, s in enumerate(link.shapes):
+        check_shape(c, f"{place}.shapes[{k}]", s)
+    d = link.drive
+    c.finite(f"{place}.drive.gear_ratio", d.gear_ratio)
+    if _num(d.gear_ratio) and d.gear_ratio == 0:
+        c.error(f"{place}.drive.gear_ratio", "must not be zero")
+    for k in ("rotor_inertia", "viscous_friction", "coulomb_friction"):
+        c.finite(f"{place}.drive.{k}", getattr(d, k), nonnegative=True)
+    for k in ("torque_limit", "velocity_limit"):
+        if getattr(d, k) is not None:
+            c.finite(f"{place}.drive.{k}", getattr(d, k), positive=True)
+
+
+def _num(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _check_q_vector(c: _Collector, place: str, value, n: int) -> None:
+    if value is None:
+        c.error(place, f"missing: expected {n} joint values")
+    elif c.vector(place, value, n):
+        pass
+
+
+def check_motion(c: _Collector, place: str, motion, n: int) -> None:
+    if not c.choice(f"{place}.type", motion.type, MOTION_TYPES):
+        return
+    if motion.type in ("quintic", "trapezoidal"):
+        c.finite(f"{place}.duration", motion.duration, positive=True)
+        c.finite(f"{place}.dt", motion.dt, positive=True)
+        _check_q_vector(c, f"{place}.start", motion.start, n)
+        _check_q_vector(c, f"{place}.goal", motion.goal, n)
+        if _num(motion.duration) and _num(motion.dt) and motion.dt > motion.duration > 0:
+            c.error(f"{place}.dt", f"the step ({motion.dt} s) is longer than the duration ({motion.duration} s)")
+    elif motion.type == "via-points":
+        c.finite(f"{place}.dt", motion.dt, positive=True)
+        pts = motion.points or []
+        if len(pts) < 2:
+            c.error(f"{place}.points", f"needs at least 2 points, got {len(pts)}")
+        last = -math.inf
+        for k, (t, q) in enumerate(pts):
+            if c.finite(f"{place}.points[{k}].t", t):
+                if t <= last:
+                    c.error(f"{place}.points[{k}].t", f"times must increase ({t} after {last})")
+                last = t
+            _check_q_vector(c, f"{place}.points[{k}].q", q, n)
+    elif motion.type == "table":
+        _check_table(c, place, motion.t, motion.q, "q", n)
+
+
+def _check_table(c: _Collector, place: str, t, rows, key: str, n: int) -> None:
+    if not t or len(t) < 2:
+        c.error(f"{place}.t", f"needs at least 2 times, got {0 if not t else len(t)}")
+        return
+    last = -math.inf
+    for k, tk in enumerate(t):
+        if c.finite(f"{place}.t[{k}]", tk):
+            if tk <= last:
+                c.error(f"{place}.t[{k}]", f"times must increase ({tk} after {last})")
+                return
+            last = tk
+    if rows is None or len(rows) != len(t):
+        c.error(f"{place}.{key}", f"expected {len(t)} rows (one per time), got {0 if rows is None else len(rows)}")
+        return
+    for k, row in enumerate(rows):
+        _check_q_vector(c, f"{place}.{key}[{k}]", row, n)
+
+
+def check_simulation(c: _Collector, place: str, sim, n: int) -> None:
+    c.finite(f"{place}.duration", sim.duration, positive=True)
+    c.finite(f"{place}.dt", sim.dt, positive=True)
+    c.choice(f"{place}.integrator", sim.integrator, INTEGRATORS)
+    c.choice(f"{place}.on_contact", sim.on_contact, ON_CONTACT)
+    if sim.initial_q is not None:
+        _check_q_vector(c, f"{place}.initial.q", sim.initial_q, n)
+    if sim.initial_qd is not None:
+        _check_q_vector(c, f"{place}.initial.qd", sim.initial_qd, n)
+    tq = sim.torques
+    tp = f"{place}.torques"
+    if not c.choice(f"{tp}.type", tq.type, TORQUE_TYPES):
+        return
+    if tq.type == "constant":
+        _check_q_vector(c, f"{tp}.tau", tq.tau, n)
+    elif tq.type == "table":
+        _check_table(c, tp, tq.t, tq.tau, "tau", n)
+    elif tq.type == "pd":
+        for k in ("kp", "kd", "target"):
+            _check_q_vector(c, f"{tp}.{k}", getattr(tq, k), n)
+        for k in ("kp", "kd"):
+            v = getattr(tq, k)
+            if v is not None and len(v) == n and all(_num(x) for x in v) and any(x < 0 for x in v):
+                c.error(f"{tp}.{k}", "gains must not be negative")
+
+
+def validate_scene(scene: Scene) -> list[Finding]:
+    """All findings (errors and warnings) of a scene, in file order."""
+    c = _Collector()
+    c.vector("gravity", scene.gravity)
+    m = scene.manipulator
+    c.choice("manipulator.dh_convention", m.dh_convention, DH_CONVENTIONS)
+    _check_pose(c, "manipulator.base", m.base)
+    _check_pose(c, "manipulator.tool", m.tool)
+    if not m.links:
+        c.error("manipulator.links", "the manipulator has no links")
+    seen = {}
+    for i, link in enumerate(m.links):
+        place = f"manipulator.links[{i}]"
+        check_link(c, place, link, m.dh_convention)
+        if link.name in seen:
+            c.error(f"{place}.name", f"duplicate link name {link.name!r} (also links[{seen[link.name]}])")
+        seen.setdefault(link.name, i)
+    names = {}
+    for k, obj in enumerate(scene.environment):
+        place = f"environment[{k}]"
+        if not obj.name:
+            c.error(f"{place}.name", "an environment object needs a non-empty name")
+        elif obj.name in names:
+            c.error(f"{place}.name", f"duplicate object name {obj.name!r} (also environment[{names[obj.name]}])")
+        names.setdefault(obj.name, k)
+        check_shape(c, f"{place}.shape", obj.shape)
+        _check_pose(c, f"{place}.pose", obj.pose)
+    for k, load in enumerate(scene.loads):
+        place = f"loads[{k}]"
+        c.choice(f"{place}.type", load.type, LOAD_TYPES)
+        c.choice(f"{place}.frame", load.frame, LOAD_FRAMES)
+        if load.link not in seen:
+            c.error(f"{place}.link", f"no link named {load.link!r} (links: {', '.join(seen) or 'none'})")
+        c.vector(f"{place}.vector", load.vector)
+        c.vector(f"{place}.point", load.point)
+        for key in ("start", "end"):
+            if getattr(load, key) is not None:
+                c.finite(f"{place}.{key}", getattr(load, key))
+        if _num(load.start) and _num(load.end) and load.start > load.end:
+            c.error(f"{place}.end", f"ends ({load.end} s) before it starts ({load.start} s)")
+    n = m.n
+    if scene.motion is not None:
+        check_motion(c, "motion", scene.motion, n)
+    if scene.simulation is not None:
+        check_simulation(c, "simulation", scene.simulation, n)
+    return c.findings
+
+
+def raise_on_errors(findings: list[Finding], file: Optional[str] = None) -> None:
+    """Raise a :class:`SceneError` for the first error among ``findings``."""
+    for f in findings:
+        if f.severity == "error":
+            raise SceneError(f.place, f.problem, file)
