@@ -593,6 +593,7 @@ def batch_tau_full(method, jtype, P, J, mass, com, inertia, t, q, qd, qdd, g,
 SIM_OK = 0
 SIM_SINGULAR = 1
 SIM_NONFINITE = 2
+BLOW_UP = 1e9  # |q| or |q̇| beyond this: the integration has diverged
 
 SRC_TABLE = 0  # linear interpolation in (src_t, src_tau), held outside
 SRC_PD = 1  # kp (target - q) - kd qd [+ c(q)], saturated at the drives' torque limits
@@ -791,9 +792,20 @@ def simulate(method, integrator, jtype, P, J, mass, com, inertia, g,
                 q[i] = lower[i]
                 if qd[i] < 0.0:
                     qd[i] = 0.0
-            if not (np.isfinite(q[i]) and np.isfinite(qd[i])):
+            if not (abs(q[i]) < BLOW_UP and abs(qd[i]) < BLOW_UP):  # also catches NaN
                 return SIM_NONFINITE, k + 1
     for i in range(n):
         q0[i] = q[i]
         qd0[i] = qd[i]
     return SIM_OK, S
+
+
+@njit(**_jit)
+def batch_energy(method, jtype, P, J, mass, com, inertia, reflected, g, q, qd, ke, pe):
+    """Kinetic (incl. reflected rotor inertia) and potential energy (J) for a batch."""
+    S, n = q.shape
+    T = np.empty((n, 4, 4))
+    W = np.empty((n, 4, 4))
+    M = np.empty((n, n))
+    for k in range(S):
+        ke[k], pe[k] = _energy(method, jtype, P, J, mass, com, inertia, reflected, g, q[k], qd[k], M, T, W)

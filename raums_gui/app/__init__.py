@@ -1,0 +1,1 @@
+"""The desktop application (the only Qt code of raums_gui)."""

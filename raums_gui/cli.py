@@ -1,0 +1,148 @@
+"""The ``raums`` command line: thin, calling the same functions as the GUI.
+
+Any bad input ends with exit status 2 and one line on stderr naming the file, the place in it
+and the problem; nothing is written then.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+
+EXIT_BAD_INPUT = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: {message}\n")
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="raums", description="RAUMS: dynamics of robot manipulators and their working environment")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    g = sub.add_parser("gui", help="the desktop application")
+    g.add_argument("scene", nargs="?")
+    s = sub.add_parser("solve", help="solve a problem on a scene and write the result table")
+    s.add_argument("scene")
+    s.add_argument("--problem", required=True, choices=["inverse-dynamics", "forward-dynamics"],
+                   help="inverse-dynamics (RAUMS 'direct problem': forces from motion) or "
+                        "forward-dynamics (RAUMS 'inverse problem': motion from forces)")
+    s.add_argument("--out", required=True, help="result table (.csv, .tsv, .xlsx)")
+    s.add_argument("--method", default="lagrange-euler", choices=["lagrange-euler", "newton-euler"])
+    s.add_argument("--quiet", action="store_true", help="no warnings on stderr")
+    c = sub.add_parser("check", help="validate a scene and report collisions along its motion")
+    c.add_argument("scene")
+    c.add_argument("--json", action="store_true", help="print one JSON object")
+    i = sub.add_parser("import-urdf", help="a scene from a URDF chain")
+    i.add_argument("urdf")
+    i.add_argument("--out", required=True)
+    i.add_argument("--tip")
+    i.add_argument("--package-dir", action="append", default=[])
+    e = sub.add_parser("export-urdf", help="the scene's manipulator as URDF")
+    e.add_argument("scene")
+    e.add_argument("--out", required=True)
+    return p
+
+
+def _fail(message: str) -> int:
+    print(message.splitlines()[0] if message else "error", file=sys.stderr)
+    return EXIT_BAD_INPUT
+
+
+def _warn(lines, quiet=False):
+    if not quiet:
+        for line in lines:
+            print(f"warning: {line}", file=sys.stderr)
+
+
+def _cmd_solve(a) -> int:
+    from .io import load_scene
+    from .io.tables import FORMATS
+    from .problems import solve
+
+    ext = os.path.splitext(a.out)[1].lower()
+    if ext not in FORMATS:
+        return _fail(f"{a.out}: unknown table format {ext or '(none)'!r}: use one of {', '.join(FORMATS)}")
+    scene = load_scene(a.scene)
+    table = solve(scene, a.problem, method=a.method)
+    table.write(a.out)
+    _warn(table.warnings, a.quiet)
+    return 0
+
+
+def _cmd_check(a) -> int:
+    from .io import load_scene
+    from .model.validation import validate_scene
+
+    scene = load_scene(a.scene)
+    warnings = [str(f) for f in validate_scene(scene) if f.severity == "warning"]
+    from .problems.contacts import collision_report
+
+    report = collision_report(scene)
+    if a.json:
+        print(json.dumps({"valid": True, "collisions": report.first_contacts, "warnings": warnings + report.notes}))
+    else:
+        print(f"{a.scene}: valid scene '{scene.name}', {scene.manipulator.n} joints, "
+              f"{len(scene.environment)} environment objects, {len(scene.loads)} loads")
+        for w in warnings + report.notes:
+            print(f"  note: {w}")
+        print(report.text())
+    return 0
+
+
+def _cmd_import_urdf(a) -> int:
+    from .io import import_urdf, save_scene
+
+    scene = import_urdf(a.urdf, tip=a.tip, package_dirs=tuple(a.package_dir))
+    save_scene(scene, a.out)
+    _warn(getattr(scene, "import_warnings", []) or [])
+    return 0
+
+
+def _cmd_export_urdf(a) -> int:
+    from .io import load_scene
+    from .io.urdf import export_urdf
+
+    export_urdf(load_scene(a.scene), a.out)
+    return 0
+
+
+def _cmd_gui(a) -> int:
+    from .app import run
+
+    return run(a.scene)
+
+
+COMMANDS = {
+    "solve": _cmd_solve,
+    "check": _cmd_check,
+    "import-urdf": _cmd_import_urdf,
+    "export-urdf": _cmd_export_urdf,
+    "gui": _cmd_gui,
+}
+
+
+def main(argv=None) -> int:
+    args = _parser().parse_args(argv)
+    from .dynamics.rigid import DynamicsError
+    from .model.validation import SceneError
+    from .problems.runner import RunError
+
+    try:
+        return COMMANDS[args.command](args)
+    except (SceneError, DynamicsError, RunError) as e:
+        return _fail(str(e))
+    except OSError as e:
+        return _fail(f"{e.filename or ''}: {e.strerror or e}".lstrip(": "))
+    except KeyboardInterrupt:
+        return 130
+
+
+def gui_main() -> int:
+    """Entry point of ``raums-gui``."""
+    return main(["gui", *sys.argv[1:2]])
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,246 @@
+"""The two problems of RAUMS, run on a scene and streamed into a :class:`ResultTable`.
+
+- ``inverse-dynamics`` (the seed paper's *direct problem*): given the motion q(t), the drive
+  forces τ(t) that produce it — rigid body + rotor inertia + friction − external loads.
+- ``forward-dynamics`` (the paper's *inverse problem*): given the drive forces, the motion, by
+  integrating D q̈ = τ − h − c (+ drive and load terms).
+
+Both work in chunks so that a caller (the GUI worker, the command line) sees partial tables:
+``on_chunk(table, fraction)`` is called after each chunk (at most ~30 times a second), and
+``should_cancel()`` is polled between chunks (:class:`Cancelled` is raised, the table so far
+attached). The kernels release the interpreter lock, so a worker thread leaves the GUI free.
+"""
+from __future__ import annotations
+
+import time
+from typing import Callable, Optional
+
+import numpy as np
+
+from ..dynamics import kernels
+from ..dynamics.rigid import DynamicsError, method_code, model_args, singular_message
+from ..model.components import Scene
+from ..model.robot import RobotModel, compile_manipulator
+from ..model.validation import SceneError, raise_on_errors, validate_scene
+from .loads import compile_loads
+from .results import ResultTable, classify_motion
+from .trajectories import Trajectory, sample_times
+
+PROBLEMS = {
+    "inverse-dynamics": "Inverse dynamics (RAUMS: direct problem) — forces from a motion",
+    "forward-dynamics": "Forward dynamics (RAUMS: inverse problem) — motion from forces",
+}
+INTEGRATOR_CODES = {"euler": 0, "semi-implicit-euler": 1, "rk4": 2}
+
+
+class Cancelled(Exception):
+    """The run was cancelled; ``table`` holds the rows computed so far."""
+
+    def __init__(self, table):
+        super().__init__("cancelled")
+        self.table = table
+
+
+class RunError(ValueError):
+    """A run that cannot go on (singular mass matrix, divergence); ``table`` holds the rows so far."""
+
+    def __init__(self, message, table=None):
+        super().__init__(message)
+        self.table = table
+
+
+class _Stream:
+    """Chunk sizing (about ``target`` seconds of work a chunk) and throttled callbacks."""
+
+    def __init__(self, table, total, on_chunk, should_cancel, target=1 / 30):
+        self.table = table
+        self.total = max(total, 1)
+        self.on_chunk = on_chunk
+        self.should_cancel = should_cancel
+        self.target = target
+        self.size = 64
+        self._t = time.perf_counter()
+
+    def next_size(self, remaining: int) -> int:
+        return max(1, min(self.size, remaining))
+
+    def done_chunk(self, rows: int, final=False) -> None:
+        now = time.perf_counter()
+        elapsed = max(now - self._t, 1e-6)
+        self.size = int(np.clip(rows * self.target / elapsed, 16, 1 << 16))
+        self._t = now
+        if self.on_chunk is not None:
+            self.on_chunk(self.table, 1.0 if final else self.table.n_rows / self.total)
+        if not final and self.should_cancel is not None and self.should_cancel():
+            self.table.status = "cancelled"
+            raise Cancelled(self.table)
+
+
+def _prepare(scene: Scene) -> RobotModel:
+    raise_on_errors(validate_scene(scene), scene.source_path)
+    return compile_manipulator(scene.manipulator)
+
+
+def _limit_mask(model: RobotModel, q) -> np.ndarray:
+    tol = 1e-12
+    return (q > model.q_upper + tol) | (q < model.q_lower - tol)
+
+
+def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, should_cancel=None) -> ResultTable:
+    """τ(t) along the scene's motion, with energies and the character of motion."""
+    if scene.motion is None:
+        raise SceneError("motion", "the scene has no motion: the inverse-dynamics problem needs one", scene.source_path)
+    code = method_code(method)
+    model = _prepare(scene)
+    traj = Trajectory(scene.motion)
+    t = traj.times
+    q, qd, qdd = traj.evaluate(t)
+    table = ResultTable.for_model(model, len(t), problem="inverse-dynamics", method=method, scene_name=scene.name)
+    at_limit = _limit_mask(model, q)
+    if at_limit.any():
+        k, j = np.argwhere(at_limit)[0]
+        table.warnings.append(
+            f"the motion leaves the limits of joint {j + 1} ({model.link_names[j]}) at t = {t[k]:.6g} s")
+    vlim = model.velocity_limit
+    over = np.abs(qd) > np.where(np.isnan(vlim), np.inf, vlim)
+    if over.any():
+        k, j = np.argwhere(over)[0]
+        table.warnings.append(f"joint {j + 1} exceeds its drive's velocity limit at t = {t[k]:.6g} s")
+    loads = compile_loads(scene.loads, model)
+    g = np.asarray(scene.gravity, dtype=float)
+    args = model_args(model)
+    stream = _Stream(table, len(t), on_chunk, should_cancel)
+    start = 0
+    while start < len(t):
+        stop = start + stream.next_size(len(t) - start)
+        sl = slice(start, stop)
+        tau = np.empty((stop - start, model.n))
+        kernels.batch_tau_full(code, *args, t[sl], q[sl], qd[sl], qdd[sl], g, *loads.args(),
+                               model.reflected_inertia, model.viscous_friction, model.coulomb_friction, tau)
+        ke = np.empty(stop - start)
+        pe = np.empty(stop - start)
+        kernels.batch_energy(code, *args, model.reflected_inertia, g, q[sl], qd[sl], ke, pe)
+        table.append({
+            "t": t[sl], "q": q[sl], "qd": qd[sl], "qdd": qdd[sl], "tau": tau,
+            "kinetic_energy": ke, "potential_energy": pe, "total_energy": ke + pe,
+            "motion": classify_motion(qd[sl], qdd[sl], at_limit[sl]),
+        })
+        start = stop
+        stream.done_chunk(stop - sl.start, final=start >= len(t))
+    table.status = "complete"
+    return table
+
+
+def _torque_source(scene: Scene, model: RobotModel, method: str):
+    """(kind, t, tau, kp, kd, target, gravity_compensation) for the simulation kernel."""
+    sim = scene.simulation
+    tq = sim.torques
+    n = model.n
+    z = np.zeros(n)
+    table = (np.zeros(1), np.zeros((1, n)))
+    kp = kd = target = z
+    kind = kernels.SRC_TABLE
+    if tq.type == "constant":
+        table = (np.zeros(1), np.asarray(tq.tau, dtype=float)[None, :])
+    elif tq.type == "table":
+        table = (np.asarray(tq.t, dtype=float), np.asarray(tq.tau, dtype=float))
+    elif tq.type == "from-motion":
+        # τ of the motion sampled at half steps, so RK4's midpoint stages read exact values
+        if scene.motion is None:
+            raise SceneError("simulation.torques.type", "'from-motion' needs the scene's motion", scene.source_path)
+        traj = Trajectory(scene.motion)
+        ts = sample_times(0.0, float(sim.duration), float(sim.dt) / 2.0)
+        q, qd, qdd = traj.evaluate(ts)
+        tau = np.empty_like(q)
+        loads = compile_loads(scene.loads, model)
+        kernels.batch_tau_full(method_code(method), *model_args(model), ts, q, qd, qdd,
+                               np.asarray(scene.gravity, dtype=float), *loads.args(),
+                               model.reflected_inertia, model.viscous_friction, model.coulomb_friction, tau)
+        table = (ts, tau)
+    elif tq.type == "pd":
+        kind = kernels.SRC_PD
+        kp, kd, target = (np.asarray(getattr(tq, k), dtype=float) for k in ("kp", "kd", "target"))
+    return kind, np.ascontiguousarray(table[0]), np.ascontiguousarray(table[1]), kp, kd, target, bool(tq.gravity_compensation)
+
+
+def initial_state(scene: Scene, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """(q0, q̇0): the simulation's, else the motion's start for 'from-motion', else zero."""
+    sim = scene.simulation
+    q0 = np.zeros(n)
+    qd0 = np.zeros(n)
+    if sim.torques.type == "from-motion" and scene.motion is not None:
+        q, qd, _ = Trajectory(scene.motion).evaluate([0.0])
+        q0, qd0 = q[0], qd[0]
+    if sim.initial_q is not None:
+        q0 = np.asarray(sim.initial_q, dtype=float)
+    if sim.initial_qd is not None:
+        qd0 = np.asarray(sim.initial_qd, dtype=float)
+    return q0.copy(), qd0.copy()
+
+
+def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, should_cancel=None) -> ResultTable:
+    """The motion under the scene's drive torques, integrated as the simulation says."""
+    sim = scene.simulation
+    if sim is None:
+        raise SceneError("simulation", "the scene has no simulation: the forward-dynamics problem needs one", scene.source_path)
+    code = method_code(method)
+    model = _prepare(scene)
+    n = model.n
+    dt = float(sim.dt)
+    total = int(np.floor(float(sim.duration) / dt + 1e-9)) + 1
+    table = ResultTable.for_model(model, total, problem="forward-dynamics", method=method, scene_name=scene.name)
+    source = _torque_source(scene, model, method)
+    loads = compile_loads(scene.loads, model)
+    q, qd = initial_state(scene, n)
+    g = np.asarray(scene.gravity, dtype=float)
+    args = model_args(model)
+    integrator = INTEGRATOR_CODES[sim.integrator]
+    stream = _Stream(table, total, on_chunk, should_cancel)
+    done = 0
+    while done < total:
+        m = stream.next_size(total - done)
+        out = dict(t=np.empty(m), q=np.empty((m, n)), qd=np.empty((m, n)), qdd=np.empty((m, n)),
+                   tau=np.empty((m, n)), ke=np.empty(m), pe=np.empty(m), lim=np.empty((m, n), dtype=np.bool_))
+        status, rows = kernels.simulate(
+            code, integrator, *args, g, *loads.args(),
+            model.reflected_inertia, model.viscous_friction, model.coulomb_friction, model.q_lower, model.q_upper,
+            *source, model.torque_limit, done * dt, dt, q, qd,
+            out["t"], out["q"], out["qd"], out["qdd"], out["tau"], out["ke"], out["pe"], out["lim"])
+        if rows:
+            table.append({
+                "t": out["t"][:rows], "q": out["q"][:rows], "qd": out["qd"][:rows], "qdd": out["qdd"][:rows],
+                "tau": out["tau"][:rows], "kinetic_energy": out["ke"][:rows], "potential_energy": out["pe"][:rows],
+                "total_energy": out["ke"][:rows] + out["pe"][:rows],
+                "motion": classify_motion(out["qd"][:rows], out["qdd"][:rows], out["lim"][:rows]),
+            })
+        if status != kernels.SIM_OK:
+            table.status = "failed"
+            t_fail = (done + rows) * dt
+            if status == kernels.SIM_SINGULAR:
+                raise RunError(f"{scene.source_path or scene.name}: at t = {t_fail:.6g} s " + singular_message(model, q), table)
+            raise RunError(
+                f"{scene.source_path or scene.name}: the simulation diverged at t = {t_fail:.6g} s "
+                f"(|q| or |q̇| above {kernels.BLOW_UP:g}): reduce simulation.dt or use the rk4 integrator", table)
+        done += rows
+        stream.done_chunk(rows, final=done >= total)
+    table.status = "complete"
+    return table
+
+
+RUNNERS: dict[str, Callable] = {
+    "inverse-dynamics": inverse_dynamics_run,
+    "forward-dynamics": forward_dynamics_run,
+}
+
+
+def solve(scene: Scene, problem: str, method: str = "lagrange-euler",
+          on_chunk: Optional[Callable] = None, should_cancel: Optional[Callable[[], bool]] = None) -> ResultTable:
+    """Run ``problem`` ("inverse-dynamics" or "forward-dynamics") on ``scene``."""
+    try:
+        runner = RUNNERS[problem]
+    except KeyError:
+        raise ValueError(f"unknown problem {problem!r}: use one of {', '.join(RUNNERS)}") from None
+    return runner(scene, method=method, on_chunk=on_chunk, should_cancel=should_cancel)
+
+
+__all__ = ["solve", "PROBLEMS", "Cancelled", "RunError", "DynamicsError", "inverse_dynamics_run", "forward_dynamics_run"]
