@@ -701,11 +701,11 @@ def simulate(method, integrator, jtype, P, J, mass, com, inertia, g,
              load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
              reflected, viscous, coulomb, lower, upper,
              src_kind, src_t, src_tau, kp, kd, target, gravcomp, tau_limit,
-             t0, dt, q0, qd0,
+             k0, dt, q0, qd0,
              out_t, out_q, out_qd, out_qdd, out_tau, out_ke, out_pe, out_limit):
-    """Integrate forward dynamics for ``out_t.shape[0]`` samples from (t0, q0, qd0).
+    """Integrate forward dynamics for ``out_t.shape[0]`` samples from (q0, qd0) at step k0.
 
-    Row k holds the state at t0 + k·dt, the drive torque applied then and the acceleration
+    Row k holds the state at t = (k0 + k)·dt (times as ``sample_times`` makes them), the drive torque applied then and the acceleration
     it gives. integrator 0 = explicit Euler exactly as the seed paper's eqs. (8)–(9)
     (q̇ ← q̇ + q̈Δt, q ← q + q̇_old Δt), 1 = semi-implicit Euler (q ← q + q̇_new Δt), 2 = RK4.
     After each step a joint beyond a limit is set on it with its outward velocity removed.
@@ -734,7 +734,7 @@ def simulate(method, integrator, jtype, P, J, mass, com, inertia, g,
     taus = np.empty(n)
     acc = np.empty(n)
     for k in range(S):
-        t = t0 + k * dt
+        t = (k0 + k) * dt
         _source_tau(src_kind, src_t, src_tau, kp, kd, target, gravcomp, tau_limit,
                     method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, T, W, Q, fz, zero)
         ok = _lock_mask(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, lower, upper,
@@ -769,7 +769,7 @@ def simulate(method, integrator, jtype, P, J, mass, com, inertia, g,
                 for i in range(n):
                     qs[i] = q[i] + h * kq[st - 1, i]
                     qds[i] = qd[i] + h * kv[st - 1, i]
-                ts = t + h
+                ts = (k0 + k + 0.5) * dt if st < 3 else (k0 + k + 1) * dt
                 _source_tau(src_kind, src_t, src_tau, kp, kd, target, gravcomp, tau_limit,
                             method, jtype, P, J, mass, com, inertia, g, ts, qs, qds, taus, T, W, Q, fz, zero)
                 ok = _accel(method, jtype, P, J, mass, com, inertia, g, ts, qs, qds, taus,

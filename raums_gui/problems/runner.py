@@ -204,7 +204,7 @@ def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
         status, rows = kernels.simulate(
             code, integrator, *args, g, *loads.args(),
             model.reflected_inertia, model.viscous_friction, model.coulomb_friction, model.q_lower, model.q_upper,
-            *source, model.torque_limit, done * dt, dt, q, qd,
+            *source, model.torque_limit, done, dt, q, qd,
             out["t"], out["q"], out["qd"], out["qdd"], out["tau"], out["ke"], out["pe"], out["lim"])
         if rows:
             table.append({

@@ -1,0 +1,166 @@
+"""Scene files: round trip, located errors for every kind of bad input, atomic saves."""
+import copy
+import json
+import os
+
+import numpy as np
+import pytest
+
+from arms import planar_2r, random_arm, scene_of
+from raums_gui.io import load_scene, save_scene
+from raums_gui.io.scene_json import scene_to_dict
+from raums_gui.model.components import EnvironmentObject, Load, Motion, Pose, Shape, Simulation, TorqueInput
+from raums_gui.model.validation import SceneError, validate_scene
+
+
+def _good_doc():
+    rng = np.random.default_rng(4)
+    arm = random_arm(rng, 3, "mixed")
+    arm.links[0].shapes = [Shape(type="capsule", radius=0.05, length=0.3, origin=Pose((0, 0, 0.1), (0, 0.2, 0)))]
+    scene = scene_of(
+        arm,
+        motion=Motion(type="quintic", duration=1.0, dt=0.01, start=[0, 0, 0], goal=[0.5, 0.1, -0.2]),
+        simulation=Simulation(duration=1.0, dt=1e-3, torques=TorqueInput(type="pd", kp=[1, 2, 3], kd=[0.1, 0.2, 0.3], target=[0, 0, 0])),
+        loads=[Load(name="f", type="force", link=arm.links[2].name, vector=(0, 0, -5), point=(0.1, 0, 0), frame="world", start=0.1, end=0.2)],
+    )
+    scene.environment = [EnvironmentObject(name="table", shape=Shape(type="box", size=(1, 1, 0.1)), pose=Pose((1, 0, 0)))]
+    return scene_to_dict(scene)
+
+
+def _write(tmp_path, doc, name="scene.json"):
+    p = tmp_path / name
+    p.write_text(json.dumps(doc) if not isinstance(doc, str) else doc)
+    return str(p)
+
+
+def test_round_trip_is_exact(tmp_path):
+    doc = _good_doc()
+    path = _write(tmp_path, doc)
+    scene = load_scene(path)
+    out = tmp_path / "again.json"
+    save_scene(scene, out)
+    assert json.loads(out.read_text()) == doc
+    assert load_scene(out).manipulator == scene.manipulator
+
+
+def _set(doc, place, value):
+    """Set ``place`` (a.b[2].c) in a JSON document; value ... deletes the key."""
+    parts = place.replace("[", ".[").replace("..", ".").split(".")
+    obj = doc
+    for p in parts[:-1]:
+        obj = obj[int(p[1:-1])] if p.startswith("[") else obj[p]
+    last = parts[-1]
+    key = int(last[1:-1]) if last.startswith("[") else last
+    if value is ...:
+        del obj[key]
+    else:
+        obj[key] = value
+
+
+BAD = [
+    ("manipulator.links.[1].mass", -1.0, "manipulator.links[1].mass", "negative"),
+    ("manipulator.links.[2].inertia.ixx", "heavy", "manipulator.links[2].inertia.ixx", "expected a number"),
+    ("manipulator.links.[0].inertia", {"ixx": 1, "iyy": 1, "izz": 1, "ixy": 5}, "manipulator.links[0].inertia", "positive semi-definite"),
+    ("manipulator.links.[0].inertia", {"ixx": -1, "iyy": 1, "izz": 1}, "manipulator.links[0].inertia.ixx", "negative"),
+    ("manipulator.links.[0].inertia", {"Ixx": 1}, "manipulator.links[0].inertia.Ixx", "unknown key"),
+    ("manipulator.links.[1].joint.type", "spherical", "manipulator.links[1].joint.type", "must be one of"),
+    ("manipulator.links.[0].joint", {"type": "revolute"}, "manipulator.links[0].joint", "needs 'dh'"),
+    ("manipulator.links.[0].com", [0, 0], "manipulator.links[0].com", "expected 3 numbers"),
+    ("manipulator.links.[0].shapes", [{"type": "box", "size": [1, 0, 1]}], "manipulator.links[0].shapes[0].size[1]", "positive"),
+    ("manipulator.links.[0].shapes", [{"type": "sphere", "radius": -1}], "manipulator.links[0].shapes[0].radius", "positive"),
+    ("manipulator.links.[0].shapes", [{"type": "mesh"}], "manipulator.links[0].shapes[0].file", "needs a file"),
+    ("manipulator.links.[0].shapes", [{"type": "cone"}], "manipulator.links[0].shapes[0].type", "must be one of"),
+    ("manipulator.links.[0].joint.limits", {"lower": 1, "upper": -1}, "manipulator.links[0].joint.limits", "above upper"),
+    ("manipulator.links.[0].drive", {"gear_ratio": 0}, "manipulator.links[0].drive.gear_ratio", "zero"),
+    ("manipulator.links.[0].drive", {"viscous_friction": -0.1}, "manipulator.links[0].drive.viscous_friction", "negative"),
+    ("manipulator.links.[1].name", "link1", "manipulator.links[1].name", "duplicate"),
+    ("manipulator.dh_convention", "craig", "manipulator.dh_convention", "must be one of"),
+    ("manipulator.links", [], "manipulator.links", "no links"),
+    ("gravity", [0, 0], "gravity", "expected 3 numbers"),
+    ("motion.goal", [1, 2], "motion.goal", "expected 3 numbers"),
+    ("motion.dt", 0, "motion.dt", "positive"),
+    ("motion.type", "spline", "motion.type", "must be one of"),
+    ("simulation.integrator", "verlet", "simulation.integrator", "must be one of"),
+    ("simulation.torques.kp", [1, 2], "simulation.torques.kp", "expected 3 numbers"),
+    ("simulation.on_contact", "bounce", "simulation.on_contact", "must be one of"),
+    ("loads.[0].link", "nowhere", "loads[0].link", "no link named"),
+    ("loads.[0].end", 0.0, "loads[0].end", "before it starts"),
+    ("environment.[0].shape.size", [1, 1], "environment[0].shape.size", "size"),
+    ("environment.[0].name", "", "environment[0].name", "non-empty"),
+    ("format", "urdf", "format", "raums-scene"),
+    ("version", 7, "version", "not supported"),
+    ("manipulator", ..., "manipulator", "missing"),
+    ("extra", 1, "extra", "unknown key"),
+]
+
+
+@pytest.mark.parametrize("place, value, where, problem", BAD, ids=[b[2] + ":" + b[3] for b in BAD])
+def test_bad_values_name_file_place_and_problem(tmp_path, place, value, where, problem):
+    doc = copy.deepcopy(_good_doc())
+    _set(doc, place, value)
+    path = _write(tmp_path, doc)
+    with pytest.raises(SceneError) as info:
+        load_scene(path)
+    msg = str(info.value)
+    assert msg.startswith(path + ": "), msg
+    assert where in msg and problem in msg, msg
+    assert "\n" not in msg
+
+
+def test_nan_and_infinity_are_refused(tmp_path):
+    text = json.dumps(_good_doc()).replace('"mass": ', '"mass": NaN, "x-was": ', 1)
+    path = _write(tmp_path, text)
+    with pytest.raises(SceneError, match=r"links\[0\].mass: must be finite"):
+        load_scene(path)
+
+
+def test_broken_json_and_missing_file(tmp_path):
+    path = _write(tmp_path, '{"format": "raums-scene", "version": 1,\n  "name": }')
+    with pytest.raises(SceneError, match=r"scene.json: line 2, column 11: not valid JSON"):
+        load_scene(path)
+    with pytest.raises(SceneError, match="cannot read the file"):
+        load_scene(tmp_path / "absent.json")
+
+
+def test_extension_keys_are_accepted(tmp_path):
+    doc = _good_doc()
+    doc["x-author"] = "me"
+    doc["manipulator"]["links"][0]["x-note"] = {"anything": [1, 2]}
+    assert load_scene(_write(tmp_path, doc)).manipulator.n == 3
+
+
+def test_triangle_inequality_is_a_warning_not_an_error():
+    arm = planar_2r()
+    arm.links[0].inertia.ixx = 1.0  # iyy = izz = 1/6
+    findings = validate_scene(scene_of(arm))
+    assert [f.severity for f in findings] == ["warning"]
+    assert "triangle inequality" in findings[0].problem
+
+
+def test_atomic_save_keeps_the_old_file_when_writing_fails(tmp_path, monkeypatch):
+    path = tmp_path / "mine.json"
+    save_scene(load_scene(_write(tmp_path, _good_doc(), "src.json")), path)
+    before = path.read_text()
+    scene = load_scene(path)
+    scene.name = "changed"
+    import raums_gui.io.scene_json as sj
+
+    def boom(*a, **k):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(sj.json, "dumps", lambda *a, **k: "{" * 10)
+    real_replace = os.replace
+    monkeypatch.setattr(os, "replace", boom)
+    with pytest.raises(OSError):
+        save_scene(scene, path)
+    monkeypatch.setattr(os, "replace", real_replace)
+    assert path.read_text() == before
+    assert [p.name for p in tmp_path.iterdir() if p.name.endswith(".tmp")] == []
+
+
+def test_invalid_scene_is_not_saved(tmp_path):
+    scene = load_scene(_write(tmp_path, _good_doc()))
+    scene.manipulator.links[0].mass = -3.0
+    with pytest.raises(SceneError, match="mass"):
+        save_scene(scene, tmp_path / "out.json")
+    assert not (tmp_path / "out.json").exists()
