@@ -92,11 +92,13 @@ def _cmd_check(a) -> int:
 
 
 def _cmd_import_urdf(a) -> int:
-    from .io import import_urdf, save_scene
+    from .io import save_scene
+    from .io.urdf import import_urdf_with_report, rebase_mesh_paths
 
-    scene = import_urdf(a.urdf, tip=a.tip, package_dirs=tuple(a.package_dir))
+    scene, warnings = import_urdf_with_report(a.urdf, tip=a.tip, package_dirs=tuple(a.package_dir))
+    rebase_mesh_paths(scene, a.out)
     save_scene(scene, a.out)
-    _warn(getattr(scene, "import_warnings", []) or [])
+    _warn(f"{a.urdf}: {w}" for w in warnings)
     return 0
 
 
@@ -104,7 +106,7 @@ def _cmd_export_urdf(a) -> int:
     from .io import load_scene
     from .io.urdf import export_urdf
 
-    export_urdf(load_scene(a.scene), a.out)
+    _warn(f"{a.out}: {w}" for w in export_urdf(load_scene(a.scene), a.out))
     return 0
 
 

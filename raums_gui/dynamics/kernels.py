@@ -36,6 +36,16 @@ METHOD_NE = 1
 _jit = dict(cache=True, nogil=True)
 
 
+@njit(**_jit)
+def make_work(n):
+    """Scratch arrays of one computation (reused across samples; never shared across threads):
+    T world_T_body (n,4,4), W joint generators (n,4,4), F per-joint 4x4 (n,4,4),
+    S 4x4 scratch (8,4,4), X parent_T_body (n,4,4), F and N body forces and moments (n,3) each,
+    v vectors (12,3)."""
+    return (np.empty((n, 4, 4)), np.empty((n, 4, 4)), np.empty((n, 4, 4)), np.empty((8, 4, 4)),
+            np.empty((n, 4, 4)), np.empty((n, 3)), np.empty((12, 3)), np.empty((n, 3)))
+
+
 # --------------------------------------------------------------------------- small linear algebra
 
 
@@ -80,8 +90,12 @@ def _joint_frame(P, jtype, q, C):
 @njit(**_jit)
 def body_transforms(jtype, parent_T_joint, q, T):
     """T[i] = world_T_body[i] for one configuration q (n,)."""
+    _body_transforms(jtype, parent_T_joint, q, T, np.empty((4, 4)))
+
+
+@njit(**_jit)
+def _body_transforms(jtype, parent_T_joint, q, T, A):
     n = q.shape[0]
-    A = np.empty((4, 4))
     for i in range(n):
         _joint_frame(parent_T_joint[i], jtype[i], q[i], A)
         if i == 0:
@@ -124,9 +138,8 @@ def _gen_mul(A, B, C):
 
 
 @njit(**_jit)
-def _world_pseudo_inertia(Ti, J, out):
-    """out = T J Tᵀ (4x4 symmetric)."""
-    tmp = np.empty((4, 4))
+def _world_pseudo_inertia(Ti, J, out, tmp):
+    """out = T J Tᵀ (4x4 symmetric); ``tmp`` a 4x4 scratch."""
     for r in range(4):
         for s in range(4):
             tmp[r, s] = Ti[r, 0] * J[0, s] + Ti[r, 1] * J[1, s] + Ti[r, 2] * J[2, s] + Ti[r, 3] * J[3, s]
@@ -151,22 +164,19 @@ def _trace_ABt_gen(A, W):
 
 
 @njit(**_jit)
-def le_tau(jtype, parent_T_joint, J, q, qd, qdd, g, tau, T, W):
+def le_tau(jtype, parent_T_joint, J, q, qd, qdd, g, tau, wk):
     """Rigid-body τ = D q̈ + h + c by the Lagrange–Euler sums (see module docstring).
 
-    Fills ``T`` (n,4,4) with world_T_body and ``W`` (n,4,4) with the joint generators."""
+    Leaves world_T_body in ``wk[0]`` and the joint generators in ``wk[1]``."""
     n = q.shape[0]
-    body_transforms(jtype, parent_T_joint, q, T)
-    V = np.zeros((4, 4))
-    Acc = np.zeros((4, 4))  # Σ q̈_k W_k + Σ q̇_b [V_{b-1}, W_b] + G (without V²)
+    T, W, F, S = wk[0], wk[1], wk[2], wk[3]
+    V, Acc, VW, WV, A, Jt, E = S[0], S[1], S[2], S[3], S[4], S[5], S[6]
+    _body_transforms(jtype, parent_T_joint, q, T, A)
+    V[:, :] = 0.0
+    Acc[:, :] = 0.0  # Σ q̈_k W_k + Σ q̇_b [V_{b-1}, W_b] + G (without V²)
     Acc[0, 3] = -g[0]
     Acc[1, 3] = -g[1]
     Acc[2, 3] = -g[2]
-    F = np.empty((n, 4, 4))
-    VW = np.empty((4, 4))
-    WV = np.empty((4, 4))
-    A = np.empty((4, 4))
-    Jt = np.empty((4, 4))
     for j in range(n):
         _generator(jtype[j], T[j], W[j])
         if qd[j] != 0.0:
@@ -183,9 +193,9 @@ def le_tau(jtype, parent_T_joint, J, q, qd, qdd, g, tau, T, W):
         for r in range(3):
             for s in range(4):
                 A[r, s] += Acc[r, s]
-        _world_pseudo_inertia(T[j], J[j], Jt)
+        _world_pseudo_inertia(T[j], J[j], Jt, VW)
         _gen_mul(A, Jt, F[j])
-    E = np.zeros((4, 4))
+    E[:, :] = 0.0
     for i in range(n - 1, -1, -1):
         for r in range(3):
             for s in range(4):
@@ -194,22 +204,21 @@ def le_tau(jtype, parent_T_joint, J, q, qd, qdd, g, tau, T, W):
 
 
 @njit(**_jit)
-def le_mass(jtype, parent_T_joint, J, q, D, T, W):
+def le_mass(jtype, parent_T_joint, J, q, D, wk):
     """Mass matrix D_ik = Tr(W_k C_max(i,k) W_iᵀ), C_i = Σ_{j>=i} T_j J_j T_jᵀ."""
     n = q.shape[0]
-    body_transforms(jtype, parent_T_joint, q, T)
-    C = np.zeros((n, 4, 4))
-    Jt = np.empty((4, 4))
+    T, W, C, S = wk[0], wk[1], wk[2], wk[3]
+    Jt, acc, P, tmp = S[0], S[1], S[2], S[3]
+    _body_transforms(jtype, parent_T_joint, q, T, tmp)
     for j in range(n):
         _generator(jtype[j], T[j], W[j])
-    acc = np.zeros((4, 4))
+    acc[:, :] = 0.0
     for j in range(n - 1, -1, -1):
-        _world_pseudo_inertia(T[j], J[j], Jt)
+        _world_pseudo_inertia(T[j], J[j], Jt, tmp)
         for r in range(4):
             for s in range(4):
                 acc[r, s] += Jt[r, s]
         C[j, :, :] = acc
-    P = np.empty((4, 4))
     for k in range(n):
         _gen_mul(W[k], C[k], P)
         for i in range(k + 1):
@@ -229,49 +238,40 @@ def _cross(a, b, out):
 
 
 @njit(**_jit)
-def ne_tau(jtype, parent_T_joint, mass, com, inertia, q, qd, qdd, g, fext, next_, tau, T):
+def ne_tau(jtype, parent_T_joint, mass, com, inertia, q, qd, qdd, g, fext, next_, tau, wk):
     """Rigid-body τ by the recursive Newton–Euler algorithm in body frames.
 
     ``fext``/``next_`` (n,3): external force and moment acting on each body, about the body
-    origin, in body coordinates (subtracted from what the joints must supply). Fills ``T``."""
+    origin, in body coordinates (subtracted from what the joints must supply). Leaves
+    world_T_body in ``wk[0]``."""
     n = q.shape[0]
-    A = np.empty((4, 4))
-    w = np.zeros(3)
-    dw = np.zeros(3)
-    a = np.empty(3)
+    T, X, F, v, N = wk[0], wk[4], wk[5], wk[6], wk[7]
+    w, dw, a, t1, t2, t3, wn, dwn, an, f, m, p = v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]
+    w[:] = 0.0
+    dw[:] = 0.0
     a[0] = -g[0]
     a[1] = -g[1]
     a[2] = -g[2]
-    F = np.empty((n, 3))
-    N = np.empty((n, 3))
-    R = np.empty((n, 3, 3))  # parent_R_body
-    p = np.empty((n, 3))  # body origin in the parent frame
-    t1 = np.empty(3)
-    t2 = np.empty(3)
-    t3 = np.empty(3)
-    wn = np.empty(3)
-    dwn = np.empty(3)
-    an = np.empty(3)
     for i in range(n):
+        A = X[i]  # parent_T_body: rotation parent_R_body, body origin p in the parent frame
         _joint_frame(parent_T_joint[i], jtype[i], q[i], A)
         if i == 0:
             T[0, :, :] = A
         else:
             _affine_mul(T[i - 1], A, T[i])
-        for r in range(3):
-            p[i, r] = A[r, 3]
-            for s in range(3):
-                R[i, r, s] = A[r, s]
+        p[0] = A[0, 3]
+        p[1] = A[1, 3]
+        p[2] = A[2, 3]
         # a_parent + dw x p + w x (w x p), then rotate into the body frame
-        _cross(dw, p[i], t1)
-        _cross(w, p[i], t2)
+        _cross(dw, p, t1)
+        _cross(w, p, t2)
         _cross(w, t2, t3)
         for r in range(3):
             t1[r] = a[r] + t1[r] + t3[r]
         for s in range(3):
-            wn[s] = R[i, 0, s] * w[0] + R[i, 1, s] * w[1] + R[i, 2, s] * w[2]
-            dwn[s] = R[i, 0, s] * dw[0] + R[i, 1, s] * dw[1] + R[i, 2, s] * dw[2]
-            an[s] = R[i, 0, s] * t1[0] + R[i, 1, s] * t1[1] + R[i, 2, s] * t1[2]
+            wn[s] = A[0, s] * w[0] + A[1, s] * w[1] + A[2, s] * w[2]
+            dwn[s] = A[0, s] * dw[0] + A[1, s] * dw[1] + A[2, s] * dw[2]
+            an[s] = A[0, s] * t1[0] + A[1, s] * t1[1] + A[2, s] * t1[2]
         if jtype[i] == REVOLUTE:
             # dw += (R^T w_parent) x (qd z) + qdd z ; w += qd z
             dwn[0] += wn[1] * qd[i]
@@ -303,16 +303,17 @@ def ne_tau(jtype, parent_T_joint, mass, com, inertia, q, qd, qdd, g, fext, next_
         for r in range(3):
             N[i, r] += t1[r] - next_[i, r]
             F[i, r] -= fext[i, r]
-    f = np.zeros(3)
-    m = np.zeros(3)
     for i in range(n - 1, -1, -1):
         # f_i = F_i + R_{i+1} f_{i+1};  n_i = N_i + R_{i+1} n_{i+1} + p_{i+1} x (R_{i+1} f_{i+1})
         if i < n - 1:
-            k = i + 1
+            Xk = X[i + 1]
             for r in range(3):
-                t1[r] = R[k, r, 0] * f[0] + R[k, r, 1] * f[1] + R[k, r, 2] * f[2]
-                t2[r] = R[k, r, 0] * m[0] + R[k, r, 1] * m[1] + R[k, r, 2] * m[2]
-            _cross(p[k], t1, t3)
+                t1[r] = Xk[r, 0] * f[0] + Xk[r, 1] * f[1] + Xk[r, 2] * f[2]
+                t2[r] = Xk[r, 0] * m[0] + Xk[r, 1] * m[1] + Xk[r, 2] * m[2]
+            p[0] = Xk[0, 3]
+            p[1] = Xk[1, 3]
+            p[2] = Xk[2, 3]
+            _cross(p, t1, t3)
             for r in range(3):
                 f[r] = F[i, r] + t1[r]
                 m[r] = N[i, r] + t2[r] + t3[r]
@@ -324,18 +325,17 @@ def ne_tau(jtype, parent_T_joint, mass, com, inertia, q, qd, qdd, g, fext, next_
 
 
 @njit(**_jit)
-def ne_mass(jtype, parent_T_joint, mass, com, inertia, q, M, T):
-    """Mass matrix by composite rigid bodies (world frame). Fills ``T``."""
+def ne_mass(jtype, parent_T_joint, mass, com, inertia, q, M, wk):
+    """Mass matrix by composite rigid bodies (world frame). Leaves world_T_body in ``wk[0]``."""
     n = q.shape[0]
-    body_transforms(jtype, parent_T_joint, q, T)
+    T, S, vec = wk[0], wk[3], wk[6]
+    _body_transforms(jtype, parent_T_joint, q, T, S[0])
     cm = 0.0
-    h = np.zeros(3)  # Σ m c (world), first moment about the world origin
-    Io = np.zeros((3, 3))  # inertia about the world origin (world axes)
-    F = np.empty(3)
-    Nm = np.empty(3)
-    d = np.empty(3)
-    t1 = np.empty(3)
-    RI = np.empty((3, 3))
+    h, F, Nm, d, t1 = vec[0], vec[1], vec[2], vec[3], vec[4]  # h: Σ m c (world), first moment about the world origin
+    h[:] = 0.0
+    Io = S[1]  # [:3, :3]: inertia about the world origin (world axes)
+    Io[:, :] = 0.0
+    RI = S[2]  # [:3, :3] scratch
     for i in range(n - 1, -1, -1):
         Ti = T[i]
         # add body i: world com, inertia about com rotated, shifted to the world origin
@@ -359,8 +359,8 @@ def ne_mass(jtype, parent_T_joint, mass, com, inertia, q, M, T):
         z0, z1, z2 = Ti[0, 2], Ti[1, 2], Ti[2, 2]
         o0, o1, o2 = Ti[0, 3], Ti[1, 3], Ti[2, 3]
         if jtype[i] == REVOLUTE:
-            # angular acc z about axis through o: linear acc of the world-origin point = z x (0 - o)
-            # momentum rate: F = z x (h - cm o);  moment about world origin: Io z + h x (z x -o) ...
+            # unit angular acceleration z about the axis through o: the point at the world
+            # origin accelerates by z x (0 - o)
             a0 = -(z1 * o2 - z2 * o1)
             a1 = -(z2 * o0 - z0 * o2)
             a2 = -(z0 * o1 - z1 * o0)
@@ -382,8 +382,10 @@ def ne_mass(jtype, parent_T_joint, mass, com, inertia, q, M, T):
             zj0, zj1, zj2 = Tj[0, 2], Tj[1, 2], Tj[2, 2]
             if jtype[j] == REVOLUTE:
                 # moment about o_j: N_O - o_j x F
-                oj = Tj[:3, 3]
-                _cross(oj, F, t1)
+                d[0] = Tj[0, 3]
+                d[1] = Tj[1, 3]
+                d[2] = Tj[2, 3]
+                _cross(d, F, t1)
                 v = zj0 * (Nm[0] - t1[0]) + zj1 * (Nm[1] - t1[1]) + zj2 * (Nm[2] - t1[2])
             else:
                 v = zj0 * F[0] + zj1 * F[1] + zj2 * F[2]
@@ -472,44 +474,42 @@ def drive_tau(qd, qdd, reflected, viscous, coulomb, out):
 
 
 @njit(**_jit)
-def _rigid_tau(method, jtype, P, J, mass, com, inertia, q, qd, qdd, g, fext, next_, tau, T, W, Q):
+def _rigid_tau(method, jtype, P, J, mass, com, inertia, q, qd, qdd, g, fext, next_, tau, wk, Q):
     """Rigid-body τ minus the external loads' generalized forces, by either method."""
     if method == METHOD_LE:
-        le_tau(jtype, P, J, q, qd, qdd, g, tau, T, W)
-        wrench_generalized_forces(jtype, T, fext, next_, Q)
+        le_tau(jtype, P, J, q, qd, qdd, g, tau, wk)
+        wrench_generalized_forces(jtype, wk[0], fext, next_, Q)
         for i in range(q.shape[0]):
             tau[i] -= Q[i]
     else:
-        ne_tau(jtype, P, mass, com, inertia, q, qd, qdd, g, fext, next_, tau, T)
+        ne_tau(jtype, P, mass, com, inertia, q, qd, qdd, g, fext, next_, tau, wk)
 
 
 @njit(**_jit)
-def _mass(method, jtype, P, J, mass, com, inertia, q, M, T, W):
+def _mass(method, jtype, P, J, mass, com, inertia, q, M, wk):
     if method == METHOD_LE:
-        le_mass(jtype, P, J, q, M, T, W)
+        le_mass(jtype, P, J, q, M, wk)
     else:
-        ne_mass(jtype, P, mass, com, inertia, q, M, T)
+        ne_mass(jtype, P, mass, com, inertia, q, M, wk)
 
 
 @njit(**_jit)
 def batch_tau(method, jtype, P, J, mass, com, inertia, q, qd, qdd, g, out):
     """Rigid-body inverse dynamics for a batch (S, n) of samples, no loads."""
     S, n = q.shape
-    T = np.empty((n, 4, 4))
-    W = np.empty((n, 4, 4))
+    wk = make_work(n)
     fz = np.zeros((n, 3))
     Q = np.empty(n)
     for k in range(S):
-        _rigid_tau(method, jtype, P, J, mass, com, inertia, q[k], qd[k], qdd[k], g, fz, fz, out[k], T, W, Q)
+        _rigid_tau(method, jtype, P, J, mass, com, inertia, q[k], qd[k], qdd[k], g, fz, fz, out[k], wk, Q)
 
 
 @njit(**_jit)
 def batch_mass(method, jtype, P, J, mass, com, inertia, q, out):
     S, n = q.shape
-    T = np.empty((n, 4, 4))
-    W = np.empty((n, 4, 4))
+    wk = make_work(n)
     for k in range(S):
-        _mass(method, jtype, P, J, mass, com, inertia, q[k], out[k], T, W)
+        _mass(method, jtype, P, J, mass, com, inertia, q[k], out[k], wk)
 
 
 @njit(**_jit)
@@ -551,18 +551,17 @@ def batch_forward(method, jtype, P, J, mass, com, inertia, q, qd, tau, g, out):
     """Rigid-body forward dynamics q̈ = D⁻¹ (τ − h − c) for a batch. Returns the index of the
     first sample with a singular mass matrix, or -1."""
     S, n = q.shape
-    T = np.empty((n, 4, 4))
-    W = np.empty((n, 4, 4))
+    wk = make_work(n)
     M = np.empty((n, n))
     b = np.empty(n)
     zero = np.zeros(n)
     fz = np.zeros((n, 3))
     Q = np.empty(n)
     for k in range(S):
-        _rigid_tau(method, jtype, P, J, mass, com, inertia, q[k], qd[k], zero, g, fz, fz, b, T, W, Q)
+        _rigid_tau(method, jtype, P, J, mass, com, inertia, q[k], qd[k], zero, g, fz, fz, b, wk, Q)
         for i in range(n):
             b[i] = tau[k, i] - b[i]
-        _mass(method, jtype, P, J, mass, com, inertia, q[k], M, T, W)
+        _mass(method, jtype, P, J, mass, com, inertia, q[k], M, wk)
         if not cholesky_solve(M, b, out[k]):
             return k
     return -1
@@ -574,17 +573,16 @@ def batch_tau_full(method, jtype, P, J, mass, com, inertia, t, q, qd, qdd, g,
                    reflected, viscous, coulomb, out):
     """Drive torques along a motion: rigid body + rotor inertia + friction − external loads."""
     S, n = q.shape
-    T = np.empty((n, 4, 4))
-    W = np.empty((n, 4, 4))
+    wk = make_work(n)
     fext = np.zeros((n, 3))
     next_ = np.zeros((n, 3))
     Q = np.empty(n)
     for k in range(S):
         if load_link.shape[0] > 0:
-            body_transforms(jtype, P, q[k], T)
-            load_wrenches(T, load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
+            _body_transforms(jtype, P, q[k], wk[0], wk[3][7])
+            load_wrenches(wk[0], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
                           t[k], fext, next_)
-        _rigid_tau(method, jtype, P, J, mass, com, inertia, q[k], qd[k], qdd[k], g, fext, next_, out[k], T, W, Q)
+        _rigid_tau(method, jtype, P, J, mass, com, inertia, q[k], qd[k], qdd[k], g, fext, next_, out[k], wk, Q)
         drive_tau(qd[k], qdd[k], reflected, viscous, coulomb, out[k])
 
 
@@ -601,7 +599,7 @@ SRC_PD = 1  # kp (target - q) - kd qd [+ c(q)], saturated at the drives' torque 
 
 @njit(**_jit)
 def _source_tau(src_kind, src_t, src_tau, kp, kd, target, gravcomp, tau_limit,
-                method, jtype, P, J, mass, com, inertia, g, t, q, qd, out, T, W, Q, fz, zero):
+                method, jtype, P, J, mass, com, inertia, g, t, q, qd, out, wk, Q, fz, zero):
     """The drive torque commanded at time t in state (q, qd)."""
     n = q.shape[0]
     if src_kind == SRC_TABLE:
@@ -617,7 +615,7 @@ def _source_tau(src_kind, src_t, src_tau, kp, kd, target, gravcomp, tau_limit,
                 out[i] = (1.0 - u) * src_tau[k, i] + u * src_tau[k + 1, i]
     else:
         if gravcomp:
-            _rigid_tau(method, jtype, P, J, mass, com, inertia, q, zero, zero, g, fz, fz, out, T, W, Q)
+            _rigid_tau(method, jtype, P, J, mass, com, inertia, q, zero, zero, g, fz, fz, out, wk, Q)
         else:
             out[:] = 0.0
         for i in range(n):
@@ -629,17 +627,17 @@ def _source_tau(src_kind, src_t, src_tau, kp, kd, target, gravcomp, tau_limit,
 @njit(**_jit)
 def _accel(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau,
            load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-           reflected, viscous, coulomb, locked, qdd, T, W, M, b, fext, next_, Q, zero):
+           reflected, viscous, coulomb, locked, qdd, wk, M, b, fext, next_, Q, zero):
     """q̈ from (D + G²Jm) q̈ = τ − h − c − friction + Jᵀ F_loads, locked joints held (q̈ = 0)."""
     n = q.shape[0]
     if load_link.shape[0] > 0:
-        body_transforms(jtype, P, q, T)
-        load_wrenches(T, load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, t, fext, next_)
-    _rigid_tau(method, jtype, P, J, mass, com, inertia, q, qd, zero, g, fext, next_, b, T, W, Q)
+        _body_transforms(jtype, P, q, wk[0], wk[3][7])
+        load_wrenches(wk[0], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, t, fext, next_)
+    _rigid_tau(method, jtype, P, J, mass, com, inertia, q, qd, zero, g, fext, next_, b, wk, Q)
     drive_tau(qd, zero, reflected, viscous, coulomb, b)
     for i in range(n):
         b[i] = tau[i] - b[i]
-    _mass(method, jtype, P, J, mass, com, inertia, q, M, T, W)
+    _mass(method, jtype, P, J, mass, com, inertia, q, M, wk)
     for i in range(n):
         M[i, i] += reflected[i]
     for i in range(n):
@@ -653,16 +651,17 @@ def _accel(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau,
 
 
 @njit(**_jit)
-def _energy(method, jtype, P, J, mass, com, inertia, reflected, g, q, qd, M, T, W):
+def _energy(method, jtype, P, J, mass, com, inertia, reflected, g, q, qd, M, wk):
     """Kinetic (incl. rotor) and potential energy (J) at (q, qd)."""
     n = q.shape[0]
-    _mass(method, jtype, P, J, mass, com, inertia, q, M, T, W)
+    _mass(method, jtype, P, J, mass, com, inertia, q, M, wk)
     ke = 0.0
     for i in range(n):
         ke += 0.5 * reflected[i] * qd[i] * qd[i]
         for k in range(n):
             ke += 0.5 * qd[i] * M[i, k] * qd[k]
     pe = 0.0
+    T = wk[0]
     for i in range(n):
         for r in range(3):
             pc = T[i, r, 0] * com[i, 0] + T[i, r, 1] * com[i, 1] + T[i, r, 2] * com[i, 2] + T[i, r, 3]
@@ -673,7 +672,7 @@ def _energy(method, jtype, P, J, mass, com, inertia, reflected, g, q, qd, M, T, 
 @njit(**_jit)
 def _lock_mask(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, lower, upper,
                load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-               reflected, viscous, coulomb, locked, qdd, T, W, M, b, fext, next_, Q, zero):
+               reflected, viscous, coulomb, locked, qdd, wk, M, b, fext, next_, Q, zero):
     """Which joints rest against a limit and are pushed into it (so are held there)."""
     n = q.shape[0]
     for i in range(n):
@@ -681,7 +680,7 @@ def _lock_mask(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, lower,
     for _ in range(n + 1):
         ok = _accel(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau,
                     load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-                    reflected, viscous, coulomb, locked, qdd, T, W, M, b, fext, next_, Q, zero)
+                    reflected, viscous, coulomb, locked, qdd, wk, M, b, fext, next_, Q, zero)
         if not ok:
             return False
         changed = False
@@ -713,8 +712,7 @@ def simulate(method, integrator, jtype, P, J, mass, com, inertia, g,
     Returns (status, rows written)."""
     S = out_t.shape[0]
     n = q0.shape[0]
-    T = np.empty((n, 4, 4))
-    W = np.empty((n, 4, 4))
+    wk = make_work(n)
     M = np.empty((n, n))
     b = np.empty(n)
     fext = np.zeros((n, 3))
@@ -736,13 +734,13 @@ def simulate(method, integrator, jtype, P, J, mass, com, inertia, g,
     for k in range(S):
         t = (k0 + k) * dt
         _source_tau(src_kind, src_t, src_tau, kp, kd, target, gravcomp, tau_limit,
-                    method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, T, W, Q, fz, zero)
+                    method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, wk, Q, fz, zero)
         ok = _lock_mask(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, lower, upper,
                         load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-                        reflected, viscous, coulomb, locked, qdd, T, W, M, b, fext, next_, Q, zero)
+                        reflected, viscous, coulomb, locked, qdd, wk, M, b, fext, next_, Q, zero)
         if not ok:
             return SIM_SINGULAR, k
-        ke, pe = _energy(method, jtype, P, J, mass, com, inertia, reflected, g, q, qd, M, T, W)
+        ke, pe = _energy(method, jtype, P, J, mass, com, inertia, reflected, g, q, qd, M, wk)
         out_t[k] = t
         for i in range(n):
             out_q[k, i] = q[i]
@@ -771,10 +769,10 @@ def simulate(method, integrator, jtype, P, J, mass, com, inertia, g,
                     qds[i] = qd[i] + h * kv[st - 1, i]
                 ts = (k0 + k + 0.5) * dt if st < 3 else (k0 + k + 1) * dt
                 _source_tau(src_kind, src_t, src_tau, kp, kd, target, gravcomp, tau_limit,
-                            method, jtype, P, J, mass, com, inertia, g, ts, qs, qds, taus, T, W, Q, fz, zero)
+                            method, jtype, P, J, mass, com, inertia, g, ts, qs, qds, taus, wk, Q, fz, zero)
                 ok = _accel(method, jtype, P, J, mass, com, inertia, g, ts, qs, qds, taus,
                             load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-                            reflected, viscous, coulomb, locked, acc, T, W, M, b, fext, next_, Q, zero)
+                            reflected, viscous, coulomb, locked, acc, wk, M, b, fext, next_, Q, zero)
                 if not ok:
                     return SIM_SINGULAR, k + 1
                 for i in range(n):
@@ -804,8 +802,7 @@ def simulate(method, integrator, jtype, P, J, mass, com, inertia, g,
 def batch_energy(method, jtype, P, J, mass, com, inertia, reflected, g, q, qd, ke, pe):
     """Kinetic (incl. reflected rotor inertia) and potential energy (J) for a batch."""
     S, n = q.shape
-    T = np.empty((n, 4, 4))
-    W = np.empty((n, 4, 4))
+    wk = make_work(n)
     M = np.empty((n, n))
     for k in range(S):
-        ke[k], pe[k] = _energy(method, jtype, P, J, mass, com, inertia, reflected, g, q[k], qd[k], M, T, W)
+        ke[k], pe[k] = _energy(method, jtype, P, J, mass, com, inertia, reflected, g, q[k], qd[k], M, wk)

@@ -168,7 +168,7 @@ def _shape(obj, place) -> Shape:
     )
 
 
-LINK_KEYS = ("name", "joint", "mass", "com", "inertia", "shapes", "drive")
+LINK_KEYS = ("name", "joint", "mass", "com", "inertia", "shapes", "visual_shapes", "drive")
 JOINT_KEYS = ("type", "dh", "origin", "axis", "limits")
 INERTIA_KEYS = ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")
 DRIVE_KEYS = ("gear_ratio", "rotor_inertia", "viscous_friction", "coulomb_friction", "torque_limit", "velocity_limit")
@@ -212,6 +212,7 @@ def _link(obj, place) -> Link:
         inertia=inertia,
         shapes=[_shape(s, f"{place}.shapes[{k}]") for k, s in enumerate(r.list("shapes"))],
         drive=drive,
+        visual_shapes=[_shape(s, f"{place}.visual_shapes[{k}]") for k, s in enumerate(r.list("visual_shapes"))],
     )
 
 
@@ -260,10 +261,19 @@ def _simulation(r: _Reader) -> Simulation:
 
 
 SCENE_KEYS = ("format", "version", "name", "gravity", "manipulator", "environment", "loads", "motion", "simulation")
-MANIPULATOR_KEYS = ("name", "base", "dh_convention", "links", "tool")
+MANIPULATOR_KEYS = ("name", "base", "dh_convention", "links", "tool", "allowed_collisions")
 LOAD_KEYS = ("name", "type", "link", "vector", "point", "frame", "start", "end")
 MOTION_KEYS = ("type", "duration", "dt", "start", "goal", "points", "t", "q")
 SIMULATION_KEYS = ("duration", "dt", "integrator", "initial", "torques", "on_contact")
+
+
+def _name_pairs(items: list, place: str) -> list:
+    pairs = []
+    for k, item in enumerate(items):
+        if not (isinstance(item, list) and len(item) == 2 and all(isinstance(x, str) for x in item)):
+            raise SceneError(f"{place}[{k}]", f"expected a pair of names [\"a\", \"b\"], got {item!r}")
+        pairs.append((item[0], item[1]))
+    return pairs
 
 
 def _scene_v1(doc: dict) -> Scene:
@@ -276,6 +286,7 @@ def _scene_v1(doc: dict) -> Scene:
         dh_convention=mr.string("dh_convention", "standard"),
         links=links,
         tool=_pose(mr.child("tool", POSE_KEYS)),
+        allowed_collisions=_name_pairs(mr.list("allowed_collisions"), "manipulator.allowed_collisions"),
     )
     env = []
     for k, o in enumerate(r.list("environment")):
@@ -411,6 +422,8 @@ def _link_dict(l: Link) -> dict:
     }
     if l.shapes:
         d["shapes"] = [_shape_dict(s) for s in l.shapes]
+    if l.visual_shapes:
+        d["visual_shapes"] = [_shape_dict(s) for s in l.visual_shapes]
     default = Drive()
     drive = {k: (_num(getattr(l.drive, k)) if getattr(l.drive, k) is not None else None)
              for k in DRIVE_KEYS if getattr(l.drive, k) != getattr(default, k)}
@@ -470,6 +483,8 @@ def scene_to_dict(scene: Scene) -> dict:
     md["links"] = [_link_dict(l) for l in m.links]
     if not m.tool.is_identity():
         md["tool"] = _pose_dict(m.tool)
+    if m.allowed_collisions:
+        md["allowed_collisions"] = [list(p) for p in m.allowed_collisions]
     doc: dict = {
         "format": FORMAT,
         "version": CURRENT_VERSION,

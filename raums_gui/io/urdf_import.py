@@ -696,7 +696,9 @@ def import_urdf_with_report(path, tip=None, package_dirs=()):
     robot_name = root.get("name") or os.path.splitext(os.path.basename(file))[0]
     scene = Scene(
         name=robot_name,
-        manipulator=Manipulator(name=robot_name, base=Pose(), links=scene_links, tool=tool),
+        manipulator=Manipulator(name=robot_name, base=Pose(), links=scene_links, tool=tool,
+                                # the first link sits on the base by design
+                                allowed_collisions=[(scene_links[0].name, o.name) for o in environment] if scene_links else []),
         environment=environment,
     )
     findings = validate_scene(scene)

@@ -142,8 +142,9 @@ class Link:
     mass: float = 0.0
     com: tuple = (0.0, 0.0, 0.0)
     inertia: Inertia = field(default_factory=Inertia)
-    shapes: list = field(default_factory=list)
+    shapes: list = field(default_factory=list)  # collision geometry (and display, if no visual)
     drive: Drive = field(default_factory=Drive)
+    visual_shapes: list = field(default_factory=list)  # display-only geometry (e.g. CAD meshes)
 
 
 DH_CONVENTIONS = ("standard", "modified")
@@ -159,6 +160,8 @@ class Manipulator:
     dh_convention: str = "standard"
     links: list = field(default_factory=list)
     tool: Pose = field(default_factory=Pose)
+    # pairs of names (link–link or link–environment object) that touch by design: not reported
+    allowed_collisions: list = field(default_factory=list)
 
     @property
     def n(self) -> int:

@@ -150,7 +150,7 @@ def check_inertia(c: _Collector, place: str, link: Link) -> None:
             break
 
 
-def check_link(c: _Collector, place: str, link: Link, convention: str) -> None:
+def check_link(c: _Collector, place: str, link: Link) -> None:
     if not isinstance(link.name, str) or not link.name:
         c.error(f"{place}.name", "a link needs a non-empty name")
     j = link.joint
@@ -179,6 +179,8 @@ def check_link(c: _Collector, place: str, link: Link, convention: str) -> None:
     check_inertia(c, f"{place}.inertia", link)
     for k, s in enumerate(link.shapes):
         check_shape(c, f"{place}.shapes[{k}]", s)
+    for k, s in enumerate(link.visual_shapes):
+        check_shape(c, f"{place}.visual_shapes[{k}]", s)
     d = link.drive
     c.finite(f"{place}.drive.gear_ratio", d.gear_ratio)
     if _num(d.gear_ratio) and d.gear_ratio == 0:
@@ -284,7 +286,7 @@ def validate_scene(scene: Scene) -> list[Finding]:
     seen = {}
     for i, link in enumerate(m.links):
         place = f"manipulator.links[{i}]"
-        check_link(c, place, link, m.dh_convention)
+        check_link(c, place, link)
         if link.name in seen:
             c.error(f"{place}.name", f"duplicate link name {link.name!r} (also links[{seen[link.name]}])")
         seen.setdefault(link.name, i)
@@ -298,6 +300,11 @@ def validate_scene(scene: Scene) -> list[Finding]:
         names.setdefault(obj.name, k)
         check_shape(c, f"{place}.shape", obj.shape)
         _check_pose(c, f"{place}.pose", obj.pose)
+    known = set(seen) | set(names)
+    for k, pair in enumerate(m.allowed_collisions):
+        for side, name in enumerate(pair):
+            if name not in known:
+                c.error(f"manipulator.allowed_collisions[{k}][{side}]", f"no link or environment object named {name!r}")
     for k, load in enumerate(scene.loads):
         place = f"loads[{k}]"
         c.choice(f"{place}.type", load.type, LOAD_TYPES)
