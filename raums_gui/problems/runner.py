@@ -81,6 +81,24 @@ def _prepare(scene: Scene) -> RobotModel:
     return compile_manipulator(scene.manipulator)
 
 
+def _contact_monitor(scene: Scene, model: RobotModel, table: ResultTable):
+    """A :class:`ContactMonitor` when the scene has geometry to check, else None (and a note)."""
+    if not scene.environment and not any(l.shapes for l in scene.manipulator.links):
+        table.warnings.append("the scene has no environment objects and no link shapes: contacts were not checked")
+        return None
+    from .contacts import ContactMonitor
+
+    return ContactMonitor(scene, model, table)
+
+
+def _contact_warnings(monitor, table: ResultTable) -> None:
+    if monitor is None:
+        return
+    table.warnings.extend(monitor.notes)
+    for c in monitor.first_contacts.values():
+        table.warnings.append(f"contact {c['link']} – {c['object']} first at t = {c['t']:.6g} s")
+
+
 def _limit_mask(model: RobotModel, q) -> np.ndarray:
     tol = 1e-12
     return (q > model.q_upper + tol) | (q < model.q_lower - tol)
@@ -109,6 +127,7 @@ def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
     loads = compile_loads(scene.loads, model)
     g = np.asarray(scene.gravity, dtype=float)
     args = model_args(model)
+    monitor = _contact_monitor(scene, model, table)
     stream = _Stream(table, len(t), on_chunk, should_cancel)
     start = 0
     while start < len(t):
@@ -125,8 +144,11 @@ def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
             "kinetic_energy": ke, "potential_energy": pe, "total_energy": ke + pe,
             "motion": classify_motion(qd[sl], qdd[sl], at_limit[sl]),
         })
+        if monitor is not None:
+            monitor.update()
         start = stop
         stream.done_chunk(stop - sl.start, final=start >= len(t))
+    _contact_warnings(monitor, table)
     table.status = "complete"
     return table
 
@@ -195,6 +217,7 @@ def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
     g = np.asarray(scene.gravity, dtype=float)
     args = model_args(model)
     integrator = INTEGRATOR_CODES[sim.integrator]
+    monitor = _contact_monitor(scene, model, table)
     stream = _Stream(table, total, on_chunk, should_cancel)
     done = 0
     while done < total:
@@ -222,7 +245,17 @@ def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
                 f"{scene.source_path or scene.name}: the simulation diverged at t = {t_fail:.6g} s "
                 f"(|q| or |q̇| above {kernels.BLOW_UP:g}): reduce simulation.dt or use the rk4 integrator", table)
         done += rows
+        contact_row = monitor.update() if monitor is not None else None
+        if contact_row is not None and sim.on_contact == "stop":
+            table.truncate(contact_row + 1)
+            monitor.block_contact_row(contact_row)
+            table.status = "stopped on contact"
+            stream.done_chunk(rows, final=True)
+            _contact_warnings(monitor, table)
+            table.warnings.append(f"the simulation stopped on contact at t = {table.column('t')[-1]:.6g} s")
+            return table
         stream.done_chunk(rows, final=done >= total)
+    _contact_warnings(monitor, table)
     table.status = "complete"
     return table
 
