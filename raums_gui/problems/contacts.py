@@ -2,7 +2,8 @@
 
 A :class:`ContactMonitor` sweeps each chunk of a run through the scene's
 :class:`~raums_gui.collision.CollisionWorld` and adds to the result table the columns
-``min_distance`` (m, least clearance over all checked pairs), ``contact`` (1 when any pair
+``min_distance`` (m, least clearance over all checked pairs — exact up to
+:data:`CLEARANCE_CAP`; beyond it a lower bound that is itself above the cap), ``contact`` (1 when any pair
 touches) and ``contact_pair`` (``"link/object"`` of the deepest touching pair). In a forward
 simulation with ``on_contact: "stop"`` the run ends at the first contact sample: that row is
 the contact state and the touching links' character of motion reads ``blocked``.
@@ -20,6 +21,8 @@ from ..model.components import Scene
 from ..model.robot import RobotModel, compile_manipulator
 from .results import BLOCKED, Column, ResultTable
 from .trajectories import Trajectory
+
+CLEARANCE_CAP = 1.0  # m: clearances up to this are exact in result tables and reports
 
 
 def collision_world(scene: Scene, model: RobotModel):
@@ -73,7 +76,7 @@ class ContactMonitor:
         n = self.model.n
         t = self.table.column("t")[start:stop]
         q = self.table.block("q", n)[start:stop]
-        res = self.world.sweep(t, q)
+        res = self.world.sweep(t, q, distance_cap=CLEARANCE_CAP)
         if not self.notes:
             self.notes = _notes(self.world, res)
         rows = slice(start, stop)
@@ -140,7 +143,7 @@ def collision_report(scene: Scene) -> CheckReport:
     model = compile_manipulator(scene.manipulator)
     world = collision_world(scene, model)
     t, q, what = check_samples(scene)
-    res = world.sweep(t, q)
+    res = world.sweep(t, q, distance_cap=CLEARANCE_CAP)
     report = CheckReport(checked=what, pairs_checked=len(res.pairs), notes=_notes(world, res))
     report.first_contacts = [{k: c[k] for k in ("t", "link", "object", "distance")} for c in res.first_contacts]
     finite = np.isfinite(res.distance)
