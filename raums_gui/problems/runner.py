@@ -95,7 +95,10 @@ def _contact_warnings(monitor, table: ResultTable) -> None:
     if monitor is None:
         return
     table.warnings.extend(monitor.notes)
+    t_end = table.column("t")[-1] if table.n_rows else -np.inf
     for c in monitor.first_contacts.values():
+        if c["t"] > t_end:  # swept past a stop on contact
+            continue
         table.warnings.append(f"contact {c['link']} – {c['object']} first at t = {c['t']:.6g} s")
 
 
