@@ -10,7 +10,7 @@ status=0
 env -u DISPLAY QT_QPA_PLATFORM=offscreen "$PY" -m pytest -p no:xvfb -m "not gl" -q "$@" || status=$?
 
 env QT_QPA_PLATFORM=xcb RAUMS_REQUIRE_GL=1 "$PY" -m pytest -m gl -q \
-  --xvfb-width=1280 --xvfb-height=1024 --xvfb-colordepth=24 "$@"
+  -o xvfb_width=1280 -o xvfb_height=1024 -o xvfb_colordepth=24 "$@"
 gl=$?
 # exit 5: no GL tests collected (none selected) — not a failure of the suite
 if [ "$gl" != "0" ] && [ "$gl" != "5" ]; then status=$gl; fi
