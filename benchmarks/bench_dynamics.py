@@ -69,6 +69,8 @@ def bench_inverse_dynamics(samples=10_000):
 
 def bench_forward_process(duration=20.0, dt=1e-3, repeat=3):
     doc = json.loads((ROOT / "scenes" / "puma560.json").read_text())
+    for link in doc["manipulator"]["links"]:  # dynamics only: the collision sweep has its own benchmark
+        link.pop("shapes", None)
     doc["simulation"] = {
         "duration": duration, "dt": dt, "integrator": "rk4",
         "initial": {"q": [0, 0.3, -0.3, 0, 0.2, 0], "qd": [0, 0, 0, 0, 0, 0]},
