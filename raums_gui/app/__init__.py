@@ -1,1 +1,43 @@
-"""The desktop application (the only Qt code of raums_gui)."""
+"""The desktop application (the only Qt code of raums_gui).
+
+``create_main_window(scene_path=None)`` builds the main window (see CONTRACT.md, "Desktop
+application"); ``run(scene_path=None)`` starts the application and returns its exit status.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+ORGANIZATION = "RAUMS"
+APPLICATION = "RAUMS GUI"
+REPO_ROOT = Path(__file__).resolve().parents[2]
+RESOURCES = REPO_ROOT / "resources"
+SCENES = REPO_ROOT / "scenes"
+
+_icons: dict = {}
+
+
+def icon(name: str):
+    """The icon ``resources/icons/<name>.svg`` (an empty icon when it is missing)."""
+    from PySide6.QtGui import QIcon
+
+    if name not in _icons:
+        path = RESOURCES / "icons" / f"{name}.svg"
+        _icons[name] = QIcon(str(path)) if path.exists() else QIcon()
+    return _icons[name]
+
+
+def create_main_window(scene_path=None):
+    """The main window on ``scene_path`` (or on the bundled example scene, else a new one)."""
+    from .main_window import create_main_window as _create
+
+    return _create(scene_path)
+
+
+def run(scene_path=None) -> int:
+    """Run the desktop application; returns the exit status."""
+    from .main_window import run as _run
+
+    return _run(scene_path)
+
+
+__all__ = ["create_main_window", "run", "icon", "ORGANIZATION", "APPLICATION"]

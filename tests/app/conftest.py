@@ -1,0 +1,168 @@
+"""Shared fixtures of the GUI tests.
+
+- Without a display the tests run on Qt's ``offscreen`` platform (the OpenGL tests run under
+  Xvfb through pytest-xvfb, which sets DISPLAY).
+- Settings and recovery files go to the test's tmp folder, never to the user's.
+- Every dialog is replaced by :class:`FakeDialogs` (answers set per test), so nothing blocks.
+"""
+from __future__ import annotations
+
+import math
+import os
+
+if not os.environ.get("DISPLAY"):
+    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+import pytest
+
+
+@pytest.fixture(autouse=True)
+def isolated_gui_settings(tmp_path, monkeypatch):
+    """QSettings and the recovery folder in tmp_path."""
+    monkeypatch.setenv("RAUMS_GUI_CONFIG_DIR", str(tmp_path / "config"))
+    monkeypatch.setenv("RAUMS_GUI_DATA_DIR", str(tmp_path / "data"))
+    from PySide6.QtCore import QSettings
+
+    for fmt in (QSettings.Format.IniFormat, QSettings.Format.NativeFormat):
+        for scope in (QSettings.Scope.UserScope, QSettings.Scope.SystemScope):
+            QSettings.setPath(fmt, scope, str(tmp_path / "qsettings"))
+    yield tmp_path
+
+
+class FakeDialogs:
+    """Stands in for :data:`raums_gui.app.dialogs.dialogs`; records calls, answers from fields."""
+
+    def __init__(self):
+        self.calls: list = []
+        self.errors: list = []  # (title, text)
+        self.infos: list = []
+        self.save_changes_answer = "discard"
+        self.recover_answer = True
+        self.open_scene_path = None
+        self.save_scene_path = None
+        self.mesh_path = None
+        self.export_path = None
+
+    def open_scene(self, parent, directory=""):
+        self.calls.append(("open_scene", directory))
+        return self.open_scene_path
+
+    def save_scene(self, parent, suggested=""):
+        self.calls.append(("save_scene", suggested))
+        return self.save_scene_path
+
+    def open_mesh(self, parent, directory=""):
+        self.calls.append(("open_mesh", directory))
+        return self.mesh_path
+
+    def export_results(self, parent, suggested=""):
+        self.calls.append(("export_results", suggested))
+        return self.export_path
+
+    def ask_save_changes(self, parent, name):
+        self.calls.append(("ask_save_changes", name))
+        return self.save_changes_answer
+
+    def ask_recover(self, parent, info):
+        self.calls.append(("ask_recover", info))
+        return self.recover_answer
+
+    def error(self, parent, title, text):
+        self.calls.append(("error", title, text))
+        self.errors.append((title, text))
+
+    def info(self, parent, title, text):
+        self.calls.append(("info", title, text))
+        self.infos.append((title, text))
+
+    def asked(self, name) -> int:
+        return sum(1 for c in self.calls if c[0] == name)
+
+
+@pytest.fixture(autouse=True)
+def fake_dialogs(monkeypatch):
+    from raums_gui.app import dialogs as module
+
+    fake = FakeDialogs()
+    for name in ("open_scene", "save_scene", "open_mesh", "export_results", "ask_save_changes",
+                 "ask_recover", "error", "info"):
+        monkeypatch.setattr(module.dialogs, name, getattr(fake, name))
+    return fake
+
+
+def build_scene():
+    """A valid 3-link arm (standard DH) with an obstacle, a load, a motion and a simulation."""
+    from raums_gui.model.components import (
+        DH, Drive, EnvironmentObject, Inertia, Joint, Limits, Link, Load, Manipulator, Motion, Pose, Scene,
+        Shape, Simulation, TorqueInput,
+    )
+
+    def link(name, a, alpha, mass):
+        return Link(
+            name=name,
+            joint=Joint("revolute", dh=DH(a=a, alpha=alpha), limits=Limits(-math.pi, math.pi, 3.0, 50.0)),
+            mass=mass,
+            com=(-a / 2, 0.0, 0.0),
+            inertia=Inertia(0.01, 0.05, 0.05),
+            shapes=[Shape("box", size=(a, 0.08, 0.08), origin=Pose((-a / 2, 0.0, 0.0)))],
+            drive=Drive(gear_ratio=50.0, rotor_inertia=1e-4),
+        )
+
+    return Scene(
+        name="Test arm",
+        gravity=(0.0, 0.0, -9.81),
+        manipulator=Manipulator(
+            name="arm",
+            base=Pose((0.0, 0.0, 0.2)),
+            dh_convention="standard",
+            links=[link("upper", 0.5, math.pi / 2, 4.0), link("fore", 0.4, 0.0, 2.5), link("hand", 0.1, 0.0, 0.5)],
+        ),
+        environment=[EnvironmentObject("table", Shape("box", size=(1.0, 0.6, 0.05)), Pose((0.8, 0.0, 0.4)))],
+        loads=[Load("payload", "force", "hand", (0.0, 0.0, -20.0), (0.05, 0.0, 0.0), "world")],
+        motion=Motion(type="quintic", duration=1.0, dt=0.01, start=[0.0, 0.1, 0.2], goal=[1.0, 1.1, 1.2]),
+        simulation=Simulation(duration=0.5, dt=0.001, integrator="rk4", initial_q=[0.0, 0.1, 0.2],
+                              initial_qd=[0.0, 0.0, 0.0], torques=TorqueInput(type="zero")),
+    )
+
+
+@pytest.fixture
+def scene():
+    return build_scene()
+
+
+@pytest.fixture
+def scene_file(tmp_path):
+    from raums_gui.io import save_scene
+
+    path = tmp_path / "scenes" / "arm.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    save_scene(build_scene(), path)
+    return path
+
+
+@pytest.fixture
+def make_window(qtbot):
+    """``make_window(path=None)``: a main window on ``path``, closed (unsaved work discarded)
+    at the end of the test."""
+    from raums_gui.app import create_main_window
+
+    windows = []
+
+    def make(path=None):
+        w = create_main_window(None if path is None else str(path))
+        qtbot.addWidget(w)
+        windows.append(w)
+        return w
+
+    yield make
+    for w in windows:
+        try:
+            w.document.undo_stack.setClean()
+            w.close()
+        except RuntimeError:  # already deleted
+            pass
+
+
+@pytest.fixture
+def window(make_window, scene_file):
+    return make_window(scene_file)
