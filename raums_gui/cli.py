@@ -42,6 +42,14 @@ def _parser() -> argparse.ArgumentParser:
     e = sub.add_parser("export-urdf", help="the scene's manipulator as URDF")
     e.add_argument("scene")
     e.add_argument("--out", required=True)
+    r = sub.add_parser("report", help="engineering report: drive sizing, torque terms, joint reactions, energy (HTML + CSV)")
+    r.add_argument("scene")
+    r.add_argument("--out", required=True, help="folder for report.html, drive_sizing.csv, results.csv")
+    r.add_argument("--method", default="lagrange-euler", choices=["lagrange-euler", "newton-euler"])
+    r.add_argument("--envelope", default="rectangle", choices=["rectangle", "linear"],
+                   help="torque-speed envelope of the drives (default: the limits as a rectangle)")
+    r.add_argument("--no-compare", action="store_true", help="skip the integrator comparison")
+    r.add_argument("--quiet", action="store_true", help="no warnings on stderr")
     return p
 
 
@@ -110,6 +118,18 @@ def _cmd_export_urdf(a) -> int:
     return 0
 
 
+def _cmd_report(a) -> int:
+    from .analysis.report import build_report
+    from .io import load_scene
+
+    if os.path.exists(a.out) and not os.path.isdir(a.out):
+        return _fail(f"{a.out}: exists and is not a folder")
+    report = build_report(load_scene(a.scene), method=a.method, compare=not a.no_compare, envelope=a.envelope)
+    report.write(a.out)
+    _warn(report.warnings, a.quiet)
+    return 0
+
+
 def _cmd_gui(a) -> int:
     from .app import run
 
@@ -121,6 +141,7 @@ COMMANDS = {
     "check": _cmd_check,
     "import-urdf": _cmd_import_urdf,
     "export-urdf": _cmd_export_urdf,
+    "report": _cmd_report,
     "gui": _cmd_gui,
 }
 

@@ -1,0 +1,547 @@
+"""The engineering report of a scene: drive sizing, torque terms, joint reactions, energy and
+integrator quality, method cross-checks — as one self-contained HTML file (inline SVG charts)
+and CSV tables.
+
+:func:`build_report` computes everything (a :class:`Report`); :meth:`Report.write` writes
+``report.html``, ``drive_sizing.csv``, ``results.csv`` (the sized run with the torque-term and
+joint-reaction columns) and, when the scene has both a motion and a simulation,
+``simulation.csv`` (the simulation with its energy-balance columns), each atomically.
+"""
+from __future__ import annotations
+
+import datetime as _dt
+import os
+from dataclasses import dataclass, field
+from html import escape
+from typing import Optional
+
+import numpy as np
+
+from .. import __version__
+from ..io.atomic import atomic_write_text
+from ..model.validation import SceneError
+from . import svg
+from ._common import resolve, speed_unit, torque_unit
+from .drives import DriveSizing, drive_sizing
+from .energy import EnergyBalance, IntegratorComparison, add_energy_columns, compare_integrators, energy_balance
+from .inner import CrossCheck, InnerWorkings, RoundTrip, inner_workings_at, method_cross_check_of, round_trip
+from .reactions import JointReactions, add_reaction_columns
+from .terms import TERM_LABELS, TERM_NAMES, add_torque_term_columns
+
+TERM_COLORS = {"inertial": "#1f77b4", "coupling": "#ff7f0e", "gravity": "#2ca02c", "friction": "#8c564b",
+               "loads": "#9467bd", "rotor": "#17becf"}
+
+
+@dataclass
+class Report:
+    """Everything the report shows (GUI views can show the same objects)."""
+
+    scene_name: str
+    scene_path: Optional[str]
+    method: str
+    n: int
+    joint_names: tuple
+    sized_problem: str  # the run the drives are sized on: "inverse-dynamics" or "forward-dynamics"
+    results: object  # ResultTable of that run, with term and reaction columns
+    terms: dict
+    reactions: JointReactions
+    sizing: DriveSizing
+    cross_check: CrossCheck
+    inner: Optional[InnerWorkings]
+    inner_row: int
+    round_trip: Optional[RoundTrip] = None
+    round_trip_smooth: Optional[RoundTrip] = None  # without Coulomb friction (when the drives have some)
+    simulation: object = None  # forward ResultTable (when the scene has a simulation)
+    balance: Optional[EnergyBalance] = None
+    comparison: Optional[IntegratorComparison] = None
+    integrator: str = ""
+    sim_dt: float = float("nan")
+    warnings: list = field(default_factory=list)
+    units: list = field(default_factory=list)  # (torque unit, speed unit) per joint
+    created: str = ""
+
+    def html(self) -> str:
+        return render_html(self)
+
+    def write(self, out_dir) -> list[str]:
+        """Write the report's files into ``out_dir`` (created if missing); returns their paths."""
+        os.makedirs(out_dir, exist_ok=True)
+        paths = []
+        p = os.path.join(out_dir, "results.csv")
+        self.results.write_csv(p)
+        paths.append(p)
+        p = os.path.join(out_dir, "drive_sizing.csv")
+        self.sizing.write_csv(p)
+        paths.append(p)
+        if self.simulation is not None and self.simulation is not self.results:
+            p = os.path.join(out_dir, "simulation.csv")
+            self.simulation.write_csv(p)
+            paths.append(p)
+        p = os.path.join(out_dir, "report.html")
+        atomic_write_text(p, self.html())
+        paths.append(p)
+        return paths
+
+
+def build_report(scene, method="lagrange-euler", compare=True, envelope="rectangle", on_progress=None) -> Report:
+    """Run the analyses on ``scene``: inverse dynamics along its motion (drive sizing, terms,
+    reactions, cross-check, round trip) and, with a simulation, the forward run (energy balance,
+    integrator comparison when ``compare``). Without a motion the drives are sized on the
+    simulation. Raises SceneError when the scene has neither."""
+    from ..problems.runner import RunError, forward_dynamics_run, inverse_dynamics_run
+
+    def progress(msg):
+        if on_progress is not None:
+            on_progress(msg)
+
+    if scene.motion is None and scene.simulation is None:
+        raise SceneError("motion", "the report needs a motion (inverse dynamics) or a simulation (forward dynamics)",
+                         scene.source_path)
+    src = resolve(scene)
+    model = src.model
+    warnings: list[str] = []
+    inverse = forward = None
+    if scene.motion is not None:
+        progress("inverse dynamics")
+        inverse = inverse_dynamics_run(scene, method=method)
+        warnings += [f"inverse dynamics: {w}" for w in inverse.warnings]
+    balance = comparison = None
+    if scene.simulation is not None:
+        progress("forward dynamics")
+        try:
+            forward = forward_dynamics_run(scene, method=method)
+        except RunError as e:
+            forward = e.table
+            warnings.append(f"forward dynamics: {e}")
+        warnings += [f"forward dynamics: {w}" for w in forward.warnings]
+        if forward is not None and forward.n_rows > 1:
+            balance = energy_balance(forward, src)
+            add_energy_columns(forward, balance)
+            warnings += balance.warnings(scene.simulation.integrator, float(scene.simulation.dt))
+        if compare:
+            progress("integrator comparison")
+            comparison = compare_integrators(scene, method=method)
+    sized = inverse if inverse is not None else forward
+    if sized is None or sized.n_rows == 0:
+        raise SceneError("simulation", "the simulation produced no samples", scene.source_path)
+    progress("torque terms and reactions")
+    terms = add_torque_term_columns(sized, src, method=method)
+    reactions = add_reaction_columns(sized, src)
+    sizing = drive_sizing(src, sized, envelope=envelope)
+    warnings += [f"drive sizing: {f}" for f in sizing.failures()]
+    cross = method_cross_check_of(sized, src)
+    rt = rt_smooth = None
+    if inverse is not None:
+        progress("round trip")
+        rt = round_trip(scene, method=method)
+        if rt.status != "complete":
+            warnings.append(f"round trip: {rt.message}")
+        if np.any(model.coulomb_friction != 0):
+            rt_smooth = round_trip(scene, method=method, coulomb=False)
+    tau = np.abs(sized.block("tau", model.n))
+    peak = tau.max(axis=0)
+    # the most loaded instant: largest Σᵢ |τᵢ| / max|τᵢ| (each drive against its own peak)
+    row = int(np.argmax((tau / np.where(peak > 0, peak, 1.0)).sum(axis=1)))
+    inner = inner_workings_at(sized, row, src)
+    return Report(
+        scene_name=scene.name, scene_path=scene.source_path, method=method, n=model.n, joint_names=model.link_names,
+        sized_problem=sized.problem, results=sized, terms=terms, reactions=reactions, sizing=sizing, cross_check=cross,
+        inner=inner, inner_row=row, round_trip=rt, round_trip_smooth=rt_smooth, simulation=forward, balance=balance, comparison=comparison,
+        integrator=scene.simulation.integrator if scene.simulation else "",
+        sim_dt=float(scene.simulation.dt) if scene.simulation else float("nan"), warnings=warnings,
+        units=[(torque_unit(model, j), speed_unit(model, j)) for j in range(model.n)],
+        created=_dt.datetime.now().strftime("%Y-%m-%d %H:%M"))
+
+
+# --------------------------------------------------------------------------- HTML
+
+
+def _f(v, digits=4) -> str:
+    if v is None:
+        return "—"
+    try:
+        v = float(v)
+    except (TypeError, ValueError):
+        return escape(str(v))
+    if not np.isfinite(v):
+        return "—"
+    if v == 0:
+        return "0"
+    a = abs(v)
+    if a >= 1e6 or a < 1e-3:
+        m, e = f"{v:.{digits - 1}e}".split("e")
+        return f"{m}·10<sup>{int(e)}</sup>"
+    return f"{v:.{digits}g}" if a < 10 ** digits else f"{v:.0f}"
+
+
+def _clean(v: float, scale: float) -> float:
+    """0 for a value that is rounding noise beside ``scale``."""
+    return 0.0 if abs(v) <= 1e-12 * scale else v
+
+
+def _dn(a, scale: float):
+    """``a`` with rounding noise (|a| ≤ 1e-12·scale) set to 0, for display."""
+    a = np.asarray(a, dtype=float)
+    return np.where(np.abs(a) <= 1e-12 * scale, 0.0, a)
+
+
+def _vec(v) -> str:
+    return escape("[" + ", ".join(f"{x:.4g}" for x in np.round(np.asarray(v, dtype=float), 12) + 0.0) + "]")
+
+
+def _source(src: str) -> str:
+    short = {"drive torque_limit": "drive", "drive velocity_limit": "drive", "joint limits.effort": "URDF",
+             "joint limits.velocity": "URDF"}
+    if not src:
+        return ""
+    txt = " = ".join(short.get(x, x) for x in src.split(" & "))
+    return f' <span class="src">{escape(txt)}</span>'
+
+
+def _pct(v) -> str:
+    if v is None or not np.isfinite(v):
+        return "—"
+    return f"{100 * v:.1f} %"
+
+
+def _badge(ok) -> str:
+    if ok is None:
+        return '<span class="badge na">no limit</span>'
+    return '<span class="badge pass">pass</span>' if ok else '<span class="badge fail">fail</span>'
+
+
+def _table(head, rows, cls="", left=(0,)) -> str:
+    """An HTML table; the columns ``left`` are left-aligned (numbers right-aligned)."""
+    def cell(tag, k, c):
+        return f'<{tag} class="l">{c}</{tag}>' if k in left else f"<{tag}>{c}</{tag}>"
+
+    h = "".join(cell("th", k, c) for k, c in enumerate(head))
+    body = "".join("<tr>" + "".join(cell("td", k, c) for k, c in enumerate(r)) + "</tr>" for r in rows)
+    return f'<table class="{cls}"><thead><tr>{h}</tr></thead><tbody>{body}</tbody></table>'
+
+
+_CSS = """
+*{box-sizing:border-box}
+body{margin:0;background:#f3f4f6;color:#1d2430;font:14px/1.45 Helvetica,Arial,sans-serif}
+header{background:#1d2a3a;color:#fff;padding:22px 0 18px}
+.wrap{max-width:1160px;margin:0 auto;padding:0 24px}
+header h1{margin:0 0 4px;font-size:23px;font-weight:600;letter-spacing:.2px}
+header .sub{color:#b9c4d2;font-size:13px}
+nav{background:#fff;border-bottom:1px solid #dde1e6}
+nav a{display:inline-block;padding:9px 12px;color:#33506f;text-decoration:none;font-size:13px}
+nav a:hover{background:#eef2f7}
+section{background:#fff;border:1px solid #dde1e6;border-radius:6px;margin:18px 0;padding:16px 20px}
+h2{font-size:17px;margin:0 0 10px;color:#1d2a3a;border-bottom:2px solid #e6e9ee;padding-bottom:6px}
+h3{font-size:14px;margin:16px 0 6px;color:#33404f}
+p.note{color:#5a6472;font-size:12.5px;margin:6px 0}
+.cards{display:grid;grid-template-columns:repeat(auto-fit,minmax(200px,1fr));gap:12px;margin:18px 0 0}
+.card{background:#fff;border:1px solid #dde1e6;border-radius:6px;padding:12px 14px}
+.card .k{font-size:11.5px;text-transform:uppercase;letter-spacing:.5px;color:#6b7685}
+.card .v{font-size:20px;font-weight:600;margin-top:3px}
+.card .d{font-size:12px;color:#5a6472}
+.card.good{border-left:4px solid #2e9d57}.card.bad{border-left:4px solid #d03b3b}.card.neutral{border-left:4px solid #8a94a3}
+.card.warn{border-left:4px solid #e0a100}
+table{border-collapse:collapse;width:100%;font-size:12.5px;margin:6px 0 4px}
+th{background:#f0f2f5;text-align:right;padding:6px 7px;border-bottom:1px solid #d5dae0;font-weight:600;color:#33404f;white-space:nowrap}
+td{text-align:right;padding:5px 7px;border-bottom:1px solid #eceef1;white-space:nowrap}
+th:first-child,td:first-child,th.l,td.l{text-align:left}
+tbody tr:nth-child(even){background:#fafbfc}
+table.compact td,table.compact th{padding:4px 6px}
+.badge{display:inline-block;padding:1px 8px;border-radius:10px;font-size:11.5px;font-weight:600}
+.badge.pass{background:#dff3e6;color:#1c7a41}.badge.fail{background:#fbe1e1;color:#b42323}.badge.na{background:#eceef1;color:#6b7685}
+.warnings{background:#fff8e5;border:1px solid #f0d48a;border-radius:6px;padding:10px 16px;margin:18px 0}
+.warnings h2{border:none;margin:0 0 4px;padding:0;font-size:15px;color:#7a5a00}
+.warnings li{margin:2px 0}
+.grid2{display:grid;grid-template-columns:repeat(2,1fr);gap:10px}
+.grid3{display:grid;grid-template-columns:repeat(3,1fr);gap:8px}
+.grid2 svg,.grid3 svg{width:100%;height:auto}
+.full svg{width:100%;height:auto}
+pre{background:#f6f7f9;border:1px solid #e1e4e8;border-radius:4px;padding:10px;font-size:12px;overflow:auto;line-height:1.35}
+details summary{cursor:pointer;color:#33506f;font-size:13px;margin:8px 0}
+footer{color:#7a8492;font-size:12px;padding:8px 0 30px}
+.src{color:#7a8492;font-size:11px}
+.mono{font-family:Menlo,Consolas,monospace}
+@media print{nav{display:none}section{break-inside:avoid}}
+"""
+
+
+def _summary_cards(r: Report) -> str:
+    cards = []
+    ok = r.sizing.ok
+    fails = sum(1 for j in r.sizing.joints if j.ok is False)
+    limited = sum(1 for j in r.sizing.joints if j.ok is not None)
+    if ok is None:
+        cards.append(("neutral", "Drive check", "no limits", "no torque or speed limits are given"))
+    else:
+        cards.append(("good" if ok else "bad", "Drive check", "all pass" if ok else f"{fails} of {limited} fail",
+                      f"{limited} of {r.n} joints have limits"))
+    limited_t = [x for x in r.sizing.joints if np.isfinite(x.torque_margin)]
+    j = min(limited_t, key=lambda x: x.torque_margin) if limited_t else None
+    if j is not None:
+        cards.append(("bad" if j.torque_margin < 0 else "warn" if j.torque_margin < 0.2 else "good", "Least torque margin",
+                      _pct(j.torque_margin), f"joint {j.joint} ({escape(j.name)}): {_f(j.peak_torque)} of {_f(j.torque_limit)} {j.torque_unit}"))
+    else:
+        jm = max(r.sizing.joints, key=lambda x: x.peak_torque)
+        cards.append(("neutral", "Largest peak torque", f"{_f(jm.peak_torque)} {jm.torque_unit}", f"joint {jm.joint} ({escape(jm.name)})"))
+    cards.append(("neutral", "Peak total power", f"{_f(r.sizing.peak_total_power)} W",
+                  f"energy ∫|p|dt {_f(r.sizing.energy_total_abs)} J over {_f(r.sizing.duration)} s"))
+    c = r.cross_check
+    cards.append(("good" if c.max_rel < 1e-9 else "bad", "Lagrange–Euler vs Newton–Euler", f"{_f(c.max_abs, 2)}",
+                  f"max |Δτ| (relative {_f(c.max_rel, 2)})"))
+    if r.round_trip is not None:
+        rt = r.round_trip
+        detail = f"max |q_sim − q_motion|, joint {rt.joint}, dt = {rt.dt:g} s"
+        if r.round_trip_smooth is not None:
+            detail += f"; {_f(r.round_trip_smooth.max_error, 2)} without Coulomb friction"
+        cards.append(("good" if rt.status == "complete" and rt.max_error < 1e-3 else "warn", "Round trip (RK4)",
+                      f"{_f(rt.max_error, 3)}", detail))
+    if r.balance is not None:
+        b = r.balance
+        cards.append(("good" if b.verdict == "balanced" else "bad", "Energy balance",
+                      b.verdict, f"{escape(r.integrator)}, dt = {r.sim_dt:g} s: relative residual {_f(b.relative_residual, 2)}"))
+    return '<div class="cards">' + "".join(
+        f'<div class="card {k}"><div class="k">{t}</div><div class="v">{v}</div><div class="d">{d}</div></div>'
+        for k, t, v, d in cards) + "</div>"
+
+
+def _sizing_section(r: Report) -> str:
+    s = r.sizing
+    T = max((j.peak_torque for j in s.joints), default=0.0)
+    W = max((j.peak_speed for j in s.joints), default=0.0)
+    P = T * W
+    E = P * s.duration
+
+    def ft(v):
+        return _f(_clean(v, T))
+
+    rows = []
+    for j in s.joints:
+        rows.append([
+            f"{j.joint}", f'{escape(j.name)}', ft(j.peak_torque), ft(j.rms_torque),
+            _f(j.torque_limit) + _source(j.torque_limit_source), _pct(j.torque_margin), _badge(j.torque_ok),
+            _f(_clean(j.peak_speed, W)), _f(j.speed_limit) + _source(j.speed_limit_source), _pct(j.speed_margin),
+            _badge(j.speed_ok), j.torque_unit + ", " + j.speed_unit])
+    head = ["Joint", "Link", "Peak |τ|", "RMS τ", "Limit", "Margin", "Torque", "Peak |q̇|",
+            "Limit", "Margin", "Speed", "Units"]
+    t1 = _table(head, rows, left=(0, 1))
+    rows2 = []
+    for j in s.joints:
+        aG = abs(j.gear_ratio) or 1.0
+        wm = _clean(j.motor_peak_speed, W * aG)
+        rows2.append([f"{j.joint}", _f(j.gear_ratio), _f(_clean(j.motor_peak_torque, T / aG)),
+                      _f(_clean(j.motor_rms_torque, T / aG)), _f(j.motor_torque_limit), _f(wm),
+                      _f(wm * 60 / (2 * np.pi)), _f(j.motor_speed_limit), _f(_clean(j.peak_power, P)),
+                      _f(_clean(j.peak_regen_power, P)), _f(_clean(j.mean_power, P)),
+                      _f(_clean(j.energy_abs, E)), _f(_clean(j.energy_net, E)),
+                      _f(j.envelope_utilization, 3), _badge(j.envelope_ok)])
+    head2 = ["Joint", "Gear G", "Peak |τ<sub>m</sub>|", "RMS τ<sub>m</sub>", "Limit τ<sub>m</sub>", "Peak |ω<sub>m</sub>|",
+             "(rpm)", "Limit ω<sub>m</sub>", "Peak power W", "Peak regen W", "Mean power W", "∫|p|dt J", "∫p dt J",
+             "Envelope use", "Envelope"]
+    t2 = _table(head2, rows2, "compact")
+    run = "inverse dynamics along the motion" if r.sized_problem == "inverse-dynamics" else "the forward simulation"
+    return (f'<section id="sizing"><h2>Drive sizing</h2>'
+            f'<p class="note">Sized on {run} ({r.results.n_rows} samples, {_f(s.duration)} s, method {escape(r.method)}). '
+            f'Link side = at the joint. Limits: the drive\'s torque/velocity limits and the joint\'s URDF effort/velocity '
+            f'limits, the smaller where both are given. Margin = 1 − peak / limit.</p>{t1}'
+            f'<h3>Motor side and power</h3><p class="note">Motor torque τ<sub>m</sub> = τ / G and speed ω<sub>m</sub> = G·q̇ '
+            f'through an ideal gear (rotor inertia already in τ; N·m and rad/s). Power p = τ·q̇: peak motoring, peak '
+            f'braking (regenerative), mean of the positive part over the run. Envelope use: largest '
+            f'{"max(|τ|/τ_max, |q̇|/q̇_max)" if s.envelope == "rectangle" else "|τ|/τ_max + |q̇|/q̇_max"} '
+            f'({escape(s.envelope)} envelope); ≤ 1 fits.</p>{t2}</section>')
+
+
+def _torque_speed_section(r: Report) -> str:
+    charts = []
+    T = max((j.peak_torque for j in r.sizing.joints), default=0.0)
+    W = max((j.peak_speed for j in r.sizing.joints), default=0.0)
+    for ts, j in zip(r.sizing.torque_speed, r.sizing.joints):
+        charts.append(svg.torque_speed_chart(
+            _dn(ts.speed, W), _dn(ts.torque, T), polygon=ts.polygon, torque_limit=ts.torque_limit, speed_limit=ts.speed_limit,
+            title=f"Joint {j.joint} — {j.name}", xlabel=f"q̇ [{j.speed_unit}]", ylabel=f"τ [{j.torque_unit}]",
+            envelope_label=f"{r.sizing.envelope} envelope"))
+    return (f'<section id="torque-speed"><h2>Torque–speed operating points</h2>'
+            f'<p class="note">Every sample of the run (link side) and the drive\'s limit envelope; all four quadrants '
+            f'(τ·q̇ &lt; 0: the drive brakes).</p><div class="grid3">{"".join(charts)}</div></section>')
+
+
+def _terms_section(r: Report) -> str:
+    t = r.results.column("t")
+    tau = r.results.block("tau", r.n)
+    T = float(np.max(np.abs(tau), initial=0.0))
+    terms = {k: _dn(v, T) for k, v in r.terms.items()}
+    tau = _dn(tau, T)
+    charts = []
+    for j in range(r.n):
+        series = [{"label": k, "x": t, "y": terms[k][:, j],
+                   "color": TERM_COLORS[k], "width": 1.3}
+                  for k in TERM_NAMES if np.any(terms[k][:, j] != 0)]
+        series.append({"label": "τ total", "x": t, "y": tau[:, j], "color": "#1d2430", "width": 2.2})
+        charts.append(svg.line_chart(series, title=f"Joint {j + 1} — {r.joint_names[j]}", xlabel="t [s]",
+                                     ylabel=f"τ [{r.units[j][0]}]", width=540, height=270))
+    rms = {k: np.sqrt(np.mean(v**2, axis=0)) if len(v) else np.zeros(r.n) for k, v in terms.items()}
+    share = svg.share_chart([f"joint {j + 1}" for j in range(r.n)],
+                            [(TERM_LABELS[k], rms[k], TERM_COLORS[k]) for k in TERM_NAMES],
+                            title="Share of each term (RMS over the run)", width=1080)
+    peak_rows = []
+    for j in range(r.n):
+        peak_rows.append([f"{j + 1}", f'{escape(r.joint_names[j])}']
+                         + [_f(np.max(np.abs(terms[k][:, j]))) for k in TERM_NAMES]
+                         + [_f(np.max(np.abs(tau[:, j]))), r.units[j][0]])
+    tab = _table(["Joint", "Link"] + [TERM_LABELS[k] for k in TERM_NAMES] + ["τ", "Unit"],
+                 peak_rows, "compact", left=(0, 1))
+    return (f'<section id="terms"><h2>Torque terms</h2><p class="note">τ = D·q̈ + h + c + friction − JᵀF + G²J<sub>m</sub>q̈ '
+            f'(the paper\'s eq. (2) plus the drive and the loads); the terms sum to τ exactly. Peak |term| per joint:</p>'
+            f'{tab}<div class="full">{share}</div><div class="grid2">{"".join(charts)}</div></section>')
+
+
+def _reactions_section(r: Report) -> str:
+    rx = r.reactions
+    b = rx.bearing_loads()
+    t = rx.t
+    Fs = float(np.max(b["force_magnitude"], initial=0.0))
+    Ms = float(np.max(b["moment_magnitude"], initial=0.0))
+    b = {k: _dn(v, Ms if ("moment" in k or k == "torsion") else Fs) for k, v in b.items()}
+    rows = []
+    for p, jt in zip(rx.peaks(), rx.joint_type):
+        j = p["joint"]
+
+        def ff(k, scale):
+            return _f(_clean(p[k], scale))
+
+        rows.append([f"{j}", f'{escape(r.joint_names[j - 1])}',
+                     ff("force_magnitude", Fs), ff("axial_force", Fs) if jt == 0 else "—", ff("radial_force", Fs),
+                     ff("moment_magnitude", Ms), ff("bending_moment", Ms), ff("torsion", Ms) if jt != 0 else "—"])
+    tab = _table(["Joint", "Link", "Peak |F| N", "Axial |F<sub>z</sub>| N", "Radial N",
+                  "Peak |M| N·m", "Bending N·m", "Torsion N·m"], rows, "compact", left=(0, 1))
+    force = svg.line_chart([{"label": f"joint {j + 1}", "x": t, "y": b["radial_force"][:, j]} for j in range(r.n)],
+                           title="Radial (bearing) force", xlabel="t [s]", ylabel="N", width=540, height=270)
+    bend = svg.line_chart([{"label": f"joint {j + 1}", "x": t, "y": b["bending_moment"][:, j]} for j in range(r.n)],
+                          title="Bending moment on the bearing", xlabel="t [s]", ylabel="N·m", width=540, height=270)
+    w = rx.wrench_world()[:, 0, :]
+    w = np.concatenate([_dn(w[:, :3], Fs), _dn(w[:, 3:], Ms)], axis=1)
+    base_f = svg.line_chart([{"label": c, "x": t, "y": w[:, k]} for k, c in enumerate(("Fx", "Fy", "Fz"))],
+                            title="Base reaction force (joint 1, world axes)", xlabel="t [s]", ylabel="N", width=540, height=270)
+    base_m = svg.line_chart([{"label": c, "x": t, "y": w[:, k + 3]} for k, c in enumerate(("Mx", "My", "Mz"))],
+                            title="Base reaction moment (about the joint-1 origin)", xlabel="t [s]", ylabel="N·m",
+                            width=540, height=270)
+    return (f'<section id="reactions"><h2>Joint reactions</h2><p class="note">The wrench link i−1 exerts on link i at the '
+            f'joint-i origin (rigid links, gravity and loads included; drive friction and rotor inertia stay inside the '
+            f'drive). In the joint frame z is the joint axis: for a revolute joint M<sub>z</sub> is the drive\'s share, '
+            f'F<sub>z</sub> the axial and F<sub>x,y</sub> the radial bearing load, M<sub>x,y</sub> the bending moment. '
+            f'Columns Fx1…Mz{r.n} (joint frames) and Fx1_world… in results.csv.</p>{tab}'
+            f'<div class="grid2">{force}{bend}{base_f}{base_m}</div></section>')
+
+
+def _energy_section(r: Report) -> str:
+    parts = ['<section id="energy"><h2>Energy and integrator quality</h2>']
+    inv = r.results if r.sized_problem == "inverse-dynamics" else None
+    if inv is not None:
+        t = inv.column("t")
+        parts.append('<div class="grid2">' + svg.line_chart(
+            [{"label": "kinetic", "x": t, "y": inv.column("kinetic_energy")},
+             {"label": "potential", "x": t, "y": inv.column("potential_energy")},
+             {"label": "total", "x": t, "y": inv.column("total_energy"), "color": "#1d2430", "width": 2}],
+            title="Energy along the motion (inverse dynamics)", xlabel="t [s]", ylabel="J", width=540, height=270))
+    else:
+        parts.append('<div class="grid2">')
+    b = r.balance
+    if b is None:
+        parts.append("</div><p class=\"note\">The scene has no simulation: no forward run to check.</p></section>")
+        return "".join(parts)
+    parts.append(svg.line_chart(
+        [{"label": "E − E(0)", "x": b.t, "y": b.total - b.total[0], "color": "#1d2430", "width": 2},
+         {"label": "∫(q̇·τ − friction + loads) dt", "x": b.t, "y": b.work, "color": "#2ca02c", "dash": "6,3", "width": 2},
+         {"label": "kinetic", "x": b.t, "y": b.kinetic, "color": "#1f77b4", "width": 1.2}],
+        title=f"Forward simulation ({r.integrator}, dt = {r.sim_dt:g} s)", xlabel="t [s]", ylabel="J", width=540, height=270))
+    parts.append(svg.line_chart([{"label": "residual", "x": b.t, "y": b.residual, "color": "#d62728", "width": 1.8}],
+                                title="Energy residual E − E(0) − ∫(q̇·τ − P_friction + P_loads) dt", xlabel="t [s]",
+                                ylabel="J", width=540, height=270))
+    c = r.comparison
+    if c is not None:
+        ok = [x for x in c.runs if x.table is not None and x.table.n_rows > 1 and x.balance is not None]
+        parts.append(svg.line_chart([{"label": x.label, "x": x.balance.t, "y": x.balance.residual} for x in ok],
+                                    title="Energy residual by integrator and step", xlabel="t [s]", ylabel="J",
+                                    width=540, height=270))
+    parts.append("</div>")
+    parts.append(f'<p class="note">Residual = E(t) − E(0) − ∫₀ᵗ(q̇·τ − P<sub>friction</sub> + P<sub>loads</sub>)dt '
+                 f'(trapezoid rule); zero for exact dynamics. Largest |residual| {_f(b.max_abs_residual)} J = '
+                 f'{_f(b.relative_residual, 2)} of the energy scale {_f(b.scale)} J: <b>{escape(b.verdict)}</b>.</p>')
+    if c is not None:
+        rows = []
+        for s in c.summary():
+            rows.append([f'{escape(s["label"])}' + (" (reference)" if s["label"] == c.reference else ""),
+                         escape(s["status"]), str(s["samples"]), _f(s["max_dq"], 3),
+                         str(s["max_dq_joint"] or "—"), _f(s["final_residual"], 3), _f(s["max_abs_residual"], 3),
+                         _f(s["relative_residual"], 2), escape(s["verdict"]), f'{s["seconds"] * 1e3:.0f}'])
+        parts.append("<h3>Integrator comparison</h3>" + _table(
+            ["Run", "Status", "Samples", "max |Δq| vs reference", "at joint", "Final residual J",
+             "Max |residual| J", "Relative", "Verdict", "Time ms"], rows, "compact", left=(0, 1, 8)))
+        parts.append('<p class="note">Δq: rad (m for prismatic joints), the reference interpolated onto each run\'s '
+                     'samples. "euler" is the seed paper\'s explicit scheme (8)–(9).</p>')
+    parts.append("</section>")
+    return "".join(parts)
+
+
+def _verification_section(r: Report) -> str:
+    c = r.cross_check
+    rows = [["Lagrange–Euler vs Newton–Euler, max |Δτ|", f"{_f(c.max_abs, 3)}",
+             f"joint {c.joint} at t = {_f(c.t)} s; relative {_f(c.max_rel, 2)}"],
+            ["Lagrange–Euler vs Newton–Euler, max |ΔD|", f"{_f(c.max_abs_mass, 3)} kg·m²", "mass matrices"]]
+    if r.round_trip is not None:
+        rt = r.round_trip
+        rows.append(["Round trip: motion → τ → RK4 simulation, max |Δq|", _f(rt.max_error, 3),
+                     f"joint {rt.joint} at t = {_f(rt.t_max)} s, dt = {rt.dt:g} s ({escape(rt.status)})"])
+        rs = r.round_trip_smooth
+        if rs is not None:
+            rows.append(["Round trip without Coulomb friction, max |Δq|", _f(rs.max_error, 3),
+                         f"joint {rs.joint}: the rest of the error is friction switching at q̇ = 0 (open-loop replay)"])
+    tab = _table(["Check", "Value", "Where"], rows, left=(0, 2))
+    inner = ""
+    if r.inner is not None:
+        iw = r.inner
+        inner = (f'<h3>Lagrange–Euler matrices at the most loaded sample (row {r.inner_row}, t = {_f(iw.t)} s)</h3>'
+                 f'<p class="note">q = {_vec(iw.q)}, q̇ = {_vec(iw.qd)}, q̈ = {_vec(iw.qdd)} (the sample with the largest '
+                 f'Σᵢ |τᵢ| / max|τᵢ|)</p>'
+                 f'<p class="note">τ here is the rigid-body τ of the paper\'s eq. (2); the drive terms and the loads '
+                 f'come on top of it in the result table.</p>'
+                 f'<pre>{escape(iw.text(["D", "h", "c", "tau"], precision=5))}</pre>'
+                 f'<details><summary>All matrices (⁰Aᵢ, Uᵢⱼ, Jⱼ) as text</summary><pre>'
+                 f'{escape(iw.text(["A0", "U", "J"], precision=5))}</pre></details>'
+                 f'<details><summary>LaTeX (bmatrix) for copying</summary><pre class="mono">'
+                 f'{escape(iw.latex(["D", "h", "c", "tau"], precision=5))}</pre></details>')
+    return f'<section id="verification"><h2>Verification and inner workings</h2>{tab}{inner}</section>'
+
+
+def _conventions() -> str:
+    return ('<section id="conventions"><h2>Conventions</h2><p class="note">SI units: N·m and rad/s for revolute joints, '
+            'N and m/s for prismatic joints; power W, energy J. τ is the generalized force the drive delivers at the '
+            'joint (rigid body + rotor inertia G²J<sub>m</sub>q̈ + viscous and Coulomb friction − the loads\' JᵀF). '
+            'Motor side through an ideal gear: τ<sub>m</sub> = τ/G, ω<sub>m</sub> = G·q̇. RMS and energies by the trapezoid '
+            'rule over the samples; mean power is the time average of the positive (motoring) part of τ·q̇. Joint '
+            'reactions: the wrench of link i−1 on link i about the joint-i origin, in the joint frame (z = axis) and in '
+            'world axes. The paper\'s "direct problem" is inverse dynamics, its "inverse problem" forward dynamics.</p>'
+            '</section>')
+
+
+def render_html(r: Report) -> str:
+    """The self-contained HTML page of a report."""
+    title = f"Engineering analysis — {r.scene_name}"
+    sub = (f"{escape(r.scene_path or '')} · {r.n} joints · method {escape(r.method)} · sized on "
+           f"{'inverse dynamics (RAUMS: direct problem)' if r.sized_problem == 'inverse-dynamics' else 'forward dynamics (RAUMS: inverse problem)'}")
+    warn = ""
+    if r.warnings:
+        warn = ('<div class="warnings"><h2>Warnings</h2><ul>' + "".join(f"<li>{escape(w)}</li>" for w in r.warnings)
+                + "</ul></div>")
+    nav = "".join(f'<a href="#{a}">{b}</a>' for a, b in (
+        ("sizing", "Drive sizing"), ("torque-speed", "Torque–speed"), ("terms", "Torque terms"),
+        ("reactions", "Joint reactions"), ("energy", "Energy"), ("verification", "Verification"),
+        ("conventions", "Conventions")))
+    body = (_summary_cards(r) + warn + _sizing_section(r) + _torque_speed_section(r) + _terms_section(r)
+            + _reactions_section(r) + _energy_section(r) + _verification_section(r) + _conventions())
+    return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{escape(title)}</title>'
+            f'<meta name="viewport" content="width=device-width, initial-scale=1"><style>{_CSS}</style></head><body>'
+            f'<header><div class="wrap"><h1>{escape(title)}</h1><div class="sub">{sub}</div></div></header>'
+            f'<nav><div class="wrap">{nav}</div></nav><div class="wrap">{body}'
+            f'<footer>RAUMS (raums_gui {escape(__version__)}) · generated {escape(r.created)} · files: report.html, '
+            f'drive_sizing.csv, results.csv{", simulation.csv" if r.simulation is not None and r.simulation is not r.results else ""}'
+            f'</footer></div></body></html>')

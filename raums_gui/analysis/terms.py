@@ -1,0 +1,114 @@
+"""Torque terms: what each part of the drive torque τ is for.
+
+Per sample and joint (N·m for revolute, N for prismatic joints; joint side)
+
+    τ = inertial + coupling + gravity + friction + loads + rotor
+
+- ``inertial`` D(q) q̈ — the rigid links' inertia (the paper's Σₖ Dᵢₖ q̈ₖ);
+- ``coupling`` h(q, q̇) — Coriolis and centrifugal (the paper's Σₖ Σₘ hᵢₖₘ q̇ₖ q̇ₘ);
+- ``gravity`` c(q) — holding the links against gravity (the paper's cᵢ);
+- ``friction`` b q̇ + f_c sign(q̇) — the drive's viscous and Coulomb friction;
+- ``loads`` −Jᵀ F — balancing the external forces and moments that act on the links;
+- ``rotor`` G² J_m q̈ — accelerating the motor rotor, reflected through the gear.
+
+The sum equals the ``tau`` column of the inverse-dynamics :class:`ResultTable` to rounding, for
+either method (the rigid parts are evaluated with the same kernel the run used). In a
+forward-dynamics table it equals τ except where a joint is held at a position limit (there the
+stop takes up the difference).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..dynamics import kernels
+from ..dynamics.reactions import batch_load_forces
+from ..dynamics.rigid import method_code, model_args
+from ..problems.results import Column
+from ._common import resolve, samples, torque_unit
+
+TERM_NAMES = ("inertial", "coupling", "gravity", "friction", "loads", "rotor")
+TERM_LABELS = {
+    "inertial": "inertial D·q̈",
+    "coupling": "velocity coupling h",
+    "gravity": "gravity c",
+    "friction": "friction",
+    "loads": "external loads −JᵀF",
+    "rotor": "rotor inertia G²Jm·q̈",
+}
+
+
+def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagrange-euler") -> dict:
+    """The six torque terms along samples, ``{name: (S, n) array}`` in :data:`TERM_NAMES` order.
+
+    ``source`` is a Scene (gravity and loads default to the scene's), a Manipulator or a
+    RobotModel; ``t`` (S,) s (used for the loads' time windows; None = all at t = 0), ``q``,
+    ``qd``, ``qdd`` (S, n) or (n,) in rad, rad/s, rad/s² (m, m/s, m/s² for prismatic joints);
+    ``gravity`` world frame, m/s²; ``loads`` a list of Load or LoadArrays."""
+    src = resolve(source, gravity, loads)
+    model = src.model
+    t, q, qd, qdd = samples(model, t, q, qd, qdd)
+    code = method_code(method)
+    args = model_args(model)
+    zero = np.zeros_like(q)
+    g0 = np.zeros(3)
+    inertial = np.empty_like(q)
+    coupling = np.empty_like(q)
+    grav = np.empty_like(q)
+    kernels.batch_tau(code, *args, q, zero, qdd, g0, inertial)
+    kernels.batch_tau(code, *args, q, qd, zero, g0, coupling)
+    kernels.batch_tau(code, *args, q, zero, zero, src.gravity, grav)
+    Q = np.empty_like(q)
+    batch_load_forces(model.joint_type, model.parent_T_joint, t, q, *src.loads.args(), Q)
+    friction = model.viscous_friction * qd + model.coulomb_friction * np.sign(qd)
+    rotor = model.reflected_inertia * qdd
+    return {"inertial": inertial, "coupling": coupling, "gravity": grav, "friction": friction,
+            "loads": -Q, "rotor": rotor}
+
+
+def torque_terms_of(table, source, method=None, gravity=None, loads=None) -> dict:
+    """:func:`torque_terms` along the rows of a ResultTable (``method`` defaults to the table's)."""
+    src = resolve(source, gravity, loads)
+    n = src.model.n
+    method = method or table.method or "lagrange-euler"
+    return torque_terms(src, table.column("t"), table.block("q", n), table.block("qd", n),
+                        table.block("qdd", n), method=method)
+
+
+def add_torque_term_columns(table, source, method=None, gravity=None, loads=None) -> dict:
+    """Add ``tau_inertial1..n, tau_coupling1..n, tau_gravity1..n, tau_friction1..n,
+    tau_loads1..n, tau_rotor1..n`` to ``table`` (columns already there are overwritten).
+    Returns the terms (as :func:`torque_terms`)."""
+    src = resolve(source, gravity, loads)
+    terms = torque_terms_of(table, src, method=method)
+    model = src.model
+    cols = [Column(f"tau_{name}{j + 1}", torque_unit(model, j)) for name in TERM_NAMES for j in range(model.n)]
+    set_columns(table, cols, np.concatenate([terms[name] for name in TERM_NAMES], axis=1))
+    return terms
+
+
+def set_column(table, column: Column, values) -> None:
+    """Add a numeric column, or overwrite it when the table has it already."""
+    set_columns(table, [column], np.asarray(values, dtype=float)[:, None])
+
+
+def set_columns(table, columns, values) -> None:
+    """Add (or overwrite) several numeric columns at once; ``values`` (rows, len(columns)).
+    New columns are appended in one block (adding them one by one would copy the table each time)."""
+    values = np.asarray(values, dtype=float)
+    names = table.column_names
+    new = [k for k, c in enumerate(columns) if c.name not in names]
+    for k, c in enumerate(columns):
+        if c.name in names:
+            table.data[: len(values), table.index(c.name)] = values[:, k]
+    if not new:
+        return
+    block = np.full((table.data.shape[0], len(new)), np.nan)
+    block[: len(values)] = values[:, new]
+    table.columns.extend(columns[k] for k in new)
+    table.data = np.hstack([table.data, block])
+    table.__post_init__()  # rebuilds the name index (data is kept)
+
+
+def term_peaks(terms: dict) -> dict:
+    """``{name: (n,) max |term|}`` — the size of each term per joint, for a summary table."""
+    return {k: np.max(np.abs(v), axis=0) if len(v) else np.zeros(v.shape[1]) for k, v in terms.items()}
