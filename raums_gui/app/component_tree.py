@@ -13,7 +13,7 @@ from PySide6.QtWidgets import (
     QAbstractItemView, QHeaderView, QMenu, QToolBar, QToolButton, QTreeView, QVBoxLayout, QWidget,
 )
 
-from ..model.components import SHAPE_TYPES, Drive, EnvironmentObject, Joint, Link, Load, Manipulator, Scene, Shape
+from ..model.components import SHAPE_TYPES, Drive, EnvironmentObject, Link, Load, Scene, Shape
 from . import commands, icon
 from .dialogs import dialogs
 

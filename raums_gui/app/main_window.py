@@ -17,10 +17,10 @@ import sys
 import traceback
 from typing import Optional
 
-from PySide6.QtCore import QByteArray, QEvent, QObject, QSettings, QSize, Qt, QTimer
+from PySide6.QtCore import QByteArray, QEvent, QObject, QSettings, QSize, Qt
 from PySide6.QtGui import QAction, QColor, QGuiApplication, QKeySequence, QPalette
 from PySide6.QtWidgets import (
-    QAbstractButton, QApplication, QDockWidget, QFrame, QLabel, QMainWindow, QMenu, QTableView, QToolBar,
+    QAbstractButton, QApplication, QDockWidget, QFrame, QLabel, QMainWindow, QTableView, QToolBar,
     QToolButton, QVBoxLayout, QWidget,
 )
 
@@ -129,6 +129,7 @@ class MainWindow(QMainWindow):
         self.setObjectName("mainWindow")
         self.setWindowIcon(icon("raums"))
         self.setDockNestingEnabled(True)
+        self.setAcceptDrops(True)
         self.setDocumentMode(False)
         self.document = document if document is not None else SceneDocument(new_scene())
         self.document.setParent(self)
@@ -725,6 +726,30 @@ class MainWindow(QMainWindow):
         if not os.path.splitext(path)[1]:
             path += ".json"
         return self.save_file(path)
+
+    # ------------------------------------------------------------------ drag and drop
+    @staticmethod
+    def _dropped_scene(mime) -> Optional[str]:
+        if mime is None or not mime.hasUrls():
+            return None
+        for url in mime.urls():
+            if url.isLocalFile() and url.toLocalFile().lower().endswith(".json"):
+                return url.toLocalFile()
+        return None
+
+    def dragEnterEvent(self, event) -> None:
+        if self._dropped_scene(event.mimeData()):
+            event.acceptProposedAction()
+        else:
+            super().dragEnterEvent(event)
+
+    def dropEvent(self, event) -> None:
+        path = self._dropped_scene(event.mimeData())
+        if path:
+            event.acceptProposedAction()
+            self.open_file(path)
+        else:
+            super().dropEvent(event)
 
     # ------------------------------------------------------------------ recovery
     def check_recovery(self) -> bool:

@@ -15,9 +15,8 @@ import ast
 import math
 import operator
 import os
-from typing import Callable, Optional
+from typing import Optional
 
-import numpy as np
 from PySide6.QtCore import QSize, Qt, Signal
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import (
@@ -26,7 +25,7 @@ from PySide6.QtWidgets import (
 )
 
 from ..model.components import (
-    DH, DH_CONVENTIONS, JOINT_TYPES, LOAD_FRAMES, LOAD_TYPES, SHAPE_TYPES, Drive, EnvironmentObject, Joint,
+    DH, JOINT_TYPES, LOAD_TYPES, SHAPE_TYPES, Drive, EnvironmentObject, Joint,
     Link, Load, Manipulator, Pose, Scene, Shape,
 )
 from ..spatial import dh_modified, matrix_to_rpy
@@ -489,16 +488,24 @@ class PropertyEditor(QWidget):
             near = [f for f in refused if f.place == place or f.place.startswith(place + ".")
                     or f.place.startswith(place + "[") or place.startswith(f.place)]
             shown = near or refused
-            message = "; ".join(f.problem if f.place == place else str(f) for f in shown)
+            message = "; ".join(f.problem if f.place == place else f"{self._relative(f.place)}: {f.problem}"
+                                for f in shown)
             field.set_error(message, binding.get())
             self.refused.emit(message)
             self.statusMessage.emit(f"Refused: {'; '.join(str(f) for f in shown)}")
             return False
         field.set_error(None)
+        field.load()  # the canonical text of the stored value ("17.40" -> "17.4"; noop edits too)
         new_warnings = [f for f in doc.findings() if f.severity == "warning" and (f.place, f.problem) not in before]
         if new_warnings:
             self.statusMessage.emit(f"Warning: {new_warnings[0]}")
         return True
+
+    def _relative(self, place: str) -> str:
+        base = self._base
+        if base and place.startswith(base) and len(place) > len(base):
+            return place[len(base):].lstrip(".")
+        return place
 
     def _label_of(self, field) -> str:
         return getattr(field, "label_text", None) or field.objectName().removeprefix("prop_")

@@ -6,8 +6,6 @@ import json
 import os
 import time
 
-import pytest
-
 from raums_gui.app import autosave as autosave_module
 from raums_gui.io import load_scene, save_scene, scene_to_dict
 

@@ -269,3 +269,21 @@ def test_screenshot(window, tmp_path):
     if target:
         Path(target).mkdir(parents=True, exist_ok=True)
         window.grab().save(str(Path(target) / "main_window_test.png"))
+
+
+def test_dropping_a_scene_file_opens_it(window, tmp_path, scene):
+    from PySide6.QtCore import QMimeData, QPointF, QUrl
+    from PySide6.QtGui import QDropEvent
+
+    from raums_gui.io import save_scene
+
+    scene.name = "Dropped"
+    path = tmp_path / "dropped.json"
+    save_scene(scene, path)
+    mime = QMimeData()
+    mime.setUrls([QUrl.fromLocalFile(str(path))])
+    event = QDropEvent(QPointF(10, 10), Qt.DropAction.CopyAction, mime, Qt.MouseButton.LeftButton,
+                       Qt.KeyboardModifier.NoModifier)
+    window.dropEvent(event)
+    assert window.document.scene.name == "Dropped"
+    assert window.document.path == str(path)

@@ -9,7 +9,6 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QLineEdit
 
 from raums_gui.io import scene_to_dict
-from raums_gui.model.components import Drive, EnvironmentObject, Joint, Link, Load, Manipulator, Scene, Shape
 
 
 def tree(window):
