@@ -130,12 +130,12 @@ def energy_balance(table, source, gravity=None, loads=None, tolerance=DEFAULT_TO
 def add_energy_columns(table, balance: EnergyBalance) -> None:
     """Add ``input_power, friction_power, load_power`` (W), ``work, energy_residual`` (J) and
     ``power_residual`` (W) to ``table``."""
-    from .terms import set_columns
+
 
     spec = (("input_power", "W", balance.input_power), ("friction_power", "W", balance.friction_power),
             ("load_power", "W", balance.load_power), ("work", "J", balance.work),
             ("energy_residual", "J", balance.residual), ("power_residual", "W", balance.power_residual))
-    set_columns(table, [Column(n, u) for n, u, _ in spec], np.stack([v for _, _, v in spec], axis=1))
+    table.set_columns([Column(n, u) for n, u, _ in spec], np.stack([v for _, _, v in spec], axis=1))
 
 
 # --------------------------------------------------------------------------- integrator comparison
@@ -224,11 +224,9 @@ def compare_integrators(scene, integrators=None, halvings: int = 1, method="lagr
     for ig, dt in wanted:
         sc = scene.copy()
         sc.simulation = replace(sim, integrator=ig, dt=dt)
-        if sim.on_contact != "stop":
-            sc.environment = []  # contacts do not act on the dynamics then: skip the clearance sweep
         t0 = time.perf_counter()
         try:
-            table = forward_dynamics_run(sc, method=method)
+            table = forward_dynamics_run(sc, method=method, check_contacts=sim.on_contact == "stop")
             status, msg = "complete", ""
         except RunError as e:
             table, status, msg = e.table, "failed", str(e)

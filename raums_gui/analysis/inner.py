@@ -271,7 +271,6 @@ def round_trip(scene, method="lagrange-euler", dt=None, integrator="rk4", coulom
     step = float(dt) if dt is not None else _motion_dt(scene, traj)
     q0, qd0, _ = traj.evaluate([0.0])
     sc = scene.copy()
-    sc.environment = []  # contacts do not act on the dynamics here ("continue"): skip the sweep
     if not coulomb:
         for link in sc.manipulator.links:
             link.drive.coulomb_friction = 0.0
@@ -280,7 +279,7 @@ def round_trip(scene, method="lagrange-euler", dt=None, integrator="rk4", coulom
                                torques=TorqueInput(type="from-motion"), on_contact="continue")
     status, msg = "complete", ""
     try:
-        table = forward_dynamics_run(sc, method=method)
+        table = forward_dynamics_run(sc, method=method, check_contacts=False)  # "continue": contacts do not act
     except RunError as e:
         table, status, msg = e.table, "failed", str(e)
     n = scene.manipulator.n

@@ -25,7 +25,7 @@ from ..dynamics.rigid import model_args
 from ..model.robot import REVOLUTE
 from ..problems.results import Column
 from ._common import resolve, samples
-from .terms import set_columns
+
 
 COMPONENTS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 
@@ -130,5 +130,5 @@ def add_reaction_columns(table, source, gravity=None, loads=None, world=True) ->
         if frame and not world:
             continue
         cols = [Column(f"{c}{j + 1}{frame}", "N" if c[0] == "F" else "N·m") for j in range(r.n) for c in COMPONENTS]
-        set_columns(table, cols, w.reshape(len(r.t), -1))
+        table.set_columns(cols, w.reshape(len(r.t), -1))
     return r

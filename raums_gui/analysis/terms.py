@@ -82,31 +82,8 @@ def add_torque_term_columns(table, source, method=None, gravity=None, loads=None
     terms = torque_terms_of(table, src, method=method)
     model = src.model
     cols = [Column(f"tau_{name}{j + 1}", torque_unit(model, j)) for name in TERM_NAMES for j in range(model.n)]
-    set_columns(table, cols, np.concatenate([terms[name] for name in TERM_NAMES], axis=1))
+    table.set_columns(cols, np.concatenate([terms[name] for name in TERM_NAMES], axis=1))
     return terms
-
-
-def set_column(table, column: Column, values) -> None:
-    """Add a numeric column, or overwrite it when the table has it already."""
-    set_columns(table, [column], np.asarray(values, dtype=float)[:, None])
-
-
-def set_columns(table, columns, values) -> None:
-    """Add (or overwrite) several numeric columns at once; ``values`` (rows, len(columns)).
-    New columns are appended in one block (adding them one by one would copy the table each time)."""
-    values = np.asarray(values, dtype=float)
-    names = table.column_names
-    new = [k for k, c in enumerate(columns) if c.name not in names]
-    for k, c in enumerate(columns):
-        if c.name in names:
-            table.data[: len(values), table.index(c.name)] = values[:, k]
-    if not new:
-        return
-    block = np.full((table.data.shape[0], len(new)), np.nan)
-    block[: len(values)] = values[:, new]
-    table.columns.extend(columns[k] for k in new)
-    table.data = np.hstack([table.data, block])
-    table.__post_init__()  # rebuilds the name index (data is kept)
 
 
 def term_peaks(terms: dict) -> dict:

@@ -118,13 +118,30 @@ class ResultTable:
         return self.data[: self.n_rows, k : k + n]
 
     def add_column(self, column: Column, values=None) -> None:
-        """Add a column (filled with ``values`` for the rows so far, else NaN)."""
-        self.columns.append(column)
-        self._index[column.name] = len(self.columns) - 1
-        extra = np.full((self.data.shape[0], 1), np.nan)
+        """Add a column, or overwrite it when the table has it (``values`` for the first rows,
+        else NaN)."""
+        self.set_columns([column], None if values is None else np.asarray(values, dtype=float)[:, None])
+
+    def set_columns(self, columns, values=None) -> None:
+        """Add (or overwrite) several columns at once; ``values`` (rows, len(columns)) or None
+        (NaN). New columns are appended in one block (one copy of the table, not one each)."""
+        values = None if values is None else np.asarray(values, dtype=float)
+        new = [k for k, c in enumerate(columns) if c.name not in self._index]
+        for k, c in enumerate(columns):
+            if c.name in self._index:
+                j = self._index[c.name]
+                self.columns[j] = c
+                if values is not None:
+                    self.data[: len(values), j] = values[:, k]
+        if not new:
+            return
+        block = np.full((self.data.shape[0], len(new)), np.nan)
         if values is not None:
-            extra[: len(values), 0] = values
-        self.data = np.hstack([self.data, extra])
+            block[: len(values)] = values[:, new]
+        for k in new:
+            self.columns.append(columns[k])
+            self._index[columns[k].name] = len(self.columns) - 1
+        self.data = np.hstack([self.data, block])
 
     def append(self, rows: dict) -> None:
         """Append a chunk: ``rows`` maps a column name, or a joint block prefix ("q", "tau",

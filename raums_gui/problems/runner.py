@@ -81,8 +81,10 @@ def _prepare(scene: Scene) -> RobotModel:
     return compile_manipulator(scene.manipulator)
 
 
-def _contact_monitor(scene: Scene, model: RobotModel, table: ResultTable):
-    """A :class:`ContactMonitor` when the scene has geometry to check, else None (and a note)."""
+def _contact_monitor(scene: Scene, model: RobotModel, table: ResultTable, check: bool):
+    """A :class:`ContactMonitor` when asked for and the scene has geometry to check, else None."""
+    if not check:
+        return None
     if not scene.environment and not any(l.shapes for l in scene.manipulator.links):
         table.warnings.append("the scene has no environment objects and no link shapes: contacts were not checked")
         return None
@@ -107,8 +109,10 @@ def _limit_mask(model: RobotModel, q) -> np.ndarray:
     return (q > model.q_upper + tol) | (q < model.q_lower - tol)
 
 
-def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, should_cancel=None) -> ResultTable:
-    """τ(t) along the scene's motion, with energies and the character of motion."""
+def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, should_cancel=None,
+                         check_contacts=True) -> ResultTable:
+    """τ(t) along the scene's motion, with energies, the character of motion and (unless
+    ``check_contacts`` is false) the contact columns."""
     if scene.motion is None:
         raise SceneError("motion", "the scene has no motion: the inverse-dynamics problem needs one", scene.source_path)
     code = method_code(method)
@@ -130,7 +134,7 @@ def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
     loads = compile_loads(scene.loads, model)
     g = np.asarray(scene.gravity, dtype=float)
     args = model_args(model)
-    monitor = _contact_monitor(scene, model, table)
+    monitor = _contact_monitor(scene, model, table, check_contacts)
     stream = _Stream(table, len(t), on_chunk, should_cancel)
     start = 0
     while start < len(t):
@@ -203,8 +207,10 @@ def initial_state(scene: Scene, n: int) -> tuple[np.ndarray, np.ndarray]:
     return q0.copy(), qd0.copy()
 
 
-def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, should_cancel=None) -> ResultTable:
-    """The motion under the scene's drive torques, integrated as the simulation says."""
+def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, should_cancel=None,
+                         check_contacts=True) -> ResultTable:
+    """The motion under the scene's drive torques, integrated as the simulation says; with
+    ``check_contacts`` false no contact columns and no stop on contact."""
     sim = scene.simulation
     if sim is None:
         raise SceneError("simulation", "the scene has no simulation: the forward-dynamics problem needs one", scene.source_path)
@@ -220,7 +226,7 @@ def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
     g = np.asarray(scene.gravity, dtype=float)
     args = model_args(model)
     integrator = INTEGRATOR_CODES[sim.integrator]
-    monitor = _contact_monitor(scene, model, table)
+    monitor = _contact_monitor(scene, model, table, check_contacts)
     stream = _Stream(table, total, on_chunk, should_cancel)
     done = 0
     while done < total:
@@ -270,13 +276,14 @@ RUNNERS: dict[str, Callable] = {
 
 
 def solve(scene: Scene, problem: str, method: str = "lagrange-euler",
-          on_chunk: Optional[Callable] = None, should_cancel: Optional[Callable[[], bool]] = None) -> ResultTable:
+          on_chunk: Optional[Callable] = None, should_cancel: Optional[Callable[[], bool]] = None,
+          check_contacts: bool = True) -> ResultTable:
     """Run ``problem`` ("inverse-dynamics" or "forward-dynamics") on ``scene``."""
     try:
         runner = RUNNERS[problem]
     except KeyError:
         raise ValueError(f"unknown problem {problem!r}: use one of {', '.join(RUNNERS)}") from None
-    return runner(scene, method=method, on_chunk=on_chunk, should_cancel=should_cancel)
+    return runner(scene, method=method, on_chunk=on_chunk, should_cancel=should_cancel, check_contacts=check_contacts)
 
 
 __all__ = ["solve", "PROBLEMS", "Cancelled", "RunError", "DynamicsError", "inverse_dynamics_run", "forward_dynamics_run"]
