@@ -131,6 +131,9 @@ def _cmd_report(a) -> int:
 
 
 def _cmd_gui(a) -> int:
+    if sys.platform.startswith("linux") and not any(os.environ.get(k) for k in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")):
+        return _fail("raums gui: no display (neither DISPLAY nor WAYLAND_DISPLAY is set): start it in a desktop "
+                     "session or under xvfb-run, or use `raums solve` headless")
     from .app import run
 
     return run(a.scene)
