@@ -1,0 +1,249 @@
+"""The 3D view, rendered for real: OpenGL under X (Xvfb + Mesa here).
+
+Run with ``QT_QPA_PLATFORM=xcb`` (pytest-xvfb starts an X server and sets DISPLAY). Skipped only
+when there is no X display at all; with a display these tests run, and fail with a clear message
+if Qt was started on a platform without OpenGL (offscreen).
+"""
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+    pytest.skip("the 3D view tests need an X display (run them under Xvfb: pytest-xvfb, or "
+                "xvfb-run, with QT_QPA_PLATFORM=xcb)", allow_module_level=True)
+
+pytest.importorskip("pytestqt")
+
+from PySide6.QtGui import QGuiApplication, QImage  # noqa: E402
+
+from raums_gui.app.document import SceneDocument  # noqa: E402
+from raums_gui.app.viewport3d import (  # noqa: E402
+    COLLIDING_COLOR, SELECTED_COLOR, Viewport3D, load_mesh,
+)
+from raums_gui.kinematics import link_transforms  # noqa: E402
+from raums_gui.model.components import (  # noqa: E402
+    DH, EnvironmentObject, Inertia, Joint, Link, Load, Manipulator, Motion, Pose, Scene, Shape,
+)
+from raums_gui.spatial import inverse  # noqa: E402
+
+pytestmark = pytest.mark.gl
+
+W, H = 640, 480
+
+
+def standing_arm(shapes=False, environment=(), loads=()):
+    """Three links standing straight up at q = 0 (joint 1 at the base, 1.1 m tall)."""
+    links = [
+        Link(name="shoulder", joint=Joint(dh=DH(d=0.4, alpha=math.pi / 2)), mass=3.0, com=(0, -0.2, 0),
+             inertia=Inertia(0.05, 0.05, 0.01)),
+        Link(name="upper", joint=Joint(dh=DH(a=0.4, theta=math.pi / 2)), mass=2.0, com=(-0.2, 0, 0),
+             inertia=Inertia(0.01, 0.03, 0.03)),
+        Link(name="fore", joint=Joint(dh=DH(a=0.3)), mass=1.0, com=(-0.15, 0, 0), inertia=Inertia(0.005, 0.01, 0.01)),
+    ]
+    if shapes:
+        links[0].shapes = [Shape(type="cylinder", radius=0.06, length=0.4,
+                                 origin=Pose(xyz=(0, -0.2, 0), rpy=(math.pi / 2, 0, 0)))]
+        links[1].shapes = [Shape(type="box", size=(0.4, 0.08, 0.08), origin=Pose(xyz=(-0.2, 0, 0)))]
+        links[2].shapes = [Shape(type="capsule", radius=0.04, length=0.22, origin=Pose(xyz=(-0.15, 0, 0), rpy=(0, math.pi / 2, 0))),
+                           Shape(type="sphere", radius=0.05)]
+    return Scene(name="standing arm", manipulator=Manipulator(name="arm", links=links),
+                 environment=list(environment), loads=list(loads),
+                 motion=Motion(type="quintic", duration=1.0, dt=0.01, start=[0.0] * 3, goal=[0.5, 0.3, -0.3]))
+
+
+@pytest.fixture
+def make_view(qtbot):
+    if QGuiApplication.platformName() in ("offscreen", "minimal"):
+        pytest.fail(f"DISPLAY is set but Qt runs on the {QGuiApplication.platformName()!r} platform, which has "
+                    "no OpenGL: run these tests with QT_QPA_PLATFORM=xcb")
+
+    def make(scene):
+        doc = SceneDocument(scene)
+        view = Viewport3D(doc)
+        qtbot.addWidget(view)
+        view.resize(W, H + view.toolbar.sizeHint().height())
+        view.show()
+        qtbot.waitExposed(view)
+        assert view.view is not None, view.warnings
+        view.set_show_joint_axes(False)
+        view.set_view("front")
+        view.fit_to_scene()
+        qtbot.wait(50)
+        return doc, view
+
+    return make
+
+
+def pixels(view) -> np.ndarray:
+    img = view.grab_image().convertToFormat(QImage.Format.Format_RGB888)
+    h, w = img.height(), img.width()
+    arr = np.frombuffer(img.constBits(), dtype=np.uint8).reshape(h, img.bytesPerLine())[:, : 3 * w]
+    return arr.reshape(h, w, 3).astype(int)
+
+
+def link_mask(px):  # the links' orange, however lit
+    r, g, b = px[..., 0], px[..., 1], px[..., 2]
+    return (r > 60) & (r > 1.25 * g) & (g > 1.6 * b + 5)
+
+
+def red_mask(px):
+    r, g, b = px[..., 0], px[..., 1], px[..., 2]
+    return (r > 80) & (g < 0.35 * r) & (b < 0.35 * r)
+
+
+def selected_mask(px):
+    r, g, b = px[..., 0], px[..., 1], px[..., 2]
+    return (b > 80) & (b > 1.8 * r) & (g > 1.4 * r)
+
+
+def matrix(tr) -> np.ndarray:
+    return np.asarray(tr.matrix(), dtype=float).reshape(4, 4)
+
+
+def test_renders_an_arm_standing_in_the_middle(make_view, tmp_path):
+    doc, view = make_view(standing_arm())
+    px = pixels(view)
+    h, w, _ = px.shape
+    assert (w, h) == (view.view.width(), view.view.height())
+    QImage(view.grab_image()).save(str(tmp_path / "front.png"))
+    assert px.std() > 10 and len(np.unique(px.reshape(-1, 3), axis=0)) > 50, "a blank picture"
+    m = link_mask(px)
+    assert m.sum() > 2000, f"only {m.sum()} pixels of the links' colour"
+    ys, xs = np.nonzero(m)
+    assert abs(xs.mean() - w / 2) < 0.08 * w  # in the middle
+    assert ys.max() - ys.min() > 0.6 * h  # tall
+    assert xs.max() - xs.min() < 0.2 * w  # and thin: standing up
+    assert m[: h // 25].sum() == 0 and m[-h // 25:].sum() == 0  # fits, with a margin
+
+
+def test_links_are_a_tree_of_local_transforms(make_view, qtbot):
+    doc, view = make_view(standing_arm())
+    items = view.link_items
+    assert len(items) == 3
+    assert items[0].parentItem() is None
+    for i in (1, 2):
+        assert items[i].parentItem() is items[i - 1]
+    for meshes, node in zip(view.link_meshes, items):
+        assert meshes and all(m.parentItem() is node for m in meshes)
+    all_items = list(view._all_gl)
+    q = np.array([0.4, -1.1, 0.7])
+    view.set_configuration(q)
+    Wt = link_transforms(view.robot_model, q)
+    np.testing.assert_allclose(matrix(items[0].transform()), Wt[0], atol=1e-6)
+    for i in (1, 2):
+        np.testing.assert_allclose(matrix(items[i].transform()), inverse(Wt[i - 1]) @ Wt[i], atol=1e-6)
+        np.testing.assert_allclose(matrix(items[i].viewTransform()), Wt[i], atol=1e-6)
+    assert view._all_gl == all_items  # nothing was rebuilt
+    np.testing.assert_allclose(view.configuration(), q)
+
+
+def test_configuration_moves_the_picture(make_view):
+    doc, view = make_view(standing_arm())
+    before = link_mask(pixels(view))
+    view.set_configuration([0.0, -math.pi / 2, 0.0])  # the upper arm and forearm now point along +x
+    after = link_mask(pixels(view))
+    xs_b = np.nonzero(before)[1]
+    xs_a = np.nonzero(after)[1]
+    assert xs_a.max() - xs_a.min() > 2.5 * (xs_b.max() - xs_b.min())
+    assert xs_a.max() > xs_b.max() + 0.15 * before.shape[1]
+
+
+def test_colliding_links_and_objects_turn_red(make_view):
+    wall = EnvironmentObject(name="wall", shape=Shape(type="box", size=(0.1, 0.6, 0.6)), pose=Pose(xyz=(0.5, 0, 0.5)))
+    doc, view = make_view(standing_arm(environment=[wall]))
+    view.fit_to_scene()
+    assert red_mask(pixels(view)).sum() == 0
+    view.set_colliding(["fore"], ["wall"])
+    px = pixels(view)
+    red = red_mask(px)
+    assert red.sum() > 1500
+    assert all(m.opts["color"] == COLLIDING_COLOR for m in view.link_meshes[2])
+    assert view.object_meshes["wall"][0].opts["color"] == COLLIDING_COLOR
+    assert view.link_meshes[0][0].opts["color"] != COLLIDING_COLOR
+    view.set_colliding([], [])
+    assert red_mask(pixels(view)).sum() == 0
+
+
+def test_selection_is_highlighted(make_view):
+    doc, view = make_view(standing_arm())
+    assert selected_mask(pixels(view)).sum() == 0
+    link = doc.scene.manipulator.links[1]
+    doc.select(link)
+    assert all(m.opts["color"] == SELECTED_COLOR for m in view.link_meshes[1])
+    assert selected_mask(pixels(view)).sum() > 500
+    doc.select(doc.scene.manipulator)  # the whole arm
+    assert all(m.opts["color"] == SELECTED_COLOR for ms in view.link_meshes for m in ms)
+    doc.select(None)
+    assert selected_mask(pixels(view)).sum() == 0
+
+
+def test_shapes_meshes_objects_and_loads(make_view, tmp_path):
+    trimesh = pytest.importorskip("trimesh")
+    (tmp_path / "meshes").mkdir()
+    trimesh.creation.icosphere(radius=0.1).export(tmp_path / "meshes" / "ball.stl")
+    objects = [
+        EnvironmentObject(name="ball", shape=Shape(type="mesh", file="meshes/ball.stl", scale=(1.0, 1.0, 2.0)),
+                          pose=Pose(xyz=(0.6, 0.0, 0.3))),
+        EnvironmentObject(name="post", shape=Shape(type="cylinder", radius=0.05, length=0.5), pose=Pose(xyz=(-0.6, 0, 0.25))),
+    ]
+    loads = [Load(name="push", type="force", link="fore", vector=(0.0, 0.0, -20.0), frame="world"),
+             Load(name="twist", type="moment", link="upper", vector=(0.0, 0.0, 1.0), frame="link")]
+    scene = standing_arm(shapes=True, environment=objects, loads=loads)
+    scene.source_path = str(tmp_path / "scene.json")
+    doc, view = make_view(scene)
+    assert view.warnings == []
+    assert [len(m) for m in view.link_meshes] == [1, 1, 2]
+    assert set(view.object_meshes) == {"ball", "post"}
+    assert len(view.load_items) == 2
+    v1, _ = load_mesh(str(tmp_path / "meshes" / "ball.stl"))
+    v2, _ = load_mesh(str(tmp_path / "meshes" / "ball.stl"))
+    assert v1 is v2  # cached
+    px = pixels(view)
+    assert link_mask(px).sum() > 2000
+    # a world-frame force keeps its world direction as the arm moves
+    view.set_configuration([0.7, -0.9, 0.5])
+    load, item, _ = view.load_items[0]
+    z_world = matrix(item.viewTransform())[:3, 2]
+    np.testing.assert_allclose(z_world, [0, 0, -1], atol=1e-6)
+    # a missing mesh is drawn as a marker, with a warning, never an exception
+    doc.scene.environment[0].shape.file = "meshes/missing.stl"
+    doc.structureChanged.emit()
+    assert any("missing.stl" in w for w in view.warnings)
+
+
+def test_rebuild_on_structure_and_edits(make_view, qtbot):
+    doc, view = make_view(standing_arm())
+    doc.scene.manipulator.links.append(Link(name="tool", joint=Joint(dh=DH(a=0.2)), mass=0.5,
+                                            inertia=Inertia(0.001, 0.001, 0.001)))
+    doc.structureChanged.emit()
+    assert len(view.link_items) == 4 and view.link_items[3].parentItem() is view.link_items[2]
+    link = doc.scene.manipulator.links[2]
+    before = matrix(view.link_items[2].transform())
+    link.joint.dh.a = 0.6
+    doc.changed.emit(link)
+    view.flush()
+    after = matrix(view.link_items[2].transform())
+    assert after[0, 3] == pytest.approx(0.6) and before[0, 3] == pytest.approx(0.3)
+
+
+def test_views_fit_and_toggles(make_view):
+    doc, view = make_view(standing_arm())
+    for name, elevation in (("top", 90.0), ("front", 0.0), ("side", 0.0), ("iso", 28.0)):
+        view.set_view(name)
+        assert view.view.opts["elevation"] == elevation
+    lo, hi = view.scene_bounds()
+    view.fit_to_scene()
+    c = view.view.opts["center"]
+    np.testing.assert_allclose([c.x(), c.y(), c.z()], 0.5 * (lo + hi), atol=1e-6)
+    view.set_show_joint_axes(True)
+    assert all(i.visible() for i in view.joint_axis_items) and view.action_axes.isChecked()
+    view.action_frames.setChecked(True)
+    assert view.show_link_frames and all(i.visible() for i in view.link_frame_items)
+    view.set_show_grid(False)
+    assert not view.grid_item.visible()
+    px = pixels(view)
+    assert px.std() > 10
