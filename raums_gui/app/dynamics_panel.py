@@ -385,11 +385,11 @@ class DynamicsPanel(QWidget):
         """Stream results into this table view (its model becomes a ResultsTableModel) and plot."""
         from .results_view import ResultsTableModel
 
-        if table_view is not None:
+        if table_view is not None and hasattr(table_view, "setModel"):
             if not isinstance(table_view.model(), ResultsTableModel):
                 table_view.setModel(ResultsTableModel(parent=table_view))
             self.table_view = table_view
-        if plot is not None:
+        if plot is not None and all(hasattr(plot, a) for a in ("set_table", "set_rows", "refresh", "finish")):
             self.plot = plot
         self.playback.attach(plot=self.plot, table_view=self.table_view)
         self._prepare_views()
@@ -568,13 +568,6 @@ class DynamicsPanel(QWidget):
         except Exception:
             pass
         return [0.0] * n, [0.0] * n, 1.0
-
-    def _simulation(self, text):
-        """The scene's simulation, made (one undo step) when there is none."""
-        scene = self.document.scene
-        if scene.simulation is None:
-            self._push(scene, "simulation", Simulation(), "Add a simulation")
-        return scene.simulation
 
     def _edit_sim(self, attr, value, text):
         if self._refreshing:

@@ -1,7 +1,8 @@
 """Playing back a run's motion: a time slider and play/pause.
 
 :class:`PlaybackBar` moves through the rows of a :class:`ResultTable`. Each frame puts the
-viewport in that row's configuration (``viewport.set_configuration(q)``), the graphs' time
+viewport in that row's configuration (``viewport.set_configuration(q)``; when the table records
+contacts, its ``contact_pair`` column, the touching pair goes red: ``viewport.set_colliding``), the graphs' time
 cursor at its time (``plot.set_cursor(t)``) and selects the row in the table
 (``table_view.select_row(row)``). Dragging the graphs' cursor or picking a table row seeks.
 Playing runs in real time (times a speed factor) on a ~30 frames a second timer.
@@ -33,6 +34,7 @@ class PlaybackBar(QWidget):
         self._n = 0
         self._row = 0
         self._guard = False
+        self._contact_shown = False
         self._play_t0 = 0.0  # table time at the moment play was pressed
         self._play_wall = 0.0
         self.viewport = None
@@ -217,6 +219,7 @@ class PlaybackBar(QWidget):
         try:
             if self.viewport is not None and self._n:
                 self.viewport.set_configuration(self.configuration_at(row))
+                self._show_contact(row)
             if self.plot is not None:
                 self.plot.set_cursor(t)
             if self.table_view is not None:
@@ -226,6 +229,29 @@ class PlaybackBar(QWidget):
         self._update_label()
         self.frameChanged.emit(row)
         self.timeChanged.emit(t)
+
+    def contact_at(self, row: int):
+        """The names of the touching pair recorded at ``row`` (the table's ``contact_pair``
+        column, "a/b"), or () when nothing touches or the table has no such column."""
+        try:
+            k = self._table.index("contact_pair")
+        except KeyError:
+            return ()
+        v = self._table.data[row, k]
+        labels = self._table.columns[k].labels
+        if v != v or not (0 <= int(v) < len(labels)) or not labels[int(v)]:
+            return ()
+        return tuple(labels[int(v)].split("/"))
+
+    def _show_contact(self, row: int):
+        if not hasattr(self.viewport, "set_colliding"):
+            return
+        names = self.contact_at(row)
+        model = getattr(self.viewport, "robot_model", None)
+        links = set(model.link_names) if model is not None else set()
+        if names or self._contact_shown:
+            self.viewport.set_colliding([x for x in names if x in links], [x for x in names if x not in links])
+        self._contact_shown = bool(names)
 
     def _update_label(self):
         if self._table is None or self._rows == 0:

@@ -51,6 +51,30 @@ _LEFT = int((Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter).value)
 _RIGHT = int((Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter).value)
 
 
+class _LiveLabels:
+    """The label columns of a table, read live: a run may add labels to a column as it goes
+    (the contact pairs, for instance)."""
+
+    def __init__(self, table):
+        self._table = table
+        self._cols = set() if table is None else {k for k, c in enumerate(table.columns) if c.kind == "label"}
+
+    def __contains__(self, c) -> bool:
+        return c in self._cols
+
+    def get(self, c):
+        if c not in self._cols:
+            return None
+        return self._table.columns[c].labels
+
+
+def _label(labels, v: float) -> str:
+    if v != v:
+        return ""
+    k = int(v)
+    return labels[k] if 0 <= k < len(labels) else str(k)
+
+
 def _fmt(v: float, digits: int) -> str:
     if v != v:  # NaN
         return ""
@@ -101,7 +125,7 @@ class ResultsTableModel(QAbstractTableModel):
         self._table = None
         self._rows = 0
         self._headers: list[str] = []
-        self._labels: dict[int, tuple] = {}
+        self._labels = _LiveLabels(None)
         if table is not None:
             self.set_table(table)
 
@@ -118,7 +142,7 @@ class ResultsTableModel(QAbstractTableModel):
         if (table is not None and self._table is not None and self._rows == 0
                 and table.header(units=True) == self._headers):
             self._table = table
-            self._labels = {k: c.labels for k, c in enumerate(table.columns) if c.kind == "label"}
+            self._labels = _LiveLabels(table)
             self.set_row_count(rows_new)
             return
         self.beginResetModel()
@@ -126,9 +150,9 @@ class ResultsTableModel(QAbstractTableModel):
         self._rows = 0 if table is None else int(table.n_rows if rows is None else rows)
         if table is not None:
             self._headers = table.header(units=True)
-            self._labels = {k: c.labels for k, c in enumerate(table.columns) if c.kind == "label"}
+            self._labels = _LiveLabels(table)
         else:
-            self._headers, self._labels = [], {}
+            self._headers, self._labels = [], _LiveLabels(None)
         self.endResetModel()
 
     def set_row_count(self, rows: int) -> None:
@@ -170,7 +194,7 @@ class ResultsTableModel(QAbstractTableModel):
             v = float(self._table.data[r, c])
             labels = self._labels.get(c)
             if labels is not None:
-                return "" if v != v else labels[int(v)]
+                return _label(labels, v)
             return _fmt(v, 10 if c == 0 else 7)
         if role == Qt.ItemDataRole.ToolTipRole:
             v = float(self._table.data[r, c])
@@ -198,7 +222,7 @@ class ResultsTableModel(QAbstractTableModel):
                 v = float(self._table.data[r, c])
                 labels = self._labels.get(c)
                 if labels is not None:
-                    rd.setData("" if v != v else labels[int(v)])
+                    rd.setData(_label(labels, v))
                 else:
                     rd.setData(_fmt(v, 10 if c == 0 else 7))
             elif role == _ALIGN:
@@ -225,7 +249,7 @@ class ResultsTableModel(QAbstractTableModel):
         v = float(self._table.data[r, c])
         labels = self._labels.get(c)
         if labels is not None:
-            return "" if v != v else labels[int(v)]
+            return _label(labels, v)
         return "" if v != v else repr(v)
 
     def tsv(self, top: int, bottom: int, left: int, right: int, headers=False, mask=None) -> str:
@@ -246,7 +270,7 @@ class ResultsTableModel(QAbstractTableModel):
                 elif v != v:
                     cells.append("")
                 elif c in label_cols:
-                    cells.append(label_cols[c][int(v)])
+                    cells.append(_label(label_cols.get(c), v))
                 else:
                     cells.append(repr(v))
             lines.append("\t".join(cells))
@@ -292,7 +316,7 @@ class ResultsTableView(QTableView):
         vh.setDefaultSectionSize(max(18, self.fontMetrics().height() + 4))
         hh = self.horizontalHeader()
         hh.setSectionResizeMode(QHeaderView.ResizeMode.Interactive)
-        hh.setDefaultSectionSize(96)
+        hh.setDefaultSectionSize(108)
         self._copy_action = QAction("Copy", self)
         self._copy_action.setShortcut(QKeySequence.StandardKey.Copy)
         self._copy_action.setShortcutContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
@@ -753,7 +777,7 @@ class ResultsPlot(QWidget):
             legend = self.plots[s.quantity].getPlotItem().legend
             if legend is not None:
                 count = sum(1 for x in self._series.values() if x.quantity == s.quantity)
-                cols = 1 if count <= 3 else 3
+                cols = 1 if count <= 3 else min(count, 6)  # one row: short plots keep their curves
                 if legend.columnCount != cols:
                     legend.setColumnCount(cols)
             if s.quantity == "energy":
@@ -1050,6 +1074,8 @@ class ResultsPlot(QWidget):
         else:
             raise ValueError(f"{path}: graphs export as .png or .svg, not {ext or 'no ending'}")
         return path
+
+    export_image = export
 
 
 __all__ = ["ResultsTableModel", "ResultsTableView", "ResultsPlot", "QUANTITY_KEYS"]

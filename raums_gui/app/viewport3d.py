@@ -21,7 +21,7 @@ from functools import lru_cache
 from typing import Optional
 
 import numpy as np
-from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtCore import QEvent, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QGuiApplication, QVector3D
 from PySide6.QtWidgets import QLabel, QSizePolicy, QToolBar, QVBoxLayout, QWidget
 
@@ -312,7 +312,9 @@ class Viewport3D(QWidget):
                 self.gl = False
                 self.view = None
                 self.warnings.append(f"OpenGL view unavailable: {exc}")
+        self._camera_touched = False
         if self.view is not None:
+            self.view.installEventFilter(self)
             lay.addWidget(self.view, 1)
         else:
             self.placeholder = QLabel(
@@ -411,6 +413,7 @@ class Viewport3D(QWidget):
     # ---------------------------------------------------------------- document events
     def _on_scene_reset(self):
         self._q = None
+        self._camera_touched = False
         self.rebuild()
         self.fit_to_scene()
 
@@ -741,6 +744,7 @@ class Viewport3D(QWidget):
             return
         selected = self.document.selection
         sel_items = set(map(id, self._by_component.get(id(selected), []))) if selected is not None else set()
+        whole = isinstance(selected, Manipulator)  # the whole arm: a light tint, its parts stay readable
         names = list(self._model.link_names) if self._model is not None else []
         red = set()
         for i, meshes in enumerate(self.link_meshes):
@@ -756,7 +760,7 @@ class Viewport3D(QWidget):
             if id(item) in red:
                 c = COLLIDING_COLOR
             elif id(item) in sel_items:
-                c = SELECTED_COLOR
+                c = _mix(base, SELECTED_COLOR, 0.4) if whole else SELECTED_COLOR
             else:
                 c = base
             if item.opts.get("color") != c:
@@ -874,6 +878,23 @@ class Viewport3D(QWidget):
 
     def resizeEvent(self, event):
         super().resizeEvent(event)
+        if not self._camera_touched and self.view is not None:
+            QTimer.singleShot(0, self._auto_fit)
+
+    def _auto_fit(self):
+        if not self._camera_touched:
+            self.fit_to_scene()
+
+    def eventFilter(self, obj, event):
+        # the user moved the camera: resizing the window no longer re-fits the scene
+        if obj is self.view and event.type() in (QEvent.Type.MouseButtonPress, QEvent.Type.Wheel,
+                                                   QEvent.Type.KeyPress):
+            self._camera_touched = True
+        return super().eventFilter(obj, event)
+
+
+def _mix(a, b, w: float):
+    return tuple((1 - w) * x + w * y for x, y in zip(a[:3], b[:3])) + (a[3],)
 
 
 def _qt(T: np.ndarray):

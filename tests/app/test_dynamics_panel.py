@@ -245,6 +245,30 @@ def test_long_run_is_cancelled_within_a_second(qtbot):
     assert again.status == "complete"
 
 
+def test_worker_reports_at_most_30_times_a_second(qtbot):
+    from raums_gui.app.worker import SolveWorker
+
+    doc = SceneDocument(six_link_scene(sim_duration=3.0, sim_dt=1e-4))
+    worker = SolveWorker()
+    partial, progress = [], []
+    worker.partial.connect(lambda table, rows: partial.append((time.perf_counter(), rows)))
+    worker.progress.connect(progress.append)
+    with qtbot.waitSignal(worker.finished, timeout=60000) as blocker:
+        worker.start(doc, "forward-dynamics")
+        doc.scene.simulation.duration = 99.0  # the run works on a snapshot
+        assert worker.is_running()
+    table = blocker.args[0]
+    assert table.n_rows == 30_001 and table.status == "complete"
+    times = np.array([t for t, _ in partial])
+    rows = [r for _, r in partial]
+    assert rows == sorted(rows) and rows[-1] == 30_001
+    span = times[-1] - times[0]
+    assert len(partial) <= 30 * span + 3, f"{len(partial)} reports in {span:.2f} s"
+    assert progress == sorted(progress) and progress[-1] == 1.0
+    assert worker.wait(5000) and not worker.is_running()
+    assert worker.outcome == "finished"
+
+
 def test_run_button_ignores_a_second_run(rig):
     rig.select("forward-dynamics")
     assert rig.panel.run() is True
@@ -435,6 +459,41 @@ def test_playback_moves_viewport_plot_and_table(rig, qtbot):
     assert pb.row > 0
     qtbot.waitUntil(lambda: not pb.is_playing(), timeout=3000)  # 0.5 s of motion
     assert pb.row == table.n_rows - 1
+
+
+def test_playback_shows_recorded_contacts(qtbot):
+    from raums_gui.app.playback import PlaybackBar
+    from raums_gui.problems.results import Column
+
+    table = solve(six_link_scene(), "inverse-dynamics")
+    table.add_column(Column("contact_pair", "", "label", ("", "link6/wall")))
+    k = table.index("contact_pair")
+    table.data[: table.n_rows, k] = 0
+    table.data[150:160, k] = 1
+
+    class FakeViewport:
+        robot_model = type("M", (), {"link_names": tuple(f"link{i}" for i in range(1, 7))})()
+
+        def __init__(self):
+            self.calls = []
+
+        def set_configuration(self, q):
+            self.q = q
+
+        def set_colliding(self, links, objects):
+            self.calls.append((list(links), list(objects)))
+
+    bar = PlaybackBar()
+    qtbot.addWidget(bar)
+    view = FakeViewport()
+    bar.attach(viewport=view)
+    bar.set_table(table)
+    bar.seek_row(10)
+    assert view.calls == []  # nothing touches, nothing to clear
+    bar.seek_row(155)
+    assert view.calls[-1] == (["link6"], ["wall"])
+    bar.seek_row(170)
+    assert view.calls[-1] == ([], [])
 
 
 def test_viewport_placeholder_keeps_its_api(qtbot):

@@ -351,3 +351,17 @@ def test_export_png_and_svg(qtbot, tmp_path):
     assert "polyline" in text or "<path" in text
     with pytest.raises(ValueError):
         plot.export(tmp_path / "plots.bmp")
+
+
+def test_label_columns_may_gain_labels_during_a_run():
+    table = make_table(10)
+    table.add_column(Column("contact_pair", "", "label", ("",)))
+    k = table.index("contact_pair")
+    table.data[:10, k] = 0
+    model = ResultsTableModel(table)
+    assert model.data(model.index(3, k)) == ""
+    table.columns[k] = Column("contact_pair", "", "label", ("", "hand/wall"))  # as the runner does
+    table.data[3, k] = 1
+    assert model.data(model.index(3, k)) == "hand/wall"
+    table.data[4, k] = 7  # a code without a label yet: shown as the number, never an error
+    assert model.data(model.index(4, k)) == "7"

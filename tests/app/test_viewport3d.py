@@ -175,8 +175,10 @@ def test_selection_is_highlighted(make_view):
     doc.select(link)
     assert all(m.opts["color"] == SELECTED_COLOR for m in view.link_meshes[1])
     assert selected_mask(pixels(view)).sum() > 500
-    doc.select(doc.scene.manipulator)  # the whole arm
-    assert all(m.opts["color"] == SELECTED_COLOR for ms in view.link_meshes for m in ms)
+    doc.select(doc.scene.manipulator)  # the whole arm: tinted
+    for ms in view.link_meshes:
+        for m in ms:
+            assert m.opts["color"] not in (SELECTED_COLOR, m._raums_base_color)
     doc.select(None)
     assert selected_mask(pixels(view)).sum() == 0
 
