@@ -135,7 +135,11 @@ if create_main_window is not None:
     w.results_plot.set_quantities(["q", "qd", "tau"])
     w.viewport.fit_to_scene()
     pump(0.5)
-    save(w, "main_window_forward_dynamics_run.png")
+    from raums_gui.app.viewport3d import grab_with_gl
+
+    img = grab_with_gl(w)
+    img.save(str(HERE / "main_window_forward_dynamics_run.png"))
+    print("wrote", HERE / "main_window_forward_dynamics_run.png")
     panel.export_results(HERE / "results_plot_forward_dynamics.png")
     print("wrote", HERE / "results_plot_forward_dynamics.png")
     w.document.undo_stack.setClean()

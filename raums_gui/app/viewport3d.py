@@ -29,6 +29,8 @@ from ..model.components import EnvironmentObject, Joint, Link, Load, Manipulator
 from ..spatial import inverse, rotation_z_to, transform
 
 NO_GL_PLATFORMS = ("offscreen", "minimal", "minimalegl")
+# "window": a QOpenGLWindow in a window container (default); "widget": pyqtgraph's GLViewWidget
+GL_BACKEND = os.environ.get("RAUMS_GL_BACKEND", "window").strip().lower()
 _OVERLAY = None
 
 # colours (r, g, b, a) in 0..1
@@ -290,7 +292,8 @@ class Viewport3D(QWidget):
         self.show_loads = True
         self.show_grid = True
         self.warnings: list[str] = []
-        self.view = None
+        self.view = None  # the GL view (pyqtgraph's GLViewMixin API)
+        self.gl_widget = None  # the widget that shows it in the layout
         self.placeholder = None
         self._reach = 1.0
         self._radius = 0.04
@@ -310,12 +313,12 @@ class Viewport3D(QWidget):
                 self._make_view()
             except Exception as exc:  # no usable OpenGL after all
                 self.gl = False
-                self.view = None
+                self.view = self.gl_widget = None
                 self.warnings.append(f"OpenGL view unavailable: {exc}")
         self._camera_touched = False
         if self.view is not None:
             self.view.installEventFilter(self)
-            lay.addWidget(self.view, 1)
+            lay.addWidget(self.gl_widget, 1)
         else:
             self.placeholder = QLabel(
                 "The 3D view needs OpenGL, which this display does not provide\n"
@@ -348,24 +351,50 @@ class Viewport3D(QWidget):
 
     # ---------------------------------------------------------------- construction
     def _make_view(self):
+        """The GL view: by default a QOpenGLWindow in a window container (GL_BACKEND "window").
+        A QOpenGLWidget ("widget") switches its whole top-level window to OpenGL compositing,
+        so that with software GL (Mesa llvmpipe, Xvfb) every repaint of any widget of the main
+        window (a table, a plot) costs a full-window texture upload: 50-70 ms a frame at
+        1600x1000. The native child window keeps the rest of the window on the raster path."""
         import pyqtgraph.opengl as gl
         from pyqtgraph.opengl import shaders
+        from pyqtgraph.opengl.GLViewWidget import GLViewMixin
+        from PySide6.QtOpenGL import QOpenGLWindow
 
         _per_context_programs()
         outer = self
-
-        class _View(gl.GLViewWidget):
-            def initializeGL(self):
-                # a new GL context (first show, or re-parenting): programs must be made again
-                outer._shader.prog = None
-                super().initializeGL()
-
         self._shader = shaders.ShaderProgram(f"raums-lit-{id(self)}", [
             shaders.VertexShader(_VERTEX), shaders.FragmentShader(_FRAGMENT)])
-        self.view = _View(self)
-        self.view.setObjectName("viewport3dGL")
+
+        if GL_BACKEND == "widget":
+            class _View(gl.GLViewWidget):
+                def initializeGL(self):
+                    # a new GL context (first show, or re-parenting): programs must be made again
+                    outer._shader.prog = None
+                    super().initializeGL()
+
+            self.view = _View(self)
+            self.view.setMinimumSize(160, 120)
+            self.gl_widget = self.view
+        else:
+            class _Window(GLViewMixin, QOpenGLWindow):
+                def __init__(self):
+                    super().__init__(QOpenGLWindow.UpdateBehavior.PartialUpdateBlit)
+
+                def devicePixelRatioF(self):
+                    return float(self.devicePixelRatio())
+
+                def initializeGL(self):
+                    outer._shader.prog = None
+                    super().initializeGL()
+
+            self.view = _Window()
+            self.gl_widget = QWidget.createWindowContainer(self.view, self)
+            self.gl_widget.setMinimumSize(160, 120)
+            self.gl_widget.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
+        self.gl_widget.setObjectName("viewport3dGL")
+        self.view.setObjectName("viewport3dGLView")
         self.view.setBackgroundColor(BACKGROUND)
-        self.view.setMinimumSize(160, 120)
         self.view.opts["fov"] = 45
 
     def _make_actions(self):
@@ -874,6 +903,16 @@ class Viewport3D(QWidget):
         """The rendered picture (QImage), or None without OpenGL."""
         if self.view is None:
             return None
+        if hasattr(self.view, "frameSwapped") and self.view.isExposed():
+            # a QOpenGLWindow draws on its own schedule: draw the current state first
+            from PySide6.QtCore import QEventLoop
+
+            loop = QEventLoop()
+            self.view.frameSwapped.connect(loop.quit)
+            QTimer.singleShot(2000, loop.quit)
+            self.view.update()
+            loop.exec()
+            self.view.frameSwapped.disconnect(loop.quit)
         return self.view.grabFramebuffer()
 
     def resizeEvent(self, event):
@@ -893,6 +932,31 @@ class Viewport3D(QWidget):
         return super().eventFilter(obj, event)
 
 
+def grab_with_gl(widget):
+    """``widget.grab()`` as a QImage with the pictures of the 3D views inside it painted in:
+    the GL view is a native child window, which QWidget.grab() does not see."""
+    from PySide6.QtCore import QPoint
+    from PySide6.QtGui import QPainter
+
+    img = widget.grab().toImage()
+    views = [widget] if isinstance(widget, Viewport3D) else []
+    views += widget.findChildren(Viewport3D)
+    painter = None
+    for v in views:
+        if v.gl_widget is None or not v.gl_widget.isVisible():
+            continue
+        frame = v.grab_image()
+        if frame is None:
+            continue
+        if painter is None:
+            painter = QPainter(img)
+        pos = v.gl_widget.mapTo(widget, QPoint(0, 0)) if v.gl_widget is not widget else QPoint(0, 0)
+        painter.drawImage(pos, frame)
+    if painter is not None:
+        painter.end()
+    return img
+
+
 def _mix(a, b, w: float):
     return tuple((1 - w) * x + w * y for x, y in zip(a[:3], b[:3])) + (a[3],)
 
@@ -903,4 +967,4 @@ def _qt(T: np.ndarray):
     return Transform3D(np.asarray(T, dtype=float))
 
 
-__all__ = ["Viewport3D", "gl_available", "shape_geometry", "link_segments", "load_mesh", "VIEWS"]
+__all__ = ["Viewport3D", "gl_available", "grab_with_gl", "shape_geometry", "link_segments", "load_mesh", "VIEWS"]

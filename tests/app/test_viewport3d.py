@@ -232,6 +232,27 @@ def test_rebuild_on_structure_and_edits(make_view, qtbot):
     assert after[0, 3] == pytest.approx(0.6) and before[0, 3] == pytest.approx(0.3)
 
 
+def test_grab_with_gl_paints_the_3d_view_into_a_window_grab(make_view, qtbot):
+    from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
+
+    from raums_gui.app.viewport3d import grab_with_gl
+
+    window = QWidget()
+    qtbot.addWidget(window)
+    lay = QVBoxLayout(window)
+    lay.addWidget(QLabel("above the view"))
+    view = Viewport3D(SceneDocument(standing_arm()))
+    lay.addWidget(view)
+    window.resize(700, 600)
+    window.show()
+    qtbot.waitExposed(window)
+    qtbot.wait(100)
+    img = grab_with_gl(window).convertToFormat(QImage.Format.Format_RGB888)
+    arr = np.frombuffer(img.constBits(), dtype=np.uint8).reshape(img.height(), img.bytesPerLine())
+    px = arr[:, : 3 * img.width()].reshape(img.height(), img.width(), 3).astype(int)
+    assert link_mask(px).sum() > 1000
+
+
 def test_views_fit_and_toggles(make_view):
     doc, view = make_view(standing_arm())
     for name, elevation in (("top", 90.0), ("front", 0.0), ("side", 0.0), ("iso", 28.0)):
@@ -249,3 +270,60 @@ def test_views_fit_and_toggles(make_view):
     assert not view.grid_item.visible()
     px = pixels(view)
     assert px.std() > 10
+
+
+def test_live_run_with_the_3d_view_keeps_the_event_loop_free(make_view, qtbot):
+    """The whole dynamics side in one window, the 3D view following the run: no repaint may
+    hold the event loop (software GL included) for 100 ms."""
+    import time
+
+    from PySide6.QtCore import QTimer
+    from PySide6.QtWidgets import QHBoxLayout, QWidget
+
+    from raums_gui.app.dynamics_panel import DynamicsPanel
+    from raums_gui.app.results_view import ResultsPlot, ResultsTableView
+    from raums_gui.model.components import Simulation, TorqueInput
+    from raums_gui.problems.runner import solve
+
+    scene = standing_arm()
+    scene.simulation = Simulation(duration=4.0, dt=1e-4, integrator="rk4",
+                                  torques=TorqueInput(type="pd", kp=[60.0, 60.0, 20.0], kd=[8.0, 8.0, 2.0],
+                                                      target=[0.8, -0.6, 0.4], gravity_compensation=True))
+    solve(scene.copy(), "forward-dynamics")  # kernels loaded before the timing
+    doc = SceneDocument(scene)
+    window = QWidget()
+    qtbot.addWidget(window)
+    lay = QHBoxLayout(window)
+    viewport, table, plot, panel = Viewport3D(doc), ResultsTableView(), ResultsPlot(), DynamicsPanel(doc)
+    for w in (viewport, table, plot, panel):
+        lay.addWidget(w)
+    panel.attach_results(table, plot)
+    panel.attach_viewport(viewport)
+    panel.show_error = lambda m: pytest.fail(m)
+    panel.set_problem("forward-dynamics")
+    window.resize(1600, 900)
+    window.show()
+    qtbot.waitExposed(window)
+    qtbot.wait(200)
+    moves = []
+    viewport.configurationChanged.connect(moves.append)
+    state = {"last": time.perf_counter(), "max": 0.0}
+
+    def tick():
+        now = time.perf_counter()
+        state["max"] = max(state["max"], now - state["last"])
+        state["last"] = now
+
+    timer = QTimer()
+    timer.setInterval(10)
+    timer.timeout.connect(tick)
+    with qtbot.waitSignal(panel.runFinished, timeout=60000) as blocker:
+        state["last"] = time.perf_counter()
+        timer.start()
+        panel.run()
+    timer.stop()
+    assert blocker.args[0].status == "complete"
+    print(f"\nGL window: max event-loop gap {state['max'] * 1000:.1f} ms, {len(moves)} viewport updates")
+    assert len(moves) >= 5  # the arm moved with the run
+    assert state["max"] < 0.1
+    np.testing.assert_allclose(viewport.configuration(), blocker.args[0].block("q", 3)[-1])
