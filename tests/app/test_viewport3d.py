@@ -327,3 +327,31 @@ def test_live_run_with_the_3d_view_keeps_the_event_loop_free(make_view, qtbot):
     assert len(moves) >= 5  # the arm moved with the run
     assert state["max"] < 0.1
     np.testing.assert_allclose(viewport.configuration(), blocker.args[0].block("q", 3)[-1])
+
+
+def test_mouse_orbits_and_wheel_zooms(make_view, qtbot):
+    from PySide6.QtCore import QPoint, QPointF, Qt
+    from PySide6.QtGui import QWheelEvent
+    from PySide6.QtTest import QTest
+
+    doc, view = make_view(standing_arm())
+    win = view.view
+    az, dist = win.opts["azimuth"], win.opts["distance"]
+    target = win if hasattr(win, "frameSwapped") else view.gl_widget
+    QTest.mousePress(target, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(200, 200))
+    for x in range(205, 300, 5):
+        QTest.mouseMove(target, QPoint(x, 200))
+    QTest.mouseRelease(target, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(300, 200))
+    print("\norbit by synthetic mouse events:", win.opts["azimuth"] != az)
+    if win.opts["azimuth"] == az:  # some platforms drop synthetic moves without a held button: drive it
+        from PySide6.QtGui import QMouseEvent
+
+        win.mousePressEvent(QMouseEvent(QMouseEvent.Type.MouseButtonPress, QPointF(200, 200), QPointF(200, 200),
+                                        Qt.MouseButton.LeftButton, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier))
+        win.mouseMoveEvent(QMouseEvent(QMouseEvent.Type.MouseMove, QPointF(300, 200), QPointF(300, 200),
+                                       Qt.MouseButton.NoButton, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier))
+    assert win.opts["azimuth"] != az
+    wheel = QWheelEvent(QPointF(100, 100), QPointF(100, 100), QPoint(0, 0), QPoint(0, 120), Qt.MouseButton.NoButton,
+                        Qt.KeyboardModifier.NoModifier, Qt.ScrollPhase.NoScrollPhase, False)
+    win.wheelEvent(wheel)
+    assert win.opts["distance"] < dist
