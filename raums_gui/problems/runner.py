@@ -104,6 +104,12 @@ def _contact_warnings(monitor, table: ResultTable) -> None:
         table.warnings.append(f"contact {c['link']} – {c['object']} first at t = {c['t']:.6g} s")
 
 
+def _capacity(rows: int) -> int:
+    """Rows to allocate up front: all of a run up to 100,000; longer runs grow as they go (a
+    cancelled long run then never held memory for rows it did not reach)."""
+    return min(rows, 100_000)
+
+
 def _limit_mask(model: RobotModel, q) -> np.ndarray:
     tol = 1e-12
     return (q > model.q_upper + tol) | (q < model.q_lower - tol)
@@ -120,7 +126,7 @@ def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
     traj = Trajectory(scene.motion)
     t = traj.times
     q, qd, qdd = traj.evaluate(t)
-    table = ResultTable.for_model(model, len(t), problem="inverse-dynamics", method=method, scene_name=scene.name)
+    table = ResultTable.for_model(model, _capacity(len(t)), problem="inverse-dynamics", method=method, scene_name=scene.name)
     at_limit = _limit_mask(model, q)
     if at_limit.any():
         k, j = np.argwhere(at_limit)[0]
@@ -219,7 +225,7 @@ def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
     n = model.n
     dt = float(sim.dt)
     total = int(np.floor(float(sim.duration) / dt + 1e-9)) + 1
-    table = ResultTable.for_model(model, total, problem="forward-dynamics", method=method, scene_name=scene.name)
+    table = ResultTable.for_model(model, _capacity(total), problem="forward-dynamics", method=method, scene_name=scene.name)
     source = _torque_source(scene, model, method)
     loads = compile_loads(scene.loads, model)
     q, qd = initial_state(scene, n)
