@@ -8,10 +8,11 @@ spheres, cylinders, capsules, a convex icosphere mesh (5120 triangles) and a non
 mesh (~3600 triangles), both written to a temporary STL. The trajectory (sinusoids in every
 joint) passes near several objects and touches some.
 
-Printed: the sweep's time per sample for several distance caps and modes, the share of part
-pairs that went to FCL, and the ratio to the bare FCL queries done in a plain Python loop over
-the same part pairs (per sample: set the 8 link transforms, one ``fcl.distance`` per part pair;
-timed on a subset of samples), and to an FCL broad-phase manager (collide only).
+Printed: the sweep's time per sample for several distance caps and modes, the FCL queries it
+still made (penetration depths at contact samples), the ratio to the bare FCL queries done in a
+plain Python loop over the same part pairs (per sample: set the link transforms, one
+``fcl.distance`` per part pair; timed on a subset of samples), an FCL broad-phase manager
+(collide only, no distances), and the same sweeps without the non-convex mesh.
 """
 from __future__ import annotations
 
@@ -169,6 +170,7 @@ def main(argv=None):
             ("contacts only (distances=False)", dict(distances=False)),
             ("distance_cap=0.1 m (default)", dict()),
             ("distance_cap=0.3 m", dict(distance_cap=0.3)),
+            ("distance_cap=1 m (result tables)", dict(distance_cap=1.0)),
             ("distance_cap=inf (exact everywhere)", dict(distance_cap=np.inf)),
         ]:
             best = np.inf
@@ -185,7 +187,7 @@ def main(argv=None):
         B = min(args.baseline_samples, S)
         idx = np.linspace(0, S - 1, B).astype(int)
         per_bare, bare, pairs = bare_fcl_loop(world, q[idx])
-        prim = [j for j, (a, b) in enumerate(pairs) if world.parts[a].mesh is None and world.parts[b].mesh is None]
+        prim = [j for j, (a, b) in enumerate(pairs) if world.parts[b].owner_name != "ring"]
         print(f"\nbare FCL loop (fcl.distance per part pair, {len(pairs)} part pairs), on {B} samples: "
               f"{per_bare * 1e6:9.1f} µs/sample")
         # the same loop without the mesh pairs (BVH distances dominate)
@@ -202,12 +204,12 @@ def main(argv=None):
                 a, b = pairs[j]
                 fcl.distance(parts[a].obj, parts[b].obj, fcl.DistanceRequest(), fcl.DistanceResult())
         per_prim = (time.perf_counter() - t0) / B
-        print(f"bare FCL loop, primitive pairs only ({len(prim)} part pairs):             {per_prim * 1e6:9.1f} µs/sample")
+        print(f"bare FCL loop without the ring's pairs ({len(prim)} part pairs):          {per_prim * 1e6:9.1f} µs/sample")
         per_mgr, _ = manager_loop(world, q[idx])
         print(f"FCL broad-phase managers (DynamicAABBTree, collide only):           {per_mgr * 1e6:9.1f} µs/sample")
-        print("\nratios (bare loop / sweep):")
+        print("\nratio bare FCL loop / sweep (same part pairs):")
         for label, us, _ in rows:
-            print(f"  {label:40s} {per_bare * 1e6 / us:8.0f}x (all pairs)   {per_prim * 1e6 / us:6.0f}x (primitive pairs)")
+            print(f"  {label:40s} {per_bare * 1e6 / us:8.0f}x")
         # agreement with the bare loop where the sweep is exact and positive
         exact = world.sweep(t[idx], q[idx], distance_cap=np.inf)
         ref = np.full((B, world.n_pairs), np.inf)
@@ -217,7 +219,25 @@ def main(argv=None):
         ok = (ref > 1e-3) & (exact.distance > 1e-3)
         err = np.abs(ref - exact.distance)[ok]
         print(f"\nexact sweep vs bare FCL distances (positive ones, {ok.sum()} values): max |diff| {err.max():.2e} m, "
-              f"median {np.median(err):.1e} m")
+              f"median {np.median(err):.1e} m (the large ones are FCL's GJK error; tests/collision check the "
+              f"compiled values against independent references)")
+        # the same without the non-convex mesh (the ring): what the primitives and the convex mesh cost
+        keep = [j for j in range(len(world._pa)) if world.parts[world._pb[j]].owner_name != "ring"]
+        scene2 = build_scene(folder)
+        scene2.environment = [o for o in scene2.environment if o.name != "ring"]
+        world2 = CollisionWorld(scene2, model)
+        world2.sweep(t[:10], q[:10])
+        print(f"\nwithout the non-convex ring ({len(world2._pa)} part pairs; the bare FCL loop over them: "
+              f"{per_prim * 1e6:.1f} µs/sample):")
+        for label, kw in [("contacts only", dict(distances=False)), ("distance_cap=0.1 m (default)", dict()),
+                          ("distance_cap=1 m", dict(distance_cap=1.0)), ("distance_cap=inf", dict(distance_cap=np.inf))]:
+            best = np.inf
+            for _ in range(args.repeat):
+                t0 = time.perf_counter()
+                world2.sweep(t, q, **kw)
+                best = min(best, time.perf_counter() - t0)
+            print(f"  {label:38s} {best / S * 1e6:8.1f} µs/sample   ratio {per_prim / (best / S):6.0f}x")
+        del keep
 
 
 if __name__ == "__main__":

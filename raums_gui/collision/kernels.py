@@ -10,17 +10,21 @@ Distances computed here, per sample and per part pair (``mode``):
 * ``MODE_SSV`` (sphere/capsule pairs): ``|core_a, core_b| - r_a - r_b``, exact and signed.
 * ``MODE_A_SSV`` / ``MODE_B_SSV`` (sphere/capsule against box or cylinder):
   ``min_s sdf(p(s)) - r`` over the capsule's core segment ``p(s)``, ``sdf`` the body's exact
-  signed distance function. The SDF of a convex body is convex, so along the segment it is a
-  convex function of ``s``: a golden-section search finds its minimum (to 1e-11 m). Positive
-  values are the exact distance; negative ones are ``-(depth of the core inside the body) - r``,
-  a penetration measure whose sign is exact.
+  signed distance function. For a box the core's distance is piecewise quadratic (exact, closed
+  form). Otherwise (cylinders, or a core that meets the box) a golden-section search: the SDF of
+  a convex body is convex, so along the segment it is a convex function of ``s`` (found to
+  1e-11 m). Positive values are the exact distance; negative ones are
+  ``-(depth of the core inside the body) - r``, a penetration measure whose sign is exact.
 * ``MODE_GJK`` (other convex pairs: box, cylinder, convex mesh, with each other or with a
   sphere/capsule core): the GJK distance algorithm on support functions (a convex mesh's
   support by hill climbing on its hull's vertex graph), to 1e-10 m (+1e-10 relative; curved
   cylinders converge more slowly, at most ``_GJK_MAX_IT`` iterations). When the cores overlap
   the pair is flagged for FCL, which gives the penetration depth.
 * ``MODE_HULL`` (a non-convex mesh): GJK on the convex hulls gives a lower bound; within the
-  cap the pair is flagged for FCL's BVH.
+  cap a branch-and-bound search over the mesh's bounding-sphere tree with exact per-triangle
+  distances (segment-triangle, box-triangle, triangle-triangle; GJK for cylinders and convex
+  meshes) and, when the hull overlaps but no triangle is touched, a ray-parity containment test
+  for closed meshes.
 * ``MODE_FCL``: always flagged for FCL (used to cross-check).
 
 Every mode first computes the SSV lower bound; a pair whose bound exceeds the cap keeps it
@@ -608,16 +612,420 @@ def gjk_distance(a, b, kind, dims, WT, E, verts, vstart, adj_start, adj, hint, W
     return math.sqrt(best)
 
 
+# --------------------------------------------------------------------------- BVH meshes
+
+_TOUCH = 1e-9  # m: a surface distance below this counts as touching
+
+
+@njit(**_jit)
+def _load_triangle(tris, t, verts, base):
+    for v in range(3):
+        for c in range(3):
+            verts[base + v, c] = tris[t, v, c]
+
+
+@njit(**_jit)
+def _to_local(T, x, y, z):
+    x -= T[0, 3]
+    y -= T[1, 3]
+    z -= T[2, 3]
+    return (T[0, 0] * x + T[1, 0] * y + T[2, 0] * z, T[0, 1] * x + T[1, 1] * y + T[2, 1] * z,
+            T[0, 2] * x + T[1, 2] * y + T[2, 2] * z)
+
+
+@njit(**_jit)
+def _to_world(T, x, y, z):
+    return (T[0, 0] * x + T[0, 1] * y + T[0, 2] * z + T[0, 3], T[1, 0] * x + T[1, 1] * y + T[1, 2] * z + T[1, 3],
+            T[2, 0] * x + T[2, 1] * y + T[2, 2] * z + T[2, 3])
+
+
+@njit(**_jit)
+def point_triangle_sq(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz):
+    """Squared distance from p to triangle abc (Ericson 5.1.5, scalars only)."""
+    abx, aby, abz = bx - ax, by - ay, bz - az
+    acx, acy, acz = cx - ax, cy - ay, cz - az
+    apx, apy, apz = px - ax, py - ay, pz - az
+    d1 = abx * apx + aby * apy + abz * apz
+    d2 = acx * apx + acy * apy + acz * apz
+    if d1 <= 0.0 and d2 <= 0.0:
+        return apx * apx + apy * apy + apz * apz
+    bpx, bpy, bpz = px - bx, py - by, pz - bz
+    d3 = abx * bpx + aby * bpy + abz * bpz
+    d4 = acx * bpx + acy * bpy + acz * bpz
+    if d3 >= 0.0 and d4 <= d3:
+        return bpx * bpx + bpy * bpy + bpz * bpz
+    vc = d1 * d4 - d3 * d2
+    if vc <= 0.0 and d1 >= 0.0 and d3 <= 0.0:
+        den = d1 - d3
+        t = d1 / den if den > 1e-300 else 0.0
+        x, y, z = apx - t * abx, apy - t * aby, apz - t * abz
+        return x * x + y * y + z * z
+    cpx, cpy, cpz = px - cx, py - cy, pz - cz
+    d5 = abx * cpx + aby * cpy + abz * cpz
+    d6 = acx * cpx + acy * cpy + acz * cpz
+    if d6 >= 0.0 and d5 <= d6:
+        return cpx * cpx + cpy * cpy + cpz * cpz
+    vb = d5 * d2 - d1 * d6
+    if vb <= 0.0 and d2 >= 0.0 and d6 <= 0.0:
+        den = d2 - d6
+        t = d2 / den if den > 1e-300 else 0.0
+        x, y, z = apx - t * acx, apy - t * acy, apz - t * acz
+        return x * x + y * y + z * z
+    va = d3 * d6 - d5 * d4
+    if va <= 0.0 and (d4 - d3) >= 0.0 and (d5 - d6) >= 0.0:
+        den = (d4 - d3) + (d5 - d6)
+        t = (d4 - d3) / den if den > 1e-300 else 0.0
+        x, y, z = bpx - t * (cx - bx), bpy - t * (cy - by), bpz - t * (cz - bz)
+        return x * x + y * y + z * z
+    sm = va + vb + vc
+    if not sm > 1e-300:  # degenerate triangle: its edges
+        e1 = segment_distance_xyz(px, py, pz, px, py, pz, ax, ay, az, bx, by, bz)
+        e2 = segment_distance_xyz(px, py, pz, px, py, pz, bx, by, bz, cx, cy, cz)
+        e3 = segment_distance_xyz(px, py, pz, px, py, pz, cx, cy, cz, ax, ay, az)
+        m = min(e1, min(e2, e3))
+        return m * m
+    v = vb / sm
+    w = vc / sm
+    x, y, z = apx - abx * v - acx * w, apy - aby * v - acy * w, apz - abz * v - acz * w
+    return x * x + y * y + z * z
+
+
+@njit(**_jit)
+def _segment_crosses_triangle(p0x, p0y, p0z, p1x, p1y, p1z, ax, ay, az, bx, by, bz, cx, cy, cz):
+    dx, dy, dz = p1x - p0x, p1y - p0y, p1z - p0z
+    e1x, e1y, e1z = bx - ax, by - ay, bz - az
+    e2x, e2y, e2z = cx - ax, cy - ay, cz - az
+    hx, hy, hz = dy * e2z - dz * e2y, dz * e2x - dx * e2z, dx * e2y - dy * e2x
+    det = e1x * hx + e1y * hy + e1z * hz
+    if det == 0.0:
+        return False
+    inv = 1.0 / det
+    sx, sy, sz = p0x - ax, p0y - ay, p0z - az
+    u = (sx * hx + sy * hy + sz * hz) * inv
+    if u < 0.0 or u > 1.0:
+        return False
+    qx, qy, qz = sy * e1z - sz * e1y, sz * e1x - sx * e1z, sx * e1y - sy * e1x
+    v = (dx * qx + dy * qy + dz * qz) * inv
+    if v < 0.0 or u + v > 1.0:
+        return False
+    t = (e2x * qx + e2y * qy + e2z * qz) * inv
+    return 0.0 <= t <= 1.0
+
+
+@njit(**_jit)
+def segment_triangle_distance(p0x, p0y, p0z, p1x, p1y, p1z, ax, ay, az, bx, by, bz, cx, cy, cz):
+    """Least distance between segment p0p1 and triangle abc (0 when the segment crosses it):
+    the least of the end points against the triangle and the segment against the three edges."""
+    if _segment_crosses_triangle(p0x, p0y, p0z, p1x, p1y, p1z, ax, ay, az, bx, by, bz, cx, cy, cz):
+        return 0.0
+    d = point_triangle_sq(p0x, p0y, p0z, ax, ay, az, bx, by, bz, cx, cy, cz)
+    if p1x != p0x or p1y != p0y or p1z != p0z:
+        d = min(d, point_triangle_sq(p1x, p1y, p1z, ax, ay, az, bx, by, bz, cx, cy, cz))
+        d = math.sqrt(d)
+        d = min(d, segment_distance_xyz(p0x, p0y, p0z, p1x, p1y, p1z, ax, ay, az, bx, by, bz))
+        d = min(d, segment_distance_xyz(p0x, p0y, p0z, p1x, p1y, p1z, bx, by, bz, cx, cy, cz))
+        d = min(d, segment_distance_xyz(p0x, p0y, p0z, p1x, p1y, p1z, cx, cy, cz, ax, ay, az))
+        return d
+    return math.sqrt(d)
+
+
+@njit(**_jit)
+def triangle_triangle_distance(t1, t2):
+    """Least distance between triangles t1, t2 ((3, 3) arrays, one frame): 0 when they cross,
+    else the least of each one's edges against the other."""
+    best = np.inf
+    for side in range(2):
+        A = t1 if side == 0 else t2
+        B = t2 if side == 0 else t1
+        for e in range(3):
+            f = (e + 1) % 3
+            d = segment_triangle_distance(A[e, 0], A[e, 1], A[e, 2], A[f, 0], A[f, 1], A[f, 2],
+                                          B[0, 0], B[0, 1], B[0, 2], B[1, 0], B[1, 1], B[1, 2], B[2, 0], B[2, 1], B[2, 2])
+            if d < best:
+                best = d
+                if best == 0.0:
+                    return 0.0
+    return best
+
+
+@njit(**_jit)
+def box_triangle_distance(hx, hy, hz, t, br):
+    """Exact distance between the centred box of half extents h and triangle t ((3, 3), box
+    frame): 0 when a triangle edge meets the box or a box edge crosses the triangle; else the
+    least of the triangle's edges against the box and the box's corners against the triangle
+    (the closest features of two convex polytopes are vertex-face or edge-edge pairs)."""
+    best = np.inf
+    for e in range(3):
+        f = (e + 1) % 3
+        d = _segment_box(t[e, 0], t[e, 1], t[e, 2], t[f, 0], t[f, 1], t[f, 2], hx, hy, hz, br)
+        if d < best:
+            best = d
+    if best <= 0.0:
+        return 0.0
+    for c in range(8):
+        x = hx if c & 1 else -hx
+        y = hy if c & 2 else -hy
+        z = hz if c & 4 else -hz
+        d = point_triangle_sq(x, y, z, t[0, 0], t[0, 1], t[0, 2], t[1, 0], t[1, 1], t[1, 2], t[2, 0], t[2, 1], t[2, 2])
+        if d < best * best:
+            best = math.sqrt(d)
+        # the three box edges from this corner towards +x, +y, +z
+        for ax in range(3):
+            bit = 1 << ax
+            if c & bit:
+                continue
+            x1 = hx if ax == 0 else x
+            y1 = hy if ax == 1 else y
+            z1 = hz if ax == 2 else z
+            if _segment_crosses_triangle(x, y, z, x1, y1, z1, t[0, 0], t[0, 1], t[0, 2], t[1, 0], t[1, 1], t[1, 2],
+                                         t[2, 0], t[2, 1], t[2, 2]):
+                return 0.0
+    return best
+
+
+@njit(**_jit)
+def _sphere_bound(how, M, b0x, b0y, b0z, b1x, b1y, b1z, rb, kb, db0, db1, db2, cx, cy, cz, r):
+    """Lower bound of the distance from part b to the ball (c, r) (mesh frame): through b's SSV
+    (how 0), or b's exact signed distance function (how 1: boxes, cylinders; M = mesh -> b)."""
+    if how == 0:
+        return segment_distance_xyz(b0x, b0y, b0z, b1x, b1y, b1z, cx, cy, cz, cx, cy, cz) - r - rb
+    x = M[0, 0] * cx + M[0, 1] * cy + M[0, 2] * cz + M[0, 3]
+    y = M[1, 0] * cx + M[1, 1] * cy + M[1, 2] * cz + M[1, 3]
+    z = M[2, 0] * cx + M[2, 1] * cy + M[2, 2] * cz + M[2, 3]
+    return _sdf(kb, db0, db1, db2, x, y, z) - r
+
+
+@njit(**_jit)
+def bvh_convex_distance(m, b, best, sa, kind, dims, WT, E, brad, core_r, verts, vstart, adj_start, adj, hint,
+                        W, work, keep, keep3, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, stack):
+    """Least distance between the triangles of BVH mesh part m and convex part b, if below
+    ``best`` (else ``best`` is returned): branch and bound over m's sphere tree, nearest child
+    first. Per triangle: the exact segment-triangle distance against a sphere's or capsule's
+    core; for boxes and cylinders their signed distance to the triangle's bounding ball as a
+    bound (convex meshes: the segment-triangle distance to their SSV), then GJK (the triangle
+    loaded into scratch part ``sa``). Returns <= 0 when they touch."""
+    T = WT[m]
+    WT[sa] = T
+    base = vstart[sa]
+    b0x, b0y, b0z = _to_local(T, E[b, 0, 0], E[b, 0, 1], E[b, 0, 2])
+    b1x, b1y, b1z = _to_local(T, E[b, 1, 0], E[b, 1, 1], E[b, 1, 2])
+    rb = brad[b]
+    kb = kind[b]
+    ssv = kb == SPHERE or kb == CAPSULE
+    how = 1 if (kb == BOX or kb == CYLINDER) else 0
+    M = np.empty((4, 4))
+    tb = np.empty((3, 3))
+    br = np.empty(8)
+    if how == 1:  # mesh frame -> b's frame
+        Tb = WT[b]
+        for i in range(3):
+            for k in range(3):
+                M[i, k] = Tb[0, i] * T[0, k] + Tb[1, i] * T[1, k] + Tb[2, i] * T[2, k]
+        M[0, 3], M[1, 3], M[2, 3] = _to_local(Tb, T[0, 3], T[1, 3], T[2, 3])
+    db0, db1, db2 = dims[b, 0], dims[b, 1], dims[b, 2]
+    rt = root[m]
+    if _sphere_bound(how, M, b0x, b0y, b0z, b1x, b1y, b1z, rb, kb, db0, db1, db2,
+                     node_c[rt, 0], node_c[rt, 1], node_c[rt, 2], node_r[rt]) >= best:
+        return best
+    sp = 1
+    stack[0] = rt
+    while sp > 0:
+        sp -= 1
+        nd = stack[sp]
+        if node_count[nd] > 0:
+            for t in range(node_start[nd], node_start[nd] + node_count[nd]):
+                if ssv:
+                    d = segment_triangle_distance(b0x, b0y, b0z, b1x, b1y, b1z, tris[t, 0, 0], tris[t, 0, 1], tris[t, 0, 2],
+                                                  tris[t, 1, 0], tris[t, 1, 1], tris[t, 1, 2], tris[t, 2, 0], tris[t, 2, 1],
+                                                  tris[t, 2, 2]) - rb
+                else:
+                    if how == 1:
+                        cx = (tris[t, 0, 0] + tris[t, 1, 0] + tris[t, 2, 0]) / 3.0
+                        cy = (tris[t, 0, 1] + tris[t, 1, 1] + tris[t, 2, 1]) / 3.0
+                        cz = (tris[t, 0, 2] + tris[t, 1, 2] + tris[t, 2, 2]) / 3.0
+                        rr = 0.0
+                        for v in range(3):
+                            rr = max(rr, (tris[t, v, 0] - cx) ** 2 + (tris[t, v, 1] - cy) ** 2 + (tris[t, v, 2] - cz) ** 2)
+                        lbt = _sphere_bound(1, M, b0x, b0y, b0z, b1x, b1y, b1z, rb, kb, db0, db1, db2, cx, cy, cz, math.sqrt(rr))
+                    else:
+                        lbt = segment_triangle_distance(b0x, b0y, b0z, b1x, b1y, b1z, tris[t, 0, 0], tris[t, 0, 1],
+                                                        tris[t, 0, 2], tris[t, 1, 0], tris[t, 1, 1], tris[t, 1, 2],
+                                                        tris[t, 2, 0], tris[t, 2, 1], tris[t, 2, 2]) - rb
+                    if lbt >= best:
+                        continue
+                    if kb == BOX:
+                        for v in range(3):
+                            x, y, z = tris[t, v, 0], tris[t, v, 1], tris[t, v, 2]
+                            tb[v, 0] = M[0, 0] * x + M[0, 1] * y + M[0, 2] * z + M[0, 3]
+                            tb[v, 1] = M[1, 0] * x + M[1, 1] * y + M[1, 2] * z + M[1, 3]
+                            tb[v, 2] = M[2, 0] * x + M[2, 1] * y + M[2, 2] * z + M[2, 3]
+                        d = box_triangle_distance(db0, db1, db2, tb, br)
+                    else:
+                        _load_triangle(tris, t, verts, base)
+                        hint[sa] = base
+                        g = gjk_distance(sa, b, kind, dims, WT, E, verts, vstart, adj_start, adj, hint, W, work, keep, keep3)
+                        d = 0.0 if g < 0.0 else g - core_r[b]
+                if d < best:
+                    best = d
+                    if best <= _TOUCH:
+                        return min(best, 0.0)
+            continue
+        # children by their bounds, the nearer searched first
+        l, r = node_l[nd], node_rc[nd]
+        dl = _sphere_bound(how, M, b0x, b0y, b0z, b1x, b1y, b1z, rb, kb, db0, db1, db2,
+                           node_c[l, 0], node_c[l, 1], node_c[l, 2], node_r[l])
+        dr = _sphere_bound(how, M, b0x, b0y, b0z, b1x, b1y, b1z, rb, kb, db0, db1, db2,
+                           node_c[r, 0], node_c[r, 1], node_c[r, 2], node_r[r])
+        if dl > dr:
+            l, r = r, l
+            dl, dr = dr, dl
+        if dr < best:
+            stack[sp] = r
+            sp += 1
+        if dl < best:
+            stack[sp] = l
+            sp += 1
+    return best
+
+
+@njit(**_jit)
+def bvh_bvh_distance(m1, m2, best, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, WT, stack, t1, t2):
+    """Least distance between the triangles of BVH mesh parts m1 and m2, if below ``best``:
+    simultaneous descent of both sphere trees (the larger node split), exact triangle-triangle
+    distances in m1's frame (``t1``, ``t2`` (3, 3) scratch)."""
+    T1 = WT[m1]
+    T2 = WT[m2]
+    # m2's frame in m1's: R = R1ᵀ R2, p = R1ᵀ (p2 - p1)
+    R = np.empty((3, 3))
+    for i in range(3):
+        for k in range(3):
+            R[i, k] = T1[0, i] * T2[0, k] + T1[1, i] * T2[1, k] + T1[2, i] * T2[2, k]
+    px, py, pz = _to_local(T1, T2[0, 3], T2[1, 3], T2[2, 3])
+    sp = 1
+    stack[0, 0] = root[m1]
+    stack[0, 1] = root[m2]
+    while sp > 0:
+        sp -= 1
+        n1 = stack[sp, 0]
+        n2 = stack[sp, 1]
+        cx = R[0, 0] * node_c[n2, 0] + R[0, 1] * node_c[n2, 1] + R[0, 2] * node_c[n2, 2] + px
+        cy = R[1, 0] * node_c[n2, 0] + R[1, 1] * node_c[n2, 1] + R[1, 2] * node_c[n2, 2] + py
+        cz = R[2, 0] * node_c[n2, 0] + R[2, 1] * node_c[n2, 1] + R[2, 2] * node_c[n2, 2] + pz
+        lb = math.sqrt((node_c[n1, 0] - cx) ** 2 + (node_c[n1, 1] - cy) ** 2 + (node_c[n1, 2] - cz) ** 2) - node_r[n1] - node_r[n2]
+        if lb >= best:
+            continue
+        leaf1 = node_count[n1] > 0
+        leaf2 = node_count[n2] > 0
+        if leaf1 and leaf2:
+            for i2 in range(node_start[n2], node_start[n2] + node_count[n2]):
+                for v in range(3):
+                    x, y, z = tris[i2, v, 0], tris[i2, v, 1], tris[i2, v, 2]
+                    t2[v, 0] = R[0, 0] * x + R[0, 1] * y + R[0, 2] * z + px
+                    t2[v, 1] = R[1, 0] * x + R[1, 1] * y + R[1, 2] * z + py
+                    t2[v, 2] = R[2, 0] * x + R[2, 1] * y + R[2, 2] * z + pz
+                for i1 in range(node_start[n1], node_start[n1] + node_count[n1]):
+                    d = triangle_triangle_distance(tris[i1], t2)
+                    if d < best:
+                        best = d
+                        if best <= _TOUCH:
+                            return 0.0
+        elif leaf2 or (not leaf1 and node_r[n1] >= node_r[n2]):
+            stack[sp, 0] = node_l[n1]
+            stack[sp, 1] = n2
+            stack[sp + 1, 0] = node_rc[n1]
+            stack[sp + 1, 1] = n2
+            sp += 2
+        else:
+            stack[sp, 0] = n1
+            stack[sp, 1] = node_l[n2]
+            stack[sp + 1, 0] = n1
+            stack[sp + 1, 1] = node_rc[n2]
+            sp += 2
+    return best
+
+
+@njit(**_jit)
+def _ray_parity(m, px, py, pz, ux, uy, uz, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, stack):
+    """Crossings of the half line p + t u (t > 0, mesh frame) with mesh m's triangles: (count,
+    ambiguous) — ambiguous when it grazes an edge or vertex."""
+    count = 0
+    sp = 1
+    stack[0] = root[m]
+    while sp > 0:
+        sp -= 1
+        nd = stack[sp]
+        vx, vy, vz = node_c[nd, 0] - px, node_c[nd, 1] - py, node_c[nd, 2] - pz
+        tp = max(vx * ux + vy * uy + vz * uz, 0.0)
+        ex, ey, ez = vx - tp * ux, vy - tp * uy, vz - tp * uz
+        if ex * ex + ey * ey + ez * ez > node_r[nd] * node_r[nd]:
+            continue
+        if node_count[nd] == 0:
+            stack[sp] = node_l[nd]
+            stack[sp + 1] = node_rc[nd]
+            sp += 2
+            continue
+        for t in range(node_start[nd], node_start[nd] + node_count[nd]):
+            # Moller-Trumbore
+            ax, ay, az = tris[t, 0, 0], tris[t, 0, 1], tris[t, 0, 2]
+            e1x, e1y, e1z = tris[t, 1, 0] - ax, tris[t, 1, 1] - ay, tris[t, 1, 2] - az
+            e2x, e2y, e2z = tris[t, 2, 0] - ax, tris[t, 2, 1] - ay, tris[t, 2, 2] - az
+            hx, hy, hz = uy * e2z - uz * e2y, uz * e2x - ux * e2z, ux * e2y - uy * e2x
+            det = e1x * hx + e1y * hy + e1z * hz
+            scale = math.sqrt((e1x * e1x + e1y * e1y + e1z * e1z) * (e2x * e2x + e2y * e2y + e2z * e2z))
+            if abs(det) <= 1e-12 * scale:
+                continue  # parallel to the triangle's plane
+            inv = 1.0 / det
+            sx, sy, sz = px - ax, py - ay, pz - az
+            bu = (sx * hx + sy * hy + sz * hz) * inv
+            qx, qy, qz = sy * e1z - sz * e1y, sz * e1x - sx * e1z, sx * e1y - sy * e1x
+            bv = (ux * qx + uy * qy + uz * qz) * inv
+            tt = (e2x * qx + e2y * qy + e2z * qz) * inv
+            if tt <= 0.0 or bu < -1e-9 or bv < -1e-9 or bu + bv > 1.0 + 1e-9:
+                continue
+            if bu < 1e-9 or bv < 1e-9 or bu + bv > 1.0 - 1e-9:
+                return count, True
+            count += 1
+    return count, False
+
+
+@njit(**_jit)
+def bvh_contains(m, px, py, pz, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, stack):
+    """Whether point p (mesh frame) is inside closed mesh m (ray parity, retried on grazes)."""
+    count = 0
+    for attempt in range(5):
+        a = 0.7 + 1.3 * attempt
+        ux, uy, uz = math.cos(a) * 0.8, math.sin(a) * 0.8, 0.6 - 0.17 * attempt
+        n = math.sqrt(ux * ux + uy * uy + uz * uz)
+        count, ambiguous = _ray_parity(m, px, py, pz, ux / n, uy / n, uz / n, node_c, node_r, node_l, node_rc,
+                                       node_start, node_count, tris, root, stack)
+        if not ambiguous:
+            break
+    return count % 2 == 1
+
+
 # --------------------------------------------------------------------------- the sweep
 
 
 @njit(**_jit)
-def pair_values(link_T, kind, owner, base_T, dims, bseg, brad, core_r, verts, vstart, adj_start, adj,
+def pair_values(link_T, kind, owner, base_T, dims, bseg, brad, core_r, verts, vstart, adj_start, adj, bvh,
                 pa, pb, mode, cap, val, flag):
     """Fill ``val`` (S, Q) and ``flag`` (S, Q) for the part pairs (pa[j], pb[j]) at every sample
     (``link_T`` (S, n, 4, 4) world_T_link). ``core_r[k]`` is part k's core radius (the sphere's or
-    capsule's radius, else 0). ``flag``: EXACT, BOUND (a lower bound > cap) or NEED_FCL (a lower
-    bound <= cap for FCL to refine)."""
+    capsule's radius, else 0). ``bvh``: the pooled sphere trees of the BVH mesh parts (node
+    centre, radius, left, right, start, count, triangles, root per part, closed per part, first
+    triangle per part, and two scratch part indices for single triangles). ``flag``: EXACT,
+    BOUND (a lower bound > cap) or NEED_FCL (a lower bound <= cap for FCL to refine)."""
+    node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, closed, tri_first, sa, sb = bvh
+    stack1 = np.empty(node_c.shape[0] + 2, dtype=np.int64)
+    stack2 = np.empty((node_c.shape[0] * 2 + 2, 2), dtype=np.int64)
+    t1 = np.empty((3, 3))
+    t2 = np.empty((3, 3))
+    if cap <= 0.0:
+        search = _TOUCH
+    elif cap < np.inf:
+        search = cap + 1e-9 * (1.0 + cap)
+    else:
+        search = np.inf
     S = link_T.shape[0]
     K = kind.shape[0]
     Q = pa.shape[0]
@@ -711,10 +1119,41 @@ def pair_values(link_T, kind, owner, base_T, dims, bseg, brad, core_r, verts, vs
             if m == MODE_GJK or m == MODE_HULL:
                 d = gjk_distance(a, b, kind, dims, WT, E, verts, vstart, adj_start, adj, hint, W, work, keep, keep3)
                 if m == MODE_HULL:
-                    # hulls: a lower bound (<= 0 when they overlap); FCL's BVH within the cap
+                    # hulls: a lower bound (<= 0 when they overlap); within the cap the BVH
                     h = 0.0 if d < 0.0 else max(d - core_r[a] - core_r[b], lb)
-                    val[s, j] = h
-                    flag[s, j] = BOUND if h > cap else NEED_FCL
+                    if h > cap:
+                        val[s, j] = h
+                        flag[s, j] = BOUND
+                        continue
+                    if kind[a] == MESH_BVH and kind[b] == MESH_BVH:
+                        r = bvh_bvh_distance(a, b, search, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root,
+                                             WT, stack2, t1, t2)
+                    elif kind[a] == MESH_BVH:
+                        r = bvh_convex_distance(a, b, search, sa, kind, dims, WT, E, brad, core_r, verts, vstart, adj_start,
+                                                adj, hint, W, work, keep, keep3, node_c, node_r, node_l, node_rc,
+                                                node_start, node_count, tris, root, stack1)
+                    else:
+                        r = bvh_convex_distance(b, a, search, sa, kind, dims, WT, E, brad, core_r, verts, vstart, adj_start,
+                                                adj, hint, W, work, keep, keep3, node_c, node_r, node_l, node_rc,
+                                                node_start, node_count, tris, root, stack1)
+                    if r <= 0.0:
+                        val[s, j] = 0.0  # touching (a BVH gives no depth)
+                        flag[s, j] = EXACT
+                        continue
+                    if h <= 0.0 and (_holds(a, b, sa, kind, dims, WT, E, core_r, verts, vstart, adj_start, adj, hint, W, work,
+                                            keep, keep3, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root,
+                                            closed, tri_first, stack1)
+                                     or _holds(b, a, sa, kind, dims, WT, E, core_r, verts, vstart, adj_start, adj, hint, W,
+                                               work, keep, keep3, node_c, node_r, node_l, node_rc, node_start, node_count,
+                                               tris, root, closed, tri_first, stack1)):
+                        val[s, j] = 0.0  # one inside the other, no surface crossing
+                        flag[s, j] = EXACT
+                    elif r < search:
+                        val[s, j] = r
+                        flag[s, j] = EXACT
+                    else:
+                        val[s, j] = max(h, search)
+                        flag[s, j] = BOUND
                 elif d < 0.0:
                     val[s, j] = min(lb, 0.0)
                     flag[s, j] = NEED_FCL  # cores overlap: FCL gives the depth
@@ -724,6 +1163,42 @@ def pair_values(link_T, kind, owner, base_T, dims, bseg, brad, core_r, verts, vs
             else:
                 val[s, j] = lb
                 flag[s, j] = NEED_FCL
+
+
+@njit(**_jit)
+def _holds(a, b, sa, kind, dims, WT, E, core_r, verts, vstart, adj_start, adj, hint, W, work, keep, keep3,
+           node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, closed, tri_first, stack):
+    """Whether part a holds a point of part b (so, with no surface crossing, all of b)."""
+    # a point of b, world frame
+    kb = kind[b]
+    if kb == SPHERE or kb == CAPSULE:
+        x, y, z = E[b, 0, 0], E[b, 0, 1], E[b, 0, 2]
+    elif kb == MESH_BVH:
+        t = tri_first[b]
+        x, y, z = _to_world(WT[b], tris[t, 0, 0], tris[t, 0, 1], tris[t, 0, 2])
+    elif kb == MESH_CONVEX:
+        i = vstart[b]
+        x, y, z = _to_world(WT[b], verts[i, 0], verts[i, 1], verts[i, 2])
+    else:
+        x, y, z = WT[b, 0, 3], WT[b, 1, 3], WT[b, 2, 3]
+    ka = kind[a]
+    if ka == MESH_BVH:
+        if not closed[a]:
+            return False
+        px, py, pz = _to_local(WT[a], x, y, z)
+        return bvh_contains(a, px, py, pz, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, stack)
+    # a convex: the point as a degenerate triangle in the scratch part, GJK against a
+    base = vstart[sa]
+    for v in range(3):
+        verts[base + v, 0] = x
+        verts[base + v, 1] = y
+        verts[base + v, 2] = z
+    for r in range(4):
+        for c in range(4):
+            WT[sa, r, c] = 1.0 if r == c else 0.0
+    hint[sa] = base
+    d = gjk_distance(sa, a, kind, dims, WT, E, verts, vstart, adj_start, adj, hint, W, work, keep, keep3)
+    return d < 0.0 or d <= core_r[a]
 
 
 @njit(**_jit)

@@ -9,6 +9,7 @@ What is checked ("pairs")
 * self-collision: links i and j with ``|i - j| > 1`` (adjacent links touch at their joint by
   construction), except the ``allowed_pairs`` (pairs of link names that touch by design).
   These pairs are ``(link_i, link_j)``, i < j, marked in ``SweepResult.self_collision``.
+* ``allowed_pairs`` may also name a link and an environment object (a base bolted to a table).
 
 A link without shapes gets *default capsules* of radius ``default_radius`` along its kinematic
 segments, found from the model's frames: from the joint (body frame i origin) to the link frame
@@ -30,28 +31,37 @@ What ``distance`` means
 * **exact wherever it is <= distance_cap** (default :data:`DEFAULT_DISTANCE_CAP`); above the cap
   it may instead be a *lower bound* that is itself above the cap (from bounding volumes or a
   mesh's convex hull). ``SweepResult.exact`` tells which. ``distance_cap=np.inf`` gives exact
-  values everywhere (slower when FCL must do the work); pairs of spheres and capsules are exact
-  everywhere at no cost.
-* ``<= 0`` exactly when the pair touches or penetrates (``contact``). When penetrating the value
-  is signed where that is cheap: minus a penetration measure for spheres, capsules, boxes,
-  cylinders and convex meshes (for a sphere/capsule against a box or cylinder: the depth of the
-  capsule's core segment inside the body plus the radius; otherwise FCL's signed distance), and
-  0 for a non-convex mesh (FCL's BVH gives no depth).
+  values everywhere (slower for meshes and for boxes/cylinders: see below); pairs of spheres and
+  capsules are exact everywhere at no cost. Exact means to ~1e-10 m (cylinders: to ~1e-9 m),
+  not FCL's accuracy: python-fcl 0.7's GJK distances are off by up to centimetres at times
+  (tests/collision show cases), so FCL is used for distances only in the cross-check mode.
+* ``<= 0`` exactly when the pair touches or penetrates (``contact``). When penetrating, the value
+  is signed where that is cheap: for a sphere/capsule against a sphere, capsule, box or
+  cylinder, ``-(depth of the capsule's core inside the body) - radius``; for other convex pairs
+  (boxes, cylinders, convex meshes) minus FCL's penetration depth (from ``collide`` with
+  contacts); 0 for a non-convex mesh (a BVH has no depth). A shape wholly inside a closed
+  (watertight) mesh is in contact; an open mesh has no inside.
 
 How it is computed
 ------------------
-1. All link frames for all samples (batched forward kinematics).
+1. All link frames for all samples (a compiled forward kinematics).
 2. A compiled kernel over all samples and part pairs: the distance between bounding swept-sphere
-   volumes (exact for sphere/capsule pairs), then, where that bound is within the cap, exact
-   analytic distances for a sphere or capsule against a box or cylinder.
-3. FCL narrow phase (``collide`` for the boolean, ``distance`` for clearance) only for the other
-   part pairs (box–box, cylinder–box/cylinder, meshes) at the samples where their bound is within
-   the cap. A non-convex mesh is first tried as its convex hull (fast), and its BVH is queried
-   only when the hull is within the cap (a BVH distance costs ~0.5 ms). Convex meshes are used as
-   ``fcl.Convex`` (exact, fast, signed).
+   volumes (exact for sphere/capsule pairs; against a box also the bounding volume against the
+   box itself, tight for flat boxes such as tables and walls), then, where that bound is within
+   the cap, the exact distance: closed forms for a sphere or capsule against a box (piecewise
+   quadratic), golden-section search on the signed distance function for one against a
+   cylinder, GJK for other convex pairs (box, cylinder, convex meshes, whose support mapping
+   climbs the hull's vertex graph), and for non-convex meshes the hull's GJK distance as a
+   bound, then a branch-and-bound search of a bounding-sphere tree over the triangles with exact
+   segment–, box– and triangle–triangle distances (GJK for cylinders and convex meshes), plus a
+   ray-parity test for containment in closed meshes.
+3. FCL only at samples where two convex cores overlap, for the penetration depth (``collide``
+   with contacts; FCL's signed distance is not used: its EPA can take seconds or hang on deep
+   symmetric overlaps). ``sweep(..., analytic=False)`` sends every pair to FCL instead (a slow
+   cross-check: collide for the boolean, distance for clearance, the BVH for non-convex meshes).
 
-Not thread-safe across concurrent calls on one world (FCL objects carry the poses); calls are
-serialised by a lock. Build one world per thread for parallel sweeps.
+Calls on one world are serialised by a lock (FCL objects and scratch arrays carry state); build
+one world per thread for parallel sweeps. The compiled kernels release the GIL (``nogil``).
 """
 from __future__ import annotations
 
@@ -270,29 +280,50 @@ class CollisionWorld:
 
         # ---- kernel arrays
         Kp = len(parts)
-        self._kind = np.array([p.kind for p in parts], dtype=np.int64)
-        self._owner = np.array([p.link for p in parts], dtype=np.int64)
-        self._base_T = np.ascontiguousarray(np.array([p.owner_T_part for p in parts], dtype=float).reshape(Kp, 4, 4))
-        self._dims = np.ascontiguousarray(np.array([p.dims for p in parts], dtype=float).reshape(Kp, 3))
-        self._bseg = np.ascontiguousarray(np.array([p.bseg for p in parts], dtype=float).reshape(Kp, 2, 3))
-        self._brad = np.array([p.brad for p in parts], dtype=float)
-        self._core_r = np.array([p.brad if p.kind in _SSV_KINDS else 0.0 for p in parts], dtype=float)
-        # convex hulls of the mesh parts, pooled: vertices (part frame) and vertex graphs (CSR)
-        vstart = np.full(Kp, -1, dtype=np.int64)
+        # part arrays (+ the two scratch parts at Kp, Kp + 1)
+        self._kind = np.array([p.kind for p in parts] + [K.MESH_CONVEX] * 2, dtype=np.int64)
+        self._owner = np.array([p.link for p in parts] + [-1, -1], dtype=np.int64)
+        self._base_T = np.ascontiguousarray(np.array([p.owner_T_part for p in parts] + [np.eye(4)] * 2, dtype=float).reshape(Kp + 2, 4, 4))
+        self._dims = np.ascontiguousarray(np.array([p.dims for p in parts] + [np.zeros(3)] * 2, dtype=float).reshape(Kp + 2, 3))
+        self._bseg = np.ascontiguousarray(np.array([p.bseg for p in parts] + [np.zeros((2, 3))] * 2, dtype=float).reshape(Kp + 2, 2, 3))
+        self._brad = np.array([p.brad for p in parts] + [0.0, 0.0], dtype=float)
+        self._core_r = np.array([p.brad if p.kind in _SSV_KINDS else 0.0 for p in parts] + [0.0, 0.0], dtype=float)
+        # convex hulls of the mesh parts, pooled: vertices (part frame) and vertex graphs (CSR);
+        # then two scratch parts (single triangles of BVH meshes, for the compiled BVH search)
+        vstart = np.full(Kp + 2, -1, dtype=np.int64)
         verts, starts, adjs, nv, na = [np.zeros((0, 3))], [], [], 0, 0
-        for k, p in enumerate(parts):
-            if p.mesh is not None:
-                m = p.mesh
-                vstart[k] = nv
-                verts.append(m.hull_vertices)
-                starts.append(m.hull_adj_start[:-1] + na)
-                adjs.append(m.hull_adj + nv)
-                nv += len(m.hull_vertices)
-                na += len(m.hull_adj)
+        tri_graph = (np.array([0, 2, 4], dtype=np.int64), np.array([1, 2, 0, 2, 0, 1], dtype=np.int64))
+        hulls = [(k, p.mesh.hull_vertices, p.mesh.hull_adj_start, p.mesh.hull_adj) for k, p in enumerate(parts) if p.mesh is not None]
+        hulls += [(Kp, np.zeros((3, 3)), *tri_graph), (Kp + 1, np.zeros((3, 3)), *tri_graph)]
+        for k, V, A0, A in hulls:
+            vstart[k] = nv
+            verts.append(V)
+            starts.append(np.asarray(A0[: len(V)], dtype=np.int64) + na)
+            adjs.append(np.asarray(A, dtype=np.int64) + nv)
+            nv += len(V)
+            na += len(A)
         self._verts = np.ascontiguousarray(np.vstack(verts))
         self._vstart = vstart
         self._adj_start = np.concatenate(starts + [np.array([na], dtype=np.int64)]).astype(np.int64)
-        self._adj = np.concatenate(adjs).astype(np.int64) if adjs else np.zeros(0, dtype=np.int64)
+        self._adj = np.concatenate(adjs).astype(np.int64)
+        # sphere trees of the BVH meshes, pooled
+        root = np.full(Kp + 2, -1, dtype=np.int64)
+        closed = np.zeros(Kp + 2, dtype=np.bool_)
+        tri_first = np.zeros(Kp + 2, dtype=np.int64)
+        trees, n_nodes, n_tris = [], 0, 0
+        for k, p in enumerate(parts):
+            if p.kind == K.MESH_BVH:
+                c, r, left, right, start, count, tris = p.mesh.tree
+                trees.append((c, r, np.where(left >= 0, left + n_nodes, -1), np.where(right >= 0, right + n_nodes, -1),
+                              start + n_tris, count, tris))
+                root[k], closed[k], tri_first[k] = n_nodes, p.mesh.watertight, n_tris
+                n_nodes += len(c)
+                n_tris += len(tris)
+        if not trees:
+            trees = [(np.zeros((1, 3)), np.zeros(1), np.full(1, -1, np.int64), np.full(1, -1, np.int64),
+                      np.zeros(1, np.int64), np.zeros(1, np.int64), np.zeros((1, 3, 3)))]
+        cat = [np.ascontiguousarray(np.concatenate([t[i] for t in trees])) for i in range(7)]
+        self._bvh = tuple(cat) + (root, closed, tri_first, Kp, Kp + 1)
         m = self.model
         self._jtype = np.ascontiguousarray(m.joint_type, dtype=np.int64)
         self._parent_T_joint = np.ascontiguousarray(m.parent_T_joint, dtype=float)
@@ -351,7 +382,7 @@ class CollisionWorld:
         with self._lock:
             if Q:
                 K.pair_values(link_T, self._kind, self._owner, self._base_T, self._dims, self._bseg, self._brad,
-                              self._core_r, self._verts, self._vstart, self._adj_start, self._adj,
+                              self._core_r, self._verts, self._vstart, self._adj_start, self._adj, self._bvh,
                               self._pa, self._pb, mode, cap, val, flag)
             n_fcl = self._refine(link_T, val, flag, mode, cap)
         dist = np.empty((S, P))
@@ -364,6 +395,8 @@ class CollisionWorld:
         """world_T_link (S, n, 4, 4) for q (S, n) — compiled, the same frames as
         :func:`raums_gui.kinematics.link_transforms`."""
         q = np.ascontiguousarray(q, dtype=float)
+        if q.ndim == 1:
+            q = q[None, :]
         out = np.empty((q.shape[0], self.model.n, 4, 4))
         K.link_frames(self._jtype, self._parent_T_joint, self._body_T_link, q, out)
         return out

@@ -26,7 +26,7 @@ def _box_curve(tmp_path, shape, mesh_mode="auto", pose=((1.5, 0.1, 0.0), (0.2, -
     return w.sweep(Q, Q[:, None], distance_cap=np.inf)
 
 
-@pytest.mark.parametrize("mode, atol", [("auto", STL_TOL), ("hull", STL_TOL), ("bvh", 3e-3)])
+@pytest.mark.parametrize("mode, atol", [("auto", STL_TOL), ("hull", STL_TOL), ("bvh", STL_TOL)])
 def test_stl_box_matches_primitive_twin(tmp_path, mode, atol):
     trimesh.creation.box(extents=(0.4, 1.0, 0.4)).export(tmp_path / "box.stl")
     prim = _box_curve(tmp_path, Shape("box", size=(0.4, 1.0, 0.4)))
@@ -92,7 +92,7 @@ def test_non_convex_mesh_is_the_union_of_its_parts(tmp_path):
     np.testing.assert_array_equal(m.contact, least <= 0)
     ok = m.exact[:, 0] & (least > 0)
     assert ok.sum() > 10
-    np.testing.assert_allclose(m.distance[ok, 0], least[ok], rtol=0, atol=3e-3)
+    np.testing.assert_allclose(m.distance[ok, 0], least[ok], rtol=0, atol=STL_TOL)
     # above the cap: a lower bound (the hull's distance), never above the true distance
     far = ~m.exact[:, 0]
     assert (m.distance[far, 0] > 0.3).all() and (m.distance[far, 0] <= least[far] + STL_TOL).all()
@@ -109,7 +109,7 @@ def test_flat_mesh_floor_plate(tmp_path):
     w = CollisionWorld(scene(planar_arm([0.5], 0.05), [floor], source_path=str(tmp_path / "s.json")))
     q = np.linspace(0, 1, 11)
     res = w.sweep(q, q[:, None], distance_cap=np.inf)
-    np.testing.assert_allclose(res.distance[:, 0], 0.25, rtol=0, atol=3e-3)
+    np.testing.assert_allclose(res.distance[:, 0], 0.25, rtol=0, atol=1e-9)
 
 
 def test_link_mesh_against_primitive(tmp_path):
