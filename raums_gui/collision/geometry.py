@@ -311,7 +311,6 @@ class Part:
     geom: object = field(repr=False)  # the FCL geometry of obj (FCL contacts name geometries)
     obj: fcl.CollisionObject = field(repr=False)  # exact geometry
     hull_obj: Optional[fcl.CollisionObject] = field(default=None, repr=False)  # convex hull of a non-convex mesh
-    signed: bool = True  # FCL gives signed distances for it (primitives, convex)
     mesh: Optional[MeshGeometry] = field(default=None, repr=False)
     default: bool = False  # a default capsule
 
@@ -345,7 +344,6 @@ def make_part(shape, place: str, owner_name: str, link: int, base_dir: str, file
         raise GeometryError(f"{place}.origin", f"bad pose: {e}", file) from None
     mesh = None
     hull_obj = None
-    signed = True
     if typ == "sphere":
         r = _positive(f"{place}.radius", shape.radius, file)
         kind, dims = K.SPHERE, np.array([r, 0.0, 0.0])
@@ -397,11 +395,10 @@ def make_part(shape, place: str, owner_name: str, link: int, base_dir: str, file
         else:
             kind, geom = K.MESH_BVH, mesh.bvh
             hull_obj = fcl.CollisionObject(mesh.hull, fcl.Transform())
-            signed = False
     else:
         raise GeometryError(f"{place}.type", f"unknown shape type {typ!r}", file)
     obj = fcl.CollisionObject(geom, _fcl_transform(origin))
-    return Part(owner_name, link, place, kind, dims, origin, np.asarray(bseg, float), float(brad), geom, obj, hull_obj, signed, mesh)
+    return Part(owner_name, link, place, kind, dims, origin, np.asarray(bseg, float), float(brad), geom, obj, hull_obj, mesh)
 
 
 def capsule_part(p0, p1, radius: float, owner_name: str, link: int, place: str) -> Part:
@@ -414,7 +411,7 @@ def capsule_part(p0, p1, radius: float, owner_name: str, link: int, place: str) 
     geom = fcl.Capsule(radius, L)
     obj = fcl.CollisionObject(geom, _fcl_transform(T))
     bseg = np.array([[0.0, 0.0, -L / 2], [0.0, 0.0, L / 2]])
-    return Part(owner_name, link, place, K.CAPSULE, np.array([radius, L / 2, 0.0]), T, bseg, float(radius), geom, obj, None, True, None, True)
+    return Part(owner_name, link, place, K.CAPSULE, np.array([radius, L / 2, 0.0]), T, bseg, float(radius), geom, obj, None, None, True)
 
 
 def inside(A: Part, TA, B: Part, TB) -> bool:

@@ -58,6 +58,9 @@ NEED_FCL = 2  # value is a lower bound (<= cap) that FCL must refine
 REVOLUTE = 0
 
 _jit = dict(cache=True, nogil=True)
+# Hot helpers that allocate nothing: compiled without numba's reference counting, which would
+# otherwise cost ~100 ns a call in atomic increments and decrements of their array arguments.
+_hot = dict(cache=True, nogil=True, _nrt=False)
 _GOLD = 0.6180339887498949
 _SEARCH_TOL = 1e-11  # m along a segment (golden section)
 _GJK_TOL_ABS = 1e-10  # m
@@ -161,7 +164,7 @@ def ssv_convex_distance_xyz(p0x, p0y, p0z, p1x, p1y, p1z, radius, kind, d0, d1, 
     return _ssv_convex(p0x, p0y, p0z, p1x, p1y, p1z, radius, kind, d0, d1, d2, np.empty(8))
 
 
-@njit(**_jit)
+@njit(**_hot)
 def _ssv_convex(p0x, p0y, p0z, p1x, p1y, p1z, radius, kind, d0, d1, d2, br):
     dx = p1x - p0x
     dy = p1y - p0y
@@ -210,7 +213,7 @@ def segment_box_distance_xyz(p0x, p0y, p0z, p1x, p1y, p1z, hx, hy, hz):
     return _segment_box(p0x, p0y, p0z, p1x, p1y, p1z, hx, hy, hz, np.empty(8))
 
 
-@njit(**_jit)
+@njit(**_hot)
 def _segment_box(p0x, p0y, p0z, p1x, p1y, p1z, hx, hy, hz, br):
     d = (p1x - p0x, p1y - p0y, p1z - p0z)
     p = (p0x, p0y, p0z)
@@ -264,13 +267,7 @@ def _segment_box(p0x, p0y, p0z, p1x, p1y, p1z, hx, hy, hz, br):
     return best if best > 0.0 else 0.0
 
 
-@njit(**_jit)
-def ssv_convex_distance(p0, p1, radius, kind, dims):
-    """:func:`ssv_convex_distance_xyz` on arrays."""
-    return ssv_convex_distance_xyz(p0[0], p0[1], p0[2], p1[0], p1[1], p1[2], radius, kind, dims[0], dims[1], dims[2])
-
-
-@njit(**_jit)
+@njit(**_hot)
 def _affine_mul(A, B, C):
     """C = A @ B for 4x4 rigid transforms."""
     for r in range(3):
@@ -331,7 +328,7 @@ def link_frames(jtype, parent_T_joint, body_T_link, q, out):
 # --------------------------------------------------------------------------- GJK
 
 
-@njit(**_jit)
+@njit(**_hot)
 def _support(k, kind, dims, WT, E, verts, vstart, adj_start, adj, hint, dx, dy, dz, out):
     """Support point of part k's core (world frame) in world direction d, into out[0:3]."""
     kd = kind[k]
@@ -382,7 +379,7 @@ def _support(k, kind, dims, WT, E, verts, vstart, adj_start, adj, hint, dx, dy, 
     out[2] = R[2, 0] * px + R[2, 1] * py + R[2, 2] * pz + R[2, 3]
 
 
-@njit(**_jit)
+@njit(**_hot)
 def _closest_segment(W, v):
     """Simplex W[0], W[1] (W[1] newest): closest point to the origin into v; returns new size."""
     ax, ay, az = W[0, 0], W[0, 1], W[0, 2]
@@ -402,7 +399,7 @@ def _closest_segment(W, v):
     return 2
 
 
-@njit(**_jit)
+@njit(**_hot)
 def _tri_closest(ax, ay, az, bx, by, bz, cx, cy, cz, v, keep):
     """Closest point of triangle abc to the origin (Ericson 5.1.5) into v; keep[0:3] flags the
     vertices of the supporting feature. Returns the squared distance."""
@@ -487,7 +484,7 @@ def _tri_closest(ax, ay, az, bx, by, bz, cx, cy, cz, v, keep):
     return v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
 
 
-@njit(**_jit)
+@njit(**_hot)
 def _compact(W, n, keep):
     m = 0
     for i in range(n):
@@ -498,7 +495,7 @@ def _compact(W, n, keep):
     return m
 
 
-@njit(**_jit)
+@njit(**_hot)
 def _closest_simplex(W, n, v, keep, keep3, tv):
     """Reduce simplex W[0:n] to the least sub-simplex whose hull holds the point closest to the
     origin, that point into v. Returns the new size, or 4 when the origin is inside."""
@@ -553,7 +550,7 @@ def _closest_simplex(W, n, v, keep, keep3, tv):
     return _compact(W, 4, keep)
 
 
-@njit(**_jit)
+@njit(**_hot)
 def gjk_distance(a, b, kind, dims, WT, E, verts, vstart, adj_start, adj, hint, W, work, keep, keep3):
     """Distance between the cores of convex parts a and b (GJK); -1.0 when they overlap.
     ``W`` (4, 3), ``work`` (4, 3), ``keep`` (4,) and ``keep3`` (3,) bool are scratch space."""
@@ -617,7 +614,7 @@ def gjk_distance(a, b, kind, dims, WT, E, verts, vstart, adj_start, adj, hint, W
 _TOUCH = 1e-9  # m: a surface distance below this counts as touching
 
 
-@njit(**_jit)
+@njit(**_hot)
 def _load_triangle(tris, t, verts, base):
     for v in range(3):
         for c in range(3):
@@ -729,7 +726,7 @@ def segment_triangle_distance(p0x, p0y, p0z, p1x, p1y, p1z, ax, ay, az, bx, by, 
     return math.sqrt(d)
 
 
-@njit(**_jit)
+@njit(**_hot)
 def triangle_triangle_distance(t1, t2):
     """Least distance between triangles t1, t2 ((3, 3) arrays, one frame): 0 when they cross,
     else the least of each one's edges against the other."""
@@ -748,7 +745,7 @@ def triangle_triangle_distance(t1, t2):
     return best
 
 
-@njit(**_jit)
+@njit(**_hot)
 def box_triangle_distance(hx, hy, hz, t, br):
     """Exact distance between the centred box of half extents h and triangle t ((3, 3), box
     frame): 0 when a triangle edge meets the box or a box edge crosses the triangle; else the
@@ -783,7 +780,7 @@ def box_triangle_distance(hx, hy, hz, t, br):
     return best
 
 
-@njit(**_jit)
+@njit(**_hot)
 def _sphere_bound(how, M, b0x, b0y, b0z, b1x, b1y, b1z, rb, kb, db0, db1, db2, cx, cy, cz, r):
     """Lower bound of the distance from part b to the ball (c, r) (mesh frame): through b's SSV
     (how 0), or b's exact signed distance function (how 1: boxes, cylinders; M = mesh -> b)."""
@@ -795,17 +792,21 @@ def _sphere_bound(how, M, b0x, b0y, b0z, b1x, b1y, b1z, rb, kb, db0, db1, db2, c
     return _sdf(kb, db0, db1, db2, x, y, z) - r
 
 
-@njit(**_jit)
+@njit(**_hot)
 def bvh_convex_distance(m, b, best, sa, kind, dims, WT, E, brad, core_r, verts, vstart, adj_start, adj, hint,
-                        W, work, keep, keep3, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, stack):
+                        W, work, keep, keep3, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, stack,
+                        M, tb, br):
     """Least distance between the triangles of BVH mesh part m and convex part b, if below
     ``best`` (else ``best`` is returned): branch and bound over m's sphere tree, nearest child
     first. Per triangle: the exact segment-triangle distance against a sphere's or capsule's
     core; for boxes and cylinders their signed distance to the triangle's bounding ball as a
     bound (convex meshes: the segment-triangle distance to their SSV), then GJK (the triangle
-    loaded into scratch part ``sa``). Returns <= 0 when they touch."""
+    loaded into scratch part ``sa``). Returns <= 0 when they touch. ``M`` (4, 4), ``tb`` (3, 3) and
+    ``br`` (8,) are scratch space."""
     T = WT[m]
-    WT[sa] = T
+    for i in range(4):
+        for k in range(4):
+            WT[sa, i, k] = T[i, k]
     base = vstart[sa]
     b0x, b0y, b0z = _to_local(T, E[b, 0, 0], E[b, 0, 1], E[b, 0, 2])
     b1x, b1y, b1z = _to_local(T, E[b, 1, 0], E[b, 1, 1], E[b, 1, 2])
@@ -813,10 +814,7 @@ def bvh_convex_distance(m, b, best, sa, kind, dims, WT, E, brad, core_r, verts, 
     kb = kind[b]
     ssv = kb == SPHERE or kb == CAPSULE
     how = 1 if (kb == BOX or kb == CYLINDER) else 0
-    M = np.empty((4, 4))
-    tb = np.empty((3, 3))
-    br = np.empty(8)
-    if how == 1:  # mesh frame -> b's frame
+    if how == 1:  # mesh frame -> b's frame (into the scratch M)
         Tb = WT[b]
         for i in range(3):
             for k in range(3):
@@ -888,15 +886,14 @@ def bvh_convex_distance(m, b, best, sa, kind, dims, WT, E, brad, core_r, verts, 
     return best
 
 
-@njit(**_jit)
-def bvh_bvh_distance(m1, m2, best, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, WT, stack, t1, t2):
+@njit(**_hot)
+def bvh_bvh_distance(m1, m2, best, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, WT, stack, t2, R):
     """Least distance between the triangles of BVH mesh parts m1 and m2, if below ``best``:
     simultaneous descent of both sphere trees (the larger node split), exact triangle-triangle
-    distances in m1's frame (``t1``, ``t2`` (3, 3) scratch)."""
+    distances in m1's frame (``t2`` (3, 3) and ``R`` (3, 3) scratch)."""
     T1 = WT[m1]
     T2 = WT[m2]
     # m2's frame in m1's: R = R1ᵀ R2, p = R1ᵀ (p2 - p1)
-    R = np.empty((3, 3))
     for i in range(3):
         for k in range(3):
             R[i, k] = T1[0, i] * T2[0, k] + T1[1, i] * T2[1, k] + T1[2, i] * T2[2, k]
@@ -944,7 +941,7 @@ def bvh_bvh_distance(m1, m2, best, node_c, node_r, node_l, node_rc, node_start, 
     return best
 
 
-@njit(**_jit)
+@njit(**_hot)
 def _ray_parity(m, px, py, pz, ux, uy, uz, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, stack):
     """Crossings of the half line p + t u (t > 0, mesh frame) with mesh m's triangles: (count,
     ambiguous) — ambiguous when it grazes an edge or vertex."""
@@ -988,7 +985,7 @@ def _ray_parity(m, px, py, pz, ux, uy, uz, node_c, node_r, node_l, node_rc, node
     return count, False
 
 
-@njit(**_jit)
+@njit(**_hot)
 def bvh_contains(m, px, py, pz, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, stack):
     """Whether point p (mesh frame) is inside closed mesh m (ray parity, retried on grazes)."""
     count = 0
@@ -1018,8 +1015,10 @@ def pair_values(link_T, kind, owner, base_T, dims, bseg, brad, core_r, verts, vs
     node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, closed, tri_first, sa, sb = bvh
     stack1 = np.empty(node_c.shape[0] + 2, dtype=np.int64)
     stack2 = np.empty((node_c.shape[0] * 2 + 2, 2), dtype=np.int64)
-    t1 = np.empty((3, 3))
     t2 = np.empty((3, 3))
+    M3 = np.empty((3, 3))
+    M4 = np.empty((4, 4))
+    tb = np.empty((3, 3))
     if cap <= 0.0:
         search = _TOUCH
     elif cap < np.inf:
@@ -1127,15 +1126,15 @@ def pair_values(link_T, kind, owner, base_T, dims, bseg, brad, core_r, verts, vs
                         continue
                     if kind[a] == MESH_BVH and kind[b] == MESH_BVH:
                         r = bvh_bvh_distance(a, b, search, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root,
-                                             WT, stack2, t1, t2)
+                                             WT, stack2, t2, M3)
                     elif kind[a] == MESH_BVH:
                         r = bvh_convex_distance(a, b, search, sa, kind, dims, WT, E, brad, core_r, verts, vstart, adj_start,
                                                 adj, hint, W, work, keep, keep3, node_c, node_r, node_l, node_rc,
-                                                node_start, node_count, tris, root, stack1)
+                                                node_start, node_count, tris, root, stack1, M4, tb, br)
                     else:
                         r = bvh_convex_distance(b, a, search, sa, kind, dims, WT, E, brad, core_r, verts, vstart, adj_start,
                                                 adj, hint, W, work, keep, keep3, node_c, node_r, node_l, node_rc,
-                                                node_start, node_count, tris, root, stack1)
+                                                node_start, node_count, tris, root, stack1, M4, tb, br)
                     if r <= 0.0:
                         val[s, j] = 0.0  # touching (a BVH gives no depth)
                         flag[s, j] = EXACT
@@ -1165,7 +1164,7 @@ def pair_values(link_T, kind, owner, base_T, dims, bseg, brad, core_r, verts, vs
                 flag[s, j] = NEED_FCL
 
 
-@njit(**_jit)
+@njit(**_hot)
 def _holds(a, b, sa, kind, dims, WT, E, core_r, verts, vstart, adj_start, adj, hint, W, work, keep, keep3,
            node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, closed, tri_first, stack):
     """Whether part a holds a point of part b (so, with no surface crossing, all of b)."""

@@ -147,10 +147,10 @@ class CollisionWorld:
     ``allowed_pairs``: ``[name_a, name_b]`` pairs that may touch — two link names (a self-collision
     pair that touches by design) or a link and an environment object (e.g. a base bolted to a
     table); ``default_radius`` (m) of default capsules (None: automatic, see the module
-    docstring); ``mesh_mode``: ``"auto"`` (convex meshes
-    as convex polytopes, others as BVH with a hull prefilter), ``"bvh"`` (every mesh as BVH) or
-    ``"hull"`` (every mesh replaced by its convex hull: fast, conservative); ``self_collision``:
-    check link–link pairs.
+    docstring); ``mesh_mode``: ``"auto"`` (convex meshes as convex polytopes, others as
+    triangle meshes with their hull as a prefilter), ``"bvh"`` (every mesh as a triangle mesh) or
+    ``"hull"`` (every mesh replaced by its convex hull: fastest, conservative — never farther
+    than the true distance); ``self_collision``: check link–link pairs.
 
     Raises :class:`GeometryError` (a ``SceneError``) naming the scene place of a bad shape.
     """
@@ -272,6 +272,7 @@ class CollisionWorld:
                     if link_parts[i] and link_parts[j] and frozenset((link_names[i], link_names[j])) not in allowed_self:
                         add_pair(link_names[i], link_names[j], link_parts[i], link_parts[j], True)
         self.pairs = pairs
+        self._labels = np.array([f"{a}/{b}" for a, b in pairs] + [""])
         self.self_collision = np.array(is_self, dtype=bool)
         self._pa = np.array(pa, dtype=np.int64)
         self._pb = np.array(pb, dtype=np.int64)
@@ -443,7 +444,7 @@ class CollisionWorld:
         touching = dist <= 0.0
         contact = touching.any(axis=1) if P else np.zeros(S, dtype=bool)
         min_distance = dist.min(axis=1) if P else np.full(S, np.inf)
-        labels = np.array([f"{a}/{b}" for a, b in self.pairs] + [""])
+        labels = self._labels
         which = np.full(S, P, dtype=np.int64)
         if P:
             arg = dist.argmin(axis=1)
