@@ -83,42 +83,11 @@ LEAF_SIZE = 4
 def sphere_tree(V: np.ndarray, F: np.ndarray):
     """A binary bounding-sphere tree over the triangles: arrays (centre (N, 3), radius (N,),
     left (N,), right (N,), start (N,), count (N,), triangles (F, 3, 3)); node 0 is the root,
-    leaves (count > 0) hold ``count`` triangles from ``start`` in the reordered triangle array."""
-    tri = V[F]  # (F, 3, 3)
-    cen = tri.mean(axis=1)
-    order = np.arange(len(F))
-    centre, radius, left, right, start, count = [], [], [], [], [], []
-
-    def new_node(idx):
-        pts = tri[idx].reshape(-1, 3)
-        c = (pts.min(axis=0) + pts.max(axis=0)) / 2
-        centre.append(c)
-        radius.append(float(np.sqrt(((pts - c) ** 2).sum(axis=1)).max()) * (1 + 1e-12) + 1e-12)
-        left.append(-1)
-        right.append(-1)
-        start.append(0)
-        count.append(0)
-        return len(centre) - 1
-
-    todo = [(new_node(order), 0, len(order))]  # (node, begin, end) into order
-    while todo:
-        node, b, e = todo.pop()
-        idx = order[b:e]
-        if e - b <= LEAF_SIZE:
-            start[node], count[node] = b, e - b
-            continue
-        c = cen[idx]
-        axis = int(np.argmax(c.max(axis=0) - c.min(axis=0)))
-        srt = idx[np.argsort(c[:, axis], kind="stable")]
-        order[b:e] = srt
-        mid = b + (e - b) // 2
-        ln, rn = new_node(order[b:mid]), new_node(order[mid:e])
-        left[node], right[node] = ln, rn
-        todo.append((ln, b, mid))
-        todo.append((rn, mid, e))
-    return (np.array(centre, dtype=float).reshape(-1, 3), np.array(radius, dtype=float), np.array(left, dtype=np.int64),
-            np.array(right, dtype=np.int64), np.array(start, dtype=np.int64), np.array(count, dtype=np.int64),
-            np.ascontiguousarray(tri[order]))
+    leaves (count > 0) hold ``count`` triangles from ``start`` in the reordered triangle array
+    (:func:`raums_gui.collision.kernels.build_sphere_tree`)."""
+    tri = np.ascontiguousarray(V[F], dtype=float)
+    centre, radius, left, right, start, count, order = K.build_sphere_tree(tri, LEAF_SIZE)
+    return centre, radius, left, right, start, count, np.ascontiguousarray(tri[order])
 
 
 def _winding_number(V, F, p) -> float:

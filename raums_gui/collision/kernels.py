@@ -611,6 +611,85 @@ def gjk_distance(a, b, kind, dims, WT, E, verts, vstart, adj_start, adj, hint, W
 
 # --------------------------------------------------------------------------- BVH meshes
 
+
+@njit(**_jit)
+def build_sphere_tree(tri, leaf_size):
+    """A binary bounding-sphere tree over triangles ``tri`` (F, 3, 3), top down: each node's
+    triangles split at the median of their centroids along the longest extent. Returns
+    (centre (N, 3), radius (N,), left (N,), right (N,), start (N,), count (N,), order (F,)):
+    node 0 the root; a leaf (count > 0) holds triangles order[start:start + count]."""
+    F = tri.shape[0]
+    cap = 2 * F + 1  # a binary tree with at most F leaves
+    centre = np.empty((cap, 3))
+    radius = np.empty(cap)
+    left = np.full(cap, -1, dtype=np.int64)
+    right = np.full(cap, -1, dtype=np.int64)
+    start = np.zeros(cap, dtype=np.int64)
+    count = np.zeros(cap, dtype=np.int64)
+    cen = np.empty((F, 3))
+    for f in range(F):
+        for c in range(3):
+            cen[f, c] = (tri[f, 0, c] + tri[f, 1, c] + tri[f, 2, c]) / 3.0
+    order = np.arange(F)
+    stack = np.empty((cap, 3), dtype=np.int64)  # node, begin, end
+    n_nodes = 1
+    sp = 1
+    stack[0, 0], stack[0, 1], stack[0, 2] = 0, 0, F
+    while sp > 0:
+        sp -= 1
+        node, b, e = stack[sp, 0], stack[sp, 1], stack[sp, 2]
+        lo = np.full(3, np.inf)
+        hi = np.full(3, -np.inf)
+        for i in range(b, e):
+            f = order[i]
+            for v in range(3):
+                for c in range(3):
+                    lo[c] = min(lo[c], tri[f, v, c])
+                    hi[c] = max(hi[c], tri[f, v, c])
+        mid_pt = (lo + hi) / 2.0
+        r2 = 0.0
+        for i in range(b, e):
+            f = order[i]
+            for v in range(3):
+                d = (tri[f, v, 0] - mid_pt[0]) ** 2 + (tri[f, v, 1] - mid_pt[1]) ** 2 + (tri[f, v, 2] - mid_pt[2]) ** 2
+                r2 = max(r2, d)
+        centre[node] = mid_pt
+        radius[node] = math.sqrt(r2) * (1.0 + 1e-12) + 1e-12
+        if e - b <= leaf_size:
+            start[node] = b
+            count[node] = e - b
+            continue
+        # the longest extent of the centroids
+        clo = np.full(3, np.inf)
+        chi = np.full(3, -np.inf)
+        for i in range(b, e):
+            for c in range(3):
+                clo[c] = min(clo[c], cen[order[i], c])
+                chi[c] = max(chi[c], cen[order[i], c])
+        axis = 0
+        for c in range(1, 3):
+            if chi[c] - clo[c] > chi[axis] - clo[axis]:
+                axis = c
+        keys = np.empty(e - b)
+        for i in range(b, e):
+            keys[i - b] = cen[order[i], axis]
+        srt = np.argsort(keys, kind="mergesort")
+        seg = order[b:e].copy()
+        for i in range(e - b):
+            order[b + i] = seg[srt[i]]
+        m = b + (e - b) // 2
+        ln = n_nodes
+        rn = n_nodes + 1
+        n_nodes += 2
+        left[node] = ln
+        right[node] = rn
+        stack[sp, 0], stack[sp, 1], stack[sp, 2] = ln, b, m
+        stack[sp + 1, 0], stack[sp + 1, 1], stack[sp + 1, 2] = rn, m, e
+        sp += 2
+    return (centre[:n_nodes].copy(), radius[:n_nodes].copy(), left[:n_nodes].copy(), right[:n_nodes].copy(),
+            start[:n_nodes].copy(), count[:n_nodes].copy(), order)
+
+
 _TOUCH = 1e-9  # m: a surface distance below this counts as touching
 
 

@@ -11,7 +11,8 @@ import time
 
 
 def warm() -> float:
-    """One sweep and one state check of a 2-link arm against a sphere; returns the seconds."""
+    """One sweep and one state check of a 2-link arm against a sphere, one sphere tree;
+    returns the seconds."""
     import numpy as np
 
     from ..model.components import DH, EnvironmentObject, Joint, Link, Manipulator, Pose, Scene, Shape
@@ -24,6 +25,10 @@ def warm() -> float:
     world = CollisionWorld(scene)
     world.sweep(np.zeros(2), np.zeros((2, 2)))
     world.check_state(np.zeros(2))
+    from . import kernels
+
+    tri = np.array([[[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]] * 9) + np.arange(9.0)[:, None, None]
+    kernels.build_sphere_tree(tri, 4)  # compiled at the first non-convex mesh otherwise
     return time.perf_counter() - t0
 
 

@@ -164,3 +164,16 @@ def test_inside_a_closed_mesh_is_contact(tmp_path):
     links = [link("crate", kind="prismatic", shapes=[Shape("box", size=(5.0, 5.0, 5.0))])]
     w = CollisionWorld(scene(links, [block], base=BASE_X, source_path=str(tmp_path / "s.json")))
     assert w.sweep([0.0], [[0.0]]).contact[0]
+
+
+@pytest.mark.parametrize("F", [1, 2, 3, 4, 5, 9, 10, 17, 20, 40, 80, 160, 333])
+def test_sphere_tree_sizes(F):
+    """Every triangle in exactly one leaf, for counts that split unevenly."""
+    V = rng.normal(size=(3 * F, 3))
+    c, r, left, right, start, count, tris = sphere_tree(V, np.arange(3 * F).reshape(F, 3))
+    assert count.sum() == F and (count[count > 0] <= 4).all()
+    assert len(c) <= 2 * F
+    leaves = np.flatnonzero(count)
+    covered = np.concatenate([np.arange(start[k], start[k] + count[k]) for k in leaves])
+    np.testing.assert_array_equal(np.sort(covered), np.arange(F))
+    np.testing.assert_allclose(np.sort(tris.reshape(-1, 3), axis=0), np.sort(V, axis=0), rtol=0, atol=0)
