@@ -136,3 +136,13 @@ def test_mesh_cache(tmp_path):
     w1 = _slider_world(tmp_path, env)
     w2 = _slider_world(tmp_path, env)
     assert w1.parts[1].mesh is w2.parts[1].mesh is a
+
+
+def test_mirroring_scale(tmp_path):
+    """scale (-1, 1, 1) mirrors the mesh through its frame's y-z plane."""
+    off = trimesh.creation.box(extents=(0.4, 1.0, 0.4), transform=trimesh.transformations.translation_matrix((0.3, 0.0, 0.0)))
+    off.export(tmp_path / "off.stl")
+    for mode in ("auto", "bvh"):
+        mirrored = _box_curve(tmp_path, Shape("mesh", file="off.stl", scale=(-1.0, 1.0, 1.0)), mode, pose=((1.5013, 0.0, 0.0), (0, 0, 0)))
+        prim = _box_curve(tmp_path, Shape("box", size=(0.4, 1.0, 0.4)), pose=((1.2013, 0.0, 0.0), (0, 0, 0)))
+        _same_outside(mirrored, prim, STL_TOL)
