@@ -6,6 +6,7 @@ anywhere and ignored, so other tools can annotate scenes.
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -342,10 +343,10 @@ def scene_from_dict(doc: Any, file: str | None = None) -> Scene:
         if version not in LOADERS:
             raise SceneError("version", f"version {version} is not supported (this program reads {', '.join(map(str, LOADERS))})")
         scene = LOADERS[version](doc)
+        scene.source_path = file  # mesh files are found next to it
         raise_on_errors(validate_scene(scene))
     except SceneError as e:
         raise e.with_file(file) if file else e
-    scene.source_path = file
     return scene
 
 
@@ -516,6 +517,7 @@ def scene_to_dict(scene: Scene) -> dict:
 def save_scene(scene: Scene, path) -> None:
     """Write ``scene`` to ``path`` atomically (a temporary file in the same folder, then a
     rename): a crash mid-save leaves the old file whole. Invalid scenes are refused."""
-    raise_on_errors(validate_scene(scene), os.fspath(path))
+    # mesh paths are checked as they will be read: next to the file being written
+    raise_on_errors(validate_scene(dataclasses.replace(scene, source_path=os.fspath(path))), os.fspath(path))
     text = json.dumps(scene_to_dict(scene), indent=2, ensure_ascii=False) + "\n"
     atomic_write_text(path, text)

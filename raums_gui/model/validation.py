@@ -6,6 +6,7 @@ checks serve the file loader, the command line and the GUI's property editor.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 from typing import Optional
 
@@ -94,7 +95,7 @@ class _Collector:
         return True
 
 
-def check_shape(c: _Collector, place: str, shape: Shape) -> None:
+def check_shape(c: _Collector, place: str, shape: Shape, base_dir: Optional[str] = None) -> None:
     if not c.choice(f"{place}.type", shape.type, SHAPE_TYPES):
         return
     if shape.type == "box":
@@ -111,6 +112,10 @@ def check_shape(c: _Collector, place: str, shape: Shape) -> None:
     elif shape.type == "mesh":
         if not shape.file:
             c.error(f"{place}.file", "a mesh needs a file")
+        elif base_dir is not None:
+            path = os.path.join(base_dir, shape.file)
+            if not os.path.isfile(path):
+                c.error(f"{place}.file", f"mesh file not found: {os.path.normpath(path)}")
         if c.vector(f"{place}.scale", shape.scale):
             for k, v in enumerate(shape.scale):
                 if v == 0:
@@ -150,7 +155,7 @@ def check_inertia(c: _Collector, place: str, link: Link) -> None:
             break
 
 
-def check_link(c: _Collector, place: str, link: Link) -> None:
+def check_link(c: _Collector, place: str, link: Link, base_dir: Optional[str] = None) -> None:
     if not isinstance(link.name, str) or not link.name:
         c.error(f"{place}.name", "a link needs a non-empty name")
     j = link.joint
@@ -178,9 +183,9 @@ def check_link(c: _Collector, place: str, link: Link) -> None:
     c.vector(f"{place}.com", link.com)
     check_inertia(c, f"{place}.inertia", link)
     for k, s in enumerate(link.shapes):
-        check_shape(c, f"{place}.shapes[{k}]", s)
+        check_shape(c, f"{place}.shapes[{k}]", s, base_dir)
     for k, s in enumerate(link.visual_shapes):
-        check_shape(c, f"{place}.visual_shapes[{k}]", s)
+        check_shape(c, f"{place}.visual_shapes[{k}]", s, base_dir)
     d = link.drive
     c.finite(f"{place}.drive.gear_ratio", d.gear_ratio)
     if _num(d.gear_ratio) and d.gear_ratio == 0:
@@ -274,8 +279,10 @@ def check_simulation(c: _Collector, place: str, sim, n: int) -> None:
 
 
 def validate_scene(scene: Scene) -> list[Finding]:
-    """All findings (errors and warnings) of a scene, in file order."""
+    """All findings (errors and warnings) of a scene, in file order. Mesh files are looked for
+    next to ``scene.source_path`` when the scene has one."""
     c = _Collector()
+    base_dir = os.path.dirname(os.path.abspath(scene.source_path)) if scene.source_path else None
     c.vector("gravity", scene.gravity)
     m = scene.manipulator
     c.choice("manipulator.dh_convention", m.dh_convention, DH_CONVENTIONS)
@@ -286,7 +293,7 @@ def validate_scene(scene: Scene) -> list[Finding]:
     seen = {}
     for i, link in enumerate(m.links):
         place = f"manipulator.links[{i}]"
-        check_link(c, place, link)
+        check_link(c, place, link, base_dir)
         if link.name in seen:
             c.error(f"{place}.name", f"duplicate link name {link.name!r} (also links[{seen[link.name]}])")
         seen.setdefault(link.name, i)
@@ -297,14 +304,19 @@ def validate_scene(scene: Scene) -> list[Finding]:
             c.error(f"{place}.name", "an environment object needs a non-empty name")
         elif obj.name in names:
             c.error(f"{place}.name", f"duplicate object name {obj.name!r} (also environment[{names[obj.name]}])")
+        elif obj.name in seen:
+            c.error(f"{place}.name", f"{obj.name!r} is also the name of manipulator.links[{seen[obj.name]}]: "
+                                     "objects and links need different names")
         names.setdefault(obj.name, k)
-        check_shape(c, f"{place}.shape", obj.shape)
+        check_shape(c, f"{place}.shape", obj.shape, base_dir)
         _check_pose(c, f"{place}.pose", obj.pose)
     known = set(seen) | set(names)
     for k, pair in enumerate(m.allowed_collisions):
         for side, name in enumerate(pair):
             if name not in known:
                 c.error(f"manipulator.allowed_collisions[{k}][{side}]", f"no link or environment object named {name!r}")
+        if all(name in names for name in pair):
+            c.error(f"manipulator.allowed_collisions[{k}]", "a pair needs at least one link (objects never collide with each other here)")
     for k, load in enumerate(scene.loads):
         place = f"loads[{k}]"
         c.choice(f"{place}.type", load.type, LOAD_TYPES)

@@ -22,7 +22,7 @@ from ..model.robot import RobotModel, compile_manipulator
 from .results import BLOCKED, Column, ResultTable
 from .trajectories import Trajectory
 
-CLEARANCE_CAP = 1.0  # m: clearances up to this are exact in result tables and reports
+CLEARANCE_CAP = 0.3  # m: clearances up to this are exact in result tables and reports
 
 
 def collision_world(scene: Scene, model: RobotModel):
@@ -30,6 +30,13 @@ def collision_world(scene: Scene, model: RobotModel):
     from ..collision import CollisionWorld
 
     return CollisionWorld(scene, model, allowed_pairs=scene.manipulator.allowed_collisions)
+
+
+def _contract_entry(contact: dict) -> dict:
+    """A first contact as CONTRACT's ``raums check --json`` entry; ``self`` is true when the
+    ``object`` is another link of the arm (self-collision)."""
+    return {"t": float(contact["t"]), "link": contact["link"], "object": contact["object"],
+            "distance": float(contact["distance"]), "self": bool(contact.get("self", False))}
 
 
 def _notes(world, result) -> list[str]:
@@ -87,7 +94,7 @@ class ContactMonitor:
         for c in res.first_contacts:
             key = (c["link"], c["object"])
             if key not in self.first_contacts:
-                self.first_contacts[key] = {k: c[k] for k in ("t", "link", "object", "distance")}
+                self.first_contacts[key] = _contract_entry(c)
         self._checked = stop
         first = res.first_contact_index
         return None if first is None else start + first
@@ -107,7 +114,7 @@ class CheckReport:
     """What ``raums check`` reports: contacts along the scene's motion (or at its start)."""
 
     checked: str  # what was checked, in words
-    first_contacts: list = field(default_factory=list)  # CONTRACT objects {"t","link","object","distance"}
+    first_contacts: list = field(default_factory=list)  # CONTRACT objects {"t","link","object","distance","self"}
     notes: list = field(default_factory=list)
     least_clearance: Optional[tuple] = None  # (distance m, t s, "link/object")
     pairs_checked: int = 0
@@ -117,7 +124,8 @@ class CheckReport:
         if not self.first_contacts:
             lines.append("  no contacts")
         for c in self.first_contacts:
-            lines.append(f"  CONTACT {c['link']} – {c['object']}: first at t = {c['t']:.6g} s "
+            kind = " (self-collision)" if c["self"] else ""
+            lines.append(f"  CONTACT {c['link']} – {c['object']}{kind}: first at t = {c['t']:.6g} s "
                          f"(distance {c['distance']:.3g} m)")
         if self.least_clearance is not None:
             d, t, pair = self.least_clearance
@@ -145,7 +153,7 @@ def collision_report(scene: Scene) -> CheckReport:
     t, q, what = check_samples(scene)
     res = world.sweep(t, q, distance_cap=CLEARANCE_CAP)
     report = CheckReport(checked=what, pairs_checked=len(res.pairs), notes=_notes(world, res))
-    report.first_contacts = [{k: c[k] for k in ("t", "link", "object", "distance")} for c in res.first_contacts]
+    report.first_contacts = [_contract_entry(c) for c in res.first_contacts]
     finite = np.isfinite(res.distance)
     if res.distance.size and finite.any():
         d = np.where(finite, res.distance, np.inf)

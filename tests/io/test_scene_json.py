@@ -91,6 +91,12 @@ BAD = [
     ("version", 7, "version", "not supported"),
     ("manipulator", ..., "manipulator", "missing"),
     ("extra", 1, "extra", "unknown key"),
+    ("environment.[0].name", "link1", "environment[0].name", "also the name of manipulator.links[0]"),
+    ("manipulator.links.[0].shapes", [{"type": "mesh", "file": "absent.stl"}], "manipulator.links[0].shapes[0].file",
+     "mesh file not found"),
+    ("manipulator.allowed_collisions", [["table", "table"]], "manipulator.allowed_collisions[0]", "at least one link"),
+    ("manipulator.allowed_collisions", [["link1", "nothing"]], "manipulator.allowed_collisions[0][1]", "no link or environment"),
+    ("manipulator.allowed_collisions", [["link1"]], "manipulator.allowed_collisions[0]", "pair of names"),
 ]
 
 

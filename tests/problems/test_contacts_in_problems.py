@@ -39,10 +39,17 @@ def test_stop_on_contact_ends_at_the_first_contact_sample_and_blocks_the_link():
     assert labels[int(table.column("motion1")[-1])] == "blocked"
     pair_labels = table.columns[table.index("contact_pair")].labels
     assert pair_labels[int(table.column("contact_pair")[-1])] == "arm/wall"
-    # clearance before contact: 0.5 - sin(q) - r (the tip sphere is nearest the face)
+    # clearance before contact: 0.5 - sin(q) - r (the tip sphere is nearest the face); exact up to
+    # the cap, a lower bound above it beyond
+    from raums_gui.problems.contacts import CLEARANCE_CAP
+
     q = table.column("q1")
-    early = q < 0.3
-    np.testing.assert_allclose(table.column("min_distance")[early], 0.5 - np.sin(q[early]) - RADIUS, rtol=0, atol=1e-9)
+    expected = 0.5 - np.sin(q) - RADIUS
+    near = expected <= CLEARANCE_CAP
+    assert near.sum() > 100 and (~near).sum() > 10
+    np.testing.assert_allclose(table.column("min_distance")[near], expected[near], rtol=0, atol=1e-9)
+    far = table.column("min_distance")[~near]
+    assert np.all(far >= CLEARANCE_CAP) and np.all(far <= expected[~near] + 1e-9)
 
 
 def test_continue_records_and_goes_on():
