@@ -243,7 +243,8 @@ def ne_tau(jtype, parent_T_joint, mass, com, inertia, q, qd, qdd, g, fext, next_
 
     ``fext``/``next_`` (n,3): external force and moment acting on each body, about the body
     origin, in body coordinates (subtracted from what the joints must supply). Leaves
-    world_T_body in ``wk[0]``."""
+    world_T_body in ``wk[0]`` and the joint reactions — force and moment that link i-1 exerts
+    on link i about joint i's origin, body-i coordinates — in ``wk[5]`` and ``wk[7]`` (n,3)."""
     n = q.shape[0]
     T, X, F, v, N = wk[0], wk[4], wk[5], wk[6], wk[7]
     w, dw, a, t1, t2, t3, wn, dwn, an, f, m, p = v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]
@@ -321,6 +322,9 @@ def ne_tau(jtype, parent_T_joint, mass, com, inertia, q, qd, qdd, g, fext, next_
             for r in range(3):
                 f[r] = F[i, r]
                 m[r] = N[i, r]
+        for r in range(3):  # keep the joint reaction (body i's frame, about its origin)
+            F[i, r] = f[r]
+            N[i, r] = m[r]
         tau[i] = m[2] if jtype[i] == REVOLUTE else f[2]
 
 
