@@ -37,6 +37,8 @@ import math
 import numpy as np
 from numba import njit
 
+from ..dynamics.kernels import _body_transforms
+
 SPHERE = 0
 CAPSULE = 1
 BOX = 2
@@ -55,7 +57,6 @@ EXACT = 0  # value is the distance (signed where cheap)
 BOUND = 1  # value is a lower bound above the cap
 NEED_FCL = 2  # value is a lower bound (<= cap) that FCL must refine
 
-REVOLUTE = 0
 
 _jit = dict(cache=True, nogil=True)
 # Hot helpers that allocate nothing: compiled without numba's reference counting, which would
@@ -287,42 +288,15 @@ def _affine_mul(A, B, C):
 
 @njit(**_jit)
 def link_frames(jtype, parent_T_joint, body_T_link, q, out):
-    """out[s, i] = world_T_link[i] at q[s]: world_T_body[i] = world_T_body[i-1] @ parent_T_joint[i]
-    @ M_z(q[s, i]) (M_z a rotation about or translation along z), then @ body_T_link[i]
-    (the frames of :mod:`raums_gui.model.robot`)."""
+    """out[s, i] = world_T_link[i] at q[s] (the frames of :mod:`raums_gui.model.robot`)."""
     S = q.shape[0]
     n = q.shape[1]
-    T = np.empty((4, 4))
+    T = np.empty((n, 4, 4))
     A = np.empty((4, 4))
-    B = np.empty((4, 4))
     for s in range(S):
-        for r in range(4):
-            for c in range(4):
-                T[r, c] = 1.0 if r == c else 0.0
+        _body_transforms(jtype, parent_T_joint, q[s], T, A)
         for i in range(n):
-            P = parent_T_joint[i]
-            x = q[s, i]
-            if jtype[i] == REVOLUTE:
-                co = math.cos(x)
-                si = math.sin(x)
-                for r in range(3):
-                    A[r, 0] = P[r, 0] * co + P[r, 1] * si
-                    A[r, 1] = -P[r, 0] * si + P[r, 1] * co
-                    A[r, 2] = P[r, 2]
-                    A[r, 3] = P[r, 3]
-            else:
-                for r in range(3):
-                    A[r, 0] = P[r, 0]
-                    A[r, 1] = P[r, 1]
-                    A[r, 2] = P[r, 2]
-                    A[r, 3] = P[r, 3] + P[r, 2] * x
-            A[3, 0] = 0.0
-            A[3, 1] = 0.0
-            A[3, 2] = 0.0
-            A[3, 3] = 1.0
-            _affine_mul(T, A, B)
-            T[:, :] = B
-            _affine_mul(T, body_T_link[i], out[s, i])
+            _affine_mul(T[i], body_T_link[i], out[s, i])
 
 
 # --------------------------------------------------------------------------- GJK
