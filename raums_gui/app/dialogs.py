@@ -44,6 +44,11 @@ class Dialogs:
             path += ext
         return path
 
+    def choose_report_folder(self, parent, suggested: str = "") -> Optional[str]:
+        """A folder for the engineering report (report.html and its CSV tables)."""
+        path = QFileDialog.getExistingDirectory(parent, "Write the report into the folder", suggested)
+        return path or None
+
     def ask_save_changes(self, parent, name: str) -> str:
         """"save", "discard" or "cancel"."""
         box = QMessageBox(parent)

@@ -191,6 +191,7 @@ class DynamicsPanel(QWidget):
         self.setObjectName("dynamicsPanel")
         self.document = document
         self.last_table = None
+        self.last_scene = None  # the snapshot of the scene that last_table was computed on
         self.last_error: Optional[str] = None
         self.last_run_seconds: Optional[float] = None
         self.table_view = None
@@ -764,6 +765,19 @@ class DynamicsPanel(QWidget):
             self.playback.set_rows(rows)
             if rows:
                 self.playback.seek_row(rows - 1)
+            self._fit_viewport(table, rows)
+
+    def _fit_viewport(self, table, rows):
+        """The playback range is known: re-fit the 3D view when the motion leaves the picture."""
+        fit = getattr(self.viewport, "ensure_motion_visible", None)
+        if not callable(fit) or not rows:
+            return
+        try:
+            n = len(self.document.scene.manipulator.links)
+            k = table.index("q1")
+            fit(table.data[:rows, k : k + n])
+        except Exception:
+            pass
 
     def _elapsed(self):
         w = self._worker
@@ -771,8 +785,13 @@ class DynamicsPanel(QWidget):
             return None
         return (w.ended_at or time.perf_counter()) - w.started_at
 
+    def _remember_scene(self):
+        w = self._worker
+        self.last_scene = None if w is None else w.scene
+
     def _on_finished(self, table):
         self.last_table = table
+        self._remember_scene()
         self.last_run_seconds = self._elapsed()
         self._settle_views(table)
         self.progress.setValue(1000)
@@ -786,6 +805,7 @@ class DynamicsPanel(QWidget):
 
     def _on_cancelled(self, table):
         self.last_table = table
+        self._remember_scene()
         self.last_run_seconds = self._elapsed()
         self._settle_views(table)
         rows = 0 if table is None else table.n_rows
@@ -800,6 +820,7 @@ class DynamicsPanel(QWidget):
         self.last_run_seconds = self._elapsed()
         if table is not None:
             self.last_table = table
+            self._remember_scene()
             self._settle_views(table)
         self._end_buttons()
         self._fail(message, table)

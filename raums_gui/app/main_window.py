@@ -20,7 +20,7 @@ from typing import Optional
 from PySide6.QtCore import QByteArray, QEvent, QObject, QSettings, QSize, Qt
 from PySide6.QtGui import QAction, QColor, QGuiApplication, QKeySequence, QPalette
 from PySide6.QtWidgets import (
-    QAbstractButton, QApplication, QDockWidget, QFrame, QLabel, QMainWindow, QTableView, QToolBar,
+    QAbstractButton, QApplication, QDockWidget, QFrame, QLabel, QMainWindow, QTabWidget, QTableView, QToolBar,
     QToolButton, QVBoxLayout, QWidget,
 )
 
@@ -35,7 +35,7 @@ from .dialogs import RESULT_FILTERS, dialogs
 from .document import SceneDocument
 from .property_editor import PropertyEditor
 
-STATE_VERSION = 1
+STATE_VERSION = 2  # 2: the analysis docks
 MAX_RECENT = 10
 DEFAULT_SCENE = SCENES / "puma560.json"
 
@@ -221,6 +221,13 @@ class MainWindow(QMainWindow):
         self.dynamics_panel = panel or _placeholder("dynamicsPanel", "Dynamics panel not available:\n"
                                                     + self.missing.get("dynamicsPanel", "?"))
         self.dynamics_panel.setObjectName("dynamicsPanel")
+        self.analysis = None  # the analysis views (raums_gui.app.analysis_controller)
+        try:
+            from .analysis_controller import AnalysisController
+
+            self.analysis = AnalysisController(self, self.dynamics_panel, doc)
+        except Exception as e:  # the analysis side must not take the window down
+            self.missing["analysis"] = f"{type(e).__name__}: {e}"
         for name, why in self.missing.items():
             print(f"raums gui: {name} not available ({why})", file=sys.stderr)
 
@@ -243,11 +250,14 @@ class MainWindow(QMainWindow):
         self.table_dock = self._dock("resultsTableDock", "Results Table", self.results_table)
         self.plot_dock = self._dock("resultsPlotDock", "Results Plot", self.results_plot)
         self.docks = [self.tree_dock, self.property_dock, self.dynamics_dock, self.table_dock, self.plot_dock]
+        self.analysis_docks = self.analysis.make_docks(self._dock) if self.analysis is not None else []
+        self.docks += self.analysis_docks
+        self.setTabPosition(Qt.DockWidgetArea.BottomDockWidgetArea, QTabWidget.TabPosition.North)
         self.apply_default_layout()
 
     def apply_default_layout(self) -> None:
         """Components over Properties on the left, Dynamics over the Results Table on the right,
-        the Results Plot under the 3D view."""
+        the Results Plot under the 3D view, the analysis views tabbed with it."""
         for d in self.docks:
             d.setFloating(False)
         self.addDockWidget(Qt.DockWidgetArea.LeftDockWidgetArea, self.tree_dock)
@@ -255,12 +265,15 @@ class MainWindow(QMainWindow):
         self.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, self.plot_dock)
         self.splitDockWidget(self.tree_dock, self.property_dock, Qt.Orientation.Vertical)
         self.splitDockWidget(self.dynamics_dock, self.table_dock, Qt.Orientation.Vertical)
+        for d in self.analysis_docks:
+            self.tabifyDockWidget(self.plot_dock, d)
         for d in self.docks:
             d.show()
+        self.plot_dock.raise_()
         self.resizeDocks([self.tree_dock, self.dynamics_dock], [370, 400], Qt.Orientation.Horizontal)
         self.resizeDocks([self.tree_dock, self.property_dock], [380, 520], Qt.Orientation.Vertical)
         self.resizeDocks([self.dynamics_dock, self.table_dock], [540, 360], Qt.Orientation.Vertical)
-        self.resizeDocks([self.plot_dock], [300], Qt.Orientation.Vertical)
+        self.resizeDocks([self.plot_dock], [380], Qt.Orientation.Vertical)
 
     # ------------------------------------------------------------------ actions
     def _action(self, name, text, icon_name=None, shortcut=None, slot=None, tip=None, checkable=False) -> QAction:
@@ -327,6 +340,8 @@ class MainWindow(QMainWindow):
         self.actionShortcuts = self._action("actionShortcuts", "&Keyboard Shortcuts", None, "F1",
                                             self.show_shortcuts, "The keyboard shortcuts")
         self.actionAbout = self._action("actionAbout", "&About RAUMS", "raums", None, self.show_about)
+        if self.analysis is not None:
+            self.analysis.make_actions()
         self.actionAbout.setMenuRole(QAction.MenuRole.AboutRole)
 
     def _make_menus(self) -> None:
@@ -369,6 +384,12 @@ class MainWindow(QMainWindow):
         m.addActions([self.actionRun, self.actionCancel])
         m.addSeparator()
         m.addAction(self.actionCheck)
+
+        if self.analysis is not None:
+            m = mb.addMenu("&Analysis")
+            m.setObjectName("analysisMenu")
+            self.analysis_menu = m
+            self.analysis.fill_menu(m)
 
         m = mb.addMenu("&Help")
         m.addActions([self.actionShortcuts, self.actionAbout])
@@ -809,6 +830,8 @@ class MainWindow(QMainWindow):
             return
         self.save_settings()
         self.autosave.stop()
+        if self.analysis is not None:
+            self.analysis.shutdown()
         for name in ("shutdown", "cancel"):
             f = getattr(self.dynamics_panel, name, None)
             if callable(f):

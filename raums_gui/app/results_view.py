@@ -28,7 +28,6 @@ from PySide6.QtGui import QAction, QGuiApplication, QImage, QKeySequence, QPaint
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QCheckBox,
-    QHBoxLayout,
     QHeaderView,
     QLabel,
     QMenu,
@@ -39,6 +38,8 @@ from PySide6.QtWidgets import (
     QVBoxLayout,
     QWidget,
 )
+
+from .flow_layout import FlowLayout
 
 # --------------------------------------------------------------------------------------------
 # table model
@@ -396,8 +397,8 @@ ENERGY_COLUMNS = ("kinetic_energy", "potential_energy", "total_energy")
 QUANTITY_KEYS = ("q", "qd", "qdd", "tau", "energy", "other")
 QUANTITY_TITLES = {"q": "q", "qd": "qd", "qdd": "qdd", "tau": "τ", "energy": "energies", "other": "other"}
 QUANTITY_TIPS = {
-    "q": "joint positions q (rad or m)", "qd": "joint velocities q̇ (rad/s or m/s)",
-    "qdd": "joint accelerations q̈ (rad/s² or m/s²)", "tau": "drive forces τ (N·m or N)",
+    "q": "joint positions q (rad or m)", "qd": "joint velocities qd (rad/s or m/s)",
+    "qdd": "joint accelerations qdd (rad/s² or m/s²)", "tau": "drive forces τ (N·m or N)",
     "energy": "kinetic, potential and total energy (J)", "other": "further columns (clearance, …)",
 }
 DEFAULT_QUANTITIES = ("q", "tau")
@@ -558,8 +559,9 @@ class ResultsPlot(QWidget):
         # chooser
         chooser = QWidget(self)
         chooser.setObjectName("plotChooser")
-        ch = QHBoxLayout(chooser)
-        ch.setContentsMargins(4, 2, 4, 2)
+        # a flow layout: at narrow widths the row wraps instead of squeezing the boxes together
+        ch = FlowLayout(chooser, spacing=8, margins=(4, 2, 4, 2))
+        ch.addWidget = ch.add_widget
         self.quantity_boxes: dict[str, QCheckBox] = {}
         for key in QUANTITY_KEYS:
             box = QCheckBox(QUANTITY_TITLES[key], chooser)
@@ -584,7 +586,7 @@ class ResultsPlot(QWidget):
         self.readout.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
         self.readout.setMinimumWidth(0)
         self.readout.setStyleSheet("QLabel { color: #445; }")
-        ch.addWidget(self.readout, 1)
+        ch.add_widget(self.readout, fill=True)
         self.export_button = QToolButton(chooser)
         self.export_button.setText("Export…")
         self.export_button.setObjectName("plotExportButton")
@@ -593,6 +595,7 @@ class ResultsPlot(QWidget):
         menu.addAction("PNG image…", lambda: self._export_dialog("png"))
         menu.addAction("SVG drawing…", lambda: self._export_dialog("svg"))
         self.export_button.setMenu(menu)
+        self.export_button.setProperty("flowRight", True)
         ch.addWidget(self.export_button)
         layout.addWidget(chooser)
         # plots, one per quantity, created up front (first: q) so findChild(PlotWidget) finds q

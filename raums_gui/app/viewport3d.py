@@ -837,16 +837,20 @@ class Viewport3D(QWidget):
             self.grid_item.setVisible(self.show_grid)
 
     # ---------------------------------------------------------------- camera
-    def scene_bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        """World bounding box (lo, hi) of the manipulator (as posed) and the environment."""
+    def scene_bounds(self, configurations=None) -> tuple[np.ndarray, np.ndarray]:
+        """World bounding box (lo, hi) of the manipulator (as posed, or in each of
+        ``configurations``, (k, n)) and the environment."""
         pts = []
         scene = self.document.scene
         model = self._model
         path = scene.source_path
-        if model is not None and self._q is not None and len(self._q) == model.n:
+        qs = [self._q] if configurations is None else list(np.asarray(configurations, dtype=float))
+        for q in qs:
+            if model is None or q is None or len(q) != model.n or not np.all(np.isfinite(q)):
+                continue
             from ..kinematics import link_transforms
 
-            W = link_transforms(model, self._q)
+            W = link_transforms(model, q)
             man = scene.manipulator
             pts.append((man.base.matrix()[:3, 3], 2.2 * self._radius))
             for i, link in enumerate(man.links):
@@ -866,9 +870,10 @@ class Viewport3D(QWidget):
         R = np.array([r for _, r in pts])[:, None]
         return (P - R).min(axis=0), (P + R).max(axis=0)
 
-    def fit_to_scene(self) -> None:
-        """Centre the scene and pick a distance at which all of it shows."""
-        lo, hi = self.scene_bounds()
+    def fit_to_scene(self, bounds=None) -> None:
+        """Centre the scene (or the box ``bounds`` = (lo, hi)) and pick a distance at which all of
+        it shows (the viewing direction stays)."""
+        lo, hi = self.scene_bounds() if bounds is None else bounds
         center = 0.5 * (lo + hi)
         radius = max(0.5 * float(np.linalg.norm(hi - lo)), 0.05)
         if self.view is None:
@@ -880,6 +885,41 @@ class Viewport3D(QWidget):
         half_v = math.atan(math.tan(half) * h / w)
         dist = radius / math.sin(min(half, half_v)) * 1.12
         self.view.setCameraPosition(pos=QVector3D(*map(float, center)), distance=dist)
+
+    def in_view(self, lo, hi, margin: float = 0.02) -> bool:
+        """Whether the corners of the box (lo, hi) project inside the picture (and in front)."""
+        if self.view is None:
+            return True
+        from PySide6.QtGui import QVector4D
+
+        w, h = max(self.view.width(), 1), max(self.view.height(), 1)
+        m = self.view.projectionMatrix((0, 0, w, h), (0, 0, w, h)) * self.view.viewMatrix()
+        for x in (lo[0], hi[0]):
+            for y in (lo[1], hi[1]):
+                for z in (lo[2], hi[2]):
+                    p = m.map(QVector4D(float(x), float(y), float(z), 1.0))
+                    if p.w() <= 1e-9:
+                        return False
+                    if abs(p.x() / p.w()) > 1 - margin or abs(p.y() / p.w()) > 1 - margin:
+                        return False
+        return True
+
+    def ensure_motion_visible(self, configurations) -> bool:
+        """After a run: when the arm, moving through ``configurations`` ((k, n) joint values),
+        leaves the picture, fit the camera to the scene and the whole motion (same viewing
+        direction). Returns whether the camera moved."""
+        Q = np.asarray(configurations, dtype=float)
+        if self.view is None or Q.ndim != 2 or not len(Q):
+            return False
+        if len(Q) > 60:
+            Q = Q[np.unique(np.linspace(0, len(Q) - 1, 60).round().astype(int))]
+        lo, hi = self.scene_bounds(Q)
+        lo0, hi0 = self.scene_bounds()
+        lo, hi = np.minimum(lo, lo0), np.maximum(hi, hi0)
+        if self.in_view(lo, hi):
+            return False
+        self.fit_to_scene((lo, hi))
+        return True
 
     def set_view(self, name: str) -> None:
         """"front", "side", "top" or "iso"."""

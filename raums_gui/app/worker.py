@@ -127,6 +127,7 @@ class SolveWorker(QObject):
         self.rows = 0  # rows reported so far
         self.problem = None
         self.method = None
+        self.scene = None  # the snapshot the run works on (the analysis views read it)
         self.error: Optional[str] = None
         self.outcome: Optional[str] = None  # "finished", "failed", "cancelled"
         self.started_at = None
@@ -139,7 +140,7 @@ class SolveWorker(QObject):
         if self.is_running():
             raise RuntimeError("a run is already going")
         scene = document_or_scene.snapshot() if hasattr(document_or_scene, "snapshot") else document_or_scene.copy()
-        self.problem, self.method = problem, method
+        self.problem, self.method, self.scene = problem, method, scene
         self.table, self.rows, self.error, self.outcome = None, 0, None, None
         self.cancel_requested_at = self.ended_at = None
         self._cancel = threading.Event()

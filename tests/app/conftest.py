@@ -42,6 +42,7 @@ class FakeDialogs:
         self.save_scene_path = None
         self.mesh_path = None
         self.export_path = None
+        self.report_folder = None
 
     def open_scene(self, parent, directory=""):
         self.calls.append(("open_scene", directory))
@@ -58,6 +59,10 @@ class FakeDialogs:
     def export_results(self, parent, suggested=""):
         self.calls.append(("export_results", suggested))
         return self.export_path
+
+    def choose_report_folder(self, parent, suggested=""):
+        self.calls.append(("choose_report_folder", suggested))
+        return self.report_folder
 
     def ask_save_changes(self, parent, name):
         self.calls.append(("ask_save_changes", name))
@@ -84,7 +89,7 @@ def fake_dialogs(monkeypatch):
     from raums_gui.app import dialogs as module
 
     fake = FakeDialogs()
-    for name in ("open_scene", "save_scene", "open_mesh", "export_results", "ask_save_changes",
+    for name in ("open_scene", "save_scene", "open_mesh", "export_results", "choose_report_folder", "ask_save_changes",
                  "ask_recover", "error", "info"):
         monkeypatch.setattr(module.dialogs, name, getattr(fake, name))
     return fake

@@ -43,7 +43,7 @@ def test_shortcuts(window, name, keys):
 
 def test_menus_and_toolbar(window):
     titles = [a.text().replace("&", "") for a in window.menuBar().actions()]
-    assert titles == ["File", "Edit", "View", "Run", "Help"]
+    assert titles == ["File", "Edit", "View", "Run", "Analysis", "Help"]
     tb_actions = window.toolbar.actions()
     for a in (window.actionNew, window.actionOpen, window.actionSave, window.actionUndo, window.actionRedo,
               window.actionRun, window.actionCancel):

@@ -355,3 +355,21 @@ def test_mouse_orbits_and_wheel_zooms(make_view, qtbot):
                         Qt.KeyboardModifier.NoModifier, Qt.ScrollPhase.NoScrollPhase, False)
     win.wheelEvent(wheel)
     assert win.opts["distance"] < dist
+
+
+def test_refit_when_the_motion_leaves_the_picture(make_view):
+    doc, view = make_view(standing_arm())
+    lo, hi = view.scene_bounds()
+    assert view.in_view(lo, hi)
+    # a motion that stays in the picture: the camera does not move
+    still = np.zeros((20, 3))
+    distance = view.view.opts["distance"]
+    assert not view.ensure_motion_visible(still)
+    assert view.view.opts["distance"] == distance
+    # zoomed in close, a motion sweeping the arm down to the side leaves the picture: re-fit
+    view.view.setCameraPosition(distance=0.6 * distance)
+    sweep = np.column_stack([np.linspace(0, 1.5, 50), np.linspace(0, 1.4, 50), np.zeros(50)])
+    assert view.ensure_motion_visible(sweep)
+    lo, hi = view.scene_bounds(sweep)
+    assert view.in_view(lo, hi)
+    assert not view.ensure_motion_visible(sweep)  # now it fits
