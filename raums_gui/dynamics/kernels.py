@@ -432,6 +432,15 @@ def load_wrenches(T, load_link, load_kind, load_frame, load_vec, load_point, loa
 
 
 @njit(**_jit)
+def loads_at(jtype, P, q, t, load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, wk, fext, next_):
+    """The loads' body wrenches (``fext``, ``next_``) at configuration q and time t; leaves
+    world_T_body in ``wk[0]`` when there are loads (nothing to do otherwise)."""
+    if load_link.shape[0] > 0:
+        _body_transforms(jtype, P, q, wk[0], wk[3][7])
+        load_wrenches(wk[0], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, t, fext, next_)
+
+
+@njit(**_jit)
 def wrench_generalized_forces(jtype, T, fext, next_, Q):
     """Q = Jᵀ F: generalized forces (n,) of body wrenches (body origin, body coordinates)."""
     n = T.shape[0]
@@ -582,10 +591,8 @@ def batch_tau_full(method, jtype, P, J, mass, com, inertia, t, q, qd, qdd, g,
     next_ = np.zeros((n, 3))
     Q = np.empty(n)
     for k in range(S):
-        if load_link.shape[0] > 0:
-            _body_transforms(jtype, P, q[k], wk[0], wk[3][7])
-            load_wrenches(wk[0], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-                          t[k], fext, next_)
+        loads_at(jtype, P, q[k], t[k], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
+                 wk, fext, next_)
         _rigid_tau(method, jtype, P, J, mass, com, inertia, q[k], qd[k], qdd[k], g, fext, next_, out[k], wk, Q)
         drive_tau(qd[k], qdd[k], reflected, viscous, coulomb, out[k])
 
@@ -634,9 +641,7 @@ def _accel(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau,
            reflected, viscous, coulomb, locked, qdd, wk, M, b, fext, next_, Q, zero):
     """q̈ from (D + G²Jm) q̈ = τ − h − c − friction + Jᵀ F_loads, locked joints held (q̈ = 0)."""
     n = q.shape[0]
-    if load_link.shape[0] > 0:
-        _body_transforms(jtype, P, q, wk[0], wk[3][7])
-        load_wrenches(wk[0], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, t, fext, next_)
+    loads_at(jtype, P, q, t, load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, wk, fext, next_)
     _rigid_tau(method, jtype, P, J, mass, com, inertia, q, qd, zero, g, fext, next_, b, wk, Q)
     drive_tau(qd, zero, reflected, viscous, coulomb, b)
     for i in range(n):

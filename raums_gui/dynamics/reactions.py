@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .kernels import _body_transforms, load_wrenches, make_work, ne_tau, wrench_generalized_forces
+from .kernels import loads_at, make_work, ne_tau, wrench_generalized_forces
 
 _jit = dict(cache=True, nogil=True)
 
@@ -58,9 +58,8 @@ def batch_reactions(jtype, P, mass, com, inertia, t, q, qd, qdd, g,
     next_ = np.zeros((n, 3))
     tau = np.empty(n)
     for k in range(S):
-        if load_link.shape[0] > 0:
-            _body_transforms(jtype, P, q[k], wk[0], wk[3][7])
-            load_wrenches(wk[0], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, t[k], fext, next_)
+        loads_at(jtype, P, q[k], t[k], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
+                 wk, fext, next_)
         ne_reactions(jtype, P, mass, com, inertia, q[k], qd[k], qdd[k], g, fext, next_,
                      f_body[k], n_body[k], f_world[k], n_world[k], wk, tau)
 
@@ -69,16 +68,15 @@ def batch_reactions(jtype, P, mass, com, inertia, t, q, qd, qdd, g,
 def batch_load_forces(jtype, P, t, q, load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, out):
     """Generalized forces Q = Jᵀ F (S, n) of the external loads acting on the arm (N·m or N)."""
     S, n = q.shape
-    T = np.empty((n, 4, 4))
+    wk = make_work(n)
     fext = np.zeros((n, 3))
     next_ = np.zeros((n, 3))
-    tmp = np.empty((4, 4))
     Q = np.empty(n)
     for k in range(S):
         if load_link.shape[0] == 0:
             out[k, :] = 0.0
             continue
-        _body_transforms(jtype, P, q[k], T, tmp)
-        load_wrenches(T, load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, t[k], fext, next_)
-        wrench_generalized_forces(jtype, T, fext, next_, Q)
+        loads_at(jtype, P, q[k], t[k], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
+                 wk, fext, next_)
+        wrench_generalized_forces(jtype, wk[0], fext, next_, Q)
         out[k, :] = Q
