@@ -7,7 +7,8 @@ Per sample and joint (N·m for revolute, N for prismatic joints; joint side)
 - ``inertial`` D(q) q̈ — the rigid links' inertia (the paper's Σₖ Dᵢₖ q̈ₖ);
 - ``coupling`` h(q, q̇) — Coriolis and centrifugal (the paper's Σₖ Σₘ hᵢₖₘ q̇ₖ q̇ₘ);
 - ``gravity`` c(q) — holding the links against gravity (the paper's cᵢ);
-- ``friction`` b q̇ + f_c sign(q̇) — the drive's viscous and Coulomb friction;
+- ``friction`` b q̇ + f_c(q̇) — the drive's viscous and Coulomb friction (f_c = +c_pos while
+  q̇ > 0, −c_neg while q̇ < 0, 0 at rest; c_pos = c_neg = c for a symmetric drive);
 - ``loads`` −Jᵀ F — balancing the external forces and moments that act on the links;
 - ``rotor`` G² J_m q̈ — accelerating the motor rotor, reflected through the gear.
 
@@ -59,7 +60,7 @@ def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagran
     kernels.batch_tau(code, *args, q, zero, zero, src.gravity, grav)
     Q = np.empty_like(q)
     batch_load_forces(model.joint_type, model.parent_T_joint, t, q, *src.loads.args(), Q)
-    friction = model.viscous_friction * qd + model.coulomb_friction * np.sign(qd)
+    friction = model.friction_torque(qd)
     rotor = model.reflected_inertia * qdd
     return {"inertial": inertial, "coupling": coupling, "gravity": grav, "friction": friction,
             "loads": -Q, "rotor": rotor}

@@ -472,15 +472,16 @@ def wrench_generalized_forces(jtype, T, fext, next_, Q):
 
 
 @njit(**_jit)
-def drive_tau(qd, qdd, reflected, viscous, coulomb, out):
-    """out += G²Jm q̈ + b q̇ + fc sign(q̇) (joint side)."""
+def drive_tau(qd, qdd, reflected, viscous, coulomb_pos, coulomb_neg, out):
+    """out += G²Jm q̈ + b q̇ + f_c(q̇) (joint side), the Coulomb friction f_c = +coulomb_pos for
+    q̇ > 0, −coulomb_neg for q̇ < 0 and 0 at q̇ = 0 (both magnitudes >= 0; equal: symmetric)."""
     for i in range(qd.shape[0]):
-        s = 0.0
+        fc = 0.0
         if qd[i] > 0.0:
-            s = 1.0
+            fc = coulomb_pos[i]
         elif qd[i] < 0.0:
-            s = -1.0
-        out[i] += reflected[i] * qdd[i] + viscous[i] * qd[i] + coulomb[i] * s
+            fc = -coulomb_neg[i]
+        out[i] += reflected[i] * qdd[i] + viscous[i] * qd[i] + fc
 
 
 # --------------------------------------------------------------------------- batched entry points
@@ -581,10 +582,12 @@ def batch_forward(method, jtype, P, J, mass, com, inertia, q, qd, tau, g, out):
 
 
 @njit(**_jit)
-def batch_tau_full(method, jtype, P, J, mass, com, inertia, t, q, qd, qdd, g,
-                   load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-                   reflected, viscous, coulomb, out):
-    """Drive torques along a motion: rigid body + rotor inertia + friction − external loads."""
+def batch_drive_torque(method, jtype, P, J, mass, com, inertia, t, q, qd, qdd, g,
+                       load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
+                       reflected, viscous, coulomb_pos, coulomb_neg, out):
+    """Drive torques along a motion: rigid body + rotor inertia + friction − external loads
+    (the drive arrays as :func:`drive_tau` takes them; ``RobotModel`` gives them by
+    ``rigid.drive_args``)."""
     S, n = q.shape
     wk = make_work(n)
     fext = np.zeros((n, 3))
@@ -594,7 +597,17 @@ def batch_tau_full(method, jtype, P, J, mass, com, inertia, t, q, qd, qdd, g,
         loads_at(jtype, P, q[k], t[k], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
                  wk, fext, next_)
         _rigid_tau(method, jtype, P, J, mass, com, inertia, q[k], qd[k], qdd[k], g, fext, next_, out[k], wk, Q)
-        drive_tau(qd[k], qdd[k], reflected, viscous, coulomb, out[k])
+        drive_tau(qd[k], qdd[k], reflected, viscous, coulomb_pos, coulomb_neg, out[k])
+
+
+@njit(**_jit)
+def batch_tau_full(method, jtype, P, J, mass, com, inertia, t, q, qd, qdd, g,
+                   load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
+                   reflected, viscous, coulomb, out):
+    """:func:`batch_drive_torque` with symmetric Coulomb friction ``coulomb`` (n,)."""
+    batch_drive_torque(method, jtype, P, J, mass, com, inertia, t, q, qd, qdd, g,
+                       load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
+                       reflected, viscous, coulomb, coulomb, out)
 
 
 # --------------------------------------------------------------------------- forward simulation
@@ -638,12 +651,12 @@ def _source_tau(src_kind, src_t, src_tau, kp, kd, target, gravcomp, tau_limit,
 @njit(**_jit)
 def _accel(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau,
            load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-           reflected, viscous, coulomb, locked, qdd, wk, M, b, fext, next_, Q, zero):
+           reflected, viscous, coulomb_pos, coulomb_neg, locked, qdd, wk, M, b, fext, next_, Q, zero):
     """q̈ from (D + G²Jm) q̈ = τ − h − c − friction + Jᵀ F_loads, locked joints held (q̈ = 0)."""
     n = q.shape[0]
     loads_at(jtype, P, q, t, load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, wk, fext, next_)
     _rigid_tau(method, jtype, P, J, mass, com, inertia, q, qd, zero, g, fext, next_, b, wk, Q)
-    drive_tau(qd, zero, reflected, viscous, coulomb, b)
+    drive_tau(qd, zero, reflected, viscous, coulomb_pos, coulomb_neg, b)
     for i in range(n):
         b[i] = tau[i] - b[i]
     _mass(method, jtype, P, J, mass, com, inertia, q, M, wk)
@@ -681,7 +694,7 @@ def _energy(method, jtype, P, J, mass, com, inertia, reflected, g, q, qd, M, wk)
 @njit(**_jit)
 def _lock_mask(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, lower, upper,
                load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-               reflected, viscous, coulomb, locked, qdd, wk, M, b, fext, next_, Q, zero):
+               reflected, viscous, coulomb_pos, coulomb_neg, locked, qdd, wk, M, b, fext, next_, Q, zero):
     """Which joints rest against a limit and are pushed into it (so are held there)."""
     n = q.shape[0]
     for i in range(n):
@@ -689,7 +702,7 @@ def _lock_mask(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, lower,
     for _ in range(n + 1):
         ok = _accel(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau,
                     load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-                    reflected, viscous, coulomb, locked, qdd, wk, M, b, fext, next_, Q, zero)
+                    reflected, viscous, coulomb_pos, coulomb_neg, locked, qdd, wk, M, b, fext, next_, Q, zero)
         if not ok:
             return False
         changed = False
@@ -707,7 +720,7 @@ def _lock_mask(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, lower,
 @njit(**_jit)
 def simulate(method, integrator, jtype, P, J, mass, com, inertia, g,
              load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-             reflected, viscous, coulomb, lower, upper,
+             reflected, viscous, coulomb_pos, coulomb_neg, lower, upper,
              src_kind, src_t, src_tau, kp, kd, target, gravcomp, tau_limit,
              k0, dt, q0, qd0,
              out_t, out_q, out_qd, out_qdd, out_tau, out_ke, out_pe, out_limit):
@@ -746,7 +759,7 @@ def simulate(method, integrator, jtype, P, J, mass, com, inertia, g,
                     method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, wk, Q, fz, zero)
         ok = _lock_mask(method, jtype, P, J, mass, com, inertia, g, t, q, qd, tau, lower, upper,
                         load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-                        reflected, viscous, coulomb, locked, qdd, wk, M, b, fext, next_, Q, zero)
+                        reflected, viscous, coulomb_pos, coulomb_neg, locked, qdd, wk, M, b, fext, next_, Q, zero)
         if not ok:
             return SIM_SINGULAR, k
         ke, pe = _energy(method, jtype, P, J, mass, com, inertia, reflected, g, q, qd, M, wk)
@@ -781,7 +794,7 @@ def simulate(method, integrator, jtype, P, J, mass, com, inertia, g,
                             method, jtype, P, J, mass, com, inertia, g, ts, qs, qds, taus, wk, Q, fz, zero)
                 ok = _accel(method, jtype, P, J, mass, com, inertia, g, ts, qs, qds, taus,
                             load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-                            reflected, viscous, coulomb, locked, acc, wk, M, b, fext, next_, Q, zero)
+                            reflected, viscous, coulomb_pos, coulomb_neg, locked, acc, wk, M, b, fext, next_, Q, zero)
                 if not ok:
                     return SIM_SINGULAR, k + 1
                 for i in range(n):

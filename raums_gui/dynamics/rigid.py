@@ -29,6 +29,12 @@ def model_args(model: RobotModel):
     return (model.joint_type, model.parent_T_joint, model.pseudo_inertia, model.mass, model.com, model.inertia)
 
 
+def drive_args(model: RobotModel):
+    """Drive arrays in the order the kernels take them (``kernels.drive_tau``): reflected rotor
+    inertia G²·Jm, viscous friction, Coulomb friction while q̇ > 0 and while q̇ < 0 (magnitudes)."""
+    return (model.reflected_inertia, model.viscous_friction, model.coulomb_pos, model.coulomb_neg)
+
+
 def _batch(model: RobotModel, name: str, x) -> tuple[np.ndarray, bool]:
     a = np.asarray(x, dtype=float)
     single = a.ndim == 1

@@ -19,7 +19,8 @@ def warm() -> float:
     links = [
         Link(name="a", joint=Joint(type="revolute", dh=DH(a=0.3)), mass=1.0, com=(-0.1, 0, 0),
              inertia=Inertia(0.01, 0.01, 0.01), drive=Drive(gear_ratio=10, rotor_inertia=1e-4, viscous_friction=0.1)),
-        Link(name="b", joint=Joint(type="prismatic", dh=DH(alpha=1.0)), mass=1.0, inertia=Inertia(0.01, 0.01, 0.01)),
+        Link(name="b", joint=Joint(type="prismatic", dh=DH(alpha=1.0)), mass=1.0, inertia=Inertia(0.01, 0.01, 0.01),
+             drive=Drive(coulomb_friction=(0.2, 0.1))),
     ]
     for torques in (TorqueInput(type="pd", kp=[1, 1], kd=[1, 1], target=[0, 0]), TorqueInput(type="from-motion")):
         scene = Scene(manipulator=Manipulator(links=links), loads=[Load(name="f", link="b", vector=(0, 0, 1))],
@@ -28,12 +29,22 @@ def warm() -> float:
         for method in ("lagrange-euler", "newton-euler"):
             for problem in ("inverse-dynamics", "forward-dynamics"):
                 solve(scene, problem, method=method, check_contacts=False)
-    from . import forward_dynamics, inverse_dynamics, mass_matrix
+    import numpy as np
 
+    from ..model.robot import compile_manipulator
+    from ..problems.loads import compile_loads
+    from . import forward_dynamics, inverse_dynamics, kernels, mass_matrix
+    from .rigid import method_code, model_args
+
+    model = compile_manipulator(Manipulator(links=links))
+    z, zn = np.zeros((1, 2)), np.zeros(2)
     for method in ("lagrange-euler", "newton-euler"):
-        tau = inverse_dynamics(Manipulator(links=links), [0, 0], [0, 0], [0, 0], method=method)
-        forward_dynamics(Manipulator(links=links), [0, 0], [0, 0], tau, method=method)
-        mass_matrix(Manipulator(links=links), [0, 0], method=method)
+        tau = inverse_dynamics(model, [0, 0], [0, 0], [0, 0], method=method)
+        forward_dynamics(model, [0, 0], [0, 0], tau, method=method)
+        mass_matrix(model, [0, 0], method=method)
+        # the symmetric-friction entry point (the analysis' method cross-check calls it)
+        kernels.batch_tau_full(method_code(method), *model_args(model), np.zeros(1), z, z, z, np.zeros(3),
+                               *compile_loads([], model).args(), zn, zn, zn, np.empty((1, 2)))
     return time.perf_counter() - t0
 
 

@@ -201,7 +201,7 @@ def _link(obj, place) -> Link:
             gear_ratio=dr.number("gear_ratio", 1.0),
             rotor_inertia=dr.number("rotor_inertia", 0.0),
             viscous_friction=dr.number("viscous_friction", 0.0),
-            coulomb_friction=dr.number("coulomb_friction", 0.0),
+            coulomb_friction=_coulomb(dr),
             torque_limit=dr.optional_number("torque_limit"),
             velocity_limit=dr.optional_number("velocity_limit"),
         )
@@ -215,6 +215,19 @@ def _link(obj, place) -> Link:
         drive=drive,
         visual_shapes=[_shape(s, f"{place}.visual_shapes[{k}]") for k, s in enumerate(r.list("visual_shapes"))],
     )
+
+
+def _coulomb(dr: _Reader):
+    """``drive.coulomb_friction``: a number c (symmetric) or a pair [c_pos, c_neg] (the
+    magnitudes while q̇ > 0 and while q̇ < 0), kept as the file gives it (a tuple for a pair);
+    the signs are checked by the validation."""
+    v = dr.raw("coulomb_friction", 0.0)
+    if not isinstance(v, list):
+        return dr.number("coulomb_friction", 0.0)
+    if len(v) != 2:
+        raise SceneError(dr._at("coulomb_friction"), "expected a number c or a pair [c_pos, c_neg] (the magnitudes "
+                                                    f"while q̇ > 0 and while q̇ < 0), got a list of {len(v)}")
+    return tuple(dr.vector("coulomb_friction", 2))
 
 
 def _motion(r: _Reader) -> Motion:
@@ -425,11 +438,23 @@ def _link_dict(l: Link) -> dict:
         d["shapes"] = [_shape_dict(s) for s in l.shapes]
     if l.visual_shapes:
         d["visual_shapes"] = [_shape_dict(s) for s in l.visual_shapes]
-    default = Drive()
-    drive = {k: (_num(getattr(l.drive, k)) if getattr(l.drive, k) is not None else None)
-             for k in DRIVE_KEYS if getattr(l.drive, k) != getattr(default, k)}
+    drive = _drive_dict(l.drive)
     if drive:
         d["drive"] = drive
+    return d
+
+
+def _drive_dict(dr: Drive) -> dict:
+    """The drive's values that differ from the defaults; a Coulomb friction pair stays a pair
+    (even of equal values), a number a number."""
+    default = Drive()
+    d = {}
+    for k in DRIVE_KEYS:
+        v = getattr(dr, k)
+        if k == "coulomb_friction" and dr.coulomb_asymmetric:
+            d[k] = [_num(x) for x in v]
+        elif v != getattr(default, k):
+            d[k] = None if v is None else _num(v)
     return d
 
 

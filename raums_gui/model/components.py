@@ -123,14 +123,40 @@ class Drive:
     reflected to the joint as G²·Jm); ``viscous_friction`` (N·m·s/rad, joint side);
     ``coulomb_friction`` (N·m, joint side); ``torque_limit`` (N·m, joint side) and
     ``velocity_limit`` (rad/s, joint side), ``None`` when unlimited.
+
+    ``coulomb_friction`` is a number c ≥ 0 (symmetric: +c while q̇ > 0, −c while q̇ < 0) or a pair
+    ``(c_pos, c_neg)`` of magnitudes, both ≥ 0 (asymmetric: +c_pos while q̇ > 0, −c_neg while
+    q̇ < 0). Either way the friction torque is 0 at q̇ = 0 (no stiction) and acts against the
+    motion: it is added to the torque the drive must deliver. Corke's ``Tc = [Tc⁺, Tc⁻]``
+    (motor side, Tc⁻ < 0) is ``(|G|·Tc⁺, |G|·|Tc⁻|)`` here.
     """
 
     gear_ratio: float = 1.0
     rotor_inertia: float = 0.0
     viscous_friction: float = 0.0
-    coulomb_friction: float = 0.0
+    coulomb_friction: float | tuple = 0.0  # c, or (c_pos, c_neg)
     torque_limit: Optional[float] = None
     velocity_limit: Optional[float] = None
+
+    @property
+    def coulomb_asymmetric(self) -> bool:
+        """Whether ``coulomb_friction`` is given as a pair (even a pair of equal values)."""
+        return isinstance(self.coulomb_friction, (tuple, list))
+
+    @property
+    def coulomb_pair(self) -> tuple:
+        """``(c_pos, c_neg)`` as floats: the friction magnitudes while q̇ > 0 and while q̇ < 0
+        (``(c, c)`` for a number c)."""
+        return coulomb_pair(self.coulomb_friction)
+
+
+def coulomb_pair(value) -> tuple:
+    """``(c_pos, c_neg)`` of a ``Drive.coulomb_friction`` value: a number c gives ``(c, c)``, a
+    pair ``(c_pos, c_neg)`` itself (as floats). Validation checks the shape and signs first."""
+    if isinstance(value, (tuple, list)):
+        c_pos, c_neg = value
+        return float(c_pos), float(c_neg)
+    return float(value), float(value)
 
 
 @dataclass

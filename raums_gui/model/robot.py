@@ -14,6 +14,10 @@ DH joints) is ``world_T_link[i] = world_T_body[i] @ body_T_link[i]``.
 Inertial data are stored in body frames: ``mass[i]``, ``com[i]`` (m), ``inertia[i]`` (3x3 about
 the centre of mass, kg·m²) and ``pseudo_inertia[i]`` (4x4 ``J = ∫ r r^T dm`` about the body origin,
 the ``J_j`` of the Lagrange–Euler equations).
+
+Drive data are joint side except the rotor inertia (motor side, reflected as G²·Jm). Coulomb
+friction is kept as two magnitudes per joint, ``coulomb_pos`` (while q̇ > 0) and ``coulomb_neg``
+(while q̇ < 0), equal for a symmetric drive.
 """
 from __future__ import annotations
 
@@ -68,7 +72,8 @@ class RobotModel:
     gear_ratio: np.ndarray  # (n,)
     rotor_inertia: np.ndarray  # (n,), motor side
     viscous_friction: np.ndarray  # (n,), joint side
-    coulomb_friction: np.ndarray  # (n,), joint side
+    coulomb_pos: np.ndarray  # (n,) >= 0, joint side: the Coulomb friction torque while q̇ > 0 is +coulomb_pos
+    coulomb_neg: np.ndarray  # (n,) >= 0, joint side: ... and while q̇ < 0 it is −coulomb_neg (0 at q̇ = 0)
     torque_limit: np.ndarray  # (n,), nan when none
     velocity_limit: np.ndarray  # (n,), nan when none
 
@@ -82,9 +87,30 @@ class RobotModel:
         return self.gear_ratio**2 * self.rotor_inertia
 
     @property
+    def coulomb_friction(self) -> np.ndarray:
+        """The mean Coulomb friction magnitude (c_pos + c_neg)/2 per joint (n,): exactly c for a
+        symmetric drive. Where the two directions differ use :meth:`coulomb_torque`."""
+        return 0.5 * (self.coulomb_pos + self.coulomb_neg)
+
+    @property
+    def coulomb_asymmetric(self) -> bool:
+        return bool(np.any(self.coulomb_pos != self.coulomb_neg))
+
+    def coulomb_torque(self, qd) -> np.ndarray:
+        """The Coulomb friction torque at joint velocities ``qd`` ((n,) or (S, n)): +c_pos where
+        q̇ > 0, −c_neg where q̇ < 0, 0 at q̇ = 0 — what the kernels add (``kernels.drive_tau``)."""
+        qd = np.asarray(qd, dtype=float)
+        return np.where(qd > 0.0, self.coulomb_pos, np.where(qd < 0.0, -self.coulomb_neg, 0.0))
+
+    def friction_torque(self, qd) -> np.ndarray:
+        """Viscous and Coulomb friction torque at ``qd``: b q̇ + :meth:`coulomb_torque` (joint side)."""
+        return self.viscous_friction * np.asarray(qd, dtype=float) + self.coulomb_torque(qd)
+
+    @property
     def has_drive_terms(self) -> bool:
         return bool(
-            np.any(self.reflected_inertia) or np.any(self.viscous_friction) or np.any(self.coulomb_friction)
+            np.any(self.reflected_inertia) or np.any(self.viscous_friction)
+            or np.any(self.coulomb_pos) or np.any(self.coulomb_neg)
         )
 
 
@@ -144,7 +170,8 @@ def compile_manipulator(manipulator: Manipulator) -> RobotModel:
         gear_ratio=np.array([float(l.drive.gear_ratio) for l in links]),
         rotor_inertia=np.array([float(l.drive.rotor_inertia) for l in links]),
         viscous_friction=np.array([float(l.drive.viscous_friction) for l in links]),
-        coulomb_friction=np.array([float(l.drive.coulomb_friction) for l in links]),
+        coulomb_pos=np.array([l.drive.coulomb_pair[0] for l in links], dtype=float),
+        coulomb_neg=np.array([l.drive.coulomb_pair[1] for l in links], dtype=float),
         torque_limit=np.array([_nan_if_none(l.drive.torque_limit) for l in links]),
         velocity_limit=np.array([_nan_if_none(l.drive.velocity_limit) for l in links]),
     )

@@ -190,11 +190,25 @@ def check_link(c: _Collector, place: str, link: Link, base_dir: Optional[str] = 
     c.finite(f"{place}.drive.gear_ratio", d.gear_ratio)
     if _num(d.gear_ratio) and d.gear_ratio == 0:
         c.error(f"{place}.drive.gear_ratio", "must not be zero")
-    for k in ("rotor_inertia", "viscous_friction", "coulomb_friction"):
+    for k in ("rotor_inertia", "viscous_friction"):
         c.finite(f"{place}.drive.{k}", getattr(d, k), nonnegative=True)
+    check_coulomb(c, f"{place}.drive.coulomb_friction", d.coulomb_friction)
     for k in ("torque_limit", "velocity_limit"):
         if getattr(d, k) is not None:
             c.finite(f"{place}.drive.{k}", getattr(d, k), positive=True)
+
+
+def check_coulomb(c: _Collector, place: str, value) -> None:
+    """``Drive.coulomb_friction``: a number c >= 0 or a pair [c_pos, c_neg] of magnitudes >= 0."""
+    if isinstance(value, (tuple, list)):
+        if len(value) != 2:
+            c.error(place, f"expected a number c or a pair [c_pos, c_neg] (the magnitudes while q̇ > 0 and "
+                           f"while q̇ < 0), got {len(value)} numbers")
+            return
+        for k, v in enumerate(value):
+            c.finite(f"{place}[{k}]", v, nonnegative=True)
+    else:
+        c.finite(place, value, nonnegative=True)
 
 
 def _num(v) -> bool:

@@ -18,7 +18,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..dynamics import kernels
-from ..dynamics.rigid import DynamicsError, method_code, model_args, singular_message
+from ..dynamics.rigid import DynamicsError, drive_args, method_code, model_args, singular_message
 from ..model.components import Scene
 from ..model.robot import RobotModel, compile_manipulator
 from ..model.validation import SceneError, raise_on_errors, validate_scene
@@ -147,8 +147,7 @@ def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
         stop = start + stream.next_size(len(t) - start)
         sl = slice(start, stop)
         tau = np.empty((stop - start, model.n))
-        kernels.batch_tau_full(code, *args, t[sl], q[sl], qd[sl], qdd[sl], g, *loads.args(),
-                               model.reflected_inertia, model.viscous_friction, model.coulomb_friction, tau)
+        kernels.batch_drive_torque(code, *args, t[sl], q[sl], qd[sl], qdd[sl], g, *loads.args(), *drive_args(model), tau)
         ke = np.empty(stop - start)
         pe = np.empty(stop - start)
         kernels.batch_energy(code, *args, model.reflected_inertia, g, q[sl], qd[sl], ke, pe)
@@ -188,9 +187,8 @@ def _torque_source(scene: Scene, model: RobotModel, method: str):
         q, qd, qdd = traj.evaluate(ts)
         tau = np.empty_like(q)
         loads = compile_loads(scene.loads, model)
-        kernels.batch_tau_full(method_code(method), *model_args(model), ts, q, qd, qdd,
-                               np.asarray(scene.gravity, dtype=float), *loads.args(),
-                               model.reflected_inertia, model.viscous_friction, model.coulomb_friction, tau)
+        kernels.batch_drive_torque(method_code(method), *model_args(model), ts, q, qd, qdd,
+                                   np.asarray(scene.gravity, dtype=float), *loads.args(), *drive_args(model), tau)
         table = (ts, tau)
     elif tq.type == "pd":
         kind = kernels.SRC_PD
@@ -241,7 +239,7 @@ def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
                    tau=np.empty((m, n)), ke=np.empty(m), pe=np.empty(m), lim=np.empty((m, n), dtype=np.bool_))
         status, rows = kernels.simulate(
             code, integrator, *args, g, *loads.args(),
-            model.reflected_inertia, model.viscous_friction, model.coulomb_friction, model.q_lower, model.q_upper,
+            *drive_args(model), model.q_lower, model.q_upper,
             *source, model.torque_limit, done, dt, q, qd,
             out["t"], out["q"], out["qd"], out["qdd"], out["tau"], out["ke"], out["pe"], out["lim"])
         if rows:

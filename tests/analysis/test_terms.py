@@ -102,3 +102,23 @@ def test_columns_added_to_the_table():
     assert len(table.column_names) == width
     np.testing.assert_allclose(sum(table.block(f"tau_{k}", 3) for k in TERM_NAMES), table.block("tau", 3),
                                rtol=RTOL, atol=ATOL)
+
+
+@pytest.mark.parametrize("method", ["lagrange-euler", "newton-euler"])
+def test_asymmetric_coulomb_friction_term(method):
+    """Drives with a Coulomb pair [c_pos, c_neg]: the friction term is b q̇ + c_pos where q̇ > 0,
+    b q̇ − c_neg where q̇ < 0, b q̇ at rest — and the terms still sum to the run's τ."""
+    scene = drive_scene(6, n=4)
+    pairs = [(0.5, 2.0), (1.5, 0.25), (0.0, 1.0), (3.0, 3.0)]
+    for link, pair in zip(scene.manipulator.links, pairs):
+        link.drive.coulomb_friction = pair
+    scene.motion.goal = [-g if k % 2 else g for k, g in enumerate(scene.motion.goal)]  # both directions
+    table = solve(scene, "inverse-dynamics", method=method)
+    terms = torque_terms_of(table, scene)
+    qd = table.block("qd", 4)
+    b = np.array([l.drive.viscous_friction for l in scene.manipulator.links])
+    c_pos, c_neg = np.array(pairs).T
+    np.testing.assert_allclose(terms["friction"], b * qd + np.where(qd > 0, c_pos, np.where(qd < 0, -c_neg, 0.0)),
+                               rtol=RTOL, atol=ATOL)
+    assert (qd[1:-1] > 0).any() and (qd[1:-1] < 0).any()
+    np.testing.assert_allclose(sum(terms.values()), table.block("tau", 4), rtol=RTOL, atol=ATOL)

@@ -73,6 +73,19 @@ BAD = [
     ("manipulator.links.[0].joint.limits", {"lower": 1, "upper": -1}, "manipulator.links[0].joint.limits", "above upper"),
     ("manipulator.links.[0].drive", {"gear_ratio": 0}, "manipulator.links[0].drive.gear_ratio", "zero"),
     ("manipulator.links.[0].drive", {"viscous_friction": -0.1}, "manipulator.links[0].drive.viscous_friction", "negative"),
+    ("manipulator.links.[2].drive", {"coulomb_friction": -0.5}, "manipulator.links[2].drive.coulomb_friction", "negative"),
+    ("manipulator.links.[2].drive", {"coulomb_friction": [0.1, 0.2, 0.3]}, "manipulator.links[2].drive.coulomb_friction",
+     "a pair [c_pos, c_neg]"),
+    ("manipulator.links.[2].drive", {"coulomb_friction": [0.4]}, "manipulator.links[2].drive.coulomb_friction",
+     "got a list of 1"),
+    ("manipulator.links.[2].drive", {"coulomb_friction": [0.1, -0.2]}, "manipulator.links[2].drive.coulomb_friction[1]",
+     "must not be negative"),
+    ("manipulator.links.[1].drive", {"coulomb_friction": [-0.1, 0.2]}, "manipulator.links[1].drive.coulomb_friction[0]",
+     "must not be negative"),
+    ("manipulator.links.[1].drive", {"coulomb_friction": [0.1, "high"]}, "manipulator.links[1].drive.coulomb_friction[1]",
+     "expected a number"),
+    ("manipulator.links.[1].drive", {"coulomb_friction": {"pos": 1}}, "manipulator.links[1].drive.coulomb_friction",
+     "expected a number"),
     ("manipulator.links.[1].name", "link1", "manipulator.links[1].name", "duplicate"),
     ("manipulator.dh_convention", "craig", "manipulator.dh_convention", "must be one of"),
     ("manipulator.links", [], "manipulator.links", "no links"),
@@ -118,6 +131,62 @@ def test_nan_and_infinity_are_refused(tmp_path):
     path = _write(tmp_path, text)
     with pytest.raises(SceneError, match=r"links\[0\].mass: must be finite"):
         load_scene(path)
+
+
+@pytest.mark.parametrize("value, where", [("NaN", "coulomb_friction"), ("[0.2, NaN]", "coulomb_friction[1]"),
+                                          ("[Infinity, 0.2]", "coulomb_friction[0]")])
+def test_nan_coulomb_friction_is_refused_where_it_stands(tmp_path, value, where):
+    doc = _good_doc()
+    doc["manipulator"]["links"][1]["drive"] = {"coulomb_friction": "here"}
+    path = _write(tmp_path, json.dumps(doc).replace('"here"', value))
+    with pytest.raises(SceneError) as info:
+        load_scene(path)
+    assert str(info.value).startswith(f"{path}: manipulator.links[1].drive.{where}: must be finite"), str(info.value)
+
+
+@pytest.mark.parametrize("value, where, problem", [
+    ((0.1, float("nan")), "coulomb_friction[1]", "must be finite"),
+    (float("nan"), "coulomb_friction", "must be finite"),
+    ((0.1, 0.2, 0.3), "coulomb_friction", "got 3 numbers"),
+    ((), "coulomb_friction", "got 0 numbers"),
+    ((-1.0, 0.0), "coulomb_friction[0]", "must not be negative"),
+    (-2.0, "coulomb_friction", "must not be negative"),
+    ("0.3", "coulomb_friction", "expected a number"),
+])
+def test_coulomb_friction_edited_in_memory_is_validated_where_it_stands(value, where, problem):
+    """The GUI edits components, not files: the same located findings."""
+    arm = planar_2r()
+    arm.links[1].drive.coulomb_friction = value
+    errors = [f for f in validate_scene(scene_of(arm)) if f.severity == "error"]
+    assert [f.place for f in errors] == [f"manipulator.links[1].drive.{where}"], errors
+    assert problem in errors[0].problem
+
+
+def test_coulomb_friction_number_and_pair_round_trip(tmp_path):
+    """A number stays a number and a pair a pair (even of equal values), through save and load."""
+    doc = _good_doc()
+    links = doc["manipulator"]["links"]
+    links[0]["drive"] = {"coulomb_friction": 0.5}
+    links[1]["drive"] = {"gear_ratio": 20, "coulomb_friction": [0.3, 0.75]}
+    links[2]["drive"] = {"coulomb_friction": [0.4, 0.4]}
+    scene = load_scene(_write(tmp_path, doc))
+    drives = [l.drive for l in scene.manipulator.links]
+    assert [d.coulomb_friction for d in drives] == [0.5, (0.3, 0.75), (0.4, 0.4)]
+    assert [d.coulomb_asymmetric for d in drives] == [False, True, True]
+    assert [d.coulomb_pair for d in drives] == [(0.5, 0.5), (0.3, 0.75), (0.4, 0.4)]
+    out = tmp_path / "again.json"
+    save_scene(scene, out)
+    saved = json.loads(out.read_text())
+    assert saved == doc
+    assert [l["drive"]["coulomb_friction"] for l in saved["manipulator"]["links"]] == [0.5, [0.3, 0.75], [0.4, 0.4]]
+    again = load_scene(out)
+    assert again.manipulator == scene.manipulator
+    # a scene of old files (numbers only, or no friction at all) saves as it was
+    scene.manipulator.links[1].drive.coulomb_friction = 0.0
+    scene.manipulator.links[2].drive.coulomb_friction = 2
+    save_scene(scene, out)
+    saved = json.loads(out.read_text())["manipulator"]["links"]
+    assert saved[1]["drive"] == {"gear_ratio": 20} and saved[2]["drive"] == {"coulomb_friction": 2}
 
 
 def test_broken_json_and_missing_file(tmp_path):
