@@ -5,7 +5,7 @@
   ``mass_matrix`` (both methods) must agree with the toolbox's ``rne`` / ``inertia``. The toolbox
   adds motor inertia and friction to those, so the rigid-body comparison uses a copy of its model
   with Jm = B = Tc = 0; a second comparison checks our drive fields (G²·Jm, joint-side viscous
-  friction) against the toolbox's full model.
+  and asymmetric Coulomb friction) against the toolbox's full model.
 - Every bundled scene against Pinocchio (``rnea``, ``crba``, ``aba``), both through our own
   bridge (the compiled model) and through a Pinocchio model built straight from the scene file's
   JSON (so that the compilation of DH and origin/axis joints is checked too).
@@ -22,10 +22,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from raums_gui.dynamics import forward_dynamics, inverse_dynamics, mass_matrix
+from raums_gui.dynamics import forward_dynamics, inverse_dynamics, kernels, mass_matrix
+from raums_gui.dynamics.rigid import drive_args, method_code, model_args
 from raums_gui.io import load_scene
 from raums_gui.model.robot import REVOLUTE, compile_manipulator
 from raums_gui.model.validation import validate_scene
+from raums_gui.problems.loads import compile_loads
 
 SCENES_DIR = Path(__file__).resolve().parents[2] / "scenes"
 ALL_SCENES = sorted(SCENES_DIR.glob("*.json"))
@@ -128,8 +130,8 @@ def test_scene_reproduces_toolbox_parameters(rtb, scene_file):
 def test_drive_data_converted_from_toolbox(rtb, scene_file):
     """Corke's Jm, B and Tc are motor side; our rotor_inertia is motor side (reflected G²·Jm),
     our viscous and Coulomb friction joint side. The toolbox's Link.friction(q̇) is the joint-side
-    friction torque, −(G²·B·q̇ + |G|·Tc±): its odd part at q̇ = ±1 rad/s is G²·B + |G|·(Tc⁺ − Tc⁻)/2,
-    the sum of our two coefficients (our Coulomb friction is symmetric: the mean of |Tc⁺|, |Tc⁻|)."""
+    friction torque, −(G²·B·q̇ + |G|·Tc⁺ for q̇ > 0, |G|·Tc⁻ for q̇ < 0) with Tc⁻ < 0; ours is
+    b·q̇ + (c_pos for q̇ > 0, −c_neg for q̇ < 0), so b = G²·B, c_pos = |G|·Tc⁺, c_neg = |G|·|Tc⁻|."""
     scene = load_scene(SCENES_DIR / scene_file)
     robot = toolbox_model(rtb, scene_file)
     model = compile_manipulator(scene.manipulator)
@@ -141,10 +143,15 @@ def test_drive_data_converted_from_toolbox(rtb, scene_file):
     np.testing.assert_allclose(model.rotor_inertia, Jm, rtol=RTOL_PARAM, atol=0)
     np.testing.assert_allclose(model.reflected_inertia, G**2 * Jm, rtol=RTOL_PARAM, atol=0)
     np.testing.assert_allclose(model.viscous_friction, G**2 * B, rtol=RTOL_PARAM, atol=0)
-    np.testing.assert_allclose(model.coulomb_friction, np.abs(G) * 0.5 * (np.abs(Tc[:, 0]) + np.abs(Tc[:, 1])),
-                               rtol=RTOL_PARAM, atol=0)
-    odd = np.array([-(L.friction(1.0) - L.friction(-1.0)) / 2 for L in robot.links])
-    np.testing.assert_allclose(model.viscous_friction + model.coulomb_friction, odd, rtol=RTOL_PARAM, atol=1e-15)
+    np.testing.assert_allclose(model.coulomb_pos, np.abs(G) * Tc[:, 0], rtol=RTOL_PARAM, atol=0)
+    np.testing.assert_allclose(model.coulomb_neg, np.abs(G) * np.abs(Tc[:, 1]), rtol=RTOL_PARAM, atol=0)
+    for qd in (1.0, -1.0, 0.0, 2.5, -0.3):
+        theirs = np.array([-L.friction(qd) for L in robot.links])
+        np.testing.assert_allclose(model.friction_torque(np.full(model.n, qd)), theirs, rtol=RTOL_PARAM, atol=1e-15,
+                                   err_msg=f"qd = {qd}")
+    if scene_file == "puma560.json":  # Corke's friction is asymmetric: kept as pairs in the file
+        assert all(link.drive.coulomb_asymmetric for link in scene.manipulator.links)
+        assert np.all(model.coulomb_pos != model.coulomb_neg)
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -169,17 +176,25 @@ def test_mass_matrix_matches_toolbox_inertia(rtb, scene_file, method):
     np.testing.assert_allclose(M, reference, rtol=RTOL, atol=ATOL_MASS)
 
 
+@pytest.mark.parametrize("method", METHODS)
 @pytest.mark.parametrize("scene_file", sorted(TOOLBOX_MODELS))
-def test_drive_terms_match_toolbox(rtb, scene_file):
-    """The toolbox's own model, motor inertia and viscous friction included (Coulomb friction
-    removed: the toolbox's is asymmetric), equals our rigid body + G²·Jm·q̈ + viscous·q̇."""
+def test_drive_terms_match_toolbox(rtb, scene_file, method):
+    """The toolbox's own model, motor inertia and its asymmetric Coulomb and viscous friction
+    included, equals our drive torques (rigid body + G²·Jm·q̈ + b·q̇ + c_pos or −c_neg), with q̇ of
+    both signs and zero on some joints; its inertia equals our D + G²·Jm."""
     scene, robot, model, q, qd, qdd = toolbox_case(rtb, scene_file, seed=1994)
-    reference_robot = robot.nofriction(coulomb=True, viscous=False)
-    tau = inverse_dynamics(model, q, qd, qdd, gravity=scene.gravity)
-    tau = tau + model.reflected_inertia * qdd + model.viscous_friction * qd
-    np.testing.assert_allclose(tau, reference_robot.rne(q, qd, qdd, gravity=scene.gravity), rtol=RTOL, atol=ATOL_TAU)
-    M = mass_matrix(model, q) + np.diag(model.reflected_inertia)
-    np.testing.assert_allclose(M, reference_robot.inertia(q), rtol=RTOL, atol=ATOL_MASS)
+    qd[::4, ::2] = 0.0  # at rest: no Coulomb friction
+    reference = robot.rne(q, qd, qdd, gravity=scene.gravity)
+    out = np.empty_like(q)
+    kernels.batch_drive_torque(method_code(method), *model_args(model), np.zeros(len(q)), q, qd, qdd,
+                               np.asarray(scene.gravity, dtype=float), *compile_loads([], model).args(),
+                               *drive_args(model), out)
+    np.testing.assert_allclose(out, reference, rtol=RTOL, atol=ATOL_TAU)
+    if np.any(model.coulomb_pos):  # the PUMA: its Coulomb friction really is in the comparison
+        no_coulomb = robot.nofriction(coulomb=True, viscous=False).rne(q, qd, qdd, gravity=scene.gravity)
+        assert np.max(np.abs(no_coulomb - reference)) > 0.1
+    M = mass_matrix(model, q, method=method) + np.diag(model.reflected_inertia)
+    np.testing.assert_allclose(M, robot.inertia(q), rtol=RTOL, atol=ATOL_MASS)
 
 
 # --------------------------------------------------------------------------- Pinocchio
