@@ -95,12 +95,14 @@ def format_number(v) -> str:
 
 
 class Binding:
-    """One value of the scene: ``owner.attr`` or ``owner.attr[index]``."""
+    """One value of the scene: ``owner.attr`` or ``owner.attr[index]``. ``tag`` tells apart the
+    edits of two fields on the same value (they must not merge into one undo step)."""
 
-    def __init__(self, owner, attr: str, index: Optional[int] = None):
+    def __init__(self, owner, attr: str, index: Optional[int] = None, tag: Optional[str] = None):
         self.owner = owner
         self.attr = attr
         self.index = index
+        self.tag = tag
 
     def get(self):
         v = getattr(self.owner, self.attr)
@@ -117,7 +119,7 @@ class Binding:
         return [AttrChange(self.owner, self.attr, tuple(seq) if isinstance(old, tuple) or old is None else seq)]
 
     def key(self):
-        return (id(self.owner), self.attr, self.index)
+        return (id(self.owner), self.attr, self.index, self.tag)
 
 
 # --------------------------------------------------------------------------- fields
@@ -529,6 +531,8 @@ class PropertyEditor(QWidget):
         if isinstance(c, Drive):
             link = self._link_of(c)
             sig.append(link.joint.type if link else None)
+        if isinstance(c, (Link, Drive)):
+            sig.append((c.drive if isinstance(c, Link) else c).coulomb_asymmetric)
         if isinstance(c, list):
             sig.append(len(c))
         return tuple(sig)
@@ -715,8 +719,8 @@ class PropertyEditor(QWidget):
         e = TextEdit(self, b, changes_fn=changes_fn, name=self._name(b))
         return self._register(form, label, FieldRow([e]), tip)
 
-    def choice(self, form, label, owner, attr, choices, *, changes_fn=None, getter=None, name=None, tip=""):
-        b = Binding(owner, attr)
+    def choice(self, form, label, owner, attr, choices, *, changes_fn=None, getter=None, name=None, tip="", tag=None):
+        b = Binding(owner, attr, tag=tag)
         e = ChoiceEdit(self, b, choices, changes_fn=changes_fn, name=name or self._name(b), getter=getter)
         return self._register(form, label, FieldRow([e]), tip)
 
@@ -857,11 +861,38 @@ class PropertyEditor(QWidget):
         self.number(form, "Gear ratio", d, "gear_ratio", "", tip="Motor turns per joint turn")
         self.number(form, "Rotor inertia", d, "rotor_inertia", "kg·m²", tip="Motor side; reflected as G²·Jm")
         self.number(form, "Viscous friction", d, "viscous_friction", "N·m·s/rad" if rev else "N·s/m", tip="Joint side")
-        self.number(form, "Coulomb friction", d, "coulomb_friction", "N·m" if rev else "N", tip="Joint side")
+        self._coulomb(form, d, "N·m" if rev else "N")
         self.number(form, "Torque limit", d, "torque_limit", "N·m" if rev else "N", optional=True,
                     placeholder="unlimited", tip="Joint side")
         self.number(form, "Velocity limit", d, "velocity_limit", "/s" if rev else "m/s", angle=rev, optional=True,
                     placeholder="unlimited", tip="Joint side")
+
+    def _coulomb(self, form, d: Drive, unit: str) -> None:
+        """Coulomb friction: one magnitude for both directions, or one per direction of the
+        joint velocity (the scene's number or pair [c_pos, c_neg]); the choice converts."""
+        self.choice(form, "Coulomb friction", d, "coulomb_friction",
+                    [("symmetric", "The same both ways"), ("asymmetric", "Per direction of motion")],
+                    getter=lambda: "asymmetric" if d.coulomb_asymmetric else "symmetric",
+                    changes_fn=lambda kind: self._coulomb_kind_changes(d, kind),
+                    name=self._name(Binding(d, "coulomb_kind")), tag="kind",
+                    tip="Asymmetric friction (as in Corke's PUMA 560 data) has one magnitude for each direction")
+        if d.coulomb_asymmetric:
+            row = self.numbers(form, "", [(d, "coulomb_friction", 0), (d, "coulomb_friction", 1)], unit,
+                               labels=("+q̇", "−q̇"), tip="Joint side, magnitudes ≥ 0: the drive adds +c while the "
+                                                           "joint moves forwards, −c while it moves backwards")
+            for f, side in zip(row.fields, ("q̇ > 0", "q̇ < 0")):
+                f.label_text = f"coulomb friction ({side})"
+        else:
+            row = self.number(form, "", d, "coulomb_friction", unit, tip="Joint side: +c while q̇ > 0, −c while q̇ < 0")
+            row.fields[0].label_text = "coulomb friction"
+
+    def _coulomb_kind_changes(self, d: Drive, kind: str):
+        c_pos, c_neg = d.coulomb_pair
+        if kind == "asymmetric":
+            return [AttrChange(d, "coulomb_friction", (c_pos, c_neg))]
+        if c_pos != c_neg:
+            self.statusMessage.emit("Coulomb friction: the mean of the two directions")
+        return [AttrChange(d, "coulomb_friction", 0.5 * (c_pos + c_neg))]
 
     def _build_shape(self, s: Shape, title: str) -> None:
         form = self._section(title)

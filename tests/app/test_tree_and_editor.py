@@ -197,6 +197,38 @@ def test_consecutive_edits_of_one_field_merge_into_one_undo_step(window, qtbot):
     assert link.mass == 4.0 and link.com[2] == 0.0
 
 
+def test_coulomb_friction_number_or_pair_with_undo(window, qtbot):
+    """One magnitude, or one per direction of motion: the choice converts (c -> (c, c), a pair ->
+    its mean), each side is edited and validated on its own, and every step undoes."""
+    doc = window.document
+    drive = doc.scene.manipulator.links[0].drive
+    doc.select(drive)
+    type_into(qtbot, editor_field(window, "coulomb_friction"), "1.5")
+    assert drive.coulomb_friction == 1.5
+    assert editor_field(window, "coulomb_kind").choose("asymmetric")
+    assert drive.coulomb_friction == (1.5, 1.5)
+    assert window.property_editor.field("coulomb_friction") is None
+    type_into(qtbot, editor_field(window, "coulomb_friction_1"), "0.4")
+    assert drive.coulomb_friction == (1.5, 0.4)
+    negative = editor_field(window, "coulomb_friction_0")
+    type_into(qtbot, negative, "-1")
+    assert "must not be negative" in negative.error_text and drive.coulomb_friction == (1.5, 0.4)
+    assert scene_to_dict(doc.scene)["manipulator"]["links"][0]["drive"]["coulomb_friction"] == [1.5, 0.4]
+    doc.undo_stack.undo()
+    assert drive.coulomb_friction == (1.5, 1.5)
+    doc.undo_stack.undo()
+    assert drive.coulomb_friction == 1.5 and editor_field(window, "coulomb_friction").text() == "1.5"
+    assert editor_field(window, "coulomb_kind").currentData() == "symmetric"
+    doc.undo_stack.redo()
+    doc.undo_stack.redo()
+    assert drive.coulomb_friction == (1.5, 0.4) and editor_field(window, "coulomb_friction_1").text() == "0.4"
+    assert editor_field(window, "coulomb_kind").choose("symmetric")
+    assert drive.coulomb_friction == pytest.approx(0.95) and not drive.coulomb_asymmetric
+    # the link's page shows the drive's fields too
+    doc.select(doc.scene.manipulator.links[0])
+    assert editor_field(window, "drive_coulomb_friction").text() == "0.95"
+
+
 def test_rename_link_renames_its_loads_and_undo(window, qtbot):
     doc = window.document
     hand = doc.scene.manipulator.links[2]
