@@ -22,7 +22,7 @@ def _parser() -> argparse.ArgumentParser:
     p = _Parser(prog="raums", description="RAUMS: dynamics of robot manipulators and their working environment")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
     g = sub.add_parser("gui", help="the desktop application")
-    g.add_argument("scene", nargs="?")
+    g.add_argument("scene", nargs="?", help="a scene (.json) to open, or a URDF (.urdf) to import")
     s = sub.add_parser("solve", help="solve a problem on a scene and write the result table")
     s.add_argument("scene")
     s.add_argument("--problem", required=True, choices=["inverse-dynamics", "forward-dynamics"],

@@ -5,11 +5,13 @@ replace them: ``monkeypatch.setattr(dialogs, "ask_save_changes", lambda *a: "dis
 """
 from __future__ import annotations
 
+import os
 from typing import Optional
 
 from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 SCENE_FILTER = "RAUMS scenes (*.json);;All files (*)"
+URDF_SAVE_FILTER = "URDF robot descriptions (*.urdf);;All files (*)"
 MESH_FILTER = "Meshes (*.stl *.obj *.ply *.dae *.glb *.gltf *.off);;All files (*)"
 RESULT_FILTERS = {
     "CSV table (*.csv)": ".csv",
@@ -43,6 +45,16 @@ class Dialogs:
         if ext and not path.lower().endswith(tuple(RESULT_FILTERS.values())):
             path += ext
         return path
+
+    def export_plot(self, parent, suggested: str = "") -> Optional[str]:
+        """A .png or .svg file for a plot of an analysis view (the chosen filter's ending is added
+        to a name without either)."""
+        png, svg = "PNG image (*.png)", "SVG drawing (*.svg)"
+        start = svg if suggested.lower().endswith(".svg") else png
+        path, chosen = QFileDialog.getSaveFileName(parent, "Export plot", suggested, f"{png};;{svg}", start)
+        if path and not path.lower().endswith((".png", ".svg")):
+            path += ".svg" if chosen == svg else ".png"
+        return path or None
 
     def choose_report_folder(self, parent, suggested: str = "") -> Optional[str]:
         """A folder for the engineering report (report.html and its CSV tables)."""
@@ -80,6 +92,19 @@ class Dialogs:
 
     def info(self, parent, title: str, text: str) -> None:
         QMessageBox.information(parent, title, text)
+
+    def import_urdf(self, parent, path: str = ""):
+        """File → Import URDF: the URDF import dialog (file, package folders, chain end); an
+        :class:`~raums_gui.app.urdf_dialog.UrdfImport` with the imported scene, or None."""
+        from .urdf_dialog import ask_urdf_import
+
+        return ask_urdf_import(parent, path)
+
+    def save_urdf(self, parent, suggested: str = "") -> Optional[str]:
+        path, _ = QFileDialog.getSaveFileName(parent, "Export the manipulator as URDF", suggested, URDF_SAVE_FILTER)
+        if path and not os.path.splitext(path)[1]:
+            path += ".urdf"
+        return path or None
 
 
 dialogs = Dialogs()

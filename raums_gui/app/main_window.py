@@ -17,15 +17,15 @@ import sys
 import traceback
 from typing import Optional
 
-from PySide6.QtCore import QByteArray, QEvent, QObject, QSettings, QSize, Qt
+from PySide6.QtCore import QByteArray, QEvent, QObject, QSize, Qt
 from PySide6.QtGui import QAction, QColor, QGuiApplication, QKeySequence, QPalette
 from PySide6.QtWidgets import (
     QAbstractButton, QApplication, QDockWidget, QFrame, QLabel, QMainWindow, QTabWidget, QTableView, QToolBar,
     QToolButton, QVBoxLayout, QWidget,
 )
 
+from ..io.meshes import rebased_mesh_files
 from ..io.scene_json import load_scene, save_scene
-from ..model.components import Scene
 from ..model.validation import SceneError
 from . import APPLICATION, ORGANIZATION, RESOURCES, SCENES, icon
 from .autosave import Autosave
@@ -34,34 +34,11 @@ from .component_tree import ComponentTreePanel
 from .dialogs import RESULT_FILTERS, dialogs
 from .document import SceneDocument
 from .property_editor import PropertyEditor
+from .settings import as_bool, as_list, settings
 
 STATE_VERSION = 2  # 2: the analysis docks
 MAX_RECENT = 10
 DEFAULT_SCENE = SCENES / "puma560.json"
-
-
-def settings() -> QSettings:
-    """The application's settings (INI); ``$RAUMS_GUI_CONFIG_DIR`` redirects them (tests)."""
-    folder = os.environ.get("RAUMS_GUI_CONFIG_DIR")
-    if folder:
-        return QSettings(os.path.join(folder, "raums-gui.ini"), QSettings.Format.IniFormat)
-    return QSettings(QSettings.Format.IniFormat, QSettings.Scope.UserScope, ORGANIZATION, APPLICATION)
-
-
-def _as_list(value) -> list:
-    if value is None:
-        return []
-    if isinstance(value, str):
-        return [value] if value else []
-    return [str(v) for v in value]
-
-
-def _as_bool(value, default: bool) -> bool:
-    if value is None:
-        return default
-    if isinstance(value, str):
-        return value.lower() in ("1", "true", "yes")
-    return bool(value)
 
 
 class _EnabledMirror(QObject):
@@ -309,6 +286,10 @@ class MainWindow(QMainWindow):
                                                 self.export_results,
                                                 "Export the results: table (CSV, XLSX) or plot (PNG, SVG)")
         self.actionExportResults.setEnabled(False)
+        self.actionImportUrdf = self._action("actionImportUrdf", "&Import URDF…", "open", "Ctrl+I", self.import_urdf,
+                                             "Import a robot description (URDF): its chain becomes the manipulator")
+        self.actionExportUrdf = self._action("actionExportUrdf", "Export &URDF…", "export", None, self.export_urdf,
+                                             "Write the manipulator as URDF (for ROS, MuJoCo, Pinocchio)")
         self.actionQuit = self._action("actionQuit", "&Quit", None, "Ctrl+Q", self.close, "Quit RAUMS")
         self.actionQuit.setMenuRole(QAction.MenuRole.QuitRole)
 
@@ -353,6 +334,8 @@ class MainWindow(QMainWindow):
         self.recent_menu.aboutToShow.connect(self._fill_recent_menu)
         m.addSeparator()
         m.addActions([self.actionSave, self.actionSaveAs])
+        m.addSeparator()
+        m.addActions([self.actionImportUrdf, self.actionExportUrdf])
         m.addSeparator()
         m.addAction(self.actionExportResults)
         m.addSeparator()
@@ -624,12 +607,12 @@ class MainWindow(QMainWindow):
         return str(d) if d else os.path.expanduser("~")
 
     def recent_files(self) -> list:
-        return _as_list(settings().value("files/recent"))
+        return as_list(settings().value("files/recent"))
 
     def _add_recent(self, path: str) -> None:
         path = os.path.abspath(path)
         s = settings()
-        files = [p for p in _as_list(s.value("files/recent")) if os.path.abspath(p) != path]
+        files = [p for p in as_list(s.value("files/recent")) if os.path.abspath(p) != path]
         s.setValue("files/recent", ([path] + files)[:MAX_RECENT])
         s.setValue("files/lastDir", os.path.dirname(path))
 
@@ -712,20 +695,17 @@ class MainWindow(QMainWindow):
                 return self.save_file_as()
             path = doc.path
         path = os.path.abspath(os.fspath(path))
-        rebase = _mesh_rebase(doc.scene, doc.path or doc.scene.source_path, path)
+        # meshes referenced relative to the old file (or, for an imported URDF not saved yet, by
+        # absolute paths) are written relative to the new one: they keep naming the same files
+        imported = doc.path is None and getattr(doc.scene, "urdf_path", None) is not None
+        rebase = rebased_mesh_files(doc.scene, doc.path or doc.scene.source_path, path, absolute_too=imported)
         scene = doc.scene
         if rebase:
             memo: dict = {}
             scene = copy.deepcopy(doc.scene, memo)
             for shape, file in rebase:
                 memo[id(shape)].file = file
-        try:
-            save_scene(scene, path)
-        except SceneError as e:
-            dialogs.error(self, "Cannot save the scene", str(e))
-            return False
-        except OSError as e:
-            dialogs.error(self, "Cannot save the scene", f"{path}: {e.strerror or e}")
+        if not self._written("Cannot save the scene", path, lambda: save_scene(scene, path)):
             return False
         for shape, file in rebase:
             shape.file = file
@@ -734,6 +714,19 @@ class MainWindow(QMainWindow):
         self._add_recent(path)
         self.statusBar().showMessage(f"Saved {path}", 6000)
         return True
+
+    def _written(self, title: str, path: str, write):
+        """``write()``'s result (True for None), or None after its error was shown in a dialog
+        titled ``title`` (a scene it cannot write, or the file system's refusal at ``path``)."""
+        try:
+            result = write()
+        except SceneError as e:
+            dialogs.error(self, title, str(e))
+            return None
+        except OSError as e:
+            dialogs.error(self, title, f"{path}: {e.strerror or e}")
+            return None
+        return True if result is None else result
 
     def save_file_as(self, path: Optional[str] = None) -> bool:
         if path is None:
@@ -750,27 +743,76 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ drag and drop
     @staticmethod
-    def _dropped_scene(mime) -> Optional[str]:
+    def _dropped_file(mime) -> Optional[str]:
+        """The first local scene (.json) or URDF (.urdf) file of a drop."""
         if mime is None or not mime.hasUrls():
             return None
         for url in mime.urls():
-            if url.isLocalFile() and url.toLocalFile().lower().endswith(".json"):
+            if url.isLocalFile() and url.toLocalFile().lower().endswith((".json", ".urdf")):
                 return url.toLocalFile()
         return None
 
     def dragEnterEvent(self, event) -> None:
-        if self._dropped_scene(event.mimeData()):
+        if self._dropped_file(event.mimeData()):
             event.acceptProposedAction()
         else:
             super().dragEnterEvent(event)
 
     def dropEvent(self, event) -> None:
-        path = self._dropped_scene(event.mimeData())
+        path = self._dropped_file(event.mimeData())
         if path:
             event.acceptProposedAction()
-            self.open_file(path)
+            self.open_any(path)
         else:
             super().dropEvent(event)
+
+    def open_any(self, path, *, ask: bool = True) -> bool:
+        """A scene file, or a URDF (through the import dialog, the file filled in)."""
+        if os.fspath(path).lower().endswith(".urdf"):
+            return self.import_urdf(path)
+        return self.open_file(path, ask=ask)
+
+    # ------------------------------------------------------------------ URDF
+    def import_urdf(self, path: Optional[str] = None) -> bool:
+        """File → Import URDF: the import dialog (``path`` filled in, if given); the chain it
+        imports replaces the scene (after Save / Discard / Cancel for unsaved changes) as a new,
+        unsaved scene whose meshes are drawn as they are read. False when nothing was imported."""
+        request = dialogs.import_urdf(self, os.fspath(path) if path else "")
+        if request is None or request.scene is None:
+            return False
+        if not self.maybe_save():
+            return False
+        scene = request.scene
+        self.autosave.discard()
+        self.document.reset(scene, None)
+        self.document.select(scene.manipulator)
+        n = len(scene.manipulator.links)
+        warned = f", {len(request.warnings)} warning{'s' if len(request.warnings) != 1 else ''} (File → Import URDF lists them)" \
+            if request.warnings else ""
+        self.statusBar().showMessage(f"Imported {os.path.basename(request.path)}: {n} joints up to "
+                                     f"{request.tip or scene.manipulator.links[-1].name}{warned}", 12000)
+        return True
+
+    def export_urdf(self, path: Optional[str] = None) -> bool:
+        """Write the manipulator as URDF (meshes referenced relative to it); the export's
+        warnings (what URDF cannot hold) are shown. False when nothing was written."""
+        from ..io.urdf import export_urdf
+
+        doc = self.document
+        if path is None:
+            stem = os.path.splitext(os.path.basename(doc.path))[0] if doc.path else (doc.scene.name or "robot")
+            path = dialogs.save_urdf(self, os.path.join(self._last_dir(), stem + ".urdf"))
+            if not path:
+                return False
+        path = os.path.abspath(os.fspath(path))
+        warnings = self._written("Cannot export URDF", path, lambda: export_urdf(doc.scene, path) or [])
+        if warnings is None:
+            return False
+        if warnings:
+            dialogs.info(self, "URDF written, with warnings",
+                         f"Wrote {path}.\n\n" + "\n".join(f"• {w}" for w in warnings))
+        self.statusBar().showMessage(f"Exported the manipulator to {path}", 8000)
+        return True
 
     # ------------------------------------------------------------------ recovery
     def check_recovery(self) -> bool:
@@ -815,7 +857,7 @@ class MainWindow(QMainWindow):
         state = s.value("window/state")
         if isinstance(state, (QByteArray, bytes)) and state:
             self.restoreState(QByteArray(state), STATE_VERSION)
-        self.actionDegrees.setChecked(_as_bool(s.value("view/degrees"), True))
+        self.actionDegrees.setChecked(as_bool(s.value("view/degrees"), True))
 
     def save_settings(self) -> None:
         s = settings()
@@ -858,27 +900,6 @@ class MainWindow(QMainWindow):
                      "RAUMS — modelling of robot manipulators and their working environment.\n\n"
                      "Build a manipulator from links (DH or URDF-style joints), place it among "
                      "obstacles, apply loads, and solve its inverse and forward dynamics.")
-
-
-def _mesh_rebase(scene: Scene, old_base: Optional[str], new_path: str) -> list:
-    """[(shape, new file)] for mesh files relative to ``old_base``'s folder, rewritten relative
-    to ``new_path``'s folder (so that Save As elsewhere keeps pointing at the same meshes)."""
-    if not old_base:
-        return []
-    old_dir = os.path.dirname(os.path.abspath(old_base))
-    new_dir = os.path.dirname(os.path.abspath(new_path))
-    if old_dir == new_dir:
-        return []
-    shapes = [s for l in scene.manipulator.links for s in l.shapes] + [o.shape for o in scene.environment]
-    out = []
-    for s in shapes:
-        if s.type == "mesh" and s.file and not os.path.isabs(s.file) and "://" not in s.file:
-            target = os.path.normpath(os.path.join(old_dir, s.file))
-            try:
-                out.append((s, os.path.relpath(target, new_dir).replace(os.sep, "/")))
-            except ValueError:
-                out.append((s, target))
-    return out
 
 
 # --------------------------------------------------------------------------- application
@@ -927,7 +948,7 @@ def create_main_window(scene_path=None) -> MainWindow:
     application()
     w = MainWindow()
     if scene_path:
-        if not w.open_file(os.fspath(scene_path), ask=False):
+        if not w.open_any(os.fspath(scene_path), ask=False):
             w.document.select(w.document.scene.manipulator)
     else:
         if not (DEFAULT_SCENE.exists() and w.open_template(DEFAULT_SCENE)):

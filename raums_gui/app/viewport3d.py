@@ -15,9 +15,10 @@ Without OpenGL (``QT_QPA_PLATFORM=offscreen``) the widget shows an explanatory l
 """
 from __future__ import annotations
 
+import atexit
 import math
 import os
-from functools import lru_cache
+import weakref
 from typing import Optional
 
 import numpy as np
@@ -25,8 +26,11 @@ from PySide6.QtCore import QEvent, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QGuiApplication, QVector3D
 from PySide6.QtWidgets import QLabel, QSizePolicy, QToolBar, QVBoxLayout, QWidget
 
-from ..model.components import EnvironmentObject, Joint, Link, Load, Manipulator, Motion, Shape, Simulation
+from ..io.meshes import cached_display_mesh, display_mesh, resolve_shape_file
+from ..model.components import Link, Manipulator, Motion, Shape, Simulation
 from ..spatial import inverse, rotation_z_to, transform
+from .mesh_loader import MeshLoader
+from .primitives import primitive
 
 NO_GL_PLATFORMS = ("offscreen", "minimal", "minimalegl")
 # "window": a QOpenGLWindow in a window container (default); "widget": pyqtgraph's GLViewWidget
@@ -123,6 +127,24 @@ def _per_context_programs() -> None:
     _PATCHED = True
 
 
+_GL_CONTAINERS: "weakref.WeakSet" = weakref.WeakSet()  # the window containers of the live 3D views
+
+
+@atexit.register
+def _delete_gl_windows() -> None:
+    """Delete the 3D views' window containers (and with them their OpenGL windows) before the
+    interpreter shuts down. Left to Qt, a container still alive at QApplication's exit would
+    reach for its QOpenGLWindow after Python has freed the window's wrapper (a crash on exit)."""
+    import shiboken6
+
+    for container in list(_GL_CONTAINERS):
+        try:
+            if shiboken6.isValid(container):
+                shiboken6.delete(container)
+        except RuntimeError:
+            pass
+
+
 def gl_available() -> bool:
     """False on platforms without OpenGL widgets (offscreen, minimal)."""
     return QGuiApplication.platformName().lower() not in NO_GL_PLATFORMS
@@ -132,86 +154,39 @@ def gl_available() -> bool:
 # geometry (Qt-free, cached)
 
 
-@lru_cache(maxsize=256)
-def _primitive(kind: str, a: float = 0.0, b: float = 0.0, c: float = 0.0):
-    """(vertices (V,3) float32, faces (F,3) int32) of a primitive centred at the origin
-    (cylinder, capsule, cone along z)."""
-    import trimesh
-
-    if kind == "box":
-        m = trimesh.creation.box(extents=(a, b, c))
-    elif kind == "sphere":
-        m = trimesh.creation.uv_sphere(radius=a, count=[20, 28])
-    elif kind == "cylinder":
-        m = trimesh.creation.cylinder(radius=a, height=b, sections=32)
-    elif kind == "capsule":
-        m = trimesh.creation.capsule(height=b, radius=a, count=[24, 24])
-    elif kind == "cone":  # base at z=0, tip at z=b
-        m = trimesh.creation.cone(radius=a, height=b, sections=24)
-    else:
-        raise ValueError(kind)
-    v = np.asarray(m.vertices, dtype=np.float32)
-    f = np.asarray(m.faces, dtype=np.int32)
-    v.setflags(write=False)
-    f.setflags(write=False)
-    return v, f
+def mesh_key(shape: Shape, scene_path: Optional[str]) -> tuple:
+    """The :class:`MeshLoader` key of a mesh shape: (absolute path, scale, display face budget)."""
+    return MeshLoader.key(resolve_shape_file(shape.file, scene_path), shape.scale)
 
 
-_MESH_CACHE: dict = {}
+def drawn_shapes(link: Link, collision: bool = False) -> list:
+    """The shapes the 3D view draws for a link: its visual shapes (CAD meshes, say) when it has
+    some, else — or with ``collision`` — the collision shapes."""
+    return list(link.shapes) if collision or not link.visual_shapes else list(link.visual_shapes)
 
 
-def load_mesh(path: str):
-    """(vertices, faces) of a mesh file (trimesh; cached by path and modification time)."""
-    import trimesh
-
-    path = os.path.abspath(path)
-    stamp = os.path.getmtime(path)
-    hit = _MESH_CACHE.get(path)
-    if hit is not None and hit[0] == stamp:
-        return hit[1], hit[2]
-    m = trimesh.load(path, force="mesh")
-    if not hasattr(m, "vertices") or len(m.vertices) == 0:
-        raise ValueError(f"{path}: no triangles in the mesh")
-    v = np.asarray(m.vertices, dtype=np.float32)
-    f = np.asarray(m.faces, dtype=np.int32)
-    v.setflags(write=False)
-    f.setflags(write=False)
-    _MESH_CACHE[path] = (stamp, v, f)
-    return v, f
-
-
-def resolve_mesh_path(file: str, scene_path: Optional[str]) -> str:
-    if file.startswith("file://"):
-        file = file[7:]
-    if os.path.isabs(file):
-        return file
-    base = os.path.dirname(os.path.abspath(scene_path)) if scene_path else os.getcwd()
-    return os.path.normpath(os.path.join(base, file))
-
-
-def shape_geometry(shape: Shape, scene_path: Optional[str]):
-    """(vertices, faces) of a scene shape in its own frame (before its ``origin``)."""
+def shape_geometry(shape: Shape, scene_path: Optional[str], wait: bool = True):
+    """(vertices, faces) of a scene shape in its own frame (before its ``origin``); meshes from
+    the shared cache (read now when ``wait``, else None when not read yet)."""
     t = shape.type
     if t == "box":
         sx, sy, sz = (float(x) for x in shape.size)
-        return _primitive("box", sx, sy, sz)
+        return primitive("box", sx, sy, sz)
     if t == "sphere":
-        return _primitive("sphere", float(shape.radius))
+        return primitive("sphere", float(shape.radius))
     if t == "cylinder":
-        return _primitive("cylinder", float(shape.radius), float(shape.length))
+        return primitive("cylinder", float(shape.radius), float(shape.length))
     if t == "capsule":
-        return _primitive("capsule", float(shape.radius), float(shape.length))
+        return primitive("capsule", float(shape.radius), float(shape.length))
     if t == "mesh":
-        v, f = load_mesh(resolve_mesh_path(shape.file, scene_path))
-        scale = np.asarray(shape.scale if shape.scale is not None else (1, 1, 1), dtype=np.float32)
-        if np.any(scale != 1):
-            v = v * scale
-        return v, f
+        key = mesh_key(shape, scene_path)
+        return display_mesh(*key) if wait else cached_display_mesh(*key)
     raise ValueError(f"unknown shape type {t!r}")
 
 
-def shape_radius(shape: Shape, scene_path: Optional[str] = None) -> tuple[np.ndarray, float]:
-    """A bounding sphere (centre in the shape's parent frame, radius) of a shape."""
+def shape_radius(shape: Shape, scene_path: Optional[str] = None):
+    """A bounding sphere (centre in the shape's parent frame, radius) of a shape; None for a
+    mesh not read yet."""
     o = shape.origin.matrix() if shape.origin is not None else np.eye(4)
     t = shape.type
     try:
@@ -223,7 +198,10 @@ def shape_radius(shape: Shape, scene_path: Optional[str] = None) -> tuple[np.nda
             half = 0.5 * float(shape.length) + (float(shape.radius) if t == "capsule" else 0.0)
             r = math.hypot(half, float(shape.radius))
         else:
-            v, _ = shape_geometry(shape, scene_path)
+            geometry = shape_geometry(shape, scene_path, wait=False)
+            if geometry is None:
+                return None
+            v = geometry[0]
             lo, hi = v.min(axis=0), v.max(axis=0)
             c = 0.5 * (lo + hi)
             return (o @ np.append(c, 1.0))[:3], 0.5 * float(np.linalg.norm(hi - lo))
@@ -278,6 +256,7 @@ class Viewport3D(QWidget):
     """The 3D view (objectName ``viewport3d``). See the module docstring."""
 
     configurationChanged = Signal(object)
+    meshesLoaded = Signal()  # every mesh file of the current picture has been read (or failed)
 
     def __init__(self, document, parent=None):
         super().__init__(parent)
@@ -291,7 +270,10 @@ class Viewport3D(QWidget):
         self.show_link_frames = False
         self.show_loads = True
         self.show_grid = True
+        self.show_collision = False  # draw the collision shapes instead of the visual ones
         self.warnings: list[str] = []
+        self.mesh_loader = MeshLoader(self)
+        self.mesh_loader.loaded.connect(self._on_mesh_loaded)
         self.view = None  # the GL view (pyqtgraph's GLViewMixin API)
         self.gl_widget = None  # the widget that shows it in the layout
         self.placeholder = None
@@ -332,6 +314,11 @@ class Viewport3D(QWidget):
             self.placeholder.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Expanding)
             lay.addWidget(self.placeholder, 1)
             self.toolbar.setEnabled(False)
+        self.loading = QLabel("", self)
+        self.loading.setObjectName("viewportLoading")
+        self.loading.setVisible(False)
+        self.loading.setStyleSheet("QLabel { color: #456; padding: 2px 6px; }")
+        lay.addWidget(self.loading)
         self.status = QLabel("", self)
         self.status.setObjectName("viewportStatus")
         self.status.setVisible(False)
@@ -390,6 +377,7 @@ class Viewport3D(QWidget):
 
             self.view = _Window()
             self.gl_widget = QWidget.createWindowContainer(self.view, self)
+            _GL_CONTAINERS.add(self.gl_widget)
             self.gl_widget.setMinimumSize(160, 120)
             self.gl_widget.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
         self.gl_widget.setObjectName("viewport3dGL")
@@ -425,6 +413,9 @@ class Viewport3D(QWidget):
                                  self.set_show_link_frames, "viewLinkFrames", True, False)
         self.action_loads = act("Loads", "Show the loads (forces and moments)", self.set_show_loads, "viewLoads", True, True)
         self.action_grid = act("Grid", "Show the ground grid", self.set_show_grid, "viewGrid", True, True)
+        self.action_collision = act("Collision", "Draw the collision shapes (what the collision checks see) "
+                                    "instead of the links' visual shapes", self.set_show_collision,
+                                    "viewCollisionShapes", True, False)
 
     def _clear_items(self):
         self.link_items: list = []  # one container item per link (tree: parent = previous link)
@@ -438,6 +429,8 @@ class Viewport3D(QWidget):
         self.grid_item = None
         self._by_component: dict = {}  # id(component) -> [mesh items]
         self._all_gl: list = []
+        self._waiting: dict = {}  # mesh key -> [(shape, colour, parent item, owner)] still being read
+        self._stand_ins: dict = {}  # link index -> stick-figure items shown until its meshes arrive
 
     # ---------------------------------------------------------------- document events
     def _on_scene_reset(self):
@@ -510,6 +503,7 @@ class Viewport3D(QWidget):
         self.set_configuration(self._q)
         self._apply_colors()
         self._apply_visibility()
+        self._show_loading()
 
     def _compile(self):
         """The robot model: the document's, or — when only other parts of the scene (its motion,
@@ -589,20 +583,95 @@ class Viewport3D(QWidget):
         g.setSpacing(x=step, y=step)
         self.grid_item = self._add(g)
 
-    def _shape_item(self, shape, color, parent):
-        smooth = shape.type in ("sphere", "cylinder", "capsule")
-        try:
-            geometry = shape_geometry(shape, self.document.scene.source_path)
-        except Exception as exc:
-            self.warnings.append(f"shape {shape.type} ({getattr(shape, 'file', '')}): {exc}")
+    def _shape_item(self, shape, color, parent, owner):
+        """The item of ``shape`` under ``parent``, registered for ``owner`` (("link", i, link) or
+        ("object", obj)); None for a mesh still being read (it is added when it arrives)."""
+        scene_path = self.document.scene.source_path
+        geometry = None
+        if shape.type == "mesh":
+            try:
+                key = mesh_key(shape, scene_path)
+            except Exception as exc:
+                geometry = str(exc)
+            else:
+                geometry = self.mesh_loader.request(key)
+                if geometry is None:
+                    self._waiting.setdefault(key, []).append((shape, color, parent, owner))
+                    self._show_loading()
+                    return None
+        else:
+            try:
+                geometry = shape_geometry(shape, scene_path)
+            except Exception as exc:
+                geometry = str(exc)
+        return self._place_shape(shape, geometry, color, parent, owner)
+
+    def _place_shape(self, shape, geometry, color, parent, owner):
+        """Add the item of ``shape`` with ``geometry`` ((V, F), or an error message: a magenta
+        box then) under ``parent`` and register it for ``owner``."""
+        if isinstance(geometry, str):
+            self.warnings.append(f"shape {shape.type} ({getattr(shape, 'file', '') or ''}): {geometry}")
             r = self._radius
-            geometry = _primitive("box", 2 * r, 2 * r, 2 * r)
+            geometry = primitive("box", 2 * r, 2 * r, 2 * r)
             color = (0.9, 0.2, 0.6, 1.0)
-        item = self._mesh(geometry, color, smooth=smooth)
+        item = self._mesh(geometry, color, smooth=shape.type in ("sphere", "cylinder", "capsule"))
         self._add(item, parent)
         if shape.origin is not None and not shape.origin.is_identity():
             item.setTransform(_qt(shape.origin.matrix()))
+        self._by_component[id(shape)] = [item]
+        if owner[0] == "link":
+            _, i, link = owner
+            for stand_in in self._stand_ins.pop(i, []):  # the link's first real shape replaces its stick figure
+                self._drop(stand_in)
+            self.link_meshes[i].append(item)
+            for component in (link, link.joint, self.document.scene.manipulator):
+                self._by_component.setdefault(id(component), []).append(item)
+        else:
+            obj = owner[1]
+            self.object_meshes.setdefault(obj.name, []).append(item)
+            self._by_component.setdefault(id(obj), []).append(item)
         return item
+
+    def _drop(self, item):
+        """Take one item out of the picture and of every list."""
+        try:
+            self.view.removeItem(item)
+        except ValueError:
+            pass
+        if item.parentItem() is not None:
+            item.setParentItem(None)
+        self._all_gl = [it for it in self._all_gl if it is not item]
+        for meshes in self.link_meshes:
+            if item in meshes:
+                meshes.remove(item)
+        for items in self._by_component.values():
+            if item in items:
+                items.remove(item)
+
+    def _on_mesh_loaded(self, key, geometry):
+        """A mesh file arrived from the reader thread: draw the shapes that wait for it."""
+        waiting = self._waiting.pop(key, [])
+        if self.view is None:
+            return
+        for shape, color, parent, owner in waiting:
+            self._place_shape(shape, geometry, color, parent, owner)
+        if waiting:
+            self._apply_colors()
+        self._show_loading()
+        if not self._waiting:
+            if not self._camera_touched:
+                self.fit_to_scene()
+            self.meshesLoaded.emit()
+
+    @property
+    def meshes_pending(self) -> int:
+        """How many mesh files the picture still waits for."""
+        return len(self._waiting)
+
+    def _show_loading(self):
+        n = len(self._waiting)
+        self.loading.setText(f"Reading {n} mesh file{'s' if n != 1 else ''}…" if n else "")
+        self.loading.setVisible(bool(n))
 
     def _build_robot(self, model, scene):
         import pyqtgraph.opengl as gl
@@ -614,7 +683,7 @@ class Viewport3D(QWidget):
         man = scene.manipulator
         r = self._radius
         # base plate
-        base = self._mesh(_primitive("cylinder", 2.2 * r, 0.6 * r), BASE_COLOR)
+        base = self._mesh(primitive("cylinder", 2.2 * r, 0.6 * r), BASE_COLOR)
         self.base_item = self._add(base)
         self.base_item.setTransform(_qt(man.base.matrix() @ transform(p=(0.0, 0.0, -0.3 * r))))
         self._by_component.setdefault(id(man), [])
@@ -623,29 +692,18 @@ class Viewport3D(QWidget):
             color = LINK_COLORS[i % 2]
             node = self._add(self._container(), parent)
             self.link_items.append(node)
-            meshes = []
-            if link.shapes:
-                for shape in link.shapes:
-                    it = self._shape_item(shape, color, node)
-                    meshes.append(it)
-                    self._by_component[id(shape)] = [it]
-            else:
-                pts = link_segments(model, man.links, man.dh_convention, i)
-                if len(pts) == 1:
-                    it = self._mesh(_primitive("sphere", 1.25 * r), color)
-                    self._add(it, node)
-                    it.setTransform(_qt(transform(p=pts[0])))
-                    meshes.append(it)
-                for a, b in zip(pts, pts[1:]):
-                    L = float(np.linalg.norm(b - a))
-                    it = self._mesh(_primitive("capsule", r, L), color)
-                    self._add(it, node)
-                    it.setTransform(_qt(segment_transform(a, b)))
-                    meshes.append(it)
-            self.link_meshes.append(meshes)
-            self._by_component[id(link)] = list(meshes)
-            self._by_component[id(link.joint)] = list(meshes)
-            self._by_component[id(man)].extend(meshes)
+            self.link_meshes.append([])
+            shapes = drawn_shapes(link, self.show_collision)
+            owner = ("link", i, link)
+            drawn = [self._shape_item(shape, color, node, owner) for shape in shapes]
+            if all(it is None for it in drawn):  # no shapes, or all still being read: a stick figure
+                stick = self._stick_figure(model, man, i, node, color)
+                for it in stick:
+                    self.link_meshes[i].append(it)
+                    for component in (link, link.joint, man):
+                        self._by_component.setdefault(id(component), []).append(it)
+                if shapes:
+                    self._stand_ins[i] = stick
             # joint axis (through joint i's origin along its z; fixed in link i)
             post_inv = inverse(model.body_T_link[i])
             o, z = post_inv[:3, 3], post_inv[:3, 2]
@@ -666,15 +724,31 @@ class Viewport3D(QWidget):
             self.link_frame_items.append(fr)
             parent = node
 
+    def _stick_figure(self, model, man, i, node, color) -> list:
+        """Capsules along link i's segments (a sphere for a link of no length) under ``node``."""
+        r = self._radius
+        pts = link_segments(model, man.links, man.dh_convention, i)
+        items = []
+        if len(pts) == 1:
+            it = self._mesh(primitive("sphere", 1.25 * r), color)
+            self._add(it, node)
+            it.setTransform(_qt(transform(p=pts[0])))
+            items.append(it)
+        for a, b in zip(pts, pts[1:]):
+            L = float(np.linalg.norm(b - a))
+            it = self._mesh(primitive("capsule", r, L), color)
+            self._add(it, node)
+            it.setTransform(_qt(segment_transform(a, b)))
+            items.append(it)
+        return items
+
     def _build_objects(self, scene):
         for obj in scene.environment:
             node = self._add(self._container())
             node.setTransform(_qt(obj.pose.matrix()))
-            it = self._shape_item(obj.shape, OBJECT_COLOR, node)
             self.object_items[obj.name] = node
-            self.object_meshes[obj.name] = [it]
-            self._by_component[id(obj)] = [it]
-            self._by_component[id(obj.shape)] = [it]
+            self.object_meshes[obj.name] = []
+            self._shape_item(obj.shape, OBJECT_COLOR, node, ("object", obj))
 
     def _arrow_geometry(self, kind: str, length: float):
         """(vertices, faces) of an arrow along +z from 0 to ``length`` (a moment: two heads)."""
@@ -682,9 +756,9 @@ class Viewport3D(QWidget):
         head = min(0.3 * length, 6 * r)
         shaft = length - head * (2 if kind == "moment" else 1)
         parts = []
-        cyl_v, cyl_f = _primitive("cylinder", r, max(shaft, 1e-4))
+        cyl_v, cyl_f = primitive("cylinder", r, max(shaft, 1e-4))
         parts.append((cyl_v + np.array([0, 0, shaft / 2], dtype=np.float32), cyl_f))
-        cone_v, cone_f = _primitive("cone", 2.4 * r, head)
+        cone_v, cone_f = primitive("cone", 2.4 * r, head)
         parts.append((cone_v + np.array([0, 0, length - head], dtype=np.float32), cone_f))
         if kind == "moment":
             parts.append((cone_v + np.array([0, 0, length - 2 * head], dtype=np.float32), cone_f))
@@ -819,6 +893,14 @@ class Viewport3D(QWidget):
         self._sync_action(self.action_grid, on)
         self._apply_visibility()
 
+    def set_show_collision(self, on: bool) -> None:
+        """Draw the links' collision shapes (on) or their visual shapes (off; the default)."""
+        on = bool(on)
+        self._sync_action(self.action_collision, on)
+        if on != self.show_collision:
+            self.show_collision = on
+            self.rebuild()
+
     @staticmethod
     def _sync_action(action, on):
         if action.isChecked() != bool(on):
@@ -854,15 +936,14 @@ class Viewport3D(QWidget):
             man = scene.manipulator
             pts.append((man.base.matrix()[:3, 3], 2.2 * self._radius))
             for i, link in enumerate(man.links):
-                if link.shapes:
-                    for s in link.shapes:
-                        c, r = shape_radius(s, path)
-                        pts.append(((W[i] @ np.append(c, 1.0))[:3], r))
-                else:
-                    for p in link_segments(model, man.links, man.dh_convention, i):
-                        pts.append(((W[i] @ np.append(p, 1.0))[:3], self._radius))
+                spheres = [shape_radius(s, path) for s in drawn_shapes(link, self.show_collision)]
+                if not spheres or None in spheres:  # no shapes, or meshes not read yet: the segments
+                    spheres = [(p, self._radius) for p in link_segments(model, man.links, man.dh_convention, i)]
+                for c, r in spheres:
+                    pts.append(((W[i] @ np.append(c, 1.0))[:3], r))
         for obj in scene.environment:
-            c, r = shape_radius(obj.shape, path)
+            sphere = shape_radius(obj.shape, path)
+            c, r = sphere if sphere is not None else (np.zeros(3), 0.0)  # a mesh not read yet: its frame
             pts.append(((obj.pose.matrix() @ np.append(c, 1.0))[:3], r))
         if not pts:
             return np.array([-0.5, -0.5, 0.0]), np.array([0.5, 0.5, 1.0])
@@ -1007,4 +1088,4 @@ def _qt(T: np.ndarray):
     return Transform3D(np.asarray(T, dtype=float))
 
 
-__all__ = ["Viewport3D", "gl_available", "grab_with_gl", "shape_geometry", "link_segments", "load_mesh", "VIEWS"]
+__all__ = ["Viewport3D", "gl_available", "grab_with_gl", "shape_geometry", "drawn_shapes", "link_segments", "VIEWS"]

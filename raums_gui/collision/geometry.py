@@ -109,7 +109,11 @@ _MESH_LOCK = threading.Lock()
 
 
 def clear_mesh_cache() -> None:
-    """Forget every cached mesh (they are also re-read when a file's size or time changes)."""
+    """Forget every cached mesh, read and derived (they are also re-read when a file's size or
+    time changes)."""
+    from ..io.meshes import clear_cache
+
+    clear_cache()
     with _MESH_LOCK:
         _MESH_CACHE.clear()
 
@@ -147,12 +151,16 @@ def _hull(V: np.ndarray):
 
 
 def load_mesh(path: str, scale=(1.0, 1.0, 1.0), place: str = "", file: Optional[str] = None) -> MeshGeometry:
-    """Read a mesh file (cached per resolved path, file size/time and scale).
+    """The collision geometry of a mesh file, scaled (cached per file and scale; the file itself
+    is read through the one shared mesh cache, :func:`raums_gui.io.meshes.load_mesh`).
 
     Raises :class:`GeometryError` at ``place`` when the file is missing, unreadable or holds no
     triangles.
     """
     import trimesh  # heavy; only when meshes are used
+
+    from ..io.meshes import MeshError
+    from ..io.meshes import load_mesh as read_mesh
 
     if not os.path.isfile(path):
         raise GeometryError(place, f"mesh file not found: {path}", file)
@@ -164,15 +172,12 @@ def load_mesh(path: str, scale=(1.0, 1.0, 1.0), place: str = "", file: Optional[
     if hit is not None:
         return hit
     try:
-        mesh = trimesh.load(path, force="mesh")
-    except Exception as e:  # trimesh raises many kinds for bad files
-        raise GeometryError(place, f"cannot read mesh file {path}: {type(e).__name__}: {e}", file) from None
-    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-        raise GeometryError(place, f"mesh file {path} holds no triangles", file)
-    V = np.asarray(mesh.vertices, dtype=float) * np.asarray(sc)
-    F = np.asarray(mesh.faces, dtype=np.int64)
-    if not np.all(np.isfinite(V)):
-        raise GeometryError(place, f"mesh file {path} has non-finite vertices", file)
+        raw = read_mesh(path)
+    except MeshError as e:
+        raise GeometryError(place, str(e), file) from None
+    merged = trimesh.Trimesh(np.asarray(raw.vertices, dtype=float) * np.asarray(sc), np.asarray(raw.faces), process=True)
+    V = np.ascontiguousarray(merged.vertices, dtype=float)
+    F = np.asarray(merged.faces, dtype=np.int64)
     if np.prod(np.sign(sc)) < 0:  # a mirroring scale turns the faces inside out
         F = F[:, ::-1].copy()
     scaled = trimesh.Trimesh(V, F, process=False)
@@ -189,7 +194,7 @@ def load_mesh(path: str, scale=(1.0, 1.0, 1.0), place: str = "", file: Optional[
     both = both[order]
     adj_start = np.searchsorted(both[:, 0], np.arange(len(HV) + 1)).astype(np.int64)
     try:
-        watertight = bool(trimesh.Trimesh(V, F, process=True).is_watertight)
+        watertight = bool(scaled.is_watertight)
     except Exception:
         watertight = False
     geom = MeshGeometry(V, F, is_convex, _bvh_geometry(V, F), _convex_geometry(HV, HF), HV,

@@ -29,8 +29,8 @@ What is read, and how
 - Geometry: box, cylinder (along z, centred, as ours), sphere, mesh (with ``scale``) and the
   ``capsule`` extension. A URDF link's ``<collision>`` elements become the scene link's
   ``shapes`` (for collision checking); when a link has none, its ``<visual>`` ones are used.
-  The visual shapes are also kept, merged like the others, in a ``visual_shapes`` attribute
-  set on each :class:`~raums_gui.model.components.Link` (not yet a field: not saved).
+  The visual shapes are also kept, merged like the others, in each link's ``visual_shapes``
+  (drawn by the 3D view, saved with the scene, not used by collision checks).
   Materials and colours are not read.
 - Mesh files are referenced, never loaded nor copied. ``package://NAME/rest`` is looked up, in
   order, in each folder DIR of ``package_dirs`` as ``DIR/NAME/rest`` then ``DIR/rest`` (DIR is
@@ -43,6 +43,8 @@ What is read, and how
   scene file's folder before saving). A mesh that cannot be found is left out with a warning.
 - Unsupported or ignored content is never dropped silently: ``<transmission>``, ``<gazebo>``,
   ``<safety_controller>``, ``<calibration>`` and unknown elements each give a warning.
+
+:func:`urdf_chain_ends` lists the links a chain can end at (for a tip-link chooser).
 
 Besides the warnings (``scene.scene_warnings``, also returned by :func:`import_urdf_with_report`),
 the returned scene carries two more attributes that the scene file does not keep: ``urdf_path``
@@ -78,6 +80,7 @@ from ..model.components import (
 )
 from ..model.validation import Finding, SceneError, validate_scene
 from ..spatial import matrix_to_rpy
+from .meshes import rebased_mesh_files
 
 MOVABLE = ("revolute", "continuous", "prismatic")
 JOINT_KINDS = ("revolute", "continuous", "prismatic", "fixed", "floating", "planar")
@@ -504,9 +507,34 @@ def _read(path) -> tuple[str, _Node]:
     return file, root
 
 
-def import_urdf_with_report(path, tip=None, package_dirs=()):
-    """Import a URDF (see the module docstring). Returns ``(scene, warnings)``, the warnings a
-    list of :class:`~raums_gui.model.validation.Finding` (``str(w)`` reads "place: problem")."""
+@dataclass
+class _Tree:
+    """A parsed URDF: its links and joints, and the tree they form."""
+
+    ctx: "_Context"
+    file: str
+    root: _Node  # the <robot> element
+    links: dict  # name -> _ULink
+    joints: dict  # name -> _UJoint
+    children: dict  # link name -> [_UJoint whose parent it is]
+    parent_joint: dict  # link name -> its parent _UJoint
+    order: list  # link names, root first, parents before children
+    root_name: str
+
+    def path_to(self, name) -> list:
+        """The joints from the root link to link ``name``, root first."""
+        path = []
+        while name in self.parent_joint:
+            j = self.parent_joint[name]
+            path.append(j)
+            name = j.parent
+        return path[::-1]
+
+    def movable_joints(self, name) -> list:
+        return [j for j in self.path_to(name) if j.type in MOVABLE and j.mimic is None]
+
+
+def _read_tree(path, package_dirs) -> _Tree:
     file, root = _read(path)
     ctx = _Context(file, package_dirs)
     if root.tag != "robot":
@@ -581,14 +609,44 @@ def import_urdf_with_report(path, tip=None, package_dirs=()):
         lost = [n for n in links if n not in set(order)]
         raise ctx.error("robot", f"links not connected to the root '{root_name}' (a loop of joints): {', '.join(lost)}")
 
-    def path_to(name):
-        path = []
-        while name in parent_joint:
-            j = parent_joint[name]
-            path.append(j)
-            name = j.parent
-        return path[::-1]
+    return _Tree(ctx, file, root, links, joints, children, parent_joint, order, root_name)
 
+
+@dataclass(frozen=True)
+class ChainEnd:
+    """A link a chain can end at: its name, the movable joints from the root to it (their names,
+    root first), and whether it is a leaf of the URDF tree."""
+
+    link: str
+    joints: tuple
+    leaf: bool
+
+    def describe(self) -> str:
+        return f"{self.link} — {len(self.joints)} joint{'s' if len(self.joints) != 1 else ''}" + ("" if self.leaf else " (not a leaf)")
+
+
+def urdf_chain_ends(path, package_dirs=()) -> list:
+    """Every link of the URDF at ``path`` with at least one movable joint between the root and
+    it, as :class:`ChainEnd`: the leaves first (longest chain first), then the inner links in
+    tree order. The first is the leaf :func:`import_urdf` takes by default when it is the only
+    one. Raises :class:`~raums_gui.model.validation.SceneError` for a file it cannot read."""
+    tree = _read_tree(path, package_dirs)
+    ends = []
+    for name in tree.order:
+        joints = tuple(j.name for j in tree.movable_joints(name))
+        if joints:
+            ends.append(ChainEnd(name, joints, not tree.children[name]))
+    leaves = sorted((e for e in ends if e.leaf), key=lambda e: -len(e.joints))
+    return leaves + [e for e in ends if not e.leaf]
+
+
+def import_urdf_with_report(path, tip=None, package_dirs=()):
+    """Import a URDF (see the module docstring). Returns ``(scene, warnings)``, the warnings a
+    list of :class:`~raums_gui.model.validation.Finding` (``str(w)`` reads "place: problem")."""
+    tree = _read_tree(path, package_dirs)
+    ctx, file, root, links, children, order, root_name = (
+        tree.ctx, tree.file, tree.root, tree.links, tree.children, tree.order, tree.root_name)
+    path_to = tree.path_to
     if tip is None:
         leaves = [n for n in order if not children[n] and any(j.type != "fixed" for j in path_to(n))]
         if not leaves:
@@ -610,7 +668,7 @@ def import_urdf_with_report(path, tip=None, package_dirs=()):
                 "continuous, prismatic and fixed); make it fixed or choose another tip",
                 j.line,
             )
-    body_joints = [j for j in chain if j.type in MOVABLE and j.mimic is None]
+    body_joints = tree.movable_joints(tip)
     if not body_joints:
         raise ctx.error(f"link '{tip}'", f"there is no movable joint between the root link '{root_name}' and it")
     body_index = {j.name: k for k, j in enumerate(body_joints)}
@@ -723,24 +781,9 @@ def import_urdf(path, tip=None, package_dirs=()) -> Scene:
 
 
 def rebase_mesh_paths(scene: Scene, scene_file) -> Scene:
-    """Make the scene's absolute mesh paths relative to the folder of ``scene_file`` (where the
-    scene is about to be saved) when they lie on the same drive; in place, returns the scene."""
-    folder = os.path.dirname(os.path.abspath(os.fspath(scene_file)))
-    old = os.path.dirname(os.path.abspath(scene.source_path)) if scene.source_path else os.getcwd()
-
-    def fix(s: Shape):
-        if s.type == "mesh" and s.file:
-            p = s.file if os.path.isabs(s.file) else os.path.join(old, s.file)
-            try:
-                s.file = os.path.relpath(p, folder).replace(os.sep, "/")
-            except ValueError:  # another drive (Windows)
-                s.file = os.path.abspath(p)
-
-    for link in scene.manipulator.links:
-        for s in link.shapes:
-            fix(s)
-        for s in getattr(link, "visual_shapes", ()):
-            fix(s)
-    for obj in scene.environment:
-        fix(obj.shape)
+    """Make the scene's mesh paths (absolute ones too) relative to the folder of ``scene_file``
+    (where the scene is about to be saved) when they lie on the same drive; in place, returns
+    the scene."""
+    for shape, file in rebased_mesh_files(scene, scene.source_path, scene_file, absolute_too=True):
+        shape.file = file
     return scene

@@ -43,6 +43,8 @@ class FakeDialogs:
         self.mesh_path = None
         self.export_path = None
         self.report_folder = None
+        self.urdf_import = None  # what File → Import URDF's dialog hands back (a UrdfImport)
+        self.save_urdf_path = None
 
     def open_scene(self, parent, directory=""):
         self.calls.append(("open_scene", directory))
@@ -63,6 +65,14 @@ class FakeDialogs:
     def choose_report_folder(self, parent, suggested=""):
         self.calls.append(("choose_report_folder", suggested))
         return self.report_folder
+
+    def import_urdf(self, parent, path=""):
+        self.calls.append(("import_urdf", path))
+        return self.urdf_import
+
+    def save_urdf(self, parent, suggested=""):
+        self.calls.append(("save_urdf", suggested))
+        return self.save_urdf_path
 
     def ask_save_changes(self, parent, name):
         self.calls.append(("ask_save_changes", name))
@@ -90,7 +100,7 @@ def fake_dialogs(monkeypatch):
 
     fake = FakeDialogs()
     for name in ("open_scene", "save_scene", "open_mesh", "export_results", "choose_report_folder", "ask_save_changes",
-                 "ask_recover", "error", "info"):
+                 "ask_recover", "error", "info", "import_urdf", "save_urdf"):
         monkeypatch.setattr(module.dialogs, name, getattr(fake, name))
     return fake
 

@@ -22,8 +22,9 @@ from PySide6.QtGui import QGuiApplication, QImage  # noqa: E402
 
 from raums_gui.app.document import SceneDocument  # noqa: E402
 from raums_gui.app.viewport3d import (  # noqa: E402
-    COLLIDING_COLOR, SELECTED_COLOR, Viewport3D, load_mesh,
+    COLLIDING_COLOR, SELECTED_COLOR, Viewport3D,
 )
+from raums_gui.io.meshes import clear_cache, display_mesh  # noqa: E402
 from raums_gui.kinematics import link_transforms  # noqa: E402
 from raums_gui.model.components import (  # noqa: E402
     DH, EnvironmentObject, Inertia, Joint, Link, Load, Manipulator, Motion, Pose, Scene, Shape,
@@ -183,7 +184,7 @@ def test_selection_is_highlighted(make_view):
     assert selected_mask(pixels(view)).sum() == 0
 
 
-def test_shapes_meshes_objects_and_loads(make_view, tmp_path):
+def test_shapes_meshes_objects_and_loads(make_view, qtbot, tmp_path):
     trimesh = pytest.importorskip("trimesh")
     (tmp_path / "meshes").mkdir()
     trimesh.creation.icosphere(radius=0.1).export(tmp_path / "meshes" / "ball.stl")
@@ -197,13 +198,14 @@ def test_shapes_meshes_objects_and_loads(make_view, tmp_path):
     scene = standing_arm(shapes=True, environment=objects, loads=loads)
     scene.source_path = str(tmp_path / "scene.json")
     doc, view = make_view(scene)
+    qtbot.waitUntil(lambda: view.meshes_pending == 0, timeout=10000)
     assert view.warnings == []
     assert [len(m) for m in view.link_meshes] == [1, 1, 2]
-    assert set(view.object_meshes) == {"ball", "post"}
+    assert {k: len(v) for k, v in view.object_meshes.items()} == {"ball": 1, "post": 1}
     assert len(view.load_items) == 2
-    v1, _ = load_mesh(str(tmp_path / "meshes" / "ball.stl"))
-    v2, _ = load_mesh(str(tmp_path / "meshes" / "ball.stl"))
-    assert v1 is v2  # cached
+    v1, _ = display_mesh(str(tmp_path / "meshes" / "ball.stl"), (1.0, 1.0, 2.0))
+    assert view.object_meshes["ball"][0].opts["meshdata"].vertexes() is not None
+    np.testing.assert_allclose(np.ptp(v1, axis=0), [0.2, 0.2, 0.4], rtol=1e-6)  # scaled
     px = pixels(view)
     assert link_mask(px).sum() > 2000
     # a world-frame force keeps its world direction as the arm moves
@@ -214,7 +216,8 @@ def test_shapes_meshes_objects_and_loads(make_view, tmp_path):
     # a missing mesh is drawn as a marker, with a warning, never an exception
     doc.scene.environment[0].shape.file = "meshes/missing.stl"
     doc.structureChanged.emit()
-    assert any("missing.stl" in w for w in view.warnings)
+    qtbot.waitUntil(lambda: any("missing.stl" in w for w in view.warnings), timeout=10000)
+    assert len(view.object_meshes["ball"]) == 1  # the marker
 
 
 def test_rebuild_on_structure_and_edits(make_view, qtbot):
@@ -373,3 +376,50 @@ def test_refit_when_the_motion_leaves_the_picture(make_view):
     lo, hi = view.scene_bounds(sweep)
     assert view.in_view(lo, hi)
     assert not view.ensure_motion_visible(sweep)  # now it fits
+
+
+def test_visual_meshes_are_read_in_the_background_and_replace_a_stick_figure(qtbot, tmp_path):
+    """A link with a visual CAD mesh: drawn at once as a stick figure while a reader thread reads
+    (and decimates) the file, then as the mesh; the collision toggle shows the collision shapes."""
+    trimesh = pytest.importorskip("trimesh")
+    trimesh.creation.icosphere(subdivisions=6, radius=0.08).export(tmp_path / "fore.stl")  # 81,920 triangles
+    scene = standing_arm(shapes=True)
+    fore = scene.manipulator.links[2]
+    fore.visual_shapes = [Shape(type="mesh", file="fore.stl", origin=Pose(xyz=(-0.15, 0.0, 0.0)))]
+    scene.source_path = str(tmp_path / "scene.json")
+    clear_cache()
+    doc = SceneDocument(scene)
+    view = Viewport3D(doc)
+    qtbot.addWidget(view)
+    if view.view is None:
+        pytest.fail(f"no OpenGL view: {view.warnings}")
+    # right after construction, before any event: the file is being read, link 3 stands in
+    assert view.meshes_pending == 1
+    assert view.loading.text() == "Reading 1 mesh file…"
+    stand_in = list(view.link_meshes[2])
+    assert len(stand_in) >= 1 and all(it.opts["meshdata"].faceCount() < 2000 for it in stand_in)
+    with qtbot.waitSignal(view.meshesLoaded, timeout=30000):
+        pass
+    assert view.meshes_pending == 0 and view.loading.text() == ""
+    (mesh_item,) = view.link_meshes[2]
+    faces = mesh_item.opts["meshdata"].faceCount()
+    assert 10000 < faces <= 20000 * 1.02, faces  # decimated for display
+    assert all(it not in view.view.items for it in stand_in)
+    assert mesh_item.parentItem() is view.link_items[2]
+    np.testing.assert_allclose(matrix(mesh_item.transform())[:3, 3], [-0.15, 0.0, 0.0], atol=1e-9)
+    assert [len(m) for m in view.link_meshes[:2]] == [1, 1]  # no visual shapes: the collision ones
+    doc.select(fore)
+    assert view.item_color(mesh_item) == SELECTED_COLOR
+    # the collision shapes instead (a capsule and a sphere), and back: from the cache, at once
+    view.set_show_collision(True)
+    assert view.action_collision.isChecked() and len(view.link_meshes[2]) == 2
+    view.action_collision.setChecked(False)
+    assert view.meshes_pending == 0 and len(view.link_meshes[2]) == 1
+    view.resize(W, H + view.toolbar.sizeHint().height())
+    view.show()
+    qtbot.waitExposed(view)
+    view.set_view("front")
+    view.fit_to_scene()
+    qtbot.wait(50)
+    px = pixels(view)
+    assert link_mask(px).sum() > 2000

@@ -37,7 +37,7 @@ def test_unreadable_mesh_file(tmp_path):
 
 def test_unknown_mesh_format(tmp_path):
     (tmp_path / "model.xyz123").write_text("solid nothing\n")
-    _raises(tmp_path, Shape("mesh", file="model.xyz123"), "environment[1].shape.file", ["cannot read mesh file"])
+    _raises(tmp_path, Shape("mesh", file="model.xyz123"), "environment[1].shape.file", ["cannot read the mesh", "not supported"])
 
 
 def test_mesh_without_triangles(tmp_path):
