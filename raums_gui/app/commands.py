@@ -275,29 +275,26 @@ def joint_vector_changes(scene: Scene, mapping) -> list:
     def is_rows(v):
         return isinstance(v, (list, tuple)) and v and all(isinstance(r, (list, tuple)) and len(r) == n for r in v)
 
+    def remap_attrs(obj, vectors=(), rows=()):
+        """Re-index ``obj``'s per-joint vectors (attributes ``vectors``) and tables of per-joint
+        rows (``rows``; an attribute in both is taken as whichever it holds)."""
+        for attr in dict.fromkeys(vectors + rows):
+            v = getattr(obj, attr)
+            if attr in vectors and is_vec(v):
+                changes.append(AttrChange(obj, attr, remap(v)))
+            elif attr in rows and is_rows(v):
+                changes.append(AttrChange(obj, attr, [remap(r) for r in v]))
+
     m = scene.motion
     if m is not None:
-        for attr in ("start", "goal"):
-            v = getattr(m, attr)
-            if is_vec(v):
-                changes.append(AttrChange(m, attr, remap(v)))
+        remap_attrs(m, vectors=("start", "goal"))
         if m.points and all(is_vec(q) for _, q in m.points):
             changes.append(AttrChange(m, "points", [(t, remap(q)) for t, q in m.points]))
-        if is_rows(m.q):
-            changes.append(AttrChange(m, "q", [remap(r) for r in m.q]))
+        remap_attrs(m, rows=("q",))
     s = scene.simulation
     if s is not None:
-        for attr in ("initial_q", "initial_qd"):
-            v = getattr(s, attr)
-            if is_vec(v):
-                changes.append(AttrChange(s, attr, remap(v)))
-        tq = s.torques
-        for attr in ("tau", "kp", "kd", "target"):
-            v = getattr(tq, attr)
-            if is_vec(v):
-                changes.append(AttrChange(tq, attr, remap(v)))
-            elif attr == "tau" and is_rows(v):
-                changes.append(AttrChange(tq, attr, [remap(r) for r in v]))
+        remap_attrs(s, vectors=("initial_q", "initial_qd"))
+        remap_attrs(s.torques, vectors=("tau", "kp", "kd", "target"), rows=("tau",))
     return changes
 
 

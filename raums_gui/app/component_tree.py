@@ -434,6 +434,19 @@ class ComponentTreePanel(QWidget):
         self.addAction(a)
         return a
 
+    def _shape_menu(self, title: str, icon_name: str, prefix: str, add, tip: str):
+        """A menu with one action per shape kind (``<prefix>_<kind>``, calling ``add(kind)``);
+        returns (menu, {kind: action})."""
+        menu = QMenu(title, self)
+        menu.setIcon(icon(icon_name))
+        actions = {}
+        for kind in SHAPE_TYPES:
+            a = self._action(f"{prefix}_{kind}", SHAPE_LABELS[kind], kind, slot=lambda k=kind: add(k),
+                             tip=tip.format(kind=kind))
+            menu.addAction(a)
+            actions[kind] = a
+        return menu, actions
+
     def _make_actions(self) -> None:
         self.actionAddLink = self._action("actionAddLink", "Add &Link", "link", "Ctrl+L", self.add_link,
                                           "Add a link after the selected one (or at the tip)")
@@ -446,22 +459,12 @@ class ComponentTreePanel(QWidget):
         self.actionMoveDown = self._action("actionMoveDown", "Move &Down", "down", "Alt+Down",
                                            lambda: self.move_selected(1),
                                            "Move the selected component down (towards the tip)")
-        self.object_menu = QMenu("Add Environment &Object", self)
-        self.object_menu.setIcon(icon("environment"))
-        self.object_actions = {}
-        for kind in SHAPE_TYPES:
-            a = self._action(f"actionAddObject_{kind}", SHAPE_LABELS[kind], kind,
-                             slot=lambda k=kind: self.add_object(k), tip=f"Add a {kind} to the environment")
-            self.object_menu.addAction(a)
-            self.object_actions[kind] = a
-        self.shape_menu = QMenu("Add &Shape to Link", self)
-        self.shape_menu.setIcon(icon("box"))
-        self.shape_actions = {}
-        for kind in SHAPE_TYPES:
-            a = self._action(f"actionAddShape_{kind}", SHAPE_LABELS[kind], kind,
-                             slot=lambda k=kind: self.add_shape(k), tip=f"Add a {kind} to the selected link")
-            self.shape_menu.addAction(a)
-            self.shape_actions[kind] = a
+        self.object_menu, self.object_actions = self._shape_menu(
+            "Add Environment &Object", "environment", "actionAddObject", lambda k: self.add_object(k),
+            "Add a {kind} to the environment")
+        self.shape_menu, self.shape_actions = self._shape_menu(
+            "Add &Shape to Link", "box", "actionAddShape", lambda k: self.add_shape(k),
+            "Add a {kind} to the selected link")
         self.load_menu = QMenu("Add Loa&d", self)
         self.load_menu.setIcon(icon("loads"))
         self.actionAddForce = self._action("actionAddForce", "Force", "force", slot=lambda: self.add_load("force"),

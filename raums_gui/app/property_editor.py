@@ -126,11 +126,16 @@ class Binding:
 
 
 class _FieldMixin:
-    """Error display shared by the field widgets."""
+    """The binding and the error display shared by the field widgets."""
 
-    def _init_error(self):
+    def _init_field(self, editor, binding: Binding, name: str) -> None:
+        self.editor = editor
+        self.binding = binding
+        self.row = None  # the FieldRow, once placed in one
+        self.base_tooltip = ""
         self.error_text: Optional[str] = None
         self._error_base = None
+        self.setObjectName(name)
 
     def set_error(self, message: Optional[str], base=None) -> None:
         self.error_text = message
@@ -144,34 +149,18 @@ class _FieldMixin:
             row.update_error()
 
 
-class NumberEdit(QLineEdit, _FieldMixin):
-    """A number field bound to one value; commits on Enter / focus out."""
+class _LineField(QLineEdit, _FieldMixin):
+    """A one-line field bound to one value: shows the scene's value (:meth:`text_of`), commits on
+    Enter / focus out; Esc puts the scene's value back."""
 
-    def __init__(self, editor, binding: Binding, *, angle=False, optional=False, placeholder="", name=""):
+    def __init__(self, editor, binding: Binding, name=""):
         super().__init__()
-        self._init_error()
-        self.editor = editor
-        self.binding = binding
-        self.angle = angle
-        self.optional = optional
-        self.row = None
+        self._init_field(editor, binding, name)
         self._shown = None
-        self.base_tooltip = ""
-        self.setObjectName(name)
-        self.setPlaceholderText(placeholder)
-        self.setMinimumWidth(34)
-        self.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
         self.editingFinished.connect(self.commit)
-        self.load()
 
-    def shown_value(self, v):
-        if v is None:
-            return None
-        try:
-            v = float(v)
-        except (TypeError, ValueError):
-            return v
-        return math.degrees(v) if self.angle and self.editor.degrees else v
+    def text_of(self, value) -> str:
+        return "" if value is None else str(value)
 
     def load(self) -> None:
         value = self.binding.get()
@@ -179,7 +168,7 @@ class NumberEdit(QLineEdit, _FieldMixin):
             if value == self._error_base:
                 return  # keep showing what was refused
             self.set_error(None)
-        self._shown = format_number(self.shown_value(value))
+        self._shown = self.text_of(value)
         if self.text() != self._shown:
             self.setText(self._shown)
             self.setCursorPosition(0)
@@ -191,6 +180,34 @@ class NumberEdit(QLineEdit, _FieldMixin):
             event.accept()
             return
         super().keyPressEvent(event)
+
+    def commit(self) -> bool:
+        raise NotImplementedError
+
+
+class NumberEdit(_LineField):
+    """A number field bound to one value."""
+
+    def __init__(self, editor, binding: Binding, *, angle=False, optional=False, placeholder="", name=""):
+        super().__init__(editor, binding, name)
+        self.angle = angle
+        self.optional = optional
+        self.setPlaceholderText(placeholder)
+        self.setMinimumWidth(34)
+        self.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+        self.load()
+
+    def shown_value(self, v):
+        if v is None:
+            return None
+        try:
+            v = float(v)
+        except (TypeError, ValueError):
+            return v
+        return math.degrees(v) if self.angle and self.editor.degrees else v
+
+    def text_of(self, value) -> str:
+        return format_number(self.shown_value(value))
 
     def commit(self) -> bool:
         text = self.text()
@@ -210,38 +227,13 @@ class NumberEdit(QLineEdit, _FieldMixin):
         return self.editor.commit(self, self.binding.changes(value), self.binding)
 
 
-class TextEdit(QLineEdit, _FieldMixin):
+class TextEdit(_LineField):
+    """A text field; ``changes_fn(text)`` may build the edit (a rename that carries the loads along)."""
+
     def __init__(self, editor, binding: Binding, *, changes_fn=None, name=""):
-        super().__init__()
-        self._init_error()
-        self.editor = editor
-        self.binding = binding
+        super().__init__(editor, binding, name)
         self.changes_fn = changes_fn
-        self.row = None
-        self.base_tooltip = ""
-        self.setObjectName(name)
-        self._shown = None
-        self.editingFinished.connect(self.commit)
         self.load()
-
-    def load(self) -> None:
-        value = self.binding.get()
-        if self.error_text is not None:
-            if value == self._error_base:
-                return
-            self.set_error(None)
-        self._shown = "" if value is None else str(value)
-        if self.text() != self._shown:
-            self.setText(self._shown)
-            self.setCursorPosition(0)
-
-    def keyPressEvent(self, event):
-        if event.key() == Qt.Key.Key_Escape and (self.text() != self._shown or self.error_text):
-            self.set_error(None)
-            self.setText(self._shown or "")
-            event.accept()
-            return
-        super().keyPressEvent(event)
 
     def commit(self) -> bool:
         text = self.text().strip()
@@ -257,14 +249,9 @@ class ChoiceEdit(QComboBox, _FieldMixin):
 
     def __init__(self, editor, binding: Binding, choices, *, changes_fn=None, name="", getter=None):
         super().__init__()
-        self._init_error()
-        self.editor = editor
-        self.binding = binding
+        self._init_field(editor, binding, name)
         self.changes_fn = changes_fn
         self.getter = getter
-        self.row = None
-        self.base_tooltip = ""
-        self.setObjectName(name)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
         self.setMinimumContentsLength(6)

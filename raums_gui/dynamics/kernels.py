@@ -46,6 +46,14 @@ def make_work(n):
             np.empty((n, 4, 4)), np.empty((n, 3)), np.empty((12, 3)), np.empty((n, 3)))
 
 
+@njit(**_jit)
+def make_load_work(n):
+    """Scratch of a batch that applies loads at each sample (:func:`loads_at`): a
+    :func:`make_work` workspace, the bodies' external forces and moments (n,3) each, zero, and an
+    (n,) vector."""
+    return make_work(n), np.zeros((n, 3)), np.zeros((n, 3)), np.empty(n)
+
+
 # --------------------------------------------------------------------------- small linear algebra
 
 
@@ -589,10 +597,7 @@ def batch_drive_torque(method, jtype, P, J, mass, com, inertia, t, q, qd, qdd, g
     (the drive arrays as :func:`drive_tau` takes them; ``RobotModel`` gives them by
     ``rigid.drive_args``)."""
     S, n = q.shape
-    wk = make_work(n)
-    fext = np.zeros((n, 3))
-    next_ = np.zeros((n, 3))
-    Q = np.empty(n)
+    wk, fext, next_, Q = make_load_work(n)
     for k in range(S):
         loads_at(jtype, P, q[k], t[k], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
                  wk, fext, next_)

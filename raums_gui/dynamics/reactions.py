@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .kernels import loads_at, make_work, ne_tau, wrench_generalized_forces
+from .kernels import loads_at, make_load_work, ne_tau, wrench_generalized_forces
 
 _jit = dict(cache=True, nogil=True)
 
@@ -53,10 +53,7 @@ def batch_reactions(jtype, P, mass, com, inertia, t, q, qd, qdd, g,
                     f_body, n_body, f_world, n_world):
     """Joint reactions (S, n, 3) for a batch of samples (S, n) at times ``t`` (S,), loads included."""
     S, n = q.shape
-    wk = make_work(n)
-    fext = np.zeros((n, 3))
-    next_ = np.zeros((n, 3))
-    tau = np.empty(n)
+    wk, fext, next_, tau = make_load_work(n)
     for k in range(S):
         loads_at(jtype, P, q[k], t[k], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
                  wk, fext, next_)
@@ -68,10 +65,7 @@ def batch_reactions(jtype, P, mass, com, inertia, t, q, qd, qdd, g,
 def batch_load_forces(jtype, P, t, q, load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, out):
     """Generalized forces Q = Jᵀ F (S, n) of the external loads acting on the arm (N·m or N)."""
     S, n = q.shape
-    wk = make_work(n)
-    fext = np.zeros((n, 3))
-    next_ = np.zeros((n, 3))
-    Q = np.empty(n)
+    wk, fext, next_, Q = make_load_work(n)
     for k in range(S):
         if load_link.shape[0] == 0:
             out[k, :] = 0.0

@@ -21,6 +21,14 @@ def editor_field(window, name):
     return f
 
 
+def select_link(window, index: int):
+    """Select link ``index`` of the window's scene, as a click in the tree would; (document, link)."""
+    doc = window.document
+    link = doc.scene.manipulator.links[index]
+    doc.select(link)
+    return doc, link
+
+
 def type_into(qtbot, field: QLineEdit, text: str):
     """Type like a user: select all, type, press Enter."""
     field.setFocus()
@@ -84,9 +92,7 @@ def test_selecting_a_tree_item_selects_the_component(window):
 
 
 def test_tree_names_follow_edits(window, qtbot):
-    doc = window.document
-    link = doc.scene.manipulator.links[0]
-    doc.select(link)
+    _, link = select_link(window, 0)
     type_into(qtbot, editor_field(window, "name"), "shoulder")
     m = tree(window)
     assert m.data(m.index_of(link)) == "shoulder"
@@ -96,9 +102,7 @@ def test_tree_names_follow_edits(window, qtbot):
 
 
 def test_edit_mass_through_the_editor_then_undo_and_redo(window, qtbot):
-    doc = window.document
-    link = doc.scene.manipulator.links[1]
-    doc.select(link)
+    doc, link = select_link(window, 1)
     field = editor_field(window, "mass")
     assert field.text() == "2.5"
     type_into(qtbot, field, "3.75")
@@ -114,9 +118,7 @@ def test_edit_mass_through_the_editor_then_undo_and_redo(window, qtbot):
 
 
 def test_vector_component_and_angles_in_degrees(window, qtbot):
-    doc = window.document
-    link = doc.scene.manipulator.links[0]
-    doc.select(link)
+    _, link = select_link(window, 0)
     alpha = editor_field(window, "joint_dh_alpha")
     assert alpha.text() == "90"  # pi/2 shown in degrees
     type_into(qtbot, alpha, "45")
@@ -130,9 +132,7 @@ def test_vector_component_and_angles_in_degrees(window, qtbot):
 
 
 def test_expressions_are_accepted(window, qtbot):
-    doc = window.document
-    link = doc.scene.manipulator.links[0]
-    doc.select(link)
+    _, link = select_link(window, 0)
     type_into(qtbot, editor_field(window, "inertia_ixx"), "0.5*0.1**2/12")
     assert link.inertia.ixx == pytest.approx(0.5 * 0.01 / 12)
 
@@ -149,9 +149,7 @@ def test_expressions_are_accepted(window, qtbot):
     ],
 )
 def test_invalid_value_is_refused_with_the_validators_message(window, qtbot, name, text, message):
-    doc = window.document
-    link = doc.scene.manipulator.links[0]
-    doc.select(link)
+    doc, link = select_link(window, 0)
     before = scene_to_dict(doc.scene)
     count = doc.undo_stack.count()
     field = editor_field(window, name)
@@ -171,9 +169,7 @@ def test_invalid_value_is_refused_with_the_validators_message(window, qtbot, nam
 
 
 def test_refused_then_corrected_value_is_taken(window, qtbot):
-    doc = window.document
-    link = doc.scene.manipulator.links[0]
-    doc.select(link)
+    _, link = select_link(window, 0)
     field = editor_field(window, "mass")
     type_into(qtbot, field, "-3")
     assert field.error_text
@@ -183,9 +179,7 @@ def test_refused_then_corrected_value_is_taken(window, qtbot):
 
 
 def test_consecutive_edits_of_one_field_merge_into_one_undo_step(window, qtbot):
-    doc = window.document
-    link = doc.scene.manipulator.links[0]
-    doc.select(link)
+    doc, link = select_link(window, 0)
     field = editor_field(window, "mass")
     type_into(qtbot, field, "5")
     type_into(qtbot, field, "6")
@@ -242,9 +236,7 @@ def test_rename_link_renames_its_loads_and_undo(window, qtbot):
 
 
 def test_joint_type_and_representation(window):
-    doc = window.document
-    link = doc.scene.manipulator.links[1]
-    doc.select(link)
+    doc, link = select_link(window, 1)
     editor = window.property_editor
     assert editor.field("joint_type").choose("prismatic")
     assert link.joint.type == "prismatic"
