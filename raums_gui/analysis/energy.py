@@ -26,6 +26,7 @@ import numpy as np
 
 from ..dynamics.reactions import batch_load_forces
 from ..problems.results import Column
+from ..problems.runner import Cancelled, RunError, forward_dynamics_run
 from ._common import resolve, cumtrapz
 
 #: |residual| at the end above this share of the energy scale raises a warning
@@ -188,21 +189,39 @@ class IntegratorComparison:
         return out
 
 
+class ComparisonCancelled(Cancelled):
+    """:func:`compare_integrators` was cancelled: ``runs`` the :class:`IntegratorRun` s finished
+    before, ``table`` the rows of the run that was going (None between runs)."""
+
+    def __init__(self, runs, table=None):
+        super().__init__(table)
+        self.runs = runs
+
+
 def _label(integrator: str, dt: float) -> str:
     return f"{integrator}, dt = {dt:g} s"
 
 
+def _steps(duration: float, dt: float) -> int:
+    return int(np.floor(float(duration) / dt + 1e-9)) + 1
+
+
 def compare_integrators(scene, integrators=None, halvings: int = 1, method="lagrange-euler",
-                        reference_halvings: int = 2, tolerance=DEFAULT_TOLERANCE) -> IntegratorComparison:
+                        reference_halvings: int = 2, tolerance=DEFAULT_TOLERANCE,
+                        should_cancel=None, on_progress=None) -> IntegratorComparison:
     """Rerun the scene's simulation to judge the integration.
 
     Runs: the scene's integrator at dt, dt/2, … (``halvings`` halvings); each of ``integrators``
     (default: the three of CONTRACT) at dt; and the reference, RK4 at dt / 2**reference_halvings
     (or the finest RK4 run, if finer). Each run's ``max_dq`` is max |q − q_ref| (rad or m) over
     its samples, the reference interpolated linearly onto them (its grid contains theirs).
-    A run that fails (diverges) is kept with its partial table and message."""
-    from ..problems.runner import RunError, forward_dynamics_run
+    A run that fails (diverges) is kept with its partial table and message.
 
+    ``should_cancel()`` is polled before each run and between the chunks of a run (as
+    :func:`raums_gui.problems.runner.solve` does): when it answers True,
+    :class:`ComparisonCancelled` (a :class:`~raums_gui.problems.runner.Cancelled`) is raised.
+    ``on_progress(fraction, label)`` is told the share of all the runs' steps done so far (0..1)
+    and the label of the run going."""
     sim = scene.simulation
     if sim is None:
         from ..model.validation import SceneError
@@ -220,19 +239,34 @@ def compare_integrators(scene, integrators=None, halvings: int = 1, method="lagr
     if ref not in wanted:
         wanted.append(ref)
     src = resolve(scene)
+    steps = [_steps(sim.duration, dt) for _, dt in wanted]
+    total, done = float(sum(steps)), 0
     runs = []
-    for ig, dt in wanted:
+    for (ig, dt), n_steps in zip(wanted, steps):
+        label = _label(ig, dt)
+        if should_cancel is not None and should_cancel():
+            raise ComparisonCancelled(runs)
+        on_chunk = None
+        if on_progress is not None:
+            on_progress(done / total, label)
+            on_chunk = (lambda table, f, base=done, k=n_steps, label=label: on_progress((base + f * k) / total, label))
         sc = scene.copy()
         sc.simulation = replace(sim, integrator=ig, dt=dt)
         t0 = time.perf_counter()
         try:
-            table = forward_dynamics_run(sc, method=method, check_contacts=sim.on_contact == "stop")
+            table = forward_dynamics_run(sc, method=method, check_contacts=sim.on_contact == "stop",
+                                         on_chunk=on_chunk, should_cancel=should_cancel)
             status, msg = "complete", ""
         except RunError as e:
             table, status, msg = e.table, "failed", str(e)
+        except Cancelled as e:
+            raise ComparisonCancelled(runs, e.table) from None
         secs = time.perf_counter() - t0
+        done += n_steps
         bal = energy_balance(table, src, tolerance=tolerance) if table is not None and table.n_rows > 1 else None
-        runs.append(IntegratorRun(_label(ig, dt), ig, dt, table, bal, status, msg, seconds=secs))
+        runs.append(IntegratorRun(label, ig, dt, table, bal, status, msg, seconds=secs))
+    if on_progress is not None:
+        on_progress(1.0, "")
     ref_run = next(r for r in runs if (r.integrator, r.dt) == ref)
     n = src.model.n
     if ref_run.table is not None and ref_run.table.n_rows:

@@ -253,13 +253,17 @@ def _motion_dt(scene, traj) -> float:
     return float(np.min(np.diff(traj.times))) if len(traj.times) > 1 else 1e-3
 
 
-def round_trip(scene, method="lagrange-euler", dt=None, integrator="rk4", coulomb=True) -> RoundTrip:
+def round_trip(scene, method="lagrange-euler", dt=None, integrator="rk4", coulomb=True,
+               should_cancel=None, on_progress=None) -> RoundTrip:
     """Simulate the scene's motion's own torques (``from-motion``, RK4, the motion's dt unless
     given) from the motion's start state and compare with the motion. Loads and drive terms are
     in both directions, so only the integration error remains — and Coulomb friction's switch at
     q̇ = 0: a joint the motion holds still (or that stops) chatters about rest in the open-loop
     replay, and the error grows. ``coulomb=False`` drops Coulomb friction from both directions to
-    tell the two apart."""
+    tell the two apart.
+
+    ``should_cancel()`` is polled between the simulation's chunks (:class:`~raums_gui.problems.runner.Cancelled`
+    is raised, the rows so far attached); ``on_progress(fraction)`` is told the share done (0..1)."""
     from ..model.components import Simulation, TorqueInput
     from ..model.validation import SceneError
     from ..problems.runner import RunError, forward_dynamics_run
@@ -278,8 +282,10 @@ def round_trip(scene, method="lagrange-euler", dt=None, integrator="rk4", coulom
                                initial_q=q0[0].tolist(), initial_qd=qd0[0].tolist(),
                                torques=TorqueInput(type="from-motion"), on_contact="continue")
     status, msg = "complete", ""
-    try:
-        table = forward_dynamics_run(sc, method=method, check_contacts=False)  # "continue": contacts do not act
+    on_chunk = None if on_progress is None else (lambda table, fraction: on_progress(fraction))
+    try:  # "continue": contacts do not act
+        table = forward_dynamics_run(sc, method=method, check_contacts=False, on_chunk=on_chunk,
+                                     should_cancel=should_cancel)
     except RunError as e:
         table, status, msg = e.table, "failed", str(e)
     n = scene.manipulator.n

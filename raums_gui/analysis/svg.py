@@ -72,6 +72,11 @@ def decimate(x, y, max_points: int = 1200):
     return x[idx], y[idx]
 
 
+def _svg_open(width, height, title) -> str:
+    return (f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" '
+            f'role="img" aria-label="{escape(title)}">')
+
+
 class _Frame:
     """Plot-area geometry and data→pixel mapping."""
 
@@ -97,6 +102,24 @@ class _Frame:
 
     def py(self, y):
         return self.top + (self.y1 - np.asarray(y, dtype=float)) / (self.y1 - self.y0) * self.ph
+
+    def begin(self) -> list[str]:
+        """The chart's opening: the ``<svg>`` element, the axes, and a group clipped to the plot
+        area (:meth:`end` closes it)."""
+        cid = f"clip{next(_ids)}"
+        return [_svg_open(self.W, self.H, self.title), *self.axes(),
+                f'<clipPath id="{cid}"><rect x="{self.left}" y="{self.top}" width="{self.pw}" height="{self.ph}"/></clipPath>',
+                f'<g clip-path="url(#{cid})">']
+
+    def end(self, items, rows) -> list[str]:
+        """Closes :meth:`begin`'s group, then the legend and the ``<svg>``."""
+        return ["</g>", *_legend(self, items, rows), "</svg>"]
+
+    def hline(self, y, color) -> str:
+        """A dashed horizontal reference line (a limit) across the plot area."""
+        Y = float(self.py(y))
+        return (f'<line x1="{self.left}" y1="{Y:.1f}" x2="{self.left + self.pw}" y2="{Y:.1f}" stroke="{color}" '
+                f'stroke-width="1.3" stroke-dasharray="5,3"/>')
 
     def axes(self, xticks: bool = True) -> list[str]:
         out = [f'<rect x="{self.left}" y="{self.top}" width="{self.pw}" height="{self.ph}" fill="#fff" stroke="#c8ccd2"/>']
@@ -213,23 +236,13 @@ def line_chart(series, *, title="", xlabel="", ylabel="", width=560, height=300,
     xr = xrange or _finite_range([d[0] for d in data], pad=0.0)
     yr = yrange or _finite_range([d[1] for d in data] + [np.array([h[0] for h in hlines])])
     f = _Frame(width, height, xr, yr, title, xlabel, ylabel, len(rows))
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" '
-           f'role="img" aria-label="{escape(title)}">']
-    out += f.axes()
-    cid = f"clip{next(_ids)}"
-    out.append(f'<clipPath id="{cid}"><rect x="{f.left}" y="{f.top}" width="{f.pw}" height="{f.ph}"/></clipPath>')
-    out.append(f'<g clip-path="url(#{cid})">')
-    for y, lab, color in hlines:
-        Y = float(f.py(y))
-        out.append(f'<line x1="{f.left}" y1="{Y:.1f}" x2="{f.left + f.pw}" y2="{Y:.1f}" stroke="{color}" '
-                   f'stroke-width="1.3" stroke-dasharray="5,3"/>')
+    out = f.begin()
+    out += [f.hline(y, color) for y, _lab, color in hlines]
     for x, y, color, dash, w in data:
         d = f' stroke-dasharray="{dash}"' if dash else ""
         out.append(f'<path d="{_path(f, x, y)}" fill="none" stroke="{color}" stroke-width="{w}" '
                    f'stroke-linejoin="round"{d}/>')
-    out.append("</g>")
-    out += _legend(f, items, rows)
-    out.append("</svg>")
+    out += f.end(items, rows)
     return "".join(out)
 
 
@@ -251,20 +264,12 @@ def torque_speed_chart(speed, torque, *, polygon=None, torque_limit=float("nan")
         items.append((envelope_label, "#2ca02c", None, "area" if polygon is not None else "line"))
     rows = _legend_layout([i[0] for i in items], width)
     f = _Frame(width, height, xr, yr, title, xlabel, ylabel, len(rows))
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" '
-           f'role="img" aria-label="{escape(title)}">']
-    out += f.axes()
-    cid = f"clip{next(_ids)}"
-    out.append(f'<clipPath id="{cid}"><rect x="{f.left}" y="{f.top}" width="{f.pw}" height="{f.ph}"/></clipPath>')
-    out.append(f'<g clip-path="url(#{cid})">')
+    out = f.begin()
     if polygon is not None:
         pts = " ".join(f"{a:.1f},{b:.1f}" for a, b in zip(f.px(polygon[:, 0]), f.py(polygon[:, 1])))
         out.append(f'<polygon points="{pts}" fill="#2ca02c" fill-opacity="0.08" stroke="#2ca02c" stroke-width="1.4"/>')
     else:
-        for v in lim_y:
-            Y = float(f.py(v))
-            out.append(f'<line x1="{f.left}" y1="{Y:.1f}" x2="{f.left + f.pw}" y2="{Y:.1f}" stroke="#2ca02c" '
-                       f'stroke-width="1.3" stroke-dasharray="5,3"/>')
+        out += [f.hline(v, "#2ca02c") for v in lim_y]
         for v in lim_x:
             X = float(f.px(v))
             out.append(f'<line x1="{X:.1f}" y1="{f.top}" x2="{X:.1f}" y2="{f.top + f.ph}" stroke="#2ca02c" '
@@ -274,9 +279,7 @@ def torque_speed_chart(speed, torque, *, polygon=None, torque_limit=float("nan")
     X, Y = f.px(x[::step]), f.py(y[::step])
     out += [f'<circle cx="{a:.1f}" cy="{b:.1f}" r="1.8" fill="{color}" fill-opacity="0.6"/>'
             for a, b in zip(X, Y) if np.isfinite(a) and np.isfinite(b)]
-    out.append("</g>")
-    out += _legend(f, items, rows)
-    out.append("</svg>")
+    out += f.end(items, rows)
     return "".join(out)
 
 
@@ -292,8 +295,7 @@ def share_chart(categories, groups, *, title="", width=560, bar_height=18) -> st
     left, right = 110, 14
     pw = width - left - right
     height = top + nc * (bar_height + 8) + 24
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" '
-           f'role="img" aria-label="{escape(title)}">']
+    out = [_svg_open(width, height, title)]
     if title:
         out.append(f'<text x="{left}" y="17" font-size="12.5" font-weight="600" fill="#1d2430" {FONT}>{escape(title)}</text>')
     for p in (0, 25, 50, 75, 100):

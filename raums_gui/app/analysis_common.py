@@ -1,17 +1,28 @@
-"""Small pieces shared by the analysis views: plots in the results plot's style, a page with a
-placeholder, number formatting, pass/fail badges, segmented buttons, decimation for plotting."""
+"""Small pieces shared by the analysis views: plots in the results plot's style (each with an
+"Export…" entry in its context menu: PNG or SVG, :func:`export_plots`), a page with a
+placeholder, number formatting, pass/fail badges, segmented buttons, splitters, decimation for
+plotting, and :class:`CancellableJob` for the long jobs a view's Cancel button stops."""
 from __future__ import annotations
 
-from typing import Optional
+import os
+import re
+import threading
+import time
+from contextlib import contextmanager
+from typing import Callable, Optional
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QRectF, QSize, Qt, QTimer, Signal
-from PySide6.QtGui import QColor, QFont, QFontDatabase, QPainter, QPen
+from PySide6.QtCore import QObject, QRectF, QSize, Qt, QTimer, Signal
+from PySide6.QtGui import QAction, QColor, QFont, QFontDatabase, QImage, QPainter, QPen
 from PySide6.QtWidgets import (
-    QAbstractItemView, QButtonGroup, QFrame, QHBoxLayout, QHeaderView, QLabel, QSizePolicy, QStackedLayout,
-    QStyle, QStyledItemDelegate, QTableWidget, QTableWidgetItem, QToolButton, QVBoxLayout, QWidget,
+    QAbstractItemView, QButtonGroup, QFrame, QGraphicsItem, QGroupBox, QHBoxLayout, QHeaderView, QLabel, QLayout, QMenu,
+    QPushButton, QSizePolicy, QSplitter, QStackedLayout, QStyle, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
+    QToolButton, QVBoxLayout, QWidget,
 )
+
+from ..io.atomic import atomic_path, atomic_write_text
+from .dialogs import dialogs
 
 MAX_PLOT_POINTS = 5000  # curves of the analysis views show at most this many samples
 MAX_ANALYSIS_ROWS = 100_000  # per-sample analyses (terms, reactions, cross-check) of longer runs take every k-th row
@@ -121,6 +132,25 @@ class AnalysisPlot(pg.GraphicsLayoutWidget):
         pi.setMenuEnabled(False)
         pi.hideButtons()
         self.clear = self.clear_plot  # GraphicsLayoutWidget binds clear() to the layout's, per instance
+        # "Export…" in the plot's context menu: this plot, legend included, as PNG or SVG
+        self.export_stem = re.sub(r"(?<!^)(?=[A-Z])", "_", name).lower()  # "termsPlot" -> "terms_plot"
+        self.export_action = QAction("Export…", self)
+        self.export_action.setObjectName(f"{name}Export")
+        self.export_action.setStatusTip("Write this plot as a PNG image or an SVG drawing")
+        self.export_action.triggered.connect(lambda _c=False: export_plots_as(self, [self], self.export_stem))
+        self.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
+        self.customContextMenuRequested.connect(self._show_context_menu)
+
+    def context_menu(self) -> QMenu:
+        """The plot's context menu (right click): "Export…"."""
+        menu = QMenu(self)
+        menu.addAction(self.export_action)
+        return menu
+
+    def _show_context_menu(self, pos) -> None:
+        menu = self.context_menu()
+        menu.exec(self.viewport().mapToGlobal(pos))
+        menu.deleteLater()
 
     def getPlotItem(self):
         return self.plot_item
@@ -140,12 +170,12 @@ class AnalysisPlot(pg.GraphicsLayoutWidget):
         self._max_columns = max(1, int(count))
         QTimer.singleShot(0, self.fit_legend)  # after the caller has added its curves
 
-    def fit_legend(self) -> None:
-        """As many legend columns as fit the plot's width (so the legend never widens the plot)."""
+    def fit_legend(self, width: Optional[float] = None) -> None:
+        """As many legend columns as fit the plot's width (or ``width``; so the legend never widens the plot)."""
         lg = self.legend
         if lg is None:
             return
-        avail = max(self.width() - 16, 60)
+        avail = max((self.width() if width is None else width) - 16, 60)
         for cols in range(max(1, min(self._max_columns, len(lg.items))), 0, -1):
             if lg.columnCount != cols:
                 lg.setColumnCount(cols)
@@ -381,3 +411,312 @@ def vbox(parent=None, margins=(6, 6, 6, 6), spacing=6) -> QVBoxLayout:
     lay.setContentsMargins(*margins)
     lay.setSpacing(spacing)
     return lay
+
+
+def rich_label(name: str, text: str = "", panel: bool = False) -> QLabel:
+    """A word-wrapped rich-text label; ``panel``: on a quiet grey card (details, base reaction)."""
+    lab = QLabel(text)
+    lab.setObjectName(name)
+    lab.setWordWrap(True)
+    lab.setTextFormat(Qt.TextFormat.RichText)
+    if panel:
+        lab.setStyleSheet("QLabel { background: #f3f6f9; border: 1px solid #dde3e8; border-radius: 4px;"
+                          f" padding: 5px 8px; color: {TEXT}; }}")
+    return lab
+
+
+def group_box(title: str, *items) -> QGroupBox:
+    """A titled box holding ``items`` (widgets or layouts) top to bottom."""
+    box = QGroupBox(title)
+    lay = QVBoxLayout(box)
+    for it in items:
+        (lay.addLayout if isinstance(it, QLayout) else lay.addWidget)(it)
+    return box
+
+
+def splitter(*widgets, vertical: bool = False, stretch=(), sizes=None) -> QSplitter:
+    """``widgets`` side by side (or one above the other) in a splitter whose panes never collapse,
+    with their ``stretch`` factors and initial ``sizes``."""
+    split = QSplitter(Qt.Orientation.Vertical if vertical else Qt.Orientation.Horizontal)
+    split.setChildrenCollapsible(False)
+    for w in widgets:
+        split.addWidget(w)
+    for k, factor in enumerate(stretch):
+        split.setStretchFactor(k, factor)
+    if sizes:
+        split.setSizes(list(sizes))
+    return split
+
+
+# --------------------------------------------------------------------------------------------
+# exporting plots
+
+EXPORT_MIN_SIZE = (900, 380)  # logical px: a plot smaller on the screen is laid out this large for a file
+EXPORT_SCALE = 2  # device pixels of an exported PNG per logical pixel (as on a high-density screen)
+_EXPORT_DIR: dict = {"last": None}  # the folder of the last export (the next one starts there)
+
+
+def _export_size(plot) -> tuple[float, float]:
+    """(width, height), logical px, of a plot in a file: as on the screen, at least :data:`EXPORT_MIN_SIZE`."""
+    r = plot.ci.geometry()
+    return max(r.width(), EXPORT_MIN_SIZE[0]), max(r.height(), EXPORT_MIN_SIZE[1])
+
+
+@contextmanager
+def _laid_out_for_export(plot):
+    """The plot's layout (legend row and graph) at :func:`_export_size` for the time of an
+    export, its legend scaling with the rest (it ignores transformations on the screen); yields
+    (width, height). The plot is as before afterwards."""
+    ci, legend, vb = plot.ci, plot.legend, plot.getPlotItem().getViewBox()
+    old = ci.geometry()
+    w, h = _export_size(plot)
+    flag = QGraphicsItem.GraphicsItemFlag.ItemIgnoresTransformations
+    links = (vb.linkedView(0), vb.linkedView(1))
+    try:
+        vb.setXLink(None)  # a linked view maps its range onto ours by pixels: resized, ours would stretch
+        vb.setYLink(None)
+        if legend is not None:
+            legend.setFlag(flag, False)
+            plot.fit_legend(w)
+        ci.setGeometry(QRectF(0, 0, w, h))
+        ci.layout.activate()
+        plot.scene().prepareForPaint()  # auto-ranges for the new size (their padding depends on it)
+        yield w, h
+    finally:
+        if legend is not None:
+            legend.setFlag(flag, True)
+            plot.fit_legend()
+        ci.setGeometry(old)
+        ci.layout.activate()
+        vb.setXLink(links[0])
+        vb.setYLink(links[1])
+        plot.scene().prepareForPaint()
+
+
+def _png_of(plots, scale: float) -> QImage:
+    """One image of ``plots``, each drawn into its band, top to bottom."""
+    sizes = [_export_size(p) for p in plots]
+    img = QImage(int(round(scale * max([w for w, _ in sizes] + [1.0]))),
+                 int(round(scale * max(sum(h for _, h in sizes), 1.0))), QImage.Format.Format_RGB32)
+    img.fill(Qt.GlobalColor.white)
+    painter = QPainter(img)
+    painter.setRenderHints(QPainter.RenderHint.Antialiasing | QPainter.RenderHint.TextAntialiasing)
+    top = 0.0
+    try:
+        for p in plots:
+            with _laid_out_for_export(p) as (w, h):
+                p.scene().render(painter, QRectF(0, top * scale, w * scale, h * scale), QRectF(0, 0, w, h))
+            top += h
+    finally:
+        painter.end()
+    return img
+
+
+def _svg_of(plot, prefix: str) -> tuple[str, float, float]:
+    """(the content of one plot's SVG drawing, width, height): what is inside its ``<svg>``
+    element, every id prefixed with ``prefix`` (several plots in one file: pyqtgraph numbers
+    the ids of each plot from 1, and a clip path found by the wrong id clips the wrong plot)."""
+    from pyqtgraph import exporters
+
+    from .results_view import _svg_close_path_fix
+
+    with _laid_out_for_export(plot) as (w, h), _svg_close_path_fix():
+        data = exporters.SVGExporter(plot.ci).export(toBytes=True)
+    text = data.decode("utf-8") if isinstance(data, (bytes, bytearray)) else str(data)
+    body = text[text.index(">", text.index("<svg")) + 1:text.rindex("</svg>")]
+    body = re.sub(r'\bid="([^"]+)"', rf'id="{prefix}\1"', body)
+    body = re.sub(r'(url\(#|href="#)([^)"]+)', rf"\1{prefix}\2", body)
+    body = body.replace('width="100%" height="100%"', f'width="{w:g}" height="{h:g}"')  # the background
+    return body.strip(), w, h
+
+
+def export_plots(plots, path, scale: float = EXPORT_SCALE) -> str:
+    """Write ``plots`` (analysis plots, legends included; several stacked top to bottom) to
+    ``path``: a ``.png`` image (``scale`` device pixels per logical pixel) or an ``.svg``
+    drawing, each plot laid out as on the screen but at least :data:`EXPORT_MIN_SIZE`. Atomic:
+    written to a temporary file in the same folder, then renamed over ``path``. Returns the
+    path; raises ValueError (another ending) or OSError (cannot write)."""
+    path = os.fspath(path)
+    ext = os.path.splitext(path)[1].lower()
+    plots = list(plots)
+    if ext not in (".png", ".svg"):
+        raise ValueError(f"plots export as .png or .svg, not {ext or 'a file without an ending'}")
+    if not os.path.isdir(os.path.dirname(os.path.abspath(path))):
+        raise OSError(f"the folder {os.path.dirname(os.path.abspath(path))} does not exist")
+    if ext == ".png":
+        image = _png_of(plots, scale)
+        with atomic_path(path) as tmp:
+            if not image.save(tmp, "PNG"):
+                raise OSError("the image could not be written")
+        return path
+    parts, top, wide = [], 0.0, 0.0
+    for k, p in enumerate(plots):  # each plot in a group below the one before (SVG Tiny has no nested <svg>)
+        body, w, h = _svg_of(p, f"plot{k + 1}_")
+        parts.append(f'<g transform="translate(0,{top:g})">\n{body}\n</g>')
+        top, wide = top + h, max(wide, w)
+    head = ('<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n'
+            '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" version="1.2" '
+            f'baseProfile="tiny" width="{wide:g}" height="{top:g}" viewBox="0 0 {wide:g} {top:g}">')
+    atomic_write_text(path, "\n".join([head, *parts, "</svg>"]) + "\n")
+    return path
+
+
+def _export_folder(widget) -> str:
+    """Where the file dialog starts: the last export's folder, else the scene's, else home."""
+    if _EXPORT_DIR["last"] and os.path.isdir(_EXPORT_DIR["last"]):
+        return _EXPORT_DIR["last"]
+    while widget is not None:
+        scene = getattr(getattr(widget, "record", None), "scene", None)
+        src = getattr(scene, "source_path", None)
+        if src:
+            return os.path.dirname(os.path.abspath(src))
+        widget = widget.parentWidget()
+    return os.path.expanduser("~")
+
+
+def export_plots_as(parent, plots, stem: str, path=None) -> Optional[str]:
+    """Write ``plots`` (a list, or a callable giving one) to ``path``, asked for with
+    :meth:`~raums_gui.app.dialogs.Dialogs.export_plot` when None (suggested name ``stem``.png);
+    a failure is shown with ``dialogs.error``. The path written, or None."""
+    plots = plots() if callable(plots) else plots
+    if path is None:
+        path = dialogs.export_plot(parent, os.path.join(_export_folder(parent), f"{stem}.png"))
+        if not path:
+            return None
+    path = os.fspath(path)
+    try:
+        export_plots(plots, path)
+    except (OSError, ValueError) as e:
+        dialogs.error(parent, "Cannot export the plot", f"{path}: {e}")
+        return None
+    _EXPORT_DIR["last"] = os.path.dirname(os.path.abspath(path))
+    return path
+
+
+def export_button(name: str, plots, stem: str, tip: str = "Write the plots of this view as a PNG image or an SVG drawing"):
+    """An "Export…" button (objectName ``name``) writing ``plots`` (a callable giving the plots the
+    view shows) through :func:`export_plots_as`."""
+    b = QToolButton()
+    b.setObjectName(name)
+    b.setText("Export…")
+    b.setToolTip(tip)
+    b.clicked.connect(lambda _c=False: export_plots_as(b, plots, stem))
+    return b
+
+
+# --------------------------------------------------------------------------------------------
+# cancellable jobs
+
+
+class CancelToken:
+    """What a cancellable job in a worker thread shares with its view: the job passes
+    :meth:`should_cancel` and :meth:`on_progress` to the Qt-free analysis function; the view
+    calls :meth:`cancel` (from the GUI thread) and reads ``fraction`` / ``text`` on a timer.
+    A job that was cancelled returns :data:`CANCELLED` (see :func:`run_cancellable`)."""
+
+    def __init__(self):
+        self._event = threading.Event()
+        self.fraction = 0.0
+        self.text = ""
+        self.cancelled_at: Optional[float] = None  # time.perf_counter() of the cancel request
+
+    def cancel(self) -> None:
+        if not self._event.is_set():
+            self.cancelled_at = time.perf_counter()
+            self._event.set()
+
+    def should_cancel(self) -> bool:
+        return self._event.is_set()
+
+    def on_progress(self, fraction: float, text: str = "") -> None:
+        self.fraction, self.text = float(fraction), text
+
+
+CANCELLED = "cancelled"  # the result of a cancelled job
+
+
+def run_cancellable(token: CancelToken, fn: Callable, *args):
+    """``fn(*args, should_cancel=…, on_progress=…)`` in the worker thread, or :data:`CANCELLED`
+    when it was cancelled (:class:`raums_gui.problems.runner.Cancelled`)."""
+    from ..problems.runner import Cancelled
+
+    try:
+        return fn(*args, should_cancel=token.should_cancel, on_progress=token.on_progress)
+    except Cancelled:
+        return CANCELLED
+
+
+class CancellableJob(QObject):
+    """A view's long job that its Cancel button (``button``, objectName ``button_name``, enabled
+    while the job runs) stops: a :class:`TaskRunner` (``runner``), a
+    :class:`CancelToken` a submission (``token``), the ``state`` — "idle", "running",
+    "cancelling", "cancelled", "done" or "failed" — and ``latency``, the seconds from Cancel
+    to the job's end. Signals (GUI thread): ``finished(result)``, ``failed(message)``,
+    ``cancelling()`` (Cancel pressed), ``cancelled()`` (the job has stopped)."""
+
+    finished = Signal(object)
+    failed = Signal(str)
+    cancelling = Signal()
+    cancelled = Signal()
+
+    def __init__(self, name: str, button_name: str, tip: str, parent=None):
+        from .tasks import TaskRunner
+
+        super().__init__(parent)
+        self.runner = TaskRunner(name, self)
+        self.runner.finished.connect(self._on_finished)
+        self.runner.failed.connect(self._on_failed)
+        self.button = QPushButton("Cancel")
+        self.button.setObjectName(button_name)
+        self.button.setToolTip(tip)
+        self.button.setEnabled(False)
+        self.button.clicked.connect(lambda _c=False: self.cancel())
+        self.token: Optional[CancelToken] = None
+        self.state = "idle"
+        self.latency: Optional[float] = None
+
+    def start(self, fn: Callable, *args) -> None:
+        """Run ``fn(*args, should_cancel=…, on_progress=…)`` in the worker thread (one still
+        going is cancelled: its result is not wanted)."""
+        self.drop()
+        self.token, self.state, self.latency = CancelToken(), "running", None
+        self.button.setEnabled(True)
+        self.runner.submit(run_cancellable, self.token, fn, *args)
+
+    def cancel(self) -> bool:
+        """Ask the job going to stop; False when none is going."""
+        if self.state != "running" or self.token is None:
+            return False
+        self.token.cancel()
+        self.state = "cancelling"
+        self.button.setEnabled(False)
+        self.cancelling.emit()
+        return True
+
+    def drop(self) -> None:
+        """Cancel and forget the job going, if any (no signal follows for it)."""
+        if self.token is not None:
+            self.token.cancel()
+        self.token = None
+        self.state = "idle"
+        self.runner.forget()
+        self.button.setEnabled(False)
+
+    def is_busy(self) -> bool:
+        return self.runner.is_busy()
+
+    def _on_finished(self, result) -> None:
+        self.button.setEnabled(False)
+        if result is CANCELLED:
+            if self.token is not None and self.token.cancelled_at is not None:
+                self.latency = time.perf_counter() - self.token.cancelled_at
+            self.state = "cancelled"
+            self.cancelled.emit()
+        else:
+            self.state = "done"
+            self.finished.emit(result)
+
+    def _on_failed(self, message: str) -> None:
+        self.button.setEnabled(False)
+        self.state = "failed"
+        self.failed.emit(message)

@@ -10,6 +10,10 @@ the run it is about, and owns the "Analysis" menu's actions:
 - inner workings follow the run the results table shows, at the playback's sample;
 - the run history lists every run (and compares two).
 
+The integrator comparison and the round trip can be cancelled (their views' Cancel buttons,
+:meth:`AnalysisController.cancel_long_work`); closing the window cancels them before waiting for
+the worker threads. Every analysis plot exports itself as PNG or SVG ("Export…").
+
 Each view is a dock widget, tabbed with the Results Plot under the 3D view. "Write Report…"
 (``actionWriteReport``, also the drive view's "Report…") asks for a folder
 (:meth:`raums_gui.app.dialogs.Dialogs.choose_report_folder`) and writes the HTML + CSV report of
@@ -18,13 +22,16 @@ a worker thread.
 """
 from __future__ import annotations
 
+import gc
 import os
+import time
 from html import escape
 from typing import Optional
 
-from PySide6.QtCore import QObject, QUrl, Signal
+from PySide6.QtCore import QObject, QTimer, QUrl, Signal
 from PySide6.QtGui import QAction, QKeySequence
 
+from . import worker as _worker
 from .analysis_views import DriveSizingView, EnergyView, JointReactionsView, TorqueTermsView
 from .dialogs import dialogs
 from .matrix_view import InnerWorkingsView
@@ -40,6 +47,60 @@ VIEWS = (
     ("inner", "innerWorkingsDock", "Inner Workings", "actionShowInnerWorkings", "&Inner Workings", "Ctrl+5"),
     ("runs", "runHistoryDock", "Run History", "actionShowRunHistory", "Run &History", "Ctrl+6"),
 )
+
+
+class GuiThreadCollector(QObject):
+    """Python's cyclic garbage collector on the GUI thread only: automatic collection off, a
+    timer every :attr:`INTERVAL_MS` collects as the interpreter would (young generations past
+    their thresholds), full collections at most every :attr:`FULL_EVERY_S` and not while a run
+    or an analysis job is going (they pause the GUI; the automatic ones took up to a second
+    in the test session).
+
+    Why: the analysis jobs (and the solver) run Python in worker threads; an automatic
+    collection that starts there deletes the Qt objects of unreachable cycles (closed windows,
+    cleared plot items) in that thread. When the GUI thread deletes Qt objects at the same
+    time, each waits for the other for good — the worker in ~QObject for the interpreter lock,
+    the GUI thread in ~QAction for Qt's lock the worker holds (seen in the offscreen tests).
+    pyqtgraph's ``GarbageCollector`` does the same with a 0.5 s timer, whose young collections
+    grow to 50 ms and more here."""
+
+    INTERVAL_MS = 50
+    FULL_EVERY_S = 30.0
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.threshold = gc.get_threshold()
+        self.last_full = time.monotonic()
+        gc.disable()
+        self.timer = QTimer(self)
+        self.timer.setInterval(self.INTERVAL_MS)
+        self.timer.timeout.connect(self.check)
+        self.timer.start()
+
+    def check(self) -> None:
+        (c0, c1, c2), (t0, t1, t2) = gc.get_count(), self.threshold
+        if c0 <= t0:
+            return
+        generation = 0
+        if c1 >= t1:
+            generation = 1
+            if c2 >= t2 and time.monotonic() - self.last_full >= self.FULL_EVERY_S and not _worker._ACTIVE:
+                generation = 2
+        gc.collect(generation)
+        if generation == 2:
+            self.last_full = time.monotonic()
+
+
+_GC: dict = {"collector": None}
+
+
+def collect_garbage_on_gui_thread() -> GuiThreadCollector:
+    """Install the :class:`GuiThreadCollector` (once; it lives as long as the application)."""
+    if _GC["collector"] is None:
+        from PySide6.QtCore import QCoreApplication
+
+        _GC["collector"] = GuiThreadCollector(QCoreApplication.instance())
+    return _GC["collector"]
 
 
 def _report_job(scene, folder, method, envelope):
@@ -58,6 +119,7 @@ class AnalysisController(QObject):
 
     def __init__(self, window, panel, document):
         super().__init__(window)
+        collect_garbage_on_gui_thread()
         self.window = window
         self.panel = panel
         self.document = document
@@ -273,7 +335,14 @@ class AnalysisController(QObject):
     def busy(self) -> bool:
         return any(r.is_busy() for r in self.runners())
 
+    def cancel_long_work(self) -> None:
+        """Cancel the integrator comparison and the round trip, if going (their views say "cancelled")."""
+        self.energy.cancel_comparison()
+        self.inner.cancel_round_trip()
+
     def shutdown(self, timeout_ms: int = 10000) -> None:
+        """Before the window closes: the long jobs are cancelled, then every job is waited for."""
+        self.cancel_long_work()
         for r in self.runners():
             r.shutdown(timeout_ms)
 

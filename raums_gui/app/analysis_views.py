@@ -14,7 +14,15 @@ on the GUI thread:
 - :class:`EnergyView` (``energyView``): kinetic, potential and total energy and the balance
   residual of a forward run, a warning banner (``energyWarning``) when the integrator gains (or
   loses) energy, and "Compare integrators" (``compareIntegratorsButton``): the scene's simulation
-  rerun with other integrators and steps, overlaid, with a summary table (``integratorTable``).
+  rerun with other integrators and steps, overlaid, with a summary table (``integratorTable``);
+  "Cancel" (``compareCancelButton``) stops it within a chunk of the simulation going, and the
+  view says "cancelled" (``compare.state``).
+
+Every plot has "Export…" in its context menu (that plot, as PNG or SVG); each view's "Export…"
+button (``termsExport``, ``reactionsExport``, ``drivesExport``, ``energyExport``,
+``compareExport``) writes the plots it shows, stacked — the file asked for with
+:meth:`raums_gui.app.dialogs.Dialogs.export_plot`, written atomically
+(:func:`raums_gui.app.analysis_common.export_plots`).
 
 The views never change the table they are given (the analysis functions that add columns are
 not used here: the results table shows the same object).
@@ -26,13 +34,14 @@ from typing import Optional
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QBrush, QColor
-from PySide6.QtWidgets import QComboBox, QLabel, QPushButton, QSplitter, QWidget
+from PySide6.QtWidgets import QComboBox, QPushButton, QWidget
 
 from .analysis_common import (
-    FAIL_FG, MUTED, TEXT, VIEW_SIZE_HINT, Page, analysis_rows, Segmented, banner, caption, cell, color, header_label, hbox, make_plot, make_table,
-    num, pct, sample_indices, set_banner, set_legend_columns, tint, vbox,
+    FAIL_FG, MUTED, VIEW_SIZE_HINT, CancellableJob, Page, Segmented, analysis_rows, banner, caption, cell,
+    color, export_button, header_label, hbox, make_plot, make_table, num, pct, rich_label, sample_indices, set_banner,
+    set_legend_columns, splitter, tint, vbox,
 )
 from ..model.robot import REVOLUTE
 from .tasks import TaskRunner
@@ -169,24 +178,17 @@ class TorqueTermsView(_RunView):
                                       ("stacked", "Stacked", "The terms stacked on each other: the stack ends on τ")],
                                      "termsMode")
         self.mode_switch.changed.connect(self.set_mode)
-        self.body.addLayout(hbox(self.header, self.joint_box, self.mode_switch, stretch_at=0))
-        split = QSplitter(Qt.Orientation.Horizontal)
-        split.setChildrenCollapsible(False)
+        self.export_button = export_button("termsExport", lambda: [self.plot], "torque_terms")
+        self.body.addLayout(hbox(self.header, self.joint_box, self.mode_switch, self.export_button, stretch_at=0))
         self.plot = make_plot("termsPlot", "τ [N·m]")
-        split.addWidget(self.plot)
         right = QWidget()
         rl = vbox(right, margins=(0, 0, 0, 0), spacing=3)
         rl.addWidget(caption("Peak |term| per joint (largest in bold)"))
         self.peaks = make_table("termsPeaks", ["Joint", "τ"] + [TERM_SHORT[k] for k in TERM_NAMES])
         rl.addWidget(self.peaks, 1)
         self.note = caption("")
-        self.note.setWordWrap(True)
         rl.addWidget(self.note)
-        split.addWidget(right)
-        split.setStretchFactor(0, 3)
-        split.setStretchFactor(1, 2)
-        split.setSizes([620, 480])
-        self.body.addWidget(split, 1)
+        self.body.addWidget(splitter(self.plot, right, stretch=(3, 2), sizes=(620, 480)), 1)
 
     def _job_args(self):
         return (_terms_job, self.record)
@@ -331,39 +333,26 @@ class JointReactionsView(_RunView):
         self.frame_switch = Segmented([("joint", "Joint frame", "Components in the joint's own frame (z = joint axis)"),
                                        ("world", "World frame", "Components in world axes")], "reactionsFrame")
         self.frame_switch.changed.connect(self.set_frame)
-        self.body.addLayout(hbox(self.header, self.joint_box, self.frame_switch, stretch_at=0))
-        split = QSplitter(Qt.Orientation.Horizontal)
-        split.setChildrenCollapsible(False)
+        self.export_button = export_button("reactionsExport", lambda: [self.force_plot, self.moment_plot],
+                                           "joint_reactions")
+        self.body.addLayout(hbox(self.header, self.joint_box, self.frame_switch, self.export_button, stretch_at=0))
         left = QWidget()
         ll = vbox(left, margins=(0, 0, 0, 0), spacing=2)
         self.what = caption("")
         ll.addWidget(self.what)
-        plots = QSplitter(Qt.Orientation.Vertical)
-        ll.addWidget(plots, 1)
         self.force_plot = make_plot("reactionsForcePlot", "F [N]", bottom="")
         self.moment_plot = make_plot("reactionsMomentPlot", "M [N·m]")
         self.moment_plot.setXLink(self.force_plot)
-        plots.addWidget(self.force_plot)
-        plots.addWidget(self.moment_plot)
-        split.addWidget(left)
+        ll.addWidget(splitter(self.force_plot, self.moment_plot, vertical=True), 1)
         right = QWidget()
         rl = vbox(right, margins=(0, 0, 0, 0), spacing=3)
-        self.base_label = QLabel("")
-        self.base_label.setObjectName("baseReaction")
-        self.base_label.setWordWrap(True)
-        self.base_label.setTextFormat(Qt.TextFormat.RichText)
-        self.base_label.setStyleSheet("QLabel { background: #f3f6f9; border: 1px solid #dde3e8; border-radius: 4px;"
-                                      f" padding: 5px 8px; color: {TEXT}; }}")
+        self.base_label = rich_label("baseReaction", panel=True)
         rl.addWidget(self.base_label)
         rl.addWidget(caption("Peak bearing loads per joint (joint frame)"))
         self.peaks = make_table("reactionsPeaks", ["Joint", "axial F [N]", "radial F [N]", "bending M [N·m]",
                                                    "|F| [N]", "|M| [N·m]"])
         rl.addWidget(self.peaks, 1)
-        split.addWidget(right)
-        split.setStretchFactor(0, 3)
-        split.setStretchFactor(1, 2)
-        split.setSizes([640, 460])
-        self.body.addWidget(split, 1)
+        self.body.addWidget(splitter(left, right, stretch=(3, 2), sizes=(640, 460)), 1)
 
     def _job_args(self):
         return (_reactions_job, self.record)
@@ -505,47 +494,31 @@ class DriveSizingView(_RunView):
         self.report_button.setToolTip("Write the engineering report of the scene (HTML and CSV) into a folder")
         self.report_button.clicked.connect(self.reportRequested.emit)
         self.body.addLayout(hbox(self.header, self.side_switch, self.envelope_box, self.report_button, stretch_at=0))
-        self.verdict = QLabel("")
-        self.verdict.setObjectName("drivesVerdict")
-        self.verdict.setTextFormat(Qt.TextFormat.RichText)
-        self.verdict.setWordWrap(True)
+        self.verdict = rich_label("drivesVerdict")
         self.body.addWidget(self.verdict)
-        split = QSplitter(Qt.Orientation.Horizontal)
-        split.setChildrenCollapsible(False)
         left = QWidget()
         ll = vbox(left, margins=(0, 0, 0, 0), spacing=4)
         self.table = make_table("drivesTable", [h for _, h in self.COLUMNS], min_height=50)
         self.table.itemSelectionChanged.connect(self._on_table_pick)
         ll.addWidget(self.table)
-        self.details = QLabel("")
-        self.details.setObjectName("drivesDetails")
-        self.details.setTextFormat(Qt.TextFormat.RichText)
-        self.details.setWordWrap(True)
+        self.details = rich_label("drivesDetails", panel=True)
         self.details.setAlignment(Qt.AlignmentFlag.AlignTop | Qt.AlignmentFlag.AlignLeft)
-        self.details.setStyleSheet("QLabel { background: #f3f6f9; border: 1px solid #dde3e8; border-radius: 4px;"
-                                   f" padding: 5px 8px; color: {TEXT}; }}")
         ll.addWidget(self.details)
         ll.addStretch(1)
-        split.addWidget(left)
         right = QWidget()
         rl = vbox(right, margins=(0, 0, 0, 0), spacing=3)
         self.joint_box = QComboBox()
         self.joint_box.setObjectName("drivesJoint")
         self.joint_box.currentIndexChanged.connect(lambda i: self.set_joint(self.joint_box.currentData() or 0))
         self.scatter_caption = caption("Torque–speed points of the run over the drive's envelope")
-        rl.addLayout(hbox(self.scatter_caption, self.joint_box, stretch_at=0))
+        self.export_button = export_button("drivesExport", lambda: [self.scatter], "drive_sizing_torque_speed",
+                                           "Write the torque–speed plot as a PNG image or an SVG drawing")
+        rl.addLayout(hbox(self.scatter_caption, self.joint_box, self.export_button, stretch_at=0))
         self.scatter = make_plot("drivesScatter", "τ [N·m]", bottom="speed [rad/s]", legend_columns=3)
         rl.addWidget(self.scatter, 1)
-        split.addWidget(right)
-        split.setStretchFactor(0, 3)
-        split.setStretchFactor(1, 2)
-        split.setSizes([840, 560])
-        self.body.addWidget(split, 1)
-        self.report_label = QLabel("")
-        self.report_label.setObjectName("reportStatus")
+        self.body.addWidget(splitter(left, right, stretch=(3, 2), sizes=(840, 560)), 1)
+        self.report_label = rich_label("reportStatus")
         self.report_label.setOpenExternalLinks(True)
-        self.report_label.setTextFormat(Qt.TextFormat.RichText)
-        self.report_label.setWordWrap(True)
         self.report_label.setVisible(False)
         self.body.addWidget(self.report_label)
 
@@ -791,10 +764,10 @@ def _energy_job(record) -> EnergyResult:
                         tuple(src.model.link_names))
 
 
-def _compare_job(scene, method):
+def _compare_job(scene, method, should_cancel=None, on_progress=None):
     from ..analysis import compare_integrators
 
-    return compare_integrators(scene, method=method)
+    return compare_integrators(scene, method=method, should_cancel=should_cancel, on_progress=on_progress)
 
 
 class EnergyView(_RunView):
@@ -808,59 +781,53 @@ class EnergyView(_RunView):
         self.comparison = None
         self.compare_error: Optional[str] = None
         self.compare_joint = 0
-        self.compare_runner = TaskRunner("compare-integrators", self)
-        self.compare_runner.finished.connect(self._on_comparison)
-        self.compare_runner.failed.connect(self._on_compare_failed)
+        self.compare = CancellableJob("compare-integrators", "compareCancelButton", "Stop the integrator comparison", self)
+        self.compare_runner, self.cancel_button = self.compare.runner, self.compare.button
+        self.compare.finished.connect(self._on_comparison)
+        self.compare.failed.connect(self._on_compare_failed)
+        self.compare.cancelling.connect(lambda: self.compare_page.show_placeholder("Cancelling the comparison…"))
+        self.compare.cancelled.connect(self._on_compare_cancelled)
+        self._progress_timer = QTimer(self)
+        self._progress_timer.setInterval(100)
+        self._progress_timer.timeout.connect(self._show_compare_progress)
         self.compare_button = QPushButton("Compare integrators")
         self.compare_button.setObjectName("compareIntegratorsButton")
         self.compare_button.setToolTip("Rerun the simulation with euler, semi-implicit Euler and rk4, at dt and dt/2, "
                                        "against a fine rk4 reference (in the background)")
         self.compare_button.clicked.connect(lambda: self.compare_integrators())
-        self.body.addLayout(hbox(self.header, self.compare_button, stretch_at=0))
+        self.export_button = export_button("energyExport", lambda: [self.energy_plot, self.residual_plot], "energy",
+                                           "Write the energy and residual plots as a PNG image or an SVG drawing")
+        self.body.addLayout(hbox(self.header, self.export_button, self.compare_button, self.cancel_button, stretch_at=0))
         self.warning = banner("energyWarning")
         self.body.addWidget(self.warning)
-        self.summary = QLabel("")
-        self.summary.setObjectName("energySummary")
-        self.summary.setTextFormat(Qt.TextFormat.RichText)
-        self.summary.setWordWrap(True)
+        self.summary = rich_label("energySummary")
         self.body.addWidget(self.summary)
-        split = QSplitter(Qt.Orientation.Horizontal)
-        split.setChildrenCollapsible(False)
-        left = QSplitter(Qt.Orientation.Vertical)
         self.energy_plot = make_plot("energyPlot", "E [J]", bottom="")
         self.residual_plot = make_plot("residualPlot", "residual [J]")
         self.residual_plot.setXLink(self.energy_plot)
-        left.addWidget(self.energy_plot)
-        left.addWidget(self.residual_plot)
-        split.addWidget(left)
         # the comparison
         self.compare_page = Page("“Compare integrators” reruns this simulation with the other integrators and a "
                                  "halved step, against a fine rk4 reference, and overlays the motions here.")
+        self.compare_page.placeholder.setObjectName("comparePlaceholder")
         cl = vbox(self.compare_page.content, margins=(0, 0, 0, 0), spacing=3)
         self.compare_status = header_label("compareStatus")
         self.compare_joint_box = QComboBox()
         self.compare_joint_box.setObjectName("compareJoint")
         self.compare_joint_box.currentIndexChanged.connect(
             lambda i: self.set_compare_joint(self.compare_joint_box.currentData() or 0))
-        cl.addLayout(hbox(self.compare_status, self.compare_joint_box, stretch_at=0))
-        csplit = QSplitter(Qt.Orientation.Vertical)
-        row = QSplitter(Qt.Orientation.Horizontal)
+        self.compare_export_button = export_button(
+            "compareExport", lambda: [self.compare_q_plot, self.compare_residual_plot], "integrators",
+            "Write the comparison's motion and residual plots as a PNG image or an SVG drawing")
+        cl.addLayout(hbox(self.compare_status, self.compare_joint_box, self.compare_export_button, stretch_at=0))
         self.compare_q_plot = make_plot("compareQPlot", "q [rad]")
         self.compare_residual_plot = make_plot("compareResidualPlot", "residual [J]", legend=False)
         self.compare_residual_plot.setXLink(self.compare_q_plot)
-        row.addWidget(self.compare_q_plot)
-        row.addWidget(self.compare_residual_plot)
-        csplit.addWidget(row)
         self.compare_table = make_table("integratorTable", ["Run", "Status", "Samples", "max |Δq| vs ref.", "Joint",
                                                             "Final residual [J]", "Relative", "Verdict", "Time [s]"])
-        csplit.addWidget(self.compare_table)
-        csplit.setSizes([3, 2])
-        cl.addWidget(csplit, 1)
-        split.addWidget(self.compare_page)
-        split.setStretchFactor(0, 2)
-        split.setStretchFactor(1, 3)
-        split.setSizes([420, 780])
-        self.body.addWidget(split, 1)
+        cl.addWidget(splitter(splitter(self.compare_q_plot, self.compare_residual_plot), self.compare_table,
+                              vertical=True, sizes=(3, 2)), 1)
+        left = splitter(self.energy_plot, self.residual_plot, vertical=True)
+        self.body.addWidget(splitter(left, self.compare_page, stretch=(2, 3), sizes=(420, 780)), 1)
 
     @property
     def balance(self):
@@ -875,7 +842,8 @@ class EnergyView(_RunView):
     def set_record(self, record) -> None:
         if record is not self.record:
             self.comparison = None
-            self.compare_runner.forget()
+            self.compare.drop()
+            self._progress_timer.stop()
             self.compare_page.show_placeholder()
             self.compare_button.setEnabled(record is not None)
         super().set_record(record)
@@ -932,7 +900,8 @@ class EnergyView(_RunView):
 
     # ---------------------------------------------------------------- comparison
     def compare_integrators(self, scene=None, method: Optional[str] = None) -> bool:
-        """Rerun the record's simulation (or ``scene``'s) with other integrators, in the background."""
+        """Rerun the record's simulation (or ``scene``'s) with other integrators, in the background
+        (:meth:`cancel_comparison` stops it)."""
         rec = self.record
         scene = scene if scene is not None else (rec.scene if rec is not None else None)
         if scene is None or getattr(scene, "simulation", None) is None:
@@ -944,15 +913,35 @@ class EnergyView(_RunView):
         self.compare_error = None
         self.compare_button.setEnabled(False)
         self.compare_page.show_placeholder("Comparing integrators… (reruns of the simulation in the background)")
-        self.compare_runner.submit(_compare_job, scene, method)
+        self.compare.start(_compare_job, scene, method)  # one still going is cancelled
+        self._progress_timer.start()
         return True
 
     def comparing(self) -> bool:
-        return self.compare_runner.is_busy()
+        return self.compare.is_busy()
+
+    def cancel_comparison(self) -> bool:
+        """Stop the comparison going (within a chunk of the simulation running, ~1/30 s); the view
+        then says "cancelled". False when none is going."""
+        return self.compare.cancel()
+
+    def _show_compare_progress(self) -> None:
+        token = self.compare.token
+        if self.compare.state == "running" and token is not None and token.text:
+            self.compare_page.show_placeholder(f"Comparing integrators… {100 * token.fraction:.0f} % — running "
+                                               f"{token.text} (in the background)")
+
+    def _compare_ended(self) -> None:
+        self._progress_timer.stop()
+        self.compare_button.setEnabled(True)
+
+    def _on_compare_cancelled(self) -> None:
+        self._compare_ended()
+        self.compare_page.show_placeholder("Comparison cancelled. “Compare integrators” starts it again.")
 
     def _on_comparison(self, comp):
         self.comparison = comp
-        self.compare_button.setEnabled(True)
+        self._compare_ended()
         ok = [r for r in comp.runs if r.status == "complete"]
         self.compare_status.setText(f"<b>{len(comp.runs)} runs</b> against the reference <b>{comp.reference}</b>"
                                     + (f" — <span style='color:#a31d1d'>{len(comp.runs) - len(ok)} failed</span>"
@@ -978,7 +967,7 @@ class EnergyView(_RunView):
 
     def _on_compare_failed(self, message):
         self.compare_error = message
-        self.compare_button.setEnabled(True)
+        self._compare_ended()
         self.compare_page.show_placeholder(f"The comparison failed:\n{message.strip().splitlines()[0]}")
 
     def set_compare_joint(self, j: int) -> None:

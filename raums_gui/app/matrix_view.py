@@ -9,7 +9,8 @@
   in a worker thread (latest wins while the playback moves, and only while the view shows); the
   Lagrange–Euler vs Newton–Euler cross-check of the whole run (``crossCheckLabel``), and the round
   trip — the motion recovered from its own torques by a forward simulation — on demand
-  (``roundTripButton``, ``roundTripLabel``; it runs a simulation, in the background).
+  (``roundTripButton``, ``roundTripLabel``; it runs a simulation, in the background, which
+  ``roundTripCancelButton`` stops: the label then says "cancelled").
 """
 from __future__ import annotations
 
@@ -19,11 +20,14 @@ import numpy as np
 from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QBrush, QColor, QGuiApplication
 from PySide6.QtWidgets import (
-    QAbstractItemView, QCheckBox, QGroupBox, QHeaderView, QLabel, QPushButton, QSplitter, QTableWidget,
-    QTableWidgetItem, QTreeWidget, QTreeWidgetItem, QVBoxLayout, QWidget,
+    QAbstractItemView, QCheckBox, QHeaderView, QPushButton, QTableWidget, QTableWidgetItem, QTreeWidget,
+    QTreeWidgetItem, QVBoxLayout, QWidget,
 )
 
-from .analysis_common import MUTED, VIEW_SIZE_HINT, Page, analysis_rows, caption, header_label, hbox, mono_font, num, vbox
+from .analysis_common import (
+    MUTED, VIEW_SIZE_HINT, CancellableJob, Page, analysis_rows, caption, group_box, header_label, hbox,
+    mono_font, num, rich_label, splitter, vbox,
+)
 from .tasks import TaskRunner
 
 ZERO_TOL = 1e-12  # entries below this share of a matrix's largest show as 0 (rounding noise)
@@ -56,11 +60,6 @@ class MatrixView(QWidget):
         self.setObjectName("matrixView")
         self.inner = None
         self._key: Optional[str] = "D"
-        lay = QVBoxLayout(self)
-        lay.setContentsMargins(0, 0, 0, 0)
-        split = QSplitter(Qt.Orientation.Horizontal, self)
-        split.setChildrenCollapsible(False)
-        lay.addWidget(split)
         self.tree = QTreeWidget()
         self.tree.setObjectName("matrixTree")
         self.tree.setHeaderLabels(["Matrix", "Size"])
@@ -71,7 +70,6 @@ class MatrixView(QWidget):
         self.tree.header().setStretchLastSection(False)
         self.tree.currentItemChanged.connect(self._on_tree)
         self.tree.setMinimumWidth(120)
-        split.addWidget(self.tree)
         right = QWidget()
         rl = vbox(right, margins=(4, 0, 0, 0), spacing=4)
         self.title = header_label("matrixTitle")
@@ -95,12 +93,10 @@ class MatrixView(QWidget):
         self.grid.setWordWrap(False)
         rl.addWidget(self.grid, 1)
         self.note = caption("")
-        self.note.setWordWrap(True)
         rl.addWidget(self.note)
-        split.addWidget(right)
-        split.setStretchFactor(0, 1)
-        split.setStretchFactor(1, 3)
-        split.setSizes([250, 600])
+        lay = QVBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.addWidget(splitter(self.tree, right, stretch=(1, 3), sizes=(250, 600)))
 
     # ---------------------------------------------------------------- feeding
     def set_inner(self, inner) -> None:
@@ -277,14 +273,21 @@ def _cross_job(record):
     return method_cross_check(src, t, q, qd, qdd)
 
 
-def _round_trip_job(scene, method):
+def _round_trips(scene, method, should_cancel=None, on_progress=None):
     """The round trip; with Coulomb friction in the drives, also without it (its switch at
     qd = 0 makes an open-loop replay of a joint at rest chatter: that is not an integration error)."""
     from ..analysis import round_trip
 
-    rt = round_trip(scene, method=method)
     coulomb = any(link.drive.coulomb_friction for link in scene.manipulator.links)
-    return rt, (round_trip(scene, method=method, coulomb=False) if coulomb else None)
+    report = on_progress or (lambda fraction, text="": None)
+    share = 0.5 if coulomb else 1.0  # of the whole, per simulation
+    rt = round_trip(scene, method=method, should_cancel=should_cancel,
+                    on_progress=lambda f: report(share * f, "with the drives' friction"))
+    smooth = None
+    if coulomb:
+        smooth = round_trip(scene, method=method, coulomb=False, should_cancel=should_cancel,
+                            on_progress=lambda f: report(0.5 + 0.5 * f, "without Coulomb friction"))
+    return rt, smooth
 
 
 class InnerWorkingsView(QWidget):
@@ -313,9 +316,13 @@ class InnerWorkingsView(QWidget):
         self.cross_runner = TaskRunner("cross-check", self)
         self.cross_runner.finished.connect(self._on_cross)
         self.cross_runner.failed.connect(lambda m: self.cross_label.setText(f"Cross-check failed: {m.splitlines()[0]}"))
-        self.rt_runner = TaskRunner("round-trip", self)
-        self.rt_runner.finished.connect(self._on_round_trip)
-        self.rt_runner.failed.connect(self._on_round_trip_failed)
+        self.rt_job = CancellableJob("round-trip", "roundTripCancelButton", "Stop the round trip's simulation", self)
+        self.rt_runner, self.rt_cancel_button = self.rt_job.runner, self.rt_job.button
+        self.rt_job.finished.connect(self._on_round_trip)
+        self.rt_job.failed.connect(self._on_round_trip_failed)
+        self.rt_job.cancelling.connect(
+            lambda: self.rt_label.setText(f"<span style='color:{MUTED}'>cancelling the round trip…</span>"))
+        self.rt_job.cancelled.connect(self._on_round_trip_cancelled)
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
         self._timer.setInterval(60)  # at most ~15 recomputations a second while the playback runs
@@ -331,39 +338,21 @@ class InnerWorkingsView(QWidget):
         self.h_ikm.setToolTip("Also compute the coupling coefficients hᵢₖₘ (n matrices n×n)")
         self.h_ikm.toggled.connect(lambda _on: self._schedule(now=True))
         body.addLayout(hbox(self.header, self.h_ikm, stretch_at=0))
-        split = QSplitter(Qt.Orientation.Horizontal)
-        split.setChildrenCollapsible(False)
         self.matrices = MatrixView()
-        split.addWidget(self.matrices)
         checks = QWidget()
         cl = vbox(checks, margins=(4, 0, 0, 0), spacing=6)
-        box = QGroupBox("Lagrange–Euler vs Newton–Euler")
-        bl = QVBoxLayout(box)
-        self.cross_label = QLabel("")
-        self.cross_label.setObjectName("crossCheckLabel")
-        self.cross_label.setWordWrap(True)
-        self.cross_label.setTextFormat(Qt.TextFormat.RichText)
-        bl.addWidget(self.cross_label)
-        cl.addWidget(box)
-        box = QGroupBox("Round trip: motion → τ → motion")
-        bl = QVBoxLayout(box)
-        self.rt_label = QLabel("Simulate the motion's own torques (rk4, the motion's dt) and compare with the motion.")
-        self.rt_label.setObjectName("roundTripLabel")
-        self.rt_label.setWordWrap(True)
-        self.rt_label.setTextFormat(Qt.TextFormat.RichText)
-        bl.addWidget(self.rt_label)
+        self.cross_label = rich_label("crossCheckLabel")
+        cl.addWidget(group_box("Lagrange–Euler vs Newton–Euler", self.cross_label))
+        self.rt_label = rich_label("roundTripLabel", "Simulate the motion's own torques (rk4, the motion's dt) and "
+                                   "compare with the motion.")
         self.rt_button = QPushButton("Compute round trip")
         self.rt_button.setObjectName("roundTripButton")
         self.rt_button.clicked.connect(lambda: self.compute_round_trip())
-        bl.addLayout(hbox(None, self.rt_button))
-        cl.addWidget(box)
+        cl.addWidget(group_box("Round trip: motion → τ → motion", self.rt_label,
+                               hbox(None, self.rt_cancel_button, self.rt_button)))
         cl.addStretch(1)
         checks.setMinimumWidth(170)
-        split.addWidget(checks)
-        split.setStretchFactor(0, 3)
-        split.setStretchFactor(1, 1)
-        split.setSizes([900, 340])
-        body.addWidget(split, 1)
+        body.addWidget(splitter(self.matrices, checks, stretch=(3, 1), sizes=(900, 340)), 1)
         self.matrices.copied.connect(lambda text: self.header.setToolTip("Copied to the clipboard"))
 
     def sizeHint(self):
@@ -377,7 +366,7 @@ class InnerWorkingsView(QWidget):
             self.round_trip = None
             self.round_trip_error = None
             self.cross_runner.forget()
-            self.rt_runner.forget()
+            self.rt_job.drop()
             self.rt_button.setEnabled(record is not None and getattr(record.scene, "motion", None) is not None)
             self.rt_label.setText("Simulate the motion's own torques (rk4, the motion's dt) from its start and compare "
                                   "with the motion." if self.rt_button.isEnabled() else
@@ -476,8 +465,17 @@ class InnerWorkingsView(QWidget):
         self.round_trip_error = None
         self.rt_button.setEnabled(False)
         self.rt_label.setText(f"<span style='color:{MUTED}'>simulating the motion's torques…</span>")
-        self.rt_runner.submit(_round_trip_job, rec.scene, rec.method or "lagrange-euler")
+        self.rt_job.start(_round_trips, rec.scene, rec.method or "lagrange-euler")  # one still going is cancelled
         return True
+
+    def cancel_round_trip(self) -> bool:
+        """Stop the round trip going (within a chunk of its simulation); the view then says
+        "cancelled". False when none is going."""
+        return self.rt_job.cancel()
+
+    def _on_round_trip_cancelled(self) -> None:
+        self.rt_button.setEnabled(True)
+        self.rt_label.setText("Round trip cancelled. “Compute round trip” starts it again.")
 
     def _on_round_trip(self, result):
         rt, smooth = result

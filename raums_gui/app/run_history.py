@@ -7,7 +7,7 @@
   two of them chosen as A and B (``runA``, ``runB``), a column (``runColumn``, e.g. tau2) overlaid
   on a graph (``runOverlay``) with the difference B − A under it (``runDeltaPlot``), and the
   difference table of all shared columns (``runDiffTable``, :func:`raums_gui.analysis.compare_runs`,
-  computed in a worker thread).
+  computed in a worker thread); "Export…" (``runExport``) writes both plots as PNG or SVG.
 """
 from __future__ import annotations
 
@@ -18,12 +18,11 @@ from typing import Optional
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QObject, Qt, Signal
-from PySide6.QtWidgets import (
-    QAbstractItemView, QComboBox, QHeaderView, QLabel, QSplitter, QTreeWidget, QTreeWidgetItem, QWidget,
-)
+from PySide6.QtWidgets import QAbstractItemView, QComboBox, QHeaderView, QLabel, QTreeWidget, QTreeWidgetItem, QWidget
 
 from .analysis_common import (
-    MUTED, VIEW_SIZE_HINT, Page, caption, cell, color, header_label, hbox, make_plot, make_table, num, pct, sample_indices, vbox,
+    MUTED, VIEW_SIZE_HINT, Page, caption, cell, color, export_button, header_label, hbox, make_plot, make_table, num,
+    pct, sample_indices, splitter, vbox,
 )
 from .tasks import TaskRunner
 
@@ -144,11 +143,6 @@ class RunHistoryView(QWidget):
         self.runner.finished.connect(self._on_difference)
         self.runner.failed.connect(self._on_failed)
 
-        outer = vbox(self, margins=(4, 4, 4, 4))
-        split = QSplitter(Qt.Orientation.Horizontal, self)
-        split.setChildrenCollapsible(False)
-        outer.addWidget(split, 1)
-
         # the list
         left = QWidget()
         ll = vbox(left, margins=(0, 0, 0, 0), spacing=4)
@@ -166,7 +160,6 @@ class RunHistoryView(QWidget):
         hh.setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
         self.list.itemSelectionChanged.connect(self._on_list_selection)
         ll.addWidget(self.list, 1)
-        split.addWidget(left)
 
         # the comparison
         right = QWidget()
@@ -184,36 +177,26 @@ class RunHistoryView(QWidget):
             combo.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToContents)
             combo.currentIndexChanged.connect(self._on_pair_changed)
         self.column.currentIndexChanged.connect(self._draw_column)
-        rl.addLayout(hbox(QLabel("A"), self.runA, QLabel("B"), self.runB, 8, QLabel("Column"), self.column, None))
+        self.export_button = export_button("runExport", lambda: [self.overlay, self.delta_plot], "run_comparison",
+                                           "Write the overlay and the difference plots as a PNG image or an SVG drawing")
+        rl.addLayout(hbox(QLabel("A"), self.runA, QLabel("B"), self.runB, 8, QLabel("Column"), self.column, None,
+                          self.export_button))
         self.body = Page("Run a problem twice (F5) to compare two runs: the graphs overlay them and the table "
                          "lists the largest differences of every column.")
         bl = vbox(self.body.content, margins=(0, 0, 0, 0), spacing=4)
         self.status = header_label("runCompareStatus")
         self.status.setWordWrap(True)
         bl.addWidget(self.status)
-        inner = QSplitter(Qt.Orientation.Horizontal)
-        inner.setChildrenCollapsible(False)
-        plots = QSplitter(Qt.Orientation.Vertical)
         self.overlay = make_plot("runOverlay", "value")
         self.delta_plot = make_plot("runDeltaPlot", "Δ = B − A")
         self.delta_plot.setXLink(self.overlay)
-        plots.addWidget(self.overlay)
-        plots.addWidget(self.delta_plot)
-        plots.setSizes([3, 2])
-        inner.addWidget(plots)
         self.table = make_table("runDiffTable", ["Column", "Unit", "max |Δ|", "RMS Δ", "t max [s]", "max |A|", "relative"])
         self.table.setSortingEnabled(False)
         self.table.itemSelectionChanged.connect(self._on_table_pick)
-        inner.addWidget(self.table)
-        inner.setStretchFactor(0, 3)
-        inner.setStretchFactor(1, 2)
-        inner.setSizes([480, 560])
-        bl.addWidget(inner, 1)
+        plots = splitter(self.overlay, self.delta_plot, vertical=True, sizes=(3, 2))
+        bl.addWidget(splitter(plots, self.table, stretch=(3, 2), sizes=(480, 560)), 1)
         rl.addWidget(self.body, 1)
-        split.addWidget(right)
-        split.setStretchFactor(0, 2)
-        split.setStretchFactor(1, 5)
-        split.setSizes([360, 1000])
+        vbox(self, margins=(4, 4, 4, 4)).addWidget(splitter(left, right, stretch=(2, 5), sizes=(360, 1000)), 1)
         self._filling = False
         self._user_pair = False  # the user chose A and B (else they follow the two newest runs)
         for combo in (self.runA, self.runB):

@@ -434,3 +434,306 @@ def test_long_runs_are_analysed_on_every_kth_sample(window, qtbot, monkeypatch):
     # drive sizing reads every row
     assert window.analysis.drives.result.joints[0].peak_torque == pytest.approx(
         np.abs(rec.table.block("tau", rec.n)[:, 0]).max())
+
+
+# -------------------------------------------------------------------------------------------- export
+
+MIN_INK = 0.005  # share of an exported PNG's pixels that are not the white background (curves, axes, legend)
+
+
+def _pixels(path):
+    """(h, w, 3) uint8 of a PNG file, decoded by Qt."""
+    from PySide6.QtGui import QImage
+
+    img = QImage(str(path))
+    assert not img.isNull(), f"{path} does not decode as an image"
+    img = img.convertToFormat(QImage.Format.Format_RGB32)
+    w, h = img.width(), img.height()
+    a = np.frombuffer(img.constBits(), np.uint8).reshape(h, img.bytesPerLine())[:, :4 * w].reshape(h, w, 4)
+    return a[:, :, [2, 1, 0]].copy()  # BGRA in memory on little-endian machines
+
+
+def check_png(path, plots, colour=None, atol=12):
+    """A real picture of ``plots`` (stacked): decodes, each plot as large as on the screen but at
+    least EXPORT_MIN_SIZE, at EXPORT_SCALE; not one flat colour, some ink; with ``colour``
+    (r, g, b), pixels of that curve colour in it."""
+    from raums_gui.app.analysis_common import EXPORT_MIN_SIZE, EXPORT_SCALE
+
+    assert path.stat().st_size > 0
+    px = _pixels(path)
+    sizes = [p.ci.boundingRect() for p in plots]
+    width = EXPORT_SCALE * max(max(r.width(), EXPORT_MIN_SIZE[0]) for r in sizes)
+    height = EXPORT_SCALE * sum(max(r.height(), EXPORT_MIN_SIZE[1]) for r in sizes)
+    np.testing.assert_allclose(px.shape[:2], (height, width), atol=len(plots))  # rounding: a pixel a plot
+    flat = px.reshape(-1, 3)
+    packed = (flat[:, 0].astype(np.uint32) << 16) | (flat[:, 1].astype(np.uint32) << 8) | flat[:, 2]
+    assert len(np.unique(packed)) > 8
+    ink = np.any(flat < 235, axis=1).mean()
+    assert ink > MIN_INK
+    if colour is not None:
+        near = np.all(np.abs(flat.astype(int) - np.array(colour)) <= atol, axis=1).sum()
+        assert near >= 50, f"{near} pixels of the colour {colour}"
+    return px
+
+
+def check_svg(path, min_lines=1):
+    """A real drawing: parses as XML, an <svg> root, at least ``min_lines`` path/polyline
+    elements, unique ids that every url(#…) reference finds, and Qt's SVG renderer draws it
+    (not blank)."""
+    import re
+    import xml.etree.ElementTree as ET
+
+    from PySide6.QtGui import QImage, QPainter
+    from PySide6.QtSvg import QSvgRenderer
+
+    root = ET.parse(path).getroot()
+    assert root.tag == "{http://www.w3.org/2000/svg}svg"
+    lines = [e for e in root.iter() if e.tag.rsplit("}", 1)[-1] in ("path", "polyline")]
+    assert len(lines) >= min_lines
+    ids = [e.get("id") for e in root.iter() if e.get("id")]
+    assert len(ids) == len(set(ids))
+    assert set(re.findall(r"url\(#([^)]+)\)", path.read_text(encoding="utf-8"))) <= set(ids)
+    r = QSvgRenderer(str(path))
+    assert r.isValid()
+    img = QImage(r.defaultSize(), QImage.Format.Format_RGB32)
+    img.fill(Qt.GlobalColor.white)
+    painter = QPainter(img)
+    r.render(painter)
+    painter.end()
+    tmp = path.with_suffix(".rendered.png")
+    img.save(str(tmp))
+    px = _pixels(tmp).reshape(-1, 3)
+    tmp.unlink()
+    assert np.any(px < 235, axis=1).mean() > MIN_INK
+    return root
+
+
+@pytest.fixture
+def plot_dialog(monkeypatch):
+    """``dialogs.export_plot`` answering ``plot_dialog.answer`` (a path or None); records the
+    suggested names in ``plot_dialog.asked``."""
+    from raums_gui.app import dialogs as module
+
+    class Answer:
+        answer = None
+        asked: list = []
+
+    ans = Answer()
+    ans.asked = []
+
+    def export_plot(parent, suggested=""):
+        ans.asked.append(suggested)
+        return None if ans.answer is None else str(ans.answer)
+
+    monkeypatch.setattr(module.dialogs, "export_plot", export_plot)
+    return ans
+
+
+def test_every_analysis_view_exports_its_plots(make_window, qtbot, swing_file, scene_file, plot_dialog, fake_dialogs,
+                                               tmp_path):
+    w = make_window(scene_file)
+    w.resize(1600, 1000)
+    w.show()
+    qtbot.waitExposed(w)
+    run(w, qtbot, "inverse-dynamics")
+    run(w, qtbot, "forward-dynamics")
+    a = w.analysis
+    a.energy.compare_integrators()
+    qtbot.waitUntil(lambda: a.energy.comparison is not None, timeout=TIMEOUT)
+    out = tmp_path / "exports"
+    out.mkdir()
+    # (view, button, the colour of a curve it draws, path/polyline elements at least: curves + axes)
+    from raums_gui.app.analysis_views import TERM_COLORS
+
+    inertial = tuple(int(TERM_COLORS["inertial"][k:k + 2], 16) for k in (1, 3, 5))
+    e = a.energy
+    cases = [("terms", a.terms.export_button, [a.terms.plot], inertial, 4),
+             ("reactions", a.reactions.export_button, [a.reactions.force_plot, a.reactions.moment_plot], (31, 119, 180), 6),
+             ("drives", a.drives.export_button, [a.drives.scatter], (163, 29, 29), 3),  # the envelope
+             ("energy", e.export_button, [e.energy_plot, e.residual_plot], (214, 39, 40), 5),
+             ("energy", e.compare_export_button, [e.compare_q_plot, e.compare_residual_plot], None, len(e.comparison.runs)),
+             ("runs", a.runs.export_button, [a.runs.overlay, a.runs.delta_plot], (31, 119, 180), 2)]
+    for attr, button, plots, colour, lines in cases:
+        a.show_view(attr)
+        qtbot.waitUntil(lambda: button.isVisible(), timeout=5000)
+        name = button.objectName()
+        qtbot.wait(200)  # the plots of a view just shown lay out and auto-range when painted
+        ranges = [p.getPlotItem().viewRange() for p in plots]
+        for ext in ("png", "svg"):
+            plot_dialog.answer = out / f"{name}.{ext}"
+            button.click()
+            assert plot_dialog.answer.exists(), (name, ext, fake_dialogs.errors)
+            if ext == "png":
+                check_png(plot_dialog.answer, plots, colour)
+            else:
+                check_svg(plot_dialog.answer, lines)
+        # the plots on the screen are as they were (ranges of linked plots included)
+        for p, before in zip(plots, ranges):
+            np.testing.assert_allclose(p.getPlotItem().viewRange(), before, rtol=1e-9, atol=1e-12)
+    assert not fake_dialogs.errors
+    # in the stacked file the lower plot (linked to the upper one's time axis) shows the whole run too:
+    # the drive's moment Mz (dashed red) reaches the right end of its plot area
+    px = _pixels(out / "reactionsExport.png")
+    lower = px[px.shape[0] // 2:].astype(int)
+    cols = np.nonzero(np.all(np.abs(lower - np.array((214, 39, 40))) <= 12, axis=2).any(axis=0))[0]
+    assert cols.max() > 0.85 * px.shape[1]
+    assert len(plot_dialog.asked) == 2 * len(cases) and plot_dialog.asked[0].endswith("torque_terms.png")
+    # the file dialog starts where the last export went
+    assert plot_dialog.asked[-1].startswith(str(out))
+    assert not list(out.glob(".*.tmp"))  # atomic: no temporary file left
+
+
+def test_plot_context_menu_exports_that_plot(window, qtbot, plot_dialog, fake_dialogs, tmp_path):
+    from PySide6.QtCore import QPoint, QTimer
+    from PySide6.QtGui import QContextMenuEvent
+    from PySide6.QtWidgets import QApplication
+
+    window.resize(1400, 900)
+    window.show()
+    qtbot.waitExposed(window)
+    run(window, qtbot, "inverse-dynamics")
+    a = window.analysis
+    a.show_view("terms")
+    plot = a.terms.plot
+    qtbot.waitUntil(plot.isVisible, timeout=5000)
+    texts = [act.text() for act in plot.context_menu().actions()]
+    assert texts == ["Export…"]
+    # a right click on the plot opens the menu; its "Export…" writes this plot alone
+    plot_dialog.answer = tmp_path / "terms.svg"
+    seen = []
+
+    def pick():
+        menu = QApplication.activePopupWidget()
+        seen.append(menu)
+        if menu is not None:
+            next(x for x in menu.actions() if x.text() == "Export…").trigger()
+            menu.close()
+
+    QTimer.singleShot(200, pick)
+    pos = QPoint(plot.width() // 2, plot.height() // 2)
+    QApplication.sendEvent(plot.viewport(), QContextMenuEvent(QContextMenuEvent.Reason.Mouse, pos,
+                                                              plot.viewport().mapToGlobal(pos)))
+    qtbot.waitUntil(lambda: bool(seen), timeout=5000)
+    assert seen[0] is not None
+    assert plot_dialog.asked == [plot_dialog.asked[0]] and plot_dialog.asked[0].endswith("terms_plot.png")
+    root = check_svg(tmp_path / "terms.svg", min_lines=len(a.terms.curves) + 1)
+    # one plot: one group
+    assert len([e for e in root if e.tag.endswith("}g")]) == 1
+    # the action itself, as PNG, over an older file: replaced atomically
+    target = tmp_path / "terms.png"
+    target.write_bytes(b"old")
+    plot_dialog.answer = target
+    plot.export_action.trigger()
+    first = plot.getPlotItem().listDataItems()[0].opts["pen"].color()
+    check_png(target, [plot], (first.red(), first.green(), first.blue()))
+    assert not list(tmp_path.glob(".*.tmp")) and not fake_dialogs.errors
+
+
+def test_export_failures_are_messages_not_tracebacks(window, qtbot, plot_dialog, fake_dialogs, tmp_path):
+    run(window, qtbot, "inverse-dynamics")
+    view = window.analysis.terms
+    # the dialog cancelled: nothing written, nothing said
+    plot_dialog.answer = None
+    view.export_button.click()
+    assert plot_dialog.asked and not fake_dialogs.errors
+    # a folder that does not exist
+    plot_dialog.answer = tmp_path / "missing" / "terms.png"
+    view.export_button.click()
+    assert not plot_dialog.answer.exists()
+    title, text = fake_dialogs.errors[-1]
+    assert title == "Cannot export the plot" and "does not exist" in text and "Traceback" not in text
+    # an ending that is neither .png nor .svg
+    plot_dialog.answer = tmp_path / "terms.jpg"
+    view.export_button.click()
+    assert not plot_dialog.answer.exists() and ".png or .svg" in fake_dialogs.errors[-1][1]
+    assert len(fake_dialogs.errors) == 2
+    assert not list(tmp_path.glob(".*.tmp"))
+
+
+@pytest.mark.parametrize("chosen,filt,expected", [
+    ("/x/plot", "SVG drawing (*.svg)", "/x/plot.svg"),
+    ("/x/plot", "PNG image (*.png)", "/x/plot.png"),
+    ("/x/plot.SVG", "PNG image (*.png)", "/x/plot.SVG"),
+    ("", "PNG image (*.png)", None),
+])
+def test_export_plot_dialog_adds_the_filters_ending(qtbot, monkeypatch, chosen, filt, expected):
+    from PySide6.QtWidgets import QFileDialog
+
+    from raums_gui.app.dialogs import Dialogs
+
+    asked = []
+    monkeypatch.setattr(QFileDialog, "getSaveFileName", lambda *a: asked.append(a) or (chosen, filt))
+    assert Dialogs().export_plot(None, "/x/terms.png") == expected
+    assert asked[0][2] == "/x/terms.png" and "*.svg" in asked[0][3] and "*.png" in asked[0][3]
+
+
+# -------------------------------------------------------------------------------------------- cancelling
+
+CANCEL_WITHIN_S = 3.0  # from Cancel to the view saying "cancelled" (a chunk of the solver is ~1/30 s)
+
+
+def test_compare_integrators_cancels_quickly(make_window, qtbot):
+    from dataclasses import replace
+
+    w = make_window(SCENES / "puma560.json")
+    rec = run(w, qtbot, "forward-dynamics")
+    view = w.analysis.energy
+    assert not view.cancel_button.isEnabled()
+    long = rec.scene.copy()  # the bundled 2 s simulation, made 40 s: the full comparison would take half a minute
+    long.simulation = replace(long.simulation, duration=40.0)
+    assert view.compare_integrators(long)
+    assert view.compare.state == "running" and view.cancel_button.isEnabled() and not view.compare_button.isEnabled()
+    qtbot.waitUntil(lambda: view.compare.token.fraction > 0.0, timeout=TIMEOUT)  # under way
+    qtbot.waitUntil(lambda: "%" in view.compare_page.placeholder.text(), timeout=5000)  # the progress shows
+    view.cancel_button.click()
+    assert view.compare.state == "cancelling"
+    qtbot.waitUntil(lambda: view.compare.state == "cancelled", timeout=int(CANCEL_WITHIN_S * 1000))
+    assert view.compare.latency < CANCEL_WITHIN_S
+    print(f"compare integrators cancelled after {100 * view.compare.token.fraction:.1f} % in "
+          f"{1000 * view.compare.latency:.0f} ms")
+    assert view.compare.token.fraction < 0.5  # stopped mid-way
+    assert "cancelled" in view.compare_page.placeholder.text()
+    assert view.comparison is None and view.compare_error is None
+    assert view.compare_button.isEnabled() and not view.cancel_button.isEnabled()
+    qtbot.waitUntil(lambda: not view.comparing(), timeout=5000)
+    assert not view.cancel_comparison()  # nothing left to cancel
+
+
+def test_round_trip_cancels_quickly(make_window, qtbot, tmp_path, scene):
+    scene.motion.duration = 30.0  # 30,001 samples: the round trip's simulation takes a second or two
+    scene.motion.dt = 1e-3
+    path = tmp_path / "long.json"
+    save_scene(scene, path)
+    w = make_window(path)
+    run(w, qtbot, "inverse-dynamics")
+    view = w.analysis.inner
+    assert view.compute_round_trip()
+    assert view.rt_job.state == "running" and view.rt_cancel_button.isEnabled()
+    qtbot.waitUntil(lambda: view.rt_job.token.fraction > 0.0, timeout=TIMEOUT)
+    view.rt_cancel_button.click()
+    qtbot.waitUntil(lambda: view.rt_job.state == "cancelled", timeout=int(CANCEL_WITHIN_S * 1000))
+    assert view.rt_job.latency < CANCEL_WITHIN_S and view.rt_job.token.fraction < 1.0
+    print(f"round trip cancelled after {100 * view.rt_job.token.fraction:.1f} % in {1000 * view.rt_job.latency:.0f} ms")
+    assert "cancelled" in view.rt_label.text() and view.round_trip is None and view.round_trip_error is None
+    assert view.rt_button.isEnabled() and not view.rt_cancel_button.isEnabled()
+    # it runs again to the end afterwards
+    w.analysis.compute_round_trip()
+    qtbot.waitUntil(lambda: view.rt_job.state == "done", timeout=TIMEOUT)
+    assert view.round_trip.status == "complete" and view.round_trip.table.n_rows == 30001
+
+
+def test_closing_cancels_the_long_analyses(make_window, qtbot):
+    from dataclasses import replace
+
+    w = make_window(SCENES / "puma560.json")
+    rec = run(w, qtbot, "forward-dynamics")
+    view = w.analysis.energy
+    long = rec.scene.copy()
+    long.simulation = replace(long.simulation, duration=40.0)
+    view.compare_integrators(long)
+    qtbot.waitUntil(lambda: view.compare.token.fraction > 0.0, timeout=TIMEOUT)
+    token = view.compare.token
+    w.document.undo_stack.setClean()
+    w.close()  # shutdown cancels, then waits
+    assert token.should_cancel()
+    assert view.compare_runner.wait(int(CANCEL_WITHIN_S * 1000))
