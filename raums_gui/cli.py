@@ -103,7 +103,10 @@ def _cmd_import_urdf(a) -> int:
     from .io import save_scene
     from .io.urdf import import_urdf_with_report, rebase_mesh_paths
 
+    from .problems.contacts import allow_pairs_touching_at_zero
+
     scene, warnings = import_urdf_with_report(a.urdf, tip=a.tip, package_dirs=tuple(a.package_dir))
+    warnings = warnings + allow_pairs_touching_at_zero(scene)
     rebase_mesh_paths(scene, a.out)
     save_scene(scene, a.out)
     _warn(f"{a.urdf}: {w}" for w in warnings)

@@ -783,15 +783,44 @@ class MainWindow(QMainWindow):
         if not self.maybe_save():
             return False
         scene = request.scene
+        QApplication.setOverrideCursor(Qt.CursorShape.WaitCursor)
+        try:
+            allowed, started = self._prepare_imported(scene)
+        finally:
+            QApplication.restoreOverrideCursor()
         self.autosave.discard()
         self.document.reset(scene, None)
         self.document.select(scene.manipulator)
         n = len(scene.manipulator.links)
-        warned = f", {len(request.warnings)} warning{'s' if len(request.warnings) != 1 else ''} (File → Import URDF lists them)" \
-            if request.warnings else ""
+        notes = []
+        if request.warnings:
+            notes.append(f"{len(request.warnings)} warning{'s' if len(request.warnings) != 1 else ''} "
+                         "(File → Import URDF lists them)")
+        if allowed:
+            notes.append(f"{len(allowed)} pair{'s' if len(allowed) != 1 else ''} touching at q = 0 allowed")
+        if started:
+            notes.append("a starter motion and simulation added (Dynamics panel)")
         self.statusBar().showMessage(f"Imported {os.path.basename(request.path)}: {n} joints up to "
-                                     f"{request.tip or scene.manipulator.links[-1].name}{warned}", 12000)
+                                     f"{request.tip or scene.manipulator.links[-1].name}; " + "; ".join(notes), 15000)
         return True
+
+    @staticmethod
+    def _prepare_imported(scene) -> tuple:
+        """An imported arm made ready to run: the pairs touching at q = 0 allowed and, when it
+        has none, a starter motion and simulation within its limits. Returns (the allowed
+        pairs' warnings, whether the starter problems were added)."""
+        from ..problems.contacts import allow_pairs_touching_at_zero
+        from ..problems.starter import starter_problems
+
+        try:
+            allowed = allow_pairs_touching_at_zero(scene)
+        except SceneError:  # geometry the checker refuses: the scene check will name it
+            allowed = []
+        scene.scene_warnings = list(getattr(scene, "scene_warnings", [])) + allowed
+        started = scene.motion is None and scene.simulation is None
+        if started:
+            scene.motion, scene.simulation = starter_problems(scene.manipulator)
+        return allowed, started
 
     def export_urdf(self, path: Optional[str] = None) -> bool:
         """Write the manipulator as URDF (meshes referenced relative to it); the export's

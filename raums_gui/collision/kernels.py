@@ -590,11 +590,13 @@ def gjk_distance(a, b, kind, dims, WT, E, verts, vstart, adj_start, adj, hint, W
 def build_sphere_tree(tri, leaf_size):
     """A binary bounding-sphere tree over triangles ``tri`` (F, 3, 3), top down: each node's
     triangles split at the median of their centroids along the longest extent. Returns
-    (centre (N, 3), radius (N,), left (N,), right (N,), start (N,), count (N,), order (F,)):
-    node 0 the root; a leaf (count > 0) holds triangles order[start:start + count]."""
+    (centre (N, 3), radius (N,), left (N,), right (N,), start (N,), count (N,), order (F,),
+    half (N, 3)): node 0 the root; a leaf (count > 0) holds triangles order[start:start + count];
+    each node's sphere is centred on its triangles' bounding box, of half extents ``half``."""
     F = tri.shape[0]
     cap = 2 * F + 1  # a binary tree with at most F leaves
     centre = np.empty((cap, 3))
+    half = np.empty((cap, 3))
     radius = np.empty(cap)
     left = np.full(cap, -1, dtype=np.int64)
     right = np.full(cap, -1, dtype=np.int64)
@@ -628,6 +630,7 @@ def build_sphere_tree(tri, leaf_size):
                 d = (tri[f, v, 0] - mid_pt[0]) ** 2 + (tri[f, v, 1] - mid_pt[1]) ** 2 + (tri[f, v, 2] - mid_pt[2]) ** 2
                 r2 = max(r2, d)
         centre[node] = mid_pt
+        half[node] = (hi - lo) / 2.0
         radius[node] = math.sqrt(r2) * (1.0 + 1e-12) + 1e-12
         if e - b <= leaf_size:
             start[node] = b
@@ -661,7 +664,7 @@ def build_sphere_tree(tri, leaf_size):
         stack[sp + 1, 0], stack[sp + 1, 1], stack[sp + 1, 2] = rn, m, e
         sp += 2
     return (centre[:n_nodes].copy(), radius[:n_nodes].copy(), left[:n_nodes].copy(), right[:n_nodes].copy(),
-            start[:n_nodes].copy(), count[:n_nodes].copy(), order)
+            start[:n_nodes].copy(), count[:n_nodes].copy(), order, half[:n_nodes].copy())
 
 
 _TOUCH = 1e-9  # m: a surface distance below this counts as touching
@@ -940,10 +943,19 @@ def bvh_convex_distance(m, b, best, sa, kind, dims, WT, E, brad, core_r, verts, 
 
 
 @njit(**_hot)
-def bvh_bvh_distance(m1, m2, best, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, WT, stack, t2, R):
+def bvh_bvh_distance(m1, m2, best, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, WT, stack, t2, R,
+                     seed, j, node_h, AR):
     """Least distance between the triangles of BVH mesh parts m1 and m2, if below ``best``:
-    simultaneous descent of both sphere trees (the larger node split), exact triangle-triangle
-    distances in m1's frame (``t2`` (3, 3) and ``R`` (3, 3) scratch)."""
+    simultaneous descent of both sphere trees (the larger node split, the nearer child first),
+    a node pair pruned by its spheres' gap, then by the gap of its bounding boxes along their
+    six face normals (``node_h``: the boxes' half extents; tight where surfaces run parallel,
+    as the links of an arm do), exact triangle-triangle distances in m1's frame (``t2`` (3, 3),
+    ``R`` and ``AR`` (3, 3) scratch).
+
+    ``seed[j]`` holds the closest triangle pair (indices into ``tris``) found for this part pair
+    at the previous sample, or -1: along a motion it is usually close to the closest again, and
+    its distance, taken first, is a tight bound that prunes most of both trees. The pair found
+    now is written back."""
     T1 = WT[m1]
     T2 = WT[m2]
     # m2's frame in m1's: R = R1ᵀ R2, p = R1ᵀ (p2 - p1)
@@ -951,6 +963,18 @@ def bvh_bvh_distance(m1, m2, best, node_c, node_r, node_l, node_rc, node_start, 
         for k in range(3):
             R[i, k] = T1[0, i] * T2[0, k] + T1[1, i] * T2[1, k] + T1[2, i] * T2[2, k]
     px, py, pz = _to_local(T1, T2[0, 3], T2[1, 3], T2[2, 3])
+    for i in range(3):
+        for k in range(3):
+            AR[i, k] = abs(R[i, k])
+    s1 = seed[j, 0]
+    s2 = seed[j, 1]
+    if s1 >= 0:
+        _triangle_into(tris, s2, R, px, py, pz, t2)
+        d = triangle_triangle_distance(tris[s1], t2)
+        if d < best:
+            best = d
+            if best <= _TOUCH:
+                return 0.0
     sp = 1
     stack[0, 0] = root[m1]
     stack[0, 1] = root[m2]
@@ -964,34 +988,80 @@ def bvh_bvh_distance(m1, m2, best, node_c, node_r, node_l, node_rc, node_start, 
         lb = math.sqrt((node_c[n1, 0] - cx) ** 2 + (node_c[n1, 1] - cy) ** 2 + (node_c[n1, 2] - cz) ** 2) - node_r[n1] - node_r[n2]
         if lb >= best:
             continue
+        if _box_gap(node_h, n1, n2, cx - node_c[n1, 0], cy - node_c[n1, 1], cz - node_c[n1, 2], R, AR) >= best:
+            continue
         leaf1 = node_count[n1] > 0
         leaf2 = node_count[n2] > 0
         if leaf1 and leaf2:
             for i2 in range(node_start[n2], node_start[n2] + node_count[n2]):
-                for v in range(3):
-                    x, y, z = tris[i2, v, 0], tris[i2, v, 1], tris[i2, v, 2]
-                    t2[v, 0] = R[0, 0] * x + R[0, 1] * y + R[0, 2] * z + px
-                    t2[v, 1] = R[1, 0] * x + R[1, 1] * y + R[1, 2] * z + py
-                    t2[v, 2] = R[2, 0] * x + R[2, 1] * y + R[2, 2] * z + pz
+                _triangle_into(tris, i2, R, px, py, pz, t2)
                 for i1 in range(node_start[n1], node_start[n1] + node_count[n1]):
                     d = triangle_triangle_distance(tris[i1], t2)
                     if d < best:
                         best = d
+                        seed[j, 0] = i1
+                        seed[j, 1] = i2
                         if best <= _TOUCH:
                             return 0.0
         elif leaf2 or (not leaf1 and node_r[n1] >= node_r[n2]):
-            stack[sp, 0] = node_l[n1]
+            # split n1; the nearer child goes on top (searched first: ``best`` falls sooner)
+            a, b = node_l[n1], node_rc[n1]
+            da = (node_c[a, 0] - cx) ** 2 + (node_c[a, 1] - cy) ** 2 + (node_c[a, 2] - cz) ** 2
+            db = (node_c[b, 0] - cx) ** 2 + (node_c[b, 1] - cy) ** 2 + (node_c[b, 2] - cz) ** 2
+            if da < db:
+                a, b = b, a
+            stack[sp, 0] = a
             stack[sp, 1] = n2
-            stack[sp + 1, 0] = node_rc[n1]
+            stack[sp + 1, 0] = b
             stack[sp + 1, 1] = n2
             sp += 2
         else:
+            a, b = node_l[n2], node_rc[n2]
+            da = _node_gap_sq(R, px, py, pz, node_c, a, node_c[n1, 0], node_c[n1, 1], node_c[n1, 2])
+            db = _node_gap_sq(R, px, py, pz, node_c, b, node_c[n1, 0], node_c[n1, 1], node_c[n1, 2])
+            if da < db:
+                a, b = b, a
             stack[sp, 0] = n1
-            stack[sp, 1] = node_l[n2]
+            stack[sp, 1] = a
             stack[sp + 1, 0] = n1
-            stack[sp + 1, 1] = node_rc[n2]
+            stack[sp + 1, 1] = b
             sp += 2
     return best
+
+
+@njit(**_hot)
+def _box_gap(node_h, n1, n2, dx, dy, dz, R, AR):
+    """A lower bound of the distance between node n1's box (axes of m1's frame) and node n2's
+    box (axes the columns of R), their centres ``d`` apart (in m1's frame): the largest gap of
+    their projections on the six face normals (separating-axis test)."""
+    a0, a1, a2 = node_h[n1, 0], node_h[n1, 1], node_h[n1, 2]
+    b0, b1, b2 = node_h[n2, 0], node_h[n2, 1], node_h[n2, 2]
+    g = abs(dx) - a0 - (b0 * AR[0, 0] + b1 * AR[0, 1] + b2 * AR[0, 2])
+    g = max(g, abs(dy) - a1 - (b0 * AR[1, 0] + b1 * AR[1, 1] + b2 * AR[1, 2]))
+    g = max(g, abs(dz) - a2 - (b0 * AR[2, 0] + b1 * AR[2, 1] + b2 * AR[2, 2]))
+    for i in range(3):
+        proj = abs(dx * R[0, i] + dy * R[1, i] + dz * R[2, i])
+        g = max(g, proj - (a0 * AR[0, i] + a1 * AR[1, i] + a2 * AR[2, i]) - node_h[n2, i])
+    return g
+
+
+@njit(**_hot)
+def _triangle_into(tris, i, R, px, py, pz, out):
+    """Triangle i moved by (R, p) into ``out`` (3, 3)."""
+    for v in range(3):
+        x, y, z = tris[i, v, 0], tris[i, v, 1], tris[i, v, 2]
+        out[v, 0] = R[0, 0] * x + R[0, 1] * y + R[0, 2] * z + px
+        out[v, 1] = R[1, 0] * x + R[1, 1] * y + R[1, 2] * z + py
+        out[v, 2] = R[2, 0] * x + R[2, 1] * y + R[2, 2] * z + pz
+
+
+@njit(**_hot)
+def _node_gap_sq(R, px, py, pz, node_c, n, x, y, z):
+    """Squared distance from (x, y, z) to node n's centre, the node in the other mesh's frame."""
+    cx = R[0, 0] * node_c[n, 0] + R[0, 1] * node_c[n, 1] + R[0, 2] * node_c[n, 2] + px
+    cy = R[1, 0] * node_c[n, 0] + R[1, 1] * node_c[n, 1] + R[1, 2] * node_c[n, 2] + py
+    cz = R[2, 0] * node_c[n, 0] + R[2, 1] * node_c[n, 1] + R[2, 2] * node_c[n, 2] + pz
+    return (cx - x) ** 2 + (cy - y) ** 2 + (cz - z) ** 2
 
 
 @njit(**_hot)
@@ -1058,26 +1128,26 @@ def bvh_contains(m, px, py, pz, node_c, node_r, node_l, node_rc, node_start, nod
 
 @njit(**_jit)
 def pair_values(link_T, kind, owner, base_T, dims, bseg, brad, core_r, verts, vstart, adj_start, adj, bvh,
-                pa, pb, mode, cap, val, flag):
+                pa, pb, mode, cap, val, flag, min_only=False):
     """Fill ``val`` (S, Q) and ``flag`` (S, Q) for the part pairs (pa[j], pb[j]) at every sample
     (``link_T`` (S, n, 4, 4) world_T_link). ``core_r[k]`` is part k's core radius (the sphere's or
     capsule's radius, else 0). ``bvh``: the pooled sphere trees of the BVH mesh parts (node
     centre, radius, left, right, start, count, triangles, root per part, closed per part, first
     triangle per part, and two scratch part indices for single triangles). ``flag``: EXACT,
-    BOUND (a lower bound > cap) or NEED_FCL (a lower bound <= cap for FCL to refine)."""
-    node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, closed, tri_first, sa, sb = bvh
+    BOUND (a lower bound > cap) or NEED_FCL (a lower bound <= cap for FCL to refine).
+
+    ``min_only``: only the least distance over the pairs need be exact (and every contact
+    found): at each sample the pairs are taken nearest bound first, and a pair is searched only
+    up to the least distance found so far — the others get a lower bound above it (BOUND)."""
+    node_c, node_r, node_l, node_rc, node_start, node_count, tris, root, closed, tri_first, sa, sb, node_h = bvh
     stack1 = np.empty(node_c.shape[0] + 2, dtype=np.int64)
     stack2 = np.empty((node_c.shape[0] * 2 + 2, 2), dtype=np.int64)
     t2 = np.empty((3, 3))
     M3 = np.empty((3, 3))
+    AR = np.empty((3, 3))
+    seed = np.full((pa.shape[0], 2), -1, dtype=np.int64)  # per pair: the last closest triangles
     M4 = np.empty((4, 4))
     tb = np.empty((3, 3))
-    if cap <= 0.0:
-        search = _TOUCH
-    elif cap < np.inf:
-        search = cap + 1e-9 * (1.0 + cap)
-    else:
-        search = np.inf
     S = link_T.shape[0]
     K = kind.shape[0]
     Q = pa.shape[0]
@@ -1092,6 +1162,9 @@ def pair_values(link_T, kind, owner, base_T, dims, bseg, brad, core_r, verts, vs
     for k in range(K):
         if hint[k] < 0:
             hint[k] = 0
+    cap_all = cap
+    lbs = np.empty(Q)
+    order = np.arange(Q)
     for s in range(S):
         for k in range(K):
             if owner[k] >= 0 or s == 0:
@@ -1107,8 +1180,27 @@ def pair_values(link_T, kind, owner, base_T, dims, bseg, brad, core_r, verts, vs
         for j in range(Q):
             a = pa[j]
             b = pb[j]
-            lb = segment_distance_xyz(E[a, 0, 0], E[a, 0, 1], E[a, 0, 2], E[a, 1, 0], E[a, 1, 1], E[a, 1, 2],
-                                      E[b, 0, 0], E[b, 0, 1], E[b, 0, 2], E[b, 1, 0], E[b, 1, 1], E[b, 1, 2]) - brad[a] - brad[b]
+            lbs[j] = segment_distance_xyz(E[a, 0, 0], E[a, 0, 1], E[a, 0, 2], E[a, 1, 0], E[a, 1, 1], E[a, 1, 2],
+                                          E[b, 0, 0], E[b, 0, 1], E[b, 0, 2], E[b, 1, 0], E[b, 1, 1], E[b, 1, 2]) - brad[a] - brad[b]
+        if min_only:
+            order = np.argsort(lbs)
+        least = np.inf
+        prev = -1
+        for jj in range(Q):
+            if prev >= 0 and flag[s, prev] != BOUND and val[s, prev] < least:
+                least = val[s, prev]  # the previous pair's distance (a contact: <= 0)
+            j = order[jj]
+            prev = j
+            cap = min(cap_all, max(least, 0.0)) if min_only else cap_all
+            if cap <= 0.0:
+                search = _TOUCH
+            elif cap < np.inf:
+                search = cap + 1e-9 * (1.0 + cap)
+            else:
+                search = np.inf
+            a = pa[j]
+            b = pb[j]
+            lb = lbs[j]
             m = mode[j]
             if m == MODE_SSV:
                 val[s, j] = lb
@@ -1179,7 +1271,7 @@ def pair_values(link_T, kind, owner, base_T, dims, bseg, brad, core_r, verts, vs
                         continue
                     if kind[a] == MESH_BVH and kind[b] == MESH_BVH:
                         r = bvh_bvh_distance(a, b, search, node_c, node_r, node_l, node_rc, node_start, node_count, tris, root,
-                                             WT, stack2, t2, M3)
+                                             WT, stack2, t2, M3, seed, j, node_h, AR)
                     elif kind[a] == MESH_BVH:
                         r = bvh_convex_distance(a, b, search, sa, kind, dims, WT, E, brad, core_r, verts, vstart, adj_start,
                                                 adj, hint, W, work, keep, keep3, node_c, node_r, node_l, node_rc,

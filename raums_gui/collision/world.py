@@ -314,17 +314,17 @@ class CollisionWorld:
         trees, n_nodes, n_tris = [], 0, 0
         for k, p in enumerate(parts):
             if p.kind == K.MESH_BVH:
-                c, r, left, right, start, count, tris = p.mesh.tree
+                c, r, left, right, start, count, tris, half = p.mesh.tree
                 trees.append((c, r, np.where(left >= 0, left + n_nodes, -1), np.where(right >= 0, right + n_nodes, -1),
-                              start + n_tris, count, tris))
+                              start + n_tris, count, tris, half))
                 root[k], closed[k], tri_first[k] = n_nodes, p.mesh.watertight, n_tris
                 n_nodes += len(c)
                 n_tris += len(tris)
         if not trees:
             trees = [(np.zeros((1, 3)), np.zeros(1), np.full(1, -1, np.int64), np.full(1, -1, np.int64),
-                      np.zeros(1, np.int64), np.zeros(1, np.int64), np.zeros((1, 3, 3)))]
-        cat = [np.ascontiguousarray(np.concatenate([t[i] for t in trees])) for i in range(7)]
-        self._bvh = tuple(cat) + (root, closed, tri_first, Kp, Kp + 1)
+                      np.zeros(1, np.int64), np.zeros(1, np.int64), np.zeros((1, 3, 3)), np.zeros((1, 3)))]
+        cat = [np.ascontiguousarray(np.concatenate([t[i] for t in trees])) for i in range(8)]
+        self._bvh = tuple(cat[:7]) + (root, closed, tri_first, Kp, Kp + 1, cat[7])
         m = self.model
         self._jtype = np.ascontiguousarray(m.joint_type, dtype=np.int64)
         self._parent_T_joint = np.ascontiguousarray(m.parent_T_joint, dtype=float)
@@ -353,12 +353,15 @@ class CollisionWorld:
 
     # ------------------------------------------------------------------ queries
 
-    def sweep(self, t, q, distances: bool = True, distance_cap: float = DEFAULT_DISTANCE_CAP, analytic: bool = True) -> SweepResult:
+    def sweep(self, t, q, distances: bool = True, distance_cap: float = DEFAULT_DISTANCE_CAP, analytic: bool = True,
+              min_only: bool = False) -> SweepResult:
         """Check a trajectory: ``t`` (S,) sample times (s), ``q`` (S, n) joint positions.
 
         ``distances=False`` computes contacts only (as ``distance_cap=0``: the distances of
         touching pairs are still given, others are lower bounds). ``analytic=False`` sends every
-        part pair to FCL (a cross-check; slow).
+        part pair to FCL (a cross-check; slow). ``min_only``: only each sample's least distance
+        over the pairs (and every contact) is wanted exactly; the other pairs' distances may be
+        lower bounds above it — much faster with several close non-convex meshes.
         """
         t = np.asarray(t, dtype=float).reshape(-1)
         q = np.asarray(q, dtype=float)
@@ -384,7 +387,7 @@ class CollisionWorld:
             if Q:
                 K.pair_values(link_T, self._kind, self._owner, self._base_T, self._dims, self._bseg, self._brad,
                               self._core_r, self._verts, self._vstart, self._adj_start, self._adj, self._bvh,
-                              self._pa, self._pb, mode, cap, val, flag)
+                              self._pa, self._pb, mode, cap, val, flag, min_only)
             n_fcl = self._refine(link_T, val, flag, mode, cap)
         dist = np.empty((S, P))
         exact = np.empty((S, P), dtype=bool)

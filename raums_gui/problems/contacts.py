@@ -3,7 +3,8 @@
 A :class:`ContactMonitor` sweeps each chunk of a run through the scene's
 :class:`~raums_gui.collision.CollisionWorld` and adds to the result table the columns
 ``min_distance`` (m, least clearance over all checked pairs — exact up to
-:data:`CLEARANCE_CAP`; beyond it a lower bound that is itself above the cap), ``contact`` (1 when any pair
+:data:`CLEARANCE_CAP`; beyond it a lower bound that is itself above the cap; only the least is
+searched for exactly, the other pairs only as far as needed to know they are farther), ``contact`` (1 when any pair
 touches) and ``contact_pair`` (``"link/object"`` of the deepest touching pair). In a forward
 simulation with ``on_contact: "stop"`` the run ends at the first contact sample: that row is
 the contact state and the touching links' character of motion reads ``blocked``.
@@ -83,7 +84,7 @@ class ContactMonitor:
         n = self.model.n
         t = self.table.column("t")[start:stop]
         q = self.table.block("q", n)[start:stop]
-        res = self.world.sweep(t, q, distance_cap=CLEARANCE_CAP)
+        res = self.world.sweep(t, q, distance_cap=CLEARANCE_CAP, min_only=True)
         if not self.notes:
             self.notes = _notes(self.world, res)
         rows = slice(start, stop)
@@ -133,6 +134,32 @@ class CheckReport:
         return "\n".join(lines)
 
 
+def allow_pairs_touching_at_zero(scene: Scene) -> list:
+    """Add to ``scene.manipulator.allowed_collisions`` every pair (two links, or a link and an
+    environment object) that touches in the zero configuration q = 0 — for an imported URDF,
+    pairs whose collision meshes overlap by construction (MoveIt's setup assistant disables
+    them likewise), which would otherwise make every sample a contact. Returns one warning
+    (:class:`~raums_gui.model.validation.Finding`) per pair added."""
+    from ..model.validation import Finding
+
+    model = compile_manipulator(scene.manipulator)
+    world = collision_world(scene, model)
+    res = world.sweep(np.zeros(1), np.zeros((1, model.n)), distance_cap=0.0)
+    allowed = {frozenset(p) for p in scene.manipulator.allowed_collisions}
+    warnings = []
+    for c in res.first_contacts:
+        pair = (c["link"], c["object"])
+        if frozenset(pair) in allowed:
+            continue
+        allowed.add(frozenset(pair))
+        scene.manipulator.allowed_collisions.append(pair)
+        what = "links" if c.get("self") else "link and object"
+        warnings.append(Finding("warning", "manipulator.allowed_collisions",
+                                f"{what} '{pair[0]}' and '{pair[1]}' touch at q = 0 (their collision shapes overlap): "
+                                "the pair is allowed, not checked"))
+    return warnings
+
+
 def check_samples(scene: Scene):
     """(t, q, description) of the configurations ``raums check`` examines."""
     n = scene.manipulator.n
@@ -151,7 +178,7 @@ def collision_report(scene: Scene) -> CheckReport:
     model = compile_manipulator(scene.manipulator)
     world = collision_world(scene, model)
     t, q, what = check_samples(scene)
-    res = world.sweep(t, q, distance_cap=CLEARANCE_CAP)
+    res = world.sweep(t, q, distance_cap=CLEARANCE_CAP, min_only=True)
     report = CheckReport(checked=what, pairs_checked=len(res.pairs), notes=_notes(world, res))
     report.first_contacts = [_contract_entry(c) for c in res.first_contacts]
     finite = np.isfinite(res.distance)

@@ -137,6 +137,14 @@ def test_import_replaces_the_scene_then_saves_with_relative_meshes(window, fake_
     assert doc.scene is scene and doc.path is None
     assert [l.name for l in doc.scene.manipulator.links] == ["link1", "link2", "link3", "link4"]
     assert "feature_arm.urdf" in window.statusBar().currentMessage()
+    # ready to run: a starter motion and simulation within the joint limits
+    m, sim = doc.scene.motion, doc.scene.simulation
+    assert m.type == "quintic" and sim.torques.type == "pd" and "starter motion" in window.statusBar().currentMessage()
+    for k, link in enumerate(doc.scene.manipulator.links):
+        lo, hi = link.joint.limits.lower, link.joint.limits.upper
+        for v in (m.start[k], m.goal[k], sim.initial_q[k]):
+            assert (lo is None or v >= lo) and (hi is None or v <= hi)
+    assert window.document.findings() == [] or all(f.severity == "warning" for f in window.document.findings())
     assert all(os.path.isabs(s.file) for l in scene.manipulator.links for s in l.shapes + l.visual_shapes
                if s.type == "mesh")
     # Save As in another folder: the meshes are written relative to the scene file

@@ -423,3 +423,37 @@ def test_visual_meshes_are_read_in_the_background_and_replace_a_stick_figure(qtb
     qtbot.wait(50)
     px = pixels(view)
     assert link_mask(px).sum() > 2000
+
+
+def test_a_vendor_arm_is_drawn_with_its_cad_meshes(make_view, qtbot, tmp_path):
+    """The Franka Panda of example-robot-data (7 joints, DAE visual meshes of 12–22k triangles):
+    the arm shows at once, its meshes arrive from the reader thread, every link is drawn by its
+    own meshes, and the picture shows the arm (the screenshot goes to the test's folder)."""
+    import importlib.metadata
+
+    from raums_gui.io.urdf import import_urdf
+
+    try:
+        robots = importlib.metadata.distribution("example-robot-data").locate_file(
+            "cmeel.prefix/share/example-robot-data/robots")
+    except importlib.metadata.PackageNotFoundError:
+        pytest.skip("example-robot-data is not installed")
+    scene = import_urdf(os.path.join(str(robots), "panda_description/urdf/panda.urdf"), tip="panda_hand_tcp")
+    clear_cache()
+    doc, view = make_view(scene)
+    assert view.meshes_pending > 0  # read in the background (about a second)
+    assert all(len(m) >= 1 for m in view.link_meshes)  # stick figures meanwhile
+    with qtbot.waitSignal(view.meshesLoaded, timeout=60000):
+        pass
+    assert view.warnings == []
+    visual = [len(l.visual_shapes) for l in scene.manipulator.links]
+    assert [len(m) for m in view.link_meshes] == visual
+    faces = [it.opts["meshdata"].faceCount() for m in view.link_meshes for it in m]
+    assert min(faces) > 500 and max(faces) <= 20000 * 1.02
+    view.set_view("iso")
+    view.fit_to_scene()
+    qtbot.wait(50)
+    px = pixels(view)
+    grey = (np.abs(px - px.mean(axis=2, keepdims=True)).max(axis=2) < 12) & (px.mean(axis=2) > 70)
+    assert (link_mask(px) | grey).sum() > 0.03 * W * H  # the arm fills a good part of the picture
+    view.grab_image().save(str(tmp_path / "panda.png"))

@@ -64,7 +64,7 @@ def test_triangle_triangle_distance():
 
 def test_sphere_tree_bounds_its_triangles():
     m = trimesh.creation.torus(major_radius=0.3, minor_radius=0.05, major_sections=24, minor_sections=12)
-    c, r, left, right, start, count, tris = sphere_tree(np.asarray(m.vertices), np.asarray(m.faces))
+    c, r, left, right, start, count, tris, half = sphere_tree(np.asarray(m.vertices), np.asarray(m.faces))
     assert count.sum() == len(m.faces) and (count <= 4).all()
 
     def leaves(nd):
@@ -170,7 +170,7 @@ def test_inside_a_closed_mesh_is_contact(tmp_path):
 def test_sphere_tree_sizes(F):
     """Every triangle in exactly one leaf, for counts that split unevenly."""
     V = rng.normal(size=(3 * F, 3))
-    c, r, left, right, start, count, tris = sphere_tree(V, np.arange(3 * F).reshape(F, 3))
+    c, r, left, right, start, count, tris, half = sphere_tree(V, np.arange(3 * F).reshape(F, 3))
     assert count.sum() == F and (count[count > 0] <= 4).all()
     assert len(c) <= 2 * F
     leaves = np.flatnonzero(count)

@@ -145,3 +145,38 @@ def test_panda_opens_with_its_collision_meshes_quickly():
         if s.type == "mesh":
             load_mesh(s.file, s.scale)
     assert time.perf_counter() - t < 0.1  # cached
+
+
+@pytest.mark.parametrize("source,rel_path,tip,joints", CASES, ids=[c[1].split("/")[-1] + "@" + c[0] for c in CASES])
+def test_the_import_dialog_offers_the_tool_end_of_vendor_arms(source, rel_path, tip, joints):
+    """File → Import URDF's first offer is the chain end these tests pick by hand (the tool
+    frame, not a finger), or the one leaf."""
+    from raums_gui.app.urdf_dialog import preferred_chain_end
+    from raums_gui.io.urdf import urdf_chain_ends
+
+    path = locate(source, rel_path)
+    ends = urdf_chain_ends(path)
+    offered = preferred_chain_end(ends)
+    if tip is None:
+        (leaf,) = [e.link for e in ends if e.leaf]
+        assert offered == leaf
+    else:
+        assert offered == tip
+    assert len(next(e for e in ends if e.link == offered).joints) == joints
+
+
+def test_cli_import_allows_the_pairs_touching_at_zero(tmp_path):
+    """The Panda's link5 and link7 collision meshes overlap at q = 0: ``raums import-urdf``
+    allows that pair (with a warning), so that a check at q = 0 reports no contact."""
+    from raums_gui.cli import main
+    from raums_gui.io import load_scene
+    from raums_gui.problems.contacts import collision_report
+
+    path = locate("example-robot-data", "panda_description/urdf/panda.urdf")
+    out = tmp_path / "panda.json"
+    assert main(["import-urdf", path, "--out", str(out), "--tip", "panda_hand_tcp"]) == 0
+    scene = load_scene(out)
+    assert {frozenset(p) for p in scene.manipulator.allowed_collisions} >= {
+        frozenset(("panda_link5", "panda_link7")), frozenset(("panda_link1", "panda_link0"))}
+    report = collision_report(scene)
+    assert report.first_contacts == [] and report.least_clearance[0] > 0

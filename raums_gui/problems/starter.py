@@ -1,0 +1,69 @@
+"""Problems to start from, for an arm that arrives without any (an imported URDF).
+
+:func:`starter_problems` gives a motion (inverse dynamics) and a simulation (forward dynamics)
+that respect the joints' position limits, so that Run works at once on a freshly imported arm:
+
+- home: q = 0 where 0 lies inside the limits with a margin, else the nearer limit moved 10 %
+  of the range inwards (Panda's joint 4, whose range is [-3.07, -0.07] rad);
+- the motion: a 2 s quintic from home to a goal 25 % of each joint's range towards the middle
+  of its range (0.5 rad, or 0.1 m for a prismatic joint, without limits), sampled every 10 ms;
+- the simulation: 2 s at 1 ms with RK4, from home at rest, drives as PD controllers with
+  gravity compensation towards the goal, tuned per joint on the mass matrix's diagonal at home
+  (kp = ω²·D_ii, kd = 2ζω·D_ii with ω = 2π·1 Hz, ζ = 1: each joint alone critically damped).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..model.components import Manipulator, Motion, Simulation, TorqueInput
+
+MARGIN = 0.1  # of a joint's range, kept between home and a limit
+STEP = 0.25  # of a joint's range, from home to the goal
+FREE_STEP = {"revolute": 0.5, "prismatic": 0.1}  # rad, m: the step of a joint without limits
+OMEGA = 2.0 * math.pi * 1.0  # rad/s, the PD controllers' natural frequency
+ZETA = 1.0
+
+
+def _bounds(joint):
+    lim = joint.limits
+    lo = lim.lower if lim is not None and lim.lower is not None else -math.inf
+    hi = lim.upper if lim is not None and lim.upper is not None else math.inf
+    return float(lo), float(hi)
+
+
+def home_and_goal(manipulator: Manipulator) -> tuple[np.ndarray, np.ndarray]:
+    """(home, goal) joint values (rad or m), both inside every joint's limits."""
+    home, goal = [], []
+    for link in manipulator.links:
+        lo, hi = _bounds(link.joint)
+        if math.isfinite(lo) and math.isfinite(hi):
+            span = hi - lo
+            q0 = min(max(0.0, lo + MARGIN * span), hi - MARGIN * span)
+            middle = 0.5 * (lo + hi)
+            step = STEP * span * (1.0 if middle >= q0 else -1.0)
+            q1 = min(max(q0 + step, lo + MARGIN * span), hi - MARGIN * span)
+        else:
+            q0 = min(max(0.0, lo), hi)
+            step = FREE_STEP.get(link.joint.type, 0.5)
+            q1 = q0 + step if q0 + step <= hi else q0 - step
+        home.append(q0)
+        goal.append(q1)
+    return np.array(home), np.array(goal)
+
+
+def starter_problems(manipulator: Manipulator) -> tuple[Motion, Simulation]:
+    """A motion and a simulation to start from (see the module docstring)."""
+    from ..dynamics import mass_matrix
+
+    home, goal = home_and_goal(manipulator)
+    motion = Motion(type="quintic", duration=2.0, dt=0.01, start=home.tolist(), goal=goal.tolist())
+    D = np.diag(mass_matrix(manipulator, home))
+    reflected = np.array([(l.drive.gear_ratio or 1.0) ** 2 * (l.drive.rotor_inertia or 0.0) for l in manipulator.links])
+    inertia = D + reflected
+    torques = TorqueInput(type="pd", kp=(OMEGA ** 2 * inertia).tolist(), kd=(2 * ZETA * OMEGA * inertia).tolist(),
+                          target=goal.tolist(), gravity_compensation=True)
+    simulation = Simulation(duration=2.0, dt=1e-3, integrator="rk4", initial_q=home.tolist(),
+                            initial_qd=[0.0] * len(home), torques=torques)
+    return motion, simulation
