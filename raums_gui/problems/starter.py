@@ -7,9 +7,13 @@ that respect the joints' position limits, so that Run works at once on a freshly
   of the range inwards (Panda's joint 4, whose range is [-3.07, -0.07] rad);
 - the motion: a 2 s quintic from home to a goal 25 % of each joint's range towards the middle
   of its range (0.5 rad, or 0.1 m for a prismatic joint, without limits), sampled every 10 ms;
-- the simulation: 2 s at 1 ms with RK4, from home at rest, drives as PD controllers with
-  gravity compensation towards the goal, tuned per joint on the mass matrix's diagonal at home
-  (kp = ω²·D_ii, kd = 2ζω·D_ii with ω = 2π·1 Hz, ζ = 1: each joint alone critically damped).
+- the simulation: 2 s with RK4, from home at rest, drives as PD controllers with gravity
+  compensation towards the goal, tuned per joint on the mass matrix's diagonal at home
+  (kp = ω²·D_ii, kd = 2ζω·D_ii with ω = 2π·1 Hz, ζ = 1: each joint alone critically damped);
+  the step 1 ms, or smaller when the damping (the drives' viscous friction and kd) is stiff for
+  the inertia — URDFs often give light wrist links a damping of several N·m·s/rad: the step is
+  the power of ten at or below 1/λ_max, λ_max the largest rate of D⁻¹·(B + Kd), within RK4's
+  stability bound (|λ·dt| < 2.78) with room to spare.
 """
 from __future__ import annotations
 
@@ -59,11 +63,16 @@ def starter_problems(manipulator: Manipulator) -> tuple[Motion, Simulation]:
 
     home, goal = home_and_goal(manipulator)
     motion = Motion(type="quintic", duration=2.0, dt=0.01, start=home.tolist(), goal=goal.tolist())
-    D = np.diag(mass_matrix(manipulator, home))
     reflected = np.array([(l.drive.gear_ratio or 1.0) ** 2 * (l.drive.rotor_inertia or 0.0) for l in manipulator.links])
-    inertia = D + reflected
-    torques = TorqueInput(type="pd", kp=(OMEGA ** 2 * inertia).tolist(), kd=(2 * ZETA * OMEGA * inertia).tolist(),
+    M = mass_matrix(manipulator, home) + np.diag(reflected)
+    inertia = np.diag(M)
+    kd = 2 * ZETA * OMEGA * inertia
+    torques = TorqueInput(type="pd", kp=(OMEGA ** 2 * inertia).tolist(), kd=kd.tolist(),
                           target=goal.tolist(), gravity_compensation=True)
-    simulation = Simulation(duration=2.0, dt=1e-3, integrator="rk4", initial_q=home.tolist(),
+    viscous = np.array([l.drive.viscous_friction or 0.0 for l in manipulator.links])
+    rates = np.linalg.eigvals(np.linalg.solve(M, np.diag(viscous + kd))).real
+    rate = float(rates.max()) if len(rates) else 0.0
+    dt = 1e-3 if rate * 1e-3 <= 1.0 else 10.0 ** math.floor(math.log10(1.0 / rate))
+    simulation = Simulation(duration=2.0, dt=dt, integrator="rk4", initial_q=home.tolist(),
                             initial_qd=[0.0] * len(home), torques=torques)
     return motion, simulation
