@@ -1,7 +1,7 @@
 """Reference process for the forward-simulation benchmark: the same simulation as
 ``raums solve SCENE --problem forward-dynamics`` (RK4, PD torques with gravity compensation,
-reflected rotor inertia as armature, viscous and Coulomb friction), done with Pinocchio's
-``aba`` in a Python loop, writing the same CSV columns.
+reflected rotor inertia as armature, viscous and Coulomb friction, the latter per direction of
+motion), done with Pinocchio's ``aba`` in a Python loop, writing the same CSV columns.
 
 Usage: python pin_forward_reference.py SCENE OUT.csv
 """
@@ -26,7 +26,7 @@ def main(scene_path, out_path):
     sim = scene.simulation
     tq = sim.torques
     kp, kd, target = (np.array(getattr(tq, k), dtype=float) for k in ("kp", "kd", "target"))
-    b, fc = model.viscous_friction, model.coulomb_friction
+    b = model.viscous_friction
     dt = sim.dt
     steps = int(np.floor(sim.duration / dt + 1e-9)) + 1
     n = model.n
@@ -35,7 +35,7 @@ def main(scene_path, out_path):
         return pin.computeGeneralizedGravity(pm, data, q) + kp * (target - q) - kd * qd
 
     def accel(q, qd, tau):
-        return pin.aba(pm, data, q, qd, tau - b * qd - fc * np.sign(qd))
+        return pin.aba(pm, data, q, qd, tau - b * qd - model.coulomb_torque(qd))
 
     q = np.array(sim.initial_q, dtype=float)
     qd = np.array(sim.initial_qd, dtype=float)

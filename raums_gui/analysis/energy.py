@@ -4,7 +4,8 @@ Energy balance of the arm (rigid links + motor rotors, J; powers in W):
 
     dE/dt = q̇·τ − P_friction + P_loads,       E = kinetic (incl. ½ G²J_m q̇²) + potential
 
-with P_friction = Σ (b q̇² + f_c |q̇|) the power the drives' friction dissipates and
+with P_friction = Σ (b q̇² + τ_c(q̇) q̇) the power the drives' friction dissipates (τ_c the Coulomb
+torque: +c_pos while q̇ > 0, −c_neg while q̇ < 0) and
 P_loads = q̇·(Jᵀ F) the power of the external loads on the links. We use the **integrated** form,
 which is robust to noise:
 
@@ -107,7 +108,7 @@ def energy_balance(table, source, gravity=None, loads=None, tolerance=DEFAULT_TO
     pe = table.column("potential_energy").copy()
     E = ke + pe
     p_in = np.einsum("sj,sj->s", qd, tau)
-    p_f = (model.viscous_friction * qd**2 + model.coulomb_friction * np.abs(qd)).sum(axis=1)
+    p_f = (model.viscous_friction * qd**2 + model.coulomb_torque(qd) * qd).sum(axis=1)
     Q = np.empty_like(q)
     batch_load_forces(model.joint_type, model.parent_T_joint, np.ascontiguousarray(t), np.ascontiguousarray(q),
                       *src.loads.args(), Q)

@@ -1,28 +1,25 @@
 """Small pieces shared by the analysis views: plots in the results plot's style (each with an
-"Export…" entry in its context menu: PNG or SVG, :func:`export_plots`), a page with a
+"Export…" entry in its context menu: PNG or SVG, :func:`~raums_gui.app.plot_export.export_plots`), a page with a
 placeholder, number formatting, pass/fail badges, segmented buttons, splitters, decimation for
 plotting, and :class:`CancellableJob` for the long jobs a view's Cancel button stops."""
 from __future__ import annotations
 
-import os
 import re
 import threading
 import time
-from contextlib import contextmanager
 from typing import Callable, Optional
 
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QObject, QRectF, QSize, Qt, QTimer, Signal
-from PySide6.QtGui import QAction, QColor, QFont, QFontDatabase, QImage, QPainter, QPen
+from PySide6.QtGui import QAction, QColor, QFont, QFontDatabase, QPainter, QPen
 from PySide6.QtWidgets import (
-    QAbstractItemView, QButtonGroup, QFrame, QGraphicsItem, QGroupBox, QHBoxLayout, QHeaderView, QLabel, QLayout, QMenu,
+    QAbstractItemView, QButtonGroup, QFrame, QGroupBox, QHBoxLayout, QHeaderView, QLabel, QLayout, QMenu,
     QPushButton, QSizePolicy, QSplitter, QStackedLayout, QStyle, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
     QToolButton, QVBoxLayout, QWidget,
 )
 
-from ..io.atomic import atomic_path, atomic_write_text
-from .dialogs import dialogs
+from .plot_export import EXPORT_MIN_SIZE, EXPORT_SCALE, export_plots, export_plots_as  # noqa: F401 (used by the views)
 
 MAX_PLOT_POINTS = 5000  # curves of the analysis views show at most this many samples
 MAX_ANALYSIS_ROWS = 100_000  # per-sample analyses (terms, reactions, cross-check) of longer runs take every k-th row
@@ -450,148 +447,6 @@ def splitter(*widgets, vertical: bool = False, stretch=(), sizes=None) -> QSplit
 
 # --------------------------------------------------------------------------------------------
 # exporting plots
-
-EXPORT_MIN_SIZE = (900, 380)  # logical px: a plot smaller on the screen is laid out this large for a file
-EXPORT_SCALE = 2  # device pixels of an exported PNG per logical pixel (as on a high-density screen)
-_EXPORT_DIR: dict = {"last": None}  # the folder of the last export (the next one starts there)
-
-
-def _export_size(plot) -> tuple[float, float]:
-    """(width, height), logical px, of a plot in a file: as on the screen, at least :data:`EXPORT_MIN_SIZE`."""
-    r = plot.ci.geometry()
-    return max(r.width(), EXPORT_MIN_SIZE[0]), max(r.height(), EXPORT_MIN_SIZE[1])
-
-
-@contextmanager
-def _laid_out_for_export(plot):
-    """The plot's layout (legend row and graph) at :func:`_export_size` for the time of an
-    export, its legend scaling with the rest (it ignores transformations on the screen); yields
-    (width, height). The plot is as before afterwards."""
-    ci, legend, vb = plot.ci, plot.legend, plot.getPlotItem().getViewBox()
-    old = ci.geometry()
-    w, h = _export_size(plot)
-    flag = QGraphicsItem.GraphicsItemFlag.ItemIgnoresTransformations
-    links = (vb.linkedView(0), vb.linkedView(1))
-    try:
-        vb.setXLink(None)  # a linked view maps its range onto ours by pixels: resized, ours would stretch
-        vb.setYLink(None)
-        if legend is not None:
-            legend.setFlag(flag, False)
-            plot.fit_legend(w)
-        ci.setGeometry(QRectF(0, 0, w, h))
-        ci.layout.activate()
-        plot.scene().prepareForPaint()  # auto-ranges for the new size (their padding depends on it)
-        yield w, h
-    finally:
-        if legend is not None:
-            legend.setFlag(flag, True)
-            plot.fit_legend()
-        ci.setGeometry(old)
-        ci.layout.activate()
-        vb.setXLink(links[0])
-        vb.setYLink(links[1])
-        plot.scene().prepareForPaint()
-
-
-def _png_of(plots, scale: float) -> QImage:
-    """One image of ``plots``, each drawn into its band, top to bottom."""
-    sizes = [_export_size(p) for p in plots]
-    img = QImage(int(round(scale * max([w for w, _ in sizes] + [1.0]))),
-                 int(round(scale * max(sum(h for _, h in sizes), 1.0))), QImage.Format.Format_RGB32)
-    img.fill(Qt.GlobalColor.white)
-    painter = QPainter(img)
-    painter.setRenderHints(QPainter.RenderHint.Antialiasing | QPainter.RenderHint.TextAntialiasing)
-    top = 0.0
-    try:
-        for p in plots:
-            with _laid_out_for_export(p) as (w, h):
-                p.scene().render(painter, QRectF(0, top * scale, w * scale, h * scale), QRectF(0, 0, w, h))
-            top += h
-    finally:
-        painter.end()
-    return img
-
-
-def _svg_of(plot, prefix: str) -> tuple[str, float, float]:
-    """(the content of one plot's SVG drawing, width, height): what is inside its ``<svg>``
-    element, every id prefixed with ``prefix`` (several plots in one file: pyqtgraph numbers
-    the ids of each plot from 1, and a clip path found by the wrong id clips the wrong plot)."""
-    from pyqtgraph import exporters
-
-    from .results_view import _svg_close_path_fix
-
-    with _laid_out_for_export(plot) as (w, h), _svg_close_path_fix():
-        data = exporters.SVGExporter(plot.ci).export(toBytes=True)
-    text = data.decode("utf-8") if isinstance(data, (bytes, bytearray)) else str(data)
-    body = text[text.index(">", text.index("<svg")) + 1:text.rindex("</svg>")]
-    body = re.sub(r'\bid="([^"]+)"', rf'id="{prefix}\1"', body)
-    body = re.sub(r'(url\(#|href="#)([^)"]+)', rf"\1{prefix}\2", body)
-    body = body.replace('width="100%" height="100%"', f'width="{w:g}" height="{h:g}"')  # the background
-    return body.strip(), w, h
-
-
-def export_plots(plots, path, scale: float = EXPORT_SCALE) -> str:
-    """Write ``plots`` (analysis plots, legends included; several stacked top to bottom) to
-    ``path``: a ``.png`` image (``scale`` device pixels per logical pixel) or an ``.svg``
-    drawing, each plot laid out as on the screen but at least :data:`EXPORT_MIN_SIZE`. Atomic:
-    written to a temporary file in the same folder, then renamed over ``path``. Returns the
-    path; raises ValueError (another ending) or OSError (cannot write)."""
-    path = os.fspath(path)
-    ext = os.path.splitext(path)[1].lower()
-    plots = list(plots)
-    if ext not in (".png", ".svg"):
-        raise ValueError(f"plots export as .png or .svg, not {ext or 'a file without an ending'}")
-    if not os.path.isdir(os.path.dirname(os.path.abspath(path))):
-        raise OSError(f"the folder {os.path.dirname(os.path.abspath(path))} does not exist")
-    if ext == ".png":
-        image = _png_of(plots, scale)
-        with atomic_path(path) as tmp:
-            if not image.save(tmp, "PNG"):
-                raise OSError("the image could not be written")
-        return path
-    parts, top, wide = [], 0.0, 0.0
-    for k, p in enumerate(plots):  # each plot in a group below the one before (SVG Tiny has no nested <svg>)
-        body, w, h = _svg_of(p, f"plot{k + 1}_")
-        parts.append(f'<g transform="translate(0,{top:g})">\n{body}\n</g>')
-        top, wide = top + h, max(wide, w)
-    head = ('<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n'
-            '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" version="1.2" '
-            f'baseProfile="tiny" width="{wide:g}" height="{top:g}" viewBox="0 0 {wide:g} {top:g}">')
-    atomic_write_text(path, "\n".join([head, *parts, "</svg>"]) + "\n")
-    return path
-
-
-def _export_folder(widget) -> str:
-    """Where the file dialog starts: the last export's folder, else the scene's, else home."""
-    if _EXPORT_DIR["last"] and os.path.isdir(_EXPORT_DIR["last"]):
-        return _EXPORT_DIR["last"]
-    while widget is not None:
-        scene = getattr(getattr(widget, "record", None), "scene", None)
-        src = getattr(scene, "source_path", None)
-        if src:
-            return os.path.dirname(os.path.abspath(src))
-        widget = widget.parentWidget()
-    return os.path.expanduser("~")
-
-
-def export_plots_as(parent, plots, stem: str, path=None) -> Optional[str]:
-    """Write ``plots`` (a list, or a callable giving one) to ``path``, asked for with
-    :meth:`~raums_gui.app.dialogs.Dialogs.export_plot` when None (suggested name ``stem``.png);
-    a failure is shown with ``dialogs.error``. The path written, or None."""
-    plots = plots() if callable(plots) else plots
-    if path is None:
-        path = dialogs.export_plot(parent, os.path.join(_export_folder(parent), f"{stem}.png"))
-        if not path:
-            return None
-    path = os.fspath(path)
-    try:
-        export_plots(plots, path)
-    except (OSError, ValueError) as e:
-        dialogs.error(parent, "Cannot export the plot", f"{path}: {e}")
-        return None
-    _EXPORT_DIR["last"] = os.path.dirname(os.path.abspath(path))
-    return path
-
 
 def export_button(name: str, plots, stem: str, tip: str = "Write the plots of this view as a PNG image or an SVG drawing"):
     """An "Export…" button (objectName ``name``) writing ``plots`` (a callable giving the plots the

@@ -1,6 +1,7 @@
-"""The component tree: Scene, Manipulator (links with joint, shapes, drive), Environment
-(objects), Loads — a :class:`QAbstractItemModel` over the Qt-free scene, a view, and the
-structural edits (add, remove, duplicate, reorder) as undoable commands."""
+"""The component tree: Scene, Manipulator (links with joint, shapes — collision and, for imported
+URDF links, display-only visual ones — and drive), Environment (objects), Loads — a
+:class:`QAbstractItemModel` over the Qt-free scene, a view, and the structural edits (add,
+remove, duplicate, reorder) as undoable commands."""
 from __future__ import annotations
 
 import itertools
@@ -39,6 +40,20 @@ def shape_summary(s: Shape) -> str:
     if s.type == "mesh":
         return f"mesh {os.path.basename(s.file or '') or '(no file)'}"
     return s.type
+
+
+def joints_summary(m) -> str:
+    """How the manipulator's joints are given: "<convention> DH" when all are DH (or there are
+    none), "URDF-style joints" when all are origin + axis, "mixed joints" otherwise."""
+    dh = [l.joint.dh is not None for l in m.links]
+    if all(dh):
+        return f"{m.dh_convention} DH"
+    return "URDF-style joints" if not any(dh) else "mixed joints"
+
+
+def is_visual(node) -> bool:
+    """Whether a shape node is one of its link's display-only ``visual_shapes``."""
+    return node.kind == "shape" and node.owner_list is node.parent.obj.visual_shapes
 
 
 class _Node:
@@ -90,6 +105,8 @@ class ComponentTreeModel(QAbstractItemModel):
             add("joint", link.joint, ln, f"{lp}.joint")
             for k, s in enumerate(link.shapes):
                 add("shape", s, ln, f"{lp}.shapes[{k}]", link.shapes)
+            for k, s in enumerate(link.visual_shapes):  # display-only geometry (imported URDF visuals)
+                add("shape", s, ln, f"{lp}.visual_shapes[{k}]", link.visual_shapes)
             add("drive", link.drive, ln, f"{lp}.drive")
         en = add("environment", scene.environment, root, "environment")
         for k, o in enumerate(scene.environment):
@@ -251,14 +268,19 @@ class ComponentTreeModel(QAbstractItemModel):
             g = sum(float(v) ** 2 for v in o.gravity) ** 0.5 if all(isinstance(v, (int, float)) for v in o.gravity) else 0
             return (o.name or "Scene", f"scene · g {g:.3g} m/s²")
         if k == "manipulator":
-            return (o.name or "Manipulator", f"{o.n} joint{'s' if o.n != 1 else ''} · {o.dh_convention} DH")
+            return (o.name or "Manipulator", f"{o.n} joint{'s' if o.n != 1 else ''} · {joints_summary(o)}")
         if k == "link":
             return (o.name, f"J{n.row + 1} · {o.joint.type} · {_fmt(o.mass)} kg")
         if k == "joint":
             rep = "DH" if o.dh is not None else "origin/axis"
             return ("joint", f"{o.type} · {rep}")
         if k == "shape":
-            return (o.type, shape_summary(o)[len(o.type):].strip())
+            details = shape_summary(o)[len(o.type):].strip()
+            link = n.parent.obj
+            if link.visual_shapes:  # the link's shapes split into collision and visual (display-only) ones
+                role = "visual" if is_visual(n) else "collision"
+                details = f"{role} · {details}" if details else role
+            return (o.type, details)
         if k == "drive":
             default = Drive()
             if o == default:
@@ -578,7 +600,8 @@ class ComponentTreePanel(QWidget):
             commands.remove_link(doc, obj)
         elif node.kind == "shape":
             link = node.parent.obj
-            commands.remove_item(doc, link.shapes, obj, f"Remove {obj.type} of link {link.name!r}", select_after=None)
+            what = f"visual {obj.type}" if is_visual(node) else obj.type
+            commands.remove_item(doc, node.owner_list, obj, f"Remove {what} of link {link.name!r}", select_after=None)
             if not doc.contains(doc.selection):
                 doc.select(link)
         elif node.kind in ("object", "load"):
@@ -598,7 +621,8 @@ class ComponentTreePanel(QWidget):
         if node.kind == "link":
             return commands.duplicate_link(doc, obj)
         if node.kind == "shape":
-            return commands.duplicate_item(doc, node.owner_list, obj, f"Duplicate {obj.type} of link {node.parent.obj.name!r}")
+            what = f"visual {obj.type}" if is_visual(node) else obj.type
+            return commands.duplicate_item(doc, node.owner_list, obj, f"Duplicate {what} of link {node.parent.obj.name!r}")
         if node.kind == "object":
             return commands.duplicate_item(doc, node.owner_list, obj, f"Duplicate object {obj.name!r}",
                                            names=[o.name for o in node.owner_list])

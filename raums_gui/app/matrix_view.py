@@ -278,7 +278,7 @@ def _round_trips(scene, method, should_cancel=None, on_progress=None):
     qd = 0 makes an open-loop replay of a joint at rest chatter: that is not an integration error)."""
     from ..analysis import round_trip
 
-    coulomb = any(link.drive.coulomb_friction for link in scene.manipulator.links)
+    coulomb = any(any(link.drive.coulomb_pair) for link in scene.manipulator.links)  # a (0, 0) pair is none
     report = on_progress or (lambda fraction, text="": None)
     share = 0.5 if coulomb else 1.0  # of the whole, per simulation
     rt = round_trip(scene, method=method, should_cancel=should_cancel,

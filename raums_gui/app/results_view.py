@@ -13,18 +13,14 @@
 """
 from __future__ import annotations
 
-import contextlib
 import math
-import os
-import re
-import sys
 import time
 from typing import Optional
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QAbstractTableModel, QByteArray, QModelIndex, QPointF, QRectF, Qt, QTimer, Signal
-from PySide6.QtGui import QAction, QGuiApplication, QImage, QKeySequence, QPainter
+from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt, QTimer, Signal
+from PySide6.QtGui import QAction, QGuiApplication, QKeySequence
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QCheckBox,
@@ -40,6 +36,7 @@ from PySide6.QtWidgets import (
 )
 
 from .flow_layout import FlowLayout
+from .plot_export import EXPORT_SCALE, export_plots, export_plots_as
 
 # --------------------------------------------------------------------------------------------
 # table model
@@ -80,41 +77,6 @@ def _fmt(v: float, digits: int) -> str:
     if v != v:  # NaN
         return ""
     return f"{v:.{digits}g}"
-
-
-@contextlib.contextmanager
-def _svg_close_path_fix():
-    """pyqtgraph 0.14's SVGExporter reads path data as "x,y" pairs only; Qt 6.12 writes a
-    closing "Z", which it cannot read (ValueError). While exporting, rewrite each "Z" as a line
-    back to the subpath's start, which draws the same."""
-    mod = sys.modules.get("pyqtgraph.exporters.SVGExporter")
-    orig = getattr(mod, "correctCoordinates", None)
-    if orig is None:
-        yield
-        return
-
-    def fixed(node, defs, item, options):
-        for path in node.getElementsByTagName("path"):
-            d = path.getAttribute("d").strip()
-            if "Z" not in d and "z" not in d:
-                continue
-            out, start = [], None
-            for tok in d.replace("Z", " Z ").replace("z", " Z ").split():
-                if tok == "Z":
-                    if start is not None:
-                        out.append("L" + start)
-                    continue
-                if tok[0] == "M":
-                    start = tok[1:]
-                out.append(tok)
-            path.setAttribute("d", " ".join(out))
-        return orig(node, defs, item, options)
-
-    mod.correctCoordinates = fixed
-    try:
-        yield
-    finally:
-        mod.correctCoordinates = orig
 
 
 class ResultsTableModel(QAbstractTableModel):
@@ -1011,72 +973,19 @@ class ResultsPlot(QWidget):
 
     # ---------------------------------------------------------------- export
     def _export_dialog(self, kind):
-        from PySide6.QtWidgets import QFileDialog
-
-        filt = "PNG image (*.png)" if kind == "png" else "SVG drawing (*.svg)"
-        path, _ = QFileDialog.getSaveFileName(self, "Export graphs", f"results.{kind}", filt)
-        if path:
-            if not path.lower().endswith("." + kind):
-                path += "." + kind
-            self.export(path)
+        """Ask for a file (dialogs.export_plot, ``results.<kind>`` suggested) and write the shown
+        graphs there; a failure is a message (dialogs.error)."""
+        return export_plots_as(self, self._export_plots, "results", ext=kind)
 
     def _export_plots(self) -> list:
         plots = [self.plots[k] for k in self.visible_quantities()]
         return plots or [self.plots["q"]]
 
-    def export(self, path, width: int = 1200) -> str:
-        """Write the shown graphs to ``path``: ``.png`` (ImageExporter) or ``.svg`` (SVGExporter)."""
-        from pyqtgraph import exporters
-
-        path = os.fspath(path)
-        ext = os.path.splitext(path)[1].lower()
-        plots = self._export_plots()
-        if ext == ".png":
-            images = []
-            for pw in plots:
-                ex = exporters.ImageExporter(pw.getPlotItem())
-                ex.parameters()["width"] = width
-                images.append(ex.export(toBytes=True))
-            h = sum(im.height() for im in images)
-            out = QImage(width, max(h, 1), QImage.Format.Format_ARGB32)
-            out.fill(Qt.GlobalColor.white)
-            painter = QPainter(out)
-            y = 0
-            for im in images:
-                painter.drawImage(0, y, im)
-                y += im.height()
-            painter.end()
-            if not out.save(path, "PNG"):
-                raise OSError(f"{path}: could not write the image")
-        elif ext == ".svg":
-            parts = []
-            y = 0.0
-            wmax = 0.0
-            for pw in plots:
-                ex = exporters.SVGExporter(pw.getPlotItem())
-                with _svg_close_path_fix():
-                    svg = ex.export(toBytes=True)
-                svg = bytes(svg).decode("utf-8") if not isinstance(svg, str) else svg
-                w = float(ex.parameters()["width"])
-                h = float(ex.parameters()["height"])
-                svg = re.sub(r"<\?xml[^>]*\?>", "", svg)
-                svg = re.sub(r"<!DOCTYPE[^>]*>", "", svg)
-                svg = svg.replace("<svg ", f'<svg x="0" y="{y:g}" ', 1)
-                parts.append(svg.strip())
-                y += h
-                wmax = max(wmax, w)
-            text = ('<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n'
-                    f'<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
-                    f'version="1.2" width="{wmax:g}" height="{y:g}" viewBox="0 0 {wmax:g} {y:g}">\n'
-                    + "\n".join(parts) + "\n</svg>\n")
-            from ..io.atomic import atomic_path
-
-            with atomic_path(path) as tmp:
-                with open(tmp, "w", encoding="utf-8") as f:
-                    f.write(text)
-        else:
-            raise ValueError(f"{path}: graphs export as .png or .svg, not {ext or 'no ending'}")
-        return path
+    def export(self, path, scale: float = EXPORT_SCALE) -> str:
+        """Write the shown graphs, stacked, to ``path``: ``.png`` or ``.svg``, as the analysis
+        views' plots (:func:`~raums_gui.app.plot_export.export_plots`). Returns the path; raises
+        ValueError (another ending) or OSError (cannot write)."""
+        return export_plots(self._export_plots(), path, scale)
 
     export_image = export
 

@@ -17,8 +17,9 @@ the motion, axis z). Centre of mass, inertia and shapes are re-expressed in the 
   revolute and prismatic joints: a missing one is written as +-1e16, which the importer reads back
   as "no limit". Effort and velocity come from ``limits`` or else the drive's torque/velocity
   limit; unknown ones are written 0 (URDF's "unspecified", read back as no limit).
-  Drive viscous and Coulomb friction go to ``<dynamics damping friction>``; gear ratio and rotor
-  inertia have no URDF element (a warning says so).
+  Drive viscous and Coulomb friction go to ``<dynamics damping friction>`` (an asymmetric Coulomb
+  pair as its mean, with a warning: URDF has one friction value); gear ratio and rotor inertia have
+  no URDF element (a warning says so).
 - Shapes go to ``<collision>`` and, unless the links carry a ``visual_shapes`` list, to
   ``<visual>`` too. A capsule, which URDF lacks, is written as its exact union: a cylinder and
   two spheres. Mesh files are referenced relative to the output file's folder (absolute when on
@@ -221,8 +222,14 @@ def urdf_text(scene, out_path=None):
             attrs = f'lower="{_f(lower)}" upper="{_f(upper)}" '
         w.add(2, f'<limit {attrs}effort="{_f(effort or 0.0)}" velocity="{_f(velocity or 0.0)}"/>')
         d = link.drive
-        if d.viscous_friction or d.coulomb_friction:
-            w.add(2, f'<dynamics damping="{_f(d.viscous_friction)}" friction="{_f(d.coulomb_friction)}"/>')
+        c_pos, c_neg = d.coulomb_pair
+        friction = 0.5 * (c_pos + c_neg)  # exactly c when both are c
+        if c_pos != c_neg:
+            warnings.append(Finding("warning", f"manipulator.links[{i}].drive.coulomb_friction",
+                                    f"asymmetric Coulomb friction [{c_pos:g}, {c_neg:g}] written as its mean "
+                                    f"{friction:g} (URDF has one friction value)"))
+        if d.viscous_friction or friction:
+            w.add(2, f'<dynamics damping="{_f(d.viscous_friction)}" friction="{_f(friction)}"/>')
         default = Drive()
         lost = [k for k in ("gear_ratio", "rotor_inertia") if getattr(d, k) != getattr(default, k)]
         if lost:

@@ -1,13 +1,19 @@
 """Energy balance residual and the integrator comparison."""
+import dataclasses
+from pathlib import Path
+
 import numpy as np
 
 from arms import planar_2r, random_arm, scene_of
 from raums_gui.analysis import add_energy_columns, compare_integrators, energy_balance
+from raums_gui.io import load_scene
 from raums_gui.model.components import Drive, Load, Motion, Simulation, TorqueInput
 from raums_gui.problems import solve
 
 REL_FINE = 1e-6  # RK4 at dt = 1 ms: integration and trapezoid errors far below this share of the energy scale
 REL_COARSE = 1e-2  # explicit Euler at dt = 10 ms gains more than this
+REL_PUMA = 1e-4  # PUMA 560 inverse run at dt = 10 ms: the trapezoid rule's O(dt²) error is ~1e-5 of the scale
+PUMA_560 = Path(__file__).resolve().parents[2] / "scenes" / "puma560.json"
 
 
 def swing(integrator, dt, duration=2.0, **kw):
@@ -72,6 +78,33 @@ def test_inverse_dynamics_run_balances_with_coulomb_friction():
                                         goal=list(rng.uniform(-1, 1, 4))), loads=[load], gravity=(0, 0, -9.81))
     b = energy_balance(solve(scene, "inverse-dynamics"), scene)
     assert b.relative_residual < REL_FINE
+
+
+def test_puma_560_inverse_run_balances_with_asymmetric_coulomb_friction():
+    """The bundled PUMA 560 has Corke's asymmetric Coulomb pairs [c_pos, c_neg]: the friction
+    power must use the torque of the direction of motion (the mean left a 3.9 % residual and the
+    verdict "loses energy"). What remains is the trapezoid rule's O(dt²) error."""
+    scene = load_scene(PUMA_560)
+    assert scene.manipulator.links[1].drive.coulomb_pair[0] != scene.manipulator.links[1].drive.coulomb_pair[1]
+    b = energy_balance(solve(scene, "inverse-dynamics"), scene)
+    assert b.relative_residual < REL_PUMA and b.verdict == "balanced"
+    assert b.friction_power.max() > 1.0  # the friction is in the books: watts of it
+    scene.motion = dataclasses.replace(scene.motion, dt=scene.motion.dt / 2)
+    half = energy_balance(solve(scene, "inverse-dynamics"), scene)
+    np.testing.assert_allclose(b.relative_residual / half.relative_residual, 4.0, rtol=0.1)  # second order
+
+
+def test_symmetric_coulomb_friction_power_is_c_abs_qd():
+    rng = np.random.default_rng(11)
+    arm = random_arm(rng, 3, "mixed")
+    for link in arm.links:
+        link.drive = Drive(viscous_friction=0.3, coulomb_friction=0.7)
+    scene = scene_of(arm, motion=Motion(type="quintic", duration=1.0, dt=1e-2, start=list(rng.uniform(-1, 1, 3)),
+                                        goal=list(rng.uniform(-1, 1, 3))))
+    table = solve(scene, "inverse-dynamics")
+    qd = table.block("qd", 3)
+    b = energy_balance(table, scene)
+    np.testing.assert_array_equal(b.friction_power, (0.3 * qd**2 + 0.7 * np.abs(qd)).sum(axis=1))
 
 
 def test_compare_integrators_step_halving_and_methods():

@@ -42,6 +42,7 @@ class FakeDialogs:
         self.save_scene_path = None
         self.mesh_path = None
         self.export_path = None
+        self.export_plot_path = None  # what dialogs.export_plot hands back (a .png or .svg path)
         self.report_folder = None
         self.urdf_import = None  # what File → Import URDF's dialog hands back (a UrdfImport)
         self.save_urdf_path = None
@@ -61,6 +62,10 @@ class FakeDialogs:
     def export_results(self, parent, suggested=""):
         self.calls.append(("export_results", suggested))
         return self.export_path
+
+    def export_plot(self, parent, suggested=""):
+        self.calls.append(("export_plot", suggested))
+        return None if self.export_plot_path is None else str(self.export_plot_path)
 
     def choose_report_folder(self, parent, suggested=""):
         self.calls.append(("choose_report_folder", suggested))
@@ -99,8 +104,8 @@ def fake_dialogs(monkeypatch):
     from raums_gui.app import dialogs as module
 
     fake = FakeDialogs()
-    for name in ("open_scene", "save_scene", "open_mesh", "export_results", "choose_report_folder", "ask_save_changes",
-                 "ask_recover", "error", "info", "import_urdf", "save_urdf"):
+    for name in ("open_scene", "save_scene", "open_mesh", "export_results", "export_plot", "choose_report_folder",
+                 "ask_save_changes", "ask_recover", "error", "info", "import_urdf", "save_urdf"):
         monkeypatch.setattr(module.dialogs, name, getattr(fake, name))
     return fake
 

@@ -273,6 +273,21 @@ def test_round_trip_on_demand(window, qtbot):
     assert "max |q" in view.rt_label.text()
 
 
+def test_round_trip_replays_without_coulomb_friction_only_when_there_is_some():
+    """The second, Coulomb-free round trip runs only for drives with Coulomb friction: a pair
+    (0, 0) is none (it was counted as friction, a tuple being true), a pair (0, c) is some."""
+    from raums_gui.app.matrix_view import _round_trips
+
+    scene = load_scene(SCENES / "planar_2link.json")
+    for link in scene.manipulator.links:
+        link.drive.coulomb_friction = (0.0, 0.0)
+    rt, smooth = _round_trips(scene, "newton-euler")
+    assert rt.status == "complete" and smooth is None
+    scene.manipulator.links[1].drive.coulomb_friction = (0.0, 0.4)
+    rt, smooth = _round_trips(scene, "newton-euler")
+    assert rt.status == "complete" and smooth is not None and smooth.status == "complete"
+
+
 def test_run_history_keeps_two_runs_and_compares(window, qtbot):
     r1 = run(window, qtbot, "inverse-dynamics", "lagrange-euler")
     r2 = run(window, qtbot, "inverse-dynamics", "newton-euler")
@@ -447,6 +462,13 @@ def _pixels(path):
 
     img = QImage(str(path))
     assert not img.isNull(), f"{path} does not decode as an image"
+    return image_pixels(img)
+
+
+def image_pixels(img):
+    """(h, w, 3) uint8 RGB of a QImage."""
+    from PySide6.QtGui import QImage
+
     img = img.convertToFormat(QImage.Format.Format_RGB32)
     w, h = img.width(), img.height()
     a = np.frombuffer(img.constBits(), np.uint8).reshape(h, img.bytesPerLine())[:, :4 * w].reshape(h, w, 4)
@@ -483,9 +505,6 @@ def check_svg(path, min_lines=1):
     import re
     import xml.etree.ElementTree as ET
 
-    from PySide6.QtGui import QImage, QPainter
-    from PySide6.QtSvg import QSvgRenderer
-
     root = ET.parse(path).getroot()
     assert root.tag == "{http://www.w3.org/2000/svg}svg"
     lines = [e for e in root.iter() if e.tag.rsplit("}", 1)[-1] in ("path", "polyline")]
@@ -493,6 +512,16 @@ def check_svg(path, min_lines=1):
     ids = [e.get("id") for e in root.iter() if e.get("id")]
     assert len(ids) == len(set(ids))
     assert set(re.findall(r"url\(#([^)]+)\)", path.read_text(encoding="utf-8"))) <= set(ids)
+    px = rendered_svg(path).reshape(-1, 3)
+    assert np.any(px < 235, axis=1).mean() > MIN_INK
+    return root
+
+
+def rendered_svg(path):
+    """(h, w, 3) uint8: the SVG file drawn on white by Qt's SVG renderer (asserting it is valid)."""
+    from PySide6.QtGui import QImage, QPainter
+    from PySide6.QtSvg import QSvgRenderer
+
     r = QSvgRenderer(str(path))
     assert r.isValid()
     img = QImage(r.defaultSize(), QImage.Format.Format_RGB32)
@@ -500,36 +529,15 @@ def check_svg(path, min_lines=1):
     painter = QPainter(img)
     r.render(painter)
     painter.end()
-    tmp = path.with_suffix(".rendered.png")
-    img.save(str(tmp))
-    px = _pixels(tmp).reshape(-1, 3)
-    tmp.unlink()
-    assert np.any(px < 235, axis=1).mean() > MIN_INK
-    return root
+    return image_pixels(img)
 
 
-@pytest.fixture
-def plot_dialog(monkeypatch):
-    """``dialogs.export_plot`` answering ``plot_dialog.answer`` (a path or None); records the
-    suggested names in ``plot_dialog.asked``."""
-    from raums_gui.app import dialogs as module
-
-    class Answer:
-        answer = None
-        asked: list = []
-
-    ans = Answer()
-    ans.asked = []
-
-    def export_plot(parent, suggested=""):
-        ans.asked.append(suggested)
-        return None if ans.answer is None else str(ans.answer)
-
-    monkeypatch.setattr(module.dialogs, "export_plot", export_plot)
-    return ans
+def plot_names_asked(fake_dialogs) -> list[str]:
+    """The names ``dialogs.export_plot`` (faked, answering ``fake_dialogs.export_plot_path``) was asked with."""
+    return [c[1] for c in fake_dialogs.calls if c[0] == "export_plot"]
 
 
-def test_every_analysis_view_exports_its_plots(make_window, qtbot, swing_file, scene_file, plot_dialog, fake_dialogs,
+def test_every_analysis_view_exports_its_plots(make_window, qtbot, swing_file, scene_file, fake_dialogs,
                                                tmp_path):
     w = make_window(scene_file)
     w.resize(1600, 1000)
@@ -560,13 +568,13 @@ def test_every_analysis_view_exports_its_plots(make_window, qtbot, swing_file, s
         qtbot.wait(200)  # the plots of a view just shown lay out and auto-range when painted
         ranges = [p.getPlotItem().viewRange() for p in plots]
         for ext in ("png", "svg"):
-            plot_dialog.answer = out / f"{name}.{ext}"
+            fake_dialogs.export_plot_path = out / f"{name}.{ext}"
             button.click()
-            assert plot_dialog.answer.exists(), (name, ext, fake_dialogs.errors)
+            assert fake_dialogs.export_plot_path.exists(), (name, ext, fake_dialogs.errors)
             if ext == "png":
-                check_png(plot_dialog.answer, plots, colour)
+                check_png(fake_dialogs.export_plot_path, plots, colour)
             else:
-                check_svg(plot_dialog.answer, lines)
+                check_svg(fake_dialogs.export_plot_path, lines)
         # the plots on the screen are as they were (ranges of linked plots included)
         for p, before in zip(plots, ranges):
             np.testing.assert_allclose(p.getPlotItem().viewRange(), before, rtol=1e-9, atol=1e-12)
@@ -577,13 +585,14 @@ def test_every_analysis_view_exports_its_plots(make_window, qtbot, swing_file, s
     lower = px[px.shape[0] // 2:].astype(int)
     cols = np.nonzero(np.all(np.abs(lower - np.array((214, 39, 40))) <= 12, axis=2).any(axis=0))[0]
     assert cols.max() > 0.85 * px.shape[1]
-    assert len(plot_dialog.asked) == 2 * len(cases) and plot_dialog.asked[0].endswith("torque_terms.png")
+    asked = plot_names_asked(fake_dialogs)
+    assert len(asked) == 2 * len(cases) and asked[0].endswith("torque_terms.png")
     # the file dialog starts where the last export went
-    assert plot_dialog.asked[-1].startswith(str(out))
+    assert asked[-1].startswith(str(out))
     assert not list(out.glob(".*.tmp"))  # atomic: no temporary file left
 
 
-def test_plot_context_menu_exports_that_plot(window, qtbot, plot_dialog, fake_dialogs, tmp_path):
+def test_plot_context_menu_exports_that_plot(window, qtbot, fake_dialogs, tmp_path):
     from PySide6.QtCore import QPoint, QTimer
     from PySide6.QtGui import QContextMenuEvent
     from PySide6.QtWidgets import QApplication
@@ -599,7 +608,7 @@ def test_plot_context_menu_exports_that_plot(window, qtbot, plot_dialog, fake_di
     texts = [act.text() for act in plot.context_menu().actions()]
     assert texts == ["Export…"]
     # a right click on the plot opens the menu; its "Export…" writes this plot alone
-    plot_dialog.answer = tmp_path / "terms.svg"
+    fake_dialogs.export_plot_path = tmp_path / "terms.svg"
     seen = []
 
     def pick():
@@ -615,37 +624,38 @@ def test_plot_context_menu_exports_that_plot(window, qtbot, plot_dialog, fake_di
                                                               plot.viewport().mapToGlobal(pos)))
     qtbot.waitUntil(lambda: bool(seen), timeout=5000)
     assert seen[0] is not None
-    assert plot_dialog.asked == [plot_dialog.asked[0]] and plot_dialog.asked[0].endswith("terms_plot.png")
+    asked = plot_names_asked(fake_dialogs)
+    assert len(asked) == 1 and asked[0].endswith("terms_plot.png")
     root = check_svg(tmp_path / "terms.svg", min_lines=len(a.terms.curves) + 1)
     # one plot: one group
     assert len([e for e in root if e.tag.endswith("}g")]) == 1
     # the action itself, as PNG, over an older file: replaced atomically
     target = tmp_path / "terms.png"
     target.write_bytes(b"old")
-    plot_dialog.answer = target
+    fake_dialogs.export_plot_path = target
     plot.export_action.trigger()
     first = plot.getPlotItem().listDataItems()[0].opts["pen"].color()
     check_png(target, [plot], (first.red(), first.green(), first.blue()))
     assert not list(tmp_path.glob(".*.tmp")) and not fake_dialogs.errors
 
 
-def test_export_failures_are_messages_not_tracebacks(window, qtbot, plot_dialog, fake_dialogs, tmp_path):
+def test_export_failures_are_messages_not_tracebacks(window, qtbot, fake_dialogs, tmp_path):
     run(window, qtbot, "inverse-dynamics")
     view = window.analysis.terms
     # the dialog cancelled: nothing written, nothing said
-    plot_dialog.answer = None
+    fake_dialogs.export_plot_path = None
     view.export_button.click()
-    assert plot_dialog.asked and not fake_dialogs.errors
+    assert plot_names_asked(fake_dialogs) and not fake_dialogs.errors
     # a folder that does not exist
-    plot_dialog.answer = tmp_path / "missing" / "terms.png"
+    fake_dialogs.export_plot_path = tmp_path / "missing" / "terms.png"
     view.export_button.click()
-    assert not plot_dialog.answer.exists()
+    assert not fake_dialogs.export_plot_path.exists()
     title, text = fake_dialogs.errors[-1]
     assert title == "Cannot export the plot" and "does not exist" in text and "Traceback" not in text
     # an ending that is neither .png nor .svg
-    plot_dialog.answer = tmp_path / "terms.jpg"
+    fake_dialogs.export_plot_path = tmp_path / "terms.jpg"
     view.export_button.click()
-    assert not plot_dialog.answer.exists() and ".png or .svg" in fake_dialogs.errors[-1][1]
+    assert not fake_dialogs.export_plot_path.exists() and ".png or .svg" in fake_dialogs.errors[-1][1]
     assert len(fake_dialogs.errors) == 2
     assert not list(tmp_path.glob(".*.tmp"))
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 import math
 import time
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -21,6 +22,7 @@ from raums_gui.app.results_view import (  # noqa: E402
 from raums_gui.model.components import DH, Inertia, Joint, Link, Manipulator  # noqa: E402
 from raums_gui.model.robot import compile_manipulator  # noqa: E402
 from raums_gui.problems.results import Column, ResultTable, classify_motion  # noqa: E402
+from test_analysis_views import check_svg, rendered_svg  # noqa: E402  (the analysis plots' export checks)
 
 
 def _model(n=3, prismatic_last=True):
@@ -334,23 +336,64 @@ def test_zoomed_view_of_a_large_table_gets_detail(qtbot):
     assert x[-1] == table.data[399_999, 0] and len(x) <= 2 * MAX_BINS + 64
 
 
+COLOUR_ATOL = 12  # per channel: antialiasing blends a curve's edge pixels with the background
+MIN_CURVE_PIXELS = 50  # a drawn curve covers at least this many pixels of its colour
+
+
 def test_export_png_and_svg(qtbot, tmp_path):
+    from raums_gui.app.plot_export import EXPORT_MIN_SIZE, EXPORT_SCALE
+    from raums_gui.app.results_view import joint_color
+
     plot = _plot(qtbot)
     plot.set_table(make_table(400))
+    shown = plot._export_plots()
+    assert [p.objectName() for p in shown] == ["resultsPlot_q", "resultsPlot_tau"]
+    sizes = [p.getPlotItem().geometry() for p in shown]
     png = plot.export(tmp_path / "plots.png")
     img = QImage(str(png))
-    assert not img.isNull() and img.width() == 1200 and img.height() > 400
+    # each graph as large as on the screen, at least EXPORT_MIN_SIZE, at EXPORT_SCALE (a pixel of rounding a plot)
+    np.testing.assert_allclose((img.width(), img.height()),
+                               (EXPORT_SCALE * max(max(r.width(), EXPORT_MIN_SIZE[0]) for r in sizes),
+                                EXPORT_SCALE * sum(max(r.height(), EXPORT_MIN_SIZE[1]) for r in sizes)), atol=2)
     arr = np.frombuffer(img.constBits(), dtype=np.uint8).reshape(img.height(), img.bytesPerLine())
     assert arr.std() > 5  # not a blank image
-    svg = plot.export(tmp_path / "plots.svg")
-    root = ET.parse(svg).getroot()
-    assert root.tag.endswith("svg")
-    nested = [el for el in root if el.tag.endswith("svg")]
-    assert len(nested) == 2  # q and tau
-    text = open(svg, encoding="utf-8").read()
-    assert "polyline" in text or "<path" in text
+    svg = Path(plot.export(tmp_path / "plots.svg"))
+    # ids unique, every url(#...) finds its element (the tau graph is clipped by its own clip path), QtSvg draws it
+    root = check_svg(svg, min_lines=2 * 3)  # a curve per joint in each graph
+    assert [el.get("id") for el in root.iter() if el.get("id")]
+    # one drawing, the graphs stacked as groups: no nested <svg> (QtSvg skips those)
+    assert not [el for el in root.iter() if el is not root and el.tag.endswith("}svg")]
+    assert len([el for el in root if el.tag.endswith("}g")]) == 2  # q and tau
+    # both graphs drawn: the first joint's curve in the upper and in the lower half
+    px = rendered_svg(svg).astype(int)
+    colour = np.array(joint_color(0)[:3])
+    half = px.shape[0] // 2
+    for band in (px[:half], px[half:]):
+        near = np.all(np.abs(band - colour) <= COLOUR_ATOL, axis=2).sum()
+        assert near >= MIN_CURVE_PIXELS
     with pytest.raises(ValueError):
         plot.export(tmp_path / "plots.bmp")
+    # the graphs on the screen are as they were
+    assert [p.getPlotItem().geometry() for p in shown] == sizes
+
+
+def test_export_menu_asks_for_the_file_and_reports_failures(qtbot, tmp_path, fake_dialogs):
+    plot = _plot(qtbot)
+    plot.set_table(make_table(400))
+    fake_dialogs.export_plot_path = tmp_path / "graphs.svg"
+    svg_action = next(a for a in plot.export_button.menu().actions() if a.text().startswith("SVG"))
+    svg_action.trigger()
+    asked = [c[1] for c in fake_dialogs.calls if c[0] == "export_plot"]
+    assert len(asked) == 1 and asked[0].endswith("results.svg")
+    assert ET.parse(tmp_path / "graphs.svg").getroot().tag.endswith("svg") and not fake_dialogs.errors
+    # a folder that does not exist: a message, not an exception out of the menu
+    fake_dialogs.export_plot_path = tmp_path / "missing" / "graphs.png"
+    next(a for a in plot.export_button.menu().actions() if a.text().startswith("PNG")).trigger()
+    asked = [c[1] for c in fake_dialogs.calls if c[0] == "export_plot"]
+    assert len(asked) == 2 and asked[1].endswith("results.png")
+    (title, text), = fake_dialogs.errors
+    assert title == "Cannot export the plot" and "does not exist" in text
+    assert not (tmp_path / "missing").exists()
 
 
 def test_label_columns_may_gain_labels_during_a_run():

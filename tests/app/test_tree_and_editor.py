@@ -461,3 +461,89 @@ def test_structure_actions_enabled_by_selection(window):
     assert not panel.actionRemove.isEnabled()
     doc.select(doc.scene.manipulator.links[0])
     assert panel.actionRemove.isEnabled() and not panel.actionMoveUp.isEnabled() and panel.actionMoveDown.isEnabled()
+
+
+# --------------------------------------------------------------------------- URDF-style arms, visual shapes
+
+
+def urdf_style(scene, links=None):
+    """``scene`` with the joints of ``links`` (indices; all when None) given URDF-style (origin + axis)."""
+    from raums_gui.model.components import Pose
+
+    for i, link in enumerate(scene.manipulator.links):
+        if links is None or i in links:
+            link.joint.dh = None
+            link.joint.origin = Pose((0.1 * i, 0.0, 0.2))
+            link.joint.axis = (0.0, 0.0, 1.0)
+    return scene
+
+
+def test_manipulator_row_says_how_the_joints_are_given(window, scene):
+    import copy
+
+    doc, m = window.document, tree(window)
+    assert m.data(m.index(1, 1)) == "3 joints · standard DH"
+    cases = [(None, "modified", "3 joints · modified DH"),
+             ({1}, "standard", "3 joints · mixed joints"),  # the convention is not all there is to say
+             ({0, 1, 2}, "standard", "3 joints · URDF-style joints")]  # it was "standard DH" for an imported URDF
+    for links, convention, text in cases:
+        s = copy.deepcopy(scene)
+        s.manipulator.dh_convention = convention
+        doc.reset(urdf_style(s, links) if links else s)
+        assert m.kind(m.index(1, 0)) == "manipulator" and m.data(m.index(1, 1)) == text
+
+
+def test_visual_shapes_are_shown_and_editable(make_window, tmp_path, scene, qtbot):
+    """An imported URDF link carries collision ``shapes`` and display-only ``visual_shapes``: both
+    show under the link, each saying which it is; a visual shape edits, duplicates, moves and
+    is removed like the others (undoable), and adding a shape still adds a collision shape."""
+    from raums_gui.io import save_scene
+    from raums_gui.model.components import Shape
+
+    link0 = urdf_style(scene).manipulator.links[0]
+    link0.visual_shapes = [Shape("sphere", radius=0.05), Shape("cylinder", radius=0.02, length=0.3)]
+    path = tmp_path / "visuals.json"
+    save_scene(scene, path)
+    w = make_window(path)
+    doc, m, panel = w.document, tree(w), w.tree_panel
+    link = doc.scene.manipulator.links[0]
+    li = m.index_of(link)
+    rows = [(m.kind(m.index(r, 0, li)), m.data(m.index(r, 0, li)), m.data(m.index(r, 1, li)))
+            for r in range(m.rowCount(li))]
+    assert rows == [("joint", "joint", "revolute · origin/axis"),
+                    ("shape", "box", "collision · 0.5 × 0.08 × 0.08 m"),
+                    ("shape", "sphere", "visual · r 0.05 m"),
+                    ("shape", "cylinder", "visual · r 0.02, l 0.3 m"),
+                    ("drive", "drive", "gear 50")]
+    from raums_gui.app.component_tree import PlaceRole
+
+    sphere = link.visual_shapes[0]
+    assert m.data(m.index_of(sphere), PlaceRole) == "manipulator.links[0].visual_shapes[0]"
+    # a link without visual shapes: its shapes are both, as before
+    other = m.index_of(doc.scene.manipulator.links[1])
+    assert m.data(m.index(1, 1, other)) == "0.4 × 0.08 × 0.08 m"
+    # edit through the property editor
+    doc.select(sphere)
+    type_into(qtbot, editor_field(w, "radius"), "0.07")
+    assert sphere.radius == 0.07 and m.data(m.index_of(sphere), Qt.ItemDataRole.DisplayRole) == "sphere"
+    assert m.data(m.index_of(sphere, 1)) == "visual · r 0.07 m"
+    doc.undo_stack.undo()
+    assert sphere.radius == 0.05
+    # duplicate, move, remove: in the visual list, the collision shapes untouched
+    doc.select(sphere)
+    panel.actionDuplicate.trigger()
+    assert [s.type for s in link.visual_shapes] == ["sphere", "sphere", "cylinder"]
+    doc.undo_stack.undo()
+    doc.select(sphere)
+    panel.actionMoveDown.trigger()
+    assert [s.type for s in link.visual_shapes] == ["cylinder", "sphere"]
+    panel.actionRemove.trigger()
+    assert [s.type for s in link.visual_shapes] == ["cylinder"] and [s.type for s in link.shapes] == ["box"]
+    assert "visual sphere" in doc.undo_stack.undoText()
+    doc.undo_stack.undo()
+    doc.undo_stack.undo()
+    assert [s.type for s in link.visual_shapes] == ["sphere", "cylinder"]
+    # adding a shape with a visual shape selected adds a collision shape to its link
+    doc.select(link.visual_shapes[1])
+    panel.shape_actions["box"].trigger()
+    assert [s.type for s in link.shapes] == ["box", "box"] and len(link.visual_shapes) == 2

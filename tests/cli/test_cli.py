@@ -100,3 +100,16 @@ def test_check_bad_scene_exit_2(tmp_path):
     bad.write_text("[1, 2]")
     r = raums("check", bad, "--json")
     assert r.returncode == 2 and "bad.json" in r.stderr
+
+
+def test_export_urdf_of_the_bundled_puma_560(tmp_path):
+    """The PUMA 560's asymmetric Coulomb friction is exported as its mean, with a warning per joint."""
+    from pathlib import Path
+
+    scene = Path(__file__).resolve().parents[2] / "scenes" / "puma560.json"
+    out = tmp_path / "p.urdf"
+    r = raums("export-urdf", scene, "--out", out)
+    assert r.returncode == 0, r.stderr
+    assert out.read_text().startswith("<?xml")
+    warned = [line for line in r.stderr.splitlines() if "coulomb_friction" in line]
+    assert len(warned) == 6 and all("mean" in line for line in warned)

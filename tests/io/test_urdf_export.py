@@ -298,3 +298,35 @@ def test_a_manipulator_alone_can_be_exported(tmp_path):
     m = mixed_arm().manipulator
     export_urdf(m, tmp_path / "m.urdf")
     assert_same_dynamics(m, import_urdf(tmp_path / "m.urdf").manipulator)
+
+
+PUMA_560 = os.path.join(os.path.dirname(__file__), "..", "..", "scenes", "puma560.json")
+
+
+def test_asymmetric_coulomb_friction_is_written_as_its_mean(tmp_path):
+    """The bundled PUMA 560 has Corke's asymmetric Coulomb pairs; URDF has one friction value per
+    joint, so the export writes their mean and says so (it raised a TypeError on the pair)."""
+    scene = load_scene(PUMA_560)
+    out = tmp_path / "puma.urdf"
+    warnings = export_urdf(scene, out)
+    assert out.exists()
+    back = import_urdf(out)
+    for i, (a, b) in enumerate(zip(scene.manipulator.links, back.manipulator.links)):
+        c_pos, c_neg = a.drive.coulomb_pair
+        assert c_pos != c_neg
+        assert b.drive.coulomb_friction == 0.5 * (c_pos + c_neg)  # repr() round trip: exact
+        assert b.drive.viscous_friction == a.drive.viscous_friction
+        place = f"manipulator.links[{i}].drive.coulomb_friction"
+        found = [w for w in warnings if w.place == place]
+        assert len(found) == 1 and found[0].severity == "warning"
+        assert "asymmetric" in found[0].problem and "mean" in found[0].problem
+    q = states(6)[0]
+    np.testing.assert_allclose(tool_transform(back.manipulator, q), tool_transform(scene.manipulator, q), rtol=0, atol=ATOL_POSE)
+
+
+def test_symmetric_coulomb_friction_gives_no_warning(tmp_path):
+    scene = dh_arm("standard")
+    scene.manipulator.links[2].drive.coulomb_friction = (0.4, 0.4)  # a pair of equal values
+    warnings = export_urdf(scene, tmp_path / "r.urdf")
+    assert not any("coulomb" in w.place for w in warnings)
+    assert import_urdf(tmp_path / "r.urdf").manipulator.links[2].drive.coulomb_friction == 0.4
