@@ -636,7 +636,8 @@ class PropertyEditor(QWidget):
             return (f"Drive of {link.name}" if link else "Drive", "Drive", "drive")
         if isinstance(c, Shape):
             link = self._link_of(c)
-            return (f"{c.type.capitalize()} of {link.name}" if link else c.type.capitalize(), "Link shape", c.type)
+            kind = "Visual shape (display only)" if link and any(c is v for v in link.visual_shapes) else "Link shape"
+            return (f"{c.type.capitalize()} of {link.name}" if link else c.type.capitalize(), kind, c.type)
         if isinstance(c, EnvironmentObject):
             return (c.name, "Environment object", c.shape.type if c.shape.type in SHAPE_TYPES else "box")
         if isinstance(c, Load):
@@ -649,7 +650,7 @@ class PropertyEditor(QWidget):
 
     def _link_of(self, comp) -> Optional[Link]:
         for l in self.document.scene.manipulator.links:
-            if comp is l.joint or comp is l.drive or any(comp is s for s in l.shapes):
+            if comp is l.joint or comp is l.drive or any(comp is s for s in list(l.shapes) + list(l.visual_shapes)):
                 return l
         return None
 

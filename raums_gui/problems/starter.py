@@ -9,7 +9,9 @@ that respect the joints' position limits, so that Run works at once on a freshly
   of its range (0.5 rad, or 0.1 m for a prismatic joint, without limits), sampled every 10 ms;
 - the simulation: 2 s with RK4, from home at rest, drives as PD controllers with gravity
   compensation towards the goal, tuned per joint on the mass matrix's diagonal at home
-  (kp = ω²·D_ii, kd = 2ζω·D_ii with ω = 2π·1 Hz, ζ = 1: each joint alone critically damped);
+  (kp = ω²·D_ii with ω = 2π·1 Hz, raised where needed so that 2 % of the step from the goal
+  kp·e still equals the joint's Coulomb friction; kd = 2ζ·√(kp·D_ii), ζ = 1: each joint alone
+  critically damped);
   the step 1 ms, or smaller when the damping (the drives' viscous friction and kd) is stiff for
   the inertia — URDFs often give light wrist links a damping of several N·m·s/rad: the step is
   the power of ten at or below 1/λ_max, λ_max the largest rate of D⁻¹·(B + Kd), within RK4's
@@ -26,8 +28,9 @@ from ..model.components import Manipulator, Motion, Simulation, TorqueInput
 MARGIN = 0.1  # of a joint's range, kept between home and a limit
 STEP = 0.25  # of a joint's range, from home to the goal
 FREE_STEP = {"revolute": 0.5, "prismatic": 0.1}  # rad, m: the step of a joint without limits
-OMEGA = 2.0 * math.pi * 1.0  # rad/s, the PD controllers' natural frequency
+OMEGA = 2.0 * math.pi * 1.0  # rad/s, the PD controllers' natural frequency (at least)
 ZETA = 1.0
+FRICTION_ERROR = 0.02  # of the step: where the PD torque equals the joint's Coulomb friction
 
 
 def _bounds(joint):
@@ -66,12 +69,14 @@ def starter_problems(manipulator: Manipulator) -> tuple[Motion, Simulation]:
     reflected = np.array([(l.drive.gear_ratio or 1.0) ** 2 * (l.drive.rotor_inertia or 0.0) for l in manipulator.links])
     M = mass_matrix(manipulator, home) + np.diag(reflected)
     inertia = np.diag(M)
-    kd = 2 * ZETA * OMEGA * inertia
-    torques = TorqueInput(type="pd", kp=(OMEGA ** 2 * inertia).tolist(), kd=kd.tolist(),
-                          target=goal.tolist(), gravity_compensation=True)
+    coulomb = np.array([max(l.drive.coulomb_pair) for l in manipulator.links])
+    step = np.maximum(np.abs(goal - home), 1e-9)
+    kp = np.maximum(OMEGA ** 2 * inertia, coulomb / (FRICTION_ERROR * step))
+    kd = 2 * ZETA * np.sqrt(kp * inertia)
+    torques = TorqueInput(type="pd", kp=kp.tolist(), kd=kd.tolist(), target=goal.tolist(), gravity_compensation=True)
     viscous = np.array([l.drive.viscous_friction or 0.0 for l in manipulator.links])
     rates = np.linalg.eigvals(np.linalg.solve(M, np.diag(viscous + kd))).real
-    rate = float(rates.max()) if len(rates) else 0.0
+    rate = max(float(rates.max()) if len(rates) else 0.0, float(np.sqrt(kp / inertia).max()) if len(kp) else 0.0)
     dt = 1e-3 if rate * 1e-3 <= 1.0 else 10.0 ** math.floor(math.log10(1.0 / rate))
     simulation = Simulation(duration=2.0, dt=dt, integrator="rk4", initial_q=home.tolist(),
                             initial_qd=[0.0] * len(home), torques=torques)

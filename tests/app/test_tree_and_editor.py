@@ -522,8 +522,10 @@ def test_visual_shapes_are_shown_and_editable(make_window, tmp_path, scene, qtbo
     # a link without visual shapes: its shapes are both, as before
     other = m.index_of(doc.scene.manipulator.links[1])
     assert m.data(m.index(1, 1, other)) == "0.4 × 0.08 × 0.08 m"
-    # edit through the property editor
+    # edit through the property editor, whose header names the link and the kind of shape
     doc.select(sphere)
+    assert w.property_editor.title.full_text() == f"Sphere of {link.name}"
+    assert w.property_editor.subtitle.full_text().startswith("Visual shape (display only)")
     type_into(qtbot, editor_field(w, "radius"), "0.07")
     assert sphere.radius == 0.07 and m.data(m.index_of(sphere), Qt.ItemDataRole.DisplayRole) == "sphere"
     assert m.data(m.index_of(sphere, 1)) == "visual · r 0.07 m"
