@@ -10,6 +10,7 @@ without shapes is drawn as capsules along its segment (joint origin -> link fram
 to the next joint). Joint axes and link frames can be shown; loads are arrows (a force: one
 head, a moment: two heads) at their point; environment objects stand in the world; the selected
 component is highlighted and colliding links/objects are red (:meth:`Viewport3D.set_colliding`).
+A click (no drag) on a link, an object, a load or the base selects it (:meth:`Viewport3D.pick`).
 
 Without OpenGL (``QT_QPA_PLATFORM=offscreen``) the widget shows an explanatory label instead.
 """
@@ -48,6 +49,7 @@ MOMENT_COLOR = (0.55, 0.35, 0.95, 1.0)
 JOINT_AXIS_COLOR = (1.0, 0.92, 0.25, 1.0)
 PRISMATIC_AXIS_COLOR = (0.25, 0.95, 0.95, 1.0)
 BACKGROUND = (42, 45, 52)
+CLICK_SLOP = 4  # px: a press and release this close select; farther, the camera was dragged
 
 VIEWS = {  # name: (elevation, azimuth) in degrees
     "front": (0.0, -90.0),  # from -y: x to the right, z up
@@ -298,6 +300,7 @@ class Viewport3D(QWidget):
                 self.view = self.gl_widget = None
                 self.warnings.append(f"OpenGL view unavailable: {exc}")
         self._camera_touched = False
+        self._press = None  # where the left button went down in the GL view
         if self.view is not None:
             self.view.installEventFilter(self)
             lay.addWidget(self.gl_widget, 1)
@@ -1046,11 +1049,75 @@ class Viewport3D(QWidget):
             self.fit_to_scene()
 
     def eventFilter(self, obj, event):
-        # the user moved the camera: resizing the window no longer re-fits the scene
-        if obj is self.view and event.type() in (QEvent.Type.MouseButtonPress, QEvent.Type.Wheel,
-                                                   QEvent.Type.KeyPress):
-            self._camera_touched = True
+        if obj is self.view:
+            kind = event.type()
+            # the user moved the camera: resizing the window no longer re-fits the scene
+            if kind in (QEvent.Type.MouseButtonPress, QEvent.Type.Wheel, QEvent.Type.KeyPress):
+                self._camera_touched = True
+            # a click (press and release without dragging) selects what is under the pointer
+            if kind == QEvent.Type.MouseButtonPress and event.button() == Qt.MouseButton.LeftButton:
+                self._press = event.position()
+            elif kind == QEvent.Type.MouseButtonRelease and event.button() == Qt.MouseButton.LeftButton:
+                press, self._press = self._press, None
+                pos = event.position()
+                if press is not None and (pos - press).manhattanLength() <= CLICK_SLOP:
+                    self.select_at(pos.x(), pos.y())
         return super().eventFilter(obj, event)
+
+    # ---------------------------------------------------------------- picking
+    def _pickable(self):
+        """(component, [mesh items]) for everything a click can select."""
+        scene = self.document.scene
+        for link, meshes in zip(scene.manipulator.links, self.link_meshes):
+            yield link, meshes
+        if self.base_item is not None:
+            yield scene.manipulator, [self.base_item]
+        objects = {o.name: o for o in scene.environment}
+        for name, meshes in self.object_meshes.items():
+            if name in objects:
+                yield objects[name], meshes
+        for load, item, _ in self.load_items:
+            yield load, [item]
+
+    def pick(self, x: float, y: float):
+        """The component drawn nearest the eye at point (x, y) of the GL view (pixels from its
+        top left): a link, an environment object, a load, the manipulator (its base), or None.
+        The pointer's ray is cut with every visible mesh's triangles (Möller–Trumbore)."""
+        if self.view is None:
+            return None
+        from PySide6.QtGui import QVector4D
+
+        w, h = max(self.view.width(), 1), max(self.view.height(), 1)
+        clip_T_world, ok = (self.view.projectionMatrix((0, 0, w, h), (0, 0, w, h)) * self.view.viewMatrix()).inverted()
+        if not ok:
+            return None
+        nx, ny = 2.0 * x / w - 1.0, 1.0 - 2.0 * y / h
+
+        def unproject(z):
+            p = clip_T_world.map(QVector4D(nx, ny, z, 1.0))
+            return np.array([p.x(), p.y(), p.z(), p.w()]) / p.w()
+
+        near, far = unproject(-1.0), unproject(1.0)  # homogeneous world points
+        best, chosen = np.inf, None
+        for component, items in self._pickable():
+            for item in items:
+                if not item.visible() or "meshdata" not in item.opts:
+                    continue
+                world_T_item = np.asarray(item.viewTransform().matrix(), dtype=float).reshape(4, 4)
+                item_T_world = np.linalg.inv(world_T_item)
+                o, e = item_T_world @ near, item_T_world @ far
+                s = _ray_hit(item.opts["meshdata"], o[:3], e[:3] - o[:3])
+                if s < best:  # the same parameter along near -> far in every frame
+                    best, chosen = s, component
+        return chosen
+
+    def select_at(self, x: float, y: float):
+        """Select what :meth:`pick` finds at (x, y); returns it (None: nothing there, the
+        selection is kept)."""
+        component = self.pick(x, y)
+        if component is not None:
+            self.document.select(component)
+        return component
 
 
 def grab_with_gl(widget):
@@ -1076,6 +1143,29 @@ def grab_with_gl(widget):
     if painter is not None:
         painter.end()
     return img
+
+
+def _ray_hit(meshdata, origin, direction) -> float:
+    """The least s >= 0 at which origin + s·direction crosses a triangle of ``meshdata``
+    (a pyqtgraph MeshData), or inf."""
+    V = np.asarray(meshdata.vertexes(), dtype=float)
+    F = np.asarray(meshdata.faces())
+    if not len(F):
+        return np.inf
+    v0 = V[F[:, 0]]
+    e1 = V[F[:, 1]] - v0
+    e2 = V[F[:, 2]] - v0
+    p = np.cross(direction, e2)
+    det = np.einsum("ij,ij->i", e1, p)
+    ok = np.abs(det) > 1e-15
+    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+    tv = origin - v0
+    u = np.einsum("ij,ij->i", tv, p) * inv
+    q = np.cross(tv, e1)
+    v = (q @ direction) * inv
+    s = np.einsum("ij,ij->i", e2, q) * inv
+    hit = ok & (u >= 0.0) & (v >= 0.0) & (u + v <= 1.0) & (s >= 0.0)
+    return float(s[hit].min()) if hit.any() else np.inf
 
 
 def _mix(a, b, w: float):

@@ -457,3 +457,43 @@ def test_a_vendor_arm_is_drawn_with_its_cad_meshes(make_view, qtbot, tmp_path):
     grey = (np.abs(px - px.mean(axis=2, keepdims=True)).max(axis=2) < 12) & (px.mean(axis=2) > 70)
     assert (link_mask(px) | grey).sum() > 0.03 * W * H  # the arm fills a good part of the picture
     view.grab_image().save(str(tmp_path / "panda.png"))
+
+
+def screen_point(view, p):
+    """Where the world point p is drawn in the GL view (pixels from its top left)."""
+    from PySide6.QtGui import QVector4D
+
+    w, h = view.view.width(), view.view.height()
+    m = view.view.projectionMatrix((0, 0, w, h), (0, 0, w, h)) * view.view.viewMatrix()
+    c = m.map(QVector4D(float(p[0]), float(p[1]), float(p[2]), 1.0))
+    return (c.x() / c.w() + 1) / 2 * w, (1 - c.y() / c.w()) / 2 * h
+
+
+def test_a_click_selects_what_is_under_the_pointer(make_view, qtbot):
+    from PySide6.QtCore import QPoint, Qt
+    from PySide6.QtTest import QTest
+
+    # a wall behind the arm as the front view sees it (from -y): y from 0.1 to 0.7
+    wall = EnvironmentObject(name="wall", shape=Shape(type="box", size=(0.1, 0.6, 0.6)), pose=Pose(xyz=(0.5, 0.4, 0.5)))
+    doc, view = make_view(standing_arm(environment=[wall]))
+    links = doc.scene.manipulator.links
+    wall = doc.scene.environment[0]
+    for p, expected in (((0, 0, 0.2), links[0]), ((0, 0, 0.6), links[1]), ((0, 0, 0.95), links[2]), ((0.5, 0.4, 0.5), wall)):
+        assert view.pick(*screen_point(view, p)) is expected, p
+    assert view.pick(3, 3) is None  # the background
+    # the nearer part wins: a link passing in front of the wall
+    view.set_configuration([0.0, -np.pi / 2, 0.0])  # upper (x 0 to 0.4) and fore (to 0.7) along +x at z = 0.4
+    assert view.pick(*screen_point(view, (0.55, 0, 0.4))) is links[2]
+    view.set_configuration([0.0, 0.0, 0.0])
+    # a real click through the GL window selects; a drag does not
+    doc.select(None)
+    x, y = screen_point(view, (0, 0, 0.6))
+    QTest.mouseClick(view.view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(int(x), int(y)))
+    assert doc.selection is links[1]
+    assert all(m.opts["color"] == SELECTED_COLOR for m in view.link_meshes[1])
+    x, y = screen_point(view, (0.5, 0.4, 0.5))
+    QTest.mousePress(view.view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(int(x), int(y)))
+    QTest.mouseRelease(view.view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(int(x) + 40, int(y)))
+    assert doc.selection is links[1]
+    QTest.mouseClick(view.view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(int(x), int(y)))
+    assert doc.selection is wall
