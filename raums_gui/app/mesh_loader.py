@@ -55,11 +55,6 @@ class MeshLoader(QObject):
             self._pool.submit(self._read, key)
         return None
 
-    @property
-    def pending(self) -> int:
-        """How many files are still being read."""
-        return len(self._pending)
-
     def _read(self, key) -> None:
         try:
             result = display_mesh(*key)
@@ -75,8 +70,3 @@ class MeshLoader(QObject):
     def _finish(self, key, result) -> None:
         self._pending.discard(key)
         self.loaded.emit(key, result)
-
-    def shutdown(self) -> None:
-        """Stop taking requests; files being read are finished and dropped."""
-        self._pending.clear()
-        self._pool.shutdown(wait=False, cancel_futures=True)
