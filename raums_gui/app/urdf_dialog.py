@@ -15,7 +15,7 @@ import os
 from dataclasses import dataclass, field
 from typing import Optional
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QSignalBlocker, Qt
 from PySide6.QtWidgets import (
     QComboBox, QDialog, QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout, QLabel, QLineEdit,
     QListWidget, QPlainTextEdit, QPushButton, QVBoxLayout, QWidget,
@@ -200,35 +200,39 @@ class UrdfImportDialog(QDialog):
         """Read the chain ends of the file named in the path field, then import it."""
         path = self.path_edit.text().strip()
         keep = self.tip()
-        self.tip_combo.blockSignals(True)
-        self.tip_combo.clear()
         self._ends = []
         self.result_import = None
-        if not path:
-            self.tip_combo.blockSignals(False)
-            self._show(None, "Choose a URDF file.", [])
-            return
-        try:
-            self._ends = urdf_chain_ends(path, self.package_dirs())
-        except SceneError as e:
-            self.tip_combo.blockSignals(False)
-            self._show(None, f"Cannot read the URDF: {e}", [], error=True)
-            return
-        except Exception as e:  # anything the reader did not foresee: say it, do not crash
-            self.tip_combo.blockSignals(False)
-            self._show(None, f"Cannot read the URDF: {path}: {type(e).__name__}: {e}", [], error=True)
-            return
-        for end in self._ends:
-            self.tip_combo.addItem(end.describe(), end.link)
-        remembered = settings().value("urdf/tips") or {}
-        wanted = [keep, remembered.get(os.path.abspath(path)) if isinstance(remembered, dict) else None,
-                  preferred_chain_end(self._ends)]
-        for link in wanted:
-            if link and self.set_tip(link):
-                break
-        self.tip_combo.setEnabled(len(self._ends) > 1)
-        self.tip_combo.blockSignals(False)
+        with QSignalBlocker(self.tip_combo):
+            self.tip_combo.clear()
+            if not path:
+                self._show(None, "Choose a URDF file.", [])
+                return
+            ends, ok = self._attempt("Cannot read the URDF", path, lambda: urdf_chain_ends(path, self.package_dirs()))
+            if not ok:
+                return
+            self._ends = ends
+            for end in ends:
+                self.tip_combo.addItem(end.describe(), end.link)
+            remembered = settings().value("urdf/tips") or {}
+            wanted = [keep, remembered.get(os.path.abspath(path)) if isinstance(remembered, dict) else None,
+                      preferred_chain_end(ends)]
+            for link in wanted:
+                if link and self.set_tip(link):
+                    break
+            self.tip_combo.setEnabled(len(ends) > 1)
         self._refresh()
+
+    def _attempt(self, what: str, path: str, read):
+        """``(read(), True)``, or ``(None, False)`` after showing why it failed: a located
+        SceneError as it is, anything the reader did not foresee with its kind — never a crash."""
+        try:
+            return read(), True
+        except SceneError as e:
+            message = f"{what}: {e}"
+        except Exception as e:
+            message = f"{what}: {path}: {type(e).__name__}: {e}"
+        self._show(None, message, [], error=True)
+        return None, False
 
     def _refresh(self, *_):
         """Import with the current chain end and package folders; show what came of it."""
@@ -241,14 +245,11 @@ class UrdfImportDialog(QDialog):
             if path and not self._ends:
                 self._show(None, "The URDF has no movable joint: there is no chain to import.", [], error=True)
             return
-        try:
-            scene, warnings = import_urdf_with_report(path, tip=tip, package_dirs=self.package_dirs())
-        except SceneError as e:
-            self._show(None, f"Cannot import: {e}", [], error=True)
+        report, ok = self._attempt("Cannot import", path,
+                                   lambda: import_urdf_with_report(path, tip=tip, package_dirs=self.package_dirs()))
+        if not ok:
             return
-        except Exception as e:
-            self._show(None, f"Cannot import: {path}: {type(e).__name__}: {e}", [], error=True)
-            return
+        scene, warnings = report
         self.result_import = UrdfImport(os.path.abspath(path), tip, self.package_dirs(), scene, list(warnings))
         meshes = mesh_shapes(scene)
         missing = sum(1 for w in warnings if "not found" in w.problem or "cannot find" in w.problem)

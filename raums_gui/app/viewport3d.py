@@ -27,7 +27,7 @@ from PySide6.QtCore import QEvent, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QGuiApplication, QVector3D
 from PySide6.QtWidgets import QLabel, QSizePolicy, QToolBar, QVBoxLayout, QWidget
 
-from ..io.meshes import cached_display_mesh, display_mesh, resolve_shape_file
+from ..io.meshes import cached_display_mesh, resolve_shape_file
 from ..model.components import Link, Manipulator, Motion, Shape, Simulation
 from ..spatial import inverse, rotation_z_to, transform
 from .mesh_loader import MeshLoader
@@ -167,9 +167,10 @@ def drawn_shapes(link: Link, collision: bool = False) -> list:
     return list(link.shapes) if collision or not link.visual_shapes else list(link.visual_shapes)
 
 
-def shape_geometry(shape: Shape, scene_path: Optional[str], wait: bool = True):
-    """(vertices, faces) of a scene shape in its own frame (before its ``origin``); meshes from
-    the shared cache (read now when ``wait``, else None when not read yet)."""
+def shape_geometry(shape: Shape, scene_path: Optional[str]):
+    """(vertices, faces) of a scene shape in its own frame (before its ``origin``); a mesh from
+    the shared cache, None while the mesh loader has not read it yet (never read here, on the
+    GUI thread)."""
     t = shape.type
     if t == "box":
         sx, sy, sz = (float(x) for x in shape.size)
@@ -181,8 +182,7 @@ def shape_geometry(shape: Shape, scene_path: Optional[str], wait: bool = True):
     if t == "capsule":
         return primitive("capsule", float(shape.radius), float(shape.length))
     if t == "mesh":
-        key = mesh_key(shape, scene_path)
-        return display_mesh(*key) if wait else cached_display_mesh(*key)
+        return cached_display_mesh(*mesh_key(shape, scene_path))
     raise ValueError(f"unknown shape type {t!r}")
 
 
@@ -200,7 +200,7 @@ def shape_radius(shape: Shape, scene_path: Optional[str] = None):
             half = 0.5 * float(shape.length) + (float(shape.radius) if t == "capsule" else 0.0)
             r = math.hypot(half, float(shape.radius))
         else:
-            geometry = shape_geometry(shape, scene_path, wait=False)
+            geometry = shape_geometry(shape, scene_path)
             if geometry is None:
                 return None
             v = geometry[0]

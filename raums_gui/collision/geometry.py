@@ -179,9 +179,10 @@ def load_mesh(path: str, scale=(1.0, 1.0, 1.0), place: str = "", file: Optional[
     merged = trimesh.Trimesh(np.asarray(raw.vertices, dtype=float) * np.asarray(sc), np.asarray(raw.faces), process=True)
     V = np.ascontiguousarray(merged.vertices, dtype=float)
     F = np.asarray(merged.faces, dtype=np.int64)
+    scaled = merged
     if np.prod(np.sign(sc)) < 0:  # a mirroring scale turns the faces inside out
         F = F[:, ::-1].copy()
-    scaled = trimesh.Trimesh(V, F, process=False)
+        scaled = trimesh.Trimesh(V, F, process=False)
     try:
         is_convex = bool(scaled.is_convex)
     except Exception:
