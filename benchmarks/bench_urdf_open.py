@@ -55,7 +55,7 @@ def child(path: str, tip, start: float) -> dict:
     w = create_main_window()
     w.resize(1600, 1000)
     w.show()
-    from raums_gui.app.viewport3d import Viewport3D
+    from raums_gui.app.viewport.view3d import Viewport3D
 
     view = w.findChild(Viewport3D, "viewport3d")
     gl = view.view

@@ -24,8 +24,8 @@ from PySide6.QtWidgets import QApplication  # noqa: E402
 app = QApplication.instance() or QApplication(sys.argv[:1])
 app.setStyle("Fusion")
 
-from raums_gui.app.document import SceneDocument  # noqa: E402
-from raums_gui.app.viewport3d import Viewport3D  # noqa: E402
+from raums_gui.app.document.scene_document import SceneDocument  # noqa: E402
+from raums_gui.app.viewport.view3d import Viewport3D  # noqa: E402
 from raums_gui.io import load_scene  # noqa: E402
 from raums_gui.model.components import DH, Inertia, Joint, Link, Manipulator, Motion, Scene  # noqa: E402
 
@@ -135,7 +135,7 @@ if create_main_window is not None:
     w.results_plot.set_quantities(["q", "qd", "tau"])
     w.viewport.fit_to_scene()
     pump(0.5)
-    from raums_gui.app.viewport3d import grab_with_gl
+    from raums_gui.app.viewport.view3d import grab_with_gl
 
     img = grab_with_gl(w)
     img.save(str(HERE / "main_window_forward_dynamics_run.png"))

@@ -3,7 +3,7 @@ property editor, dynamics panel, results table and plot), menus, a toolbar, a st
 
 Files: open / save / save as with the loader's messages in a dialog, recent files, autosave to
 a recovery file and its recovery after a crash. All dialogs go through
-:data:`raums_gui.app.dialogs.dialogs` and every file operation takes an optional path, so that
+:data:`raums_gui.app.dialogs.service.dialogs` and every file operation takes an optional path, so that
 tests and scripts never need a dialog: ``window.open_file(path)``, ``window.save_file(path)``.
 
 Window layout and preferences live in QSettings (organization "RAUMS", application
@@ -28,12 +28,12 @@ from ..io.meshes import rebased_mesh_files
 from ..io.scene_json import load_scene, save_scene
 from ..model.validation import SceneError
 from . import APPLICATION, ORGANIZATION, RESOURCES, SCENES, icon
-from .autosave import Autosave
-from .commands import new_scene
-from .component_tree import ComponentTreePanel
-from .dialogs import RESULT_FILTERS, dialogs
-from .document import SceneDocument
-from .property_editor import PropertyEditor
+from .document.autosave import Autosave
+from .document.commands import new_scene
+from .panels.component_tree import ComponentTreePanel
+from .dialogs.service import RESULT_FILTERS, dialogs
+from .document.scene_document import SceneDocument
+from .panels.property_editor import PropertyEditor
 from .settings import as_bool, as_list, settings
 
 STATE_VERSION = 2  # 2: the analysis docks
@@ -153,7 +153,7 @@ class MainWindow(QMainWindow):
         self.missing: dict = {}  # widgets of the dynamics side that could not be made: name -> reason
 
         try:
-            from .viewport3d import Viewport3D
+            from .viewport.view3d import Viewport3D
         except Exception as e:
             Viewport3D, self.missing["viewport3d"] = None, f"{type(e).__name__}: {e}"
         view = None
@@ -167,7 +167,7 @@ class MainWindow(QMainWindow):
         self.setCentralWidget(self.viewport)
 
         try:
-            from .results_view import ResultsPlot, ResultsTableView
+            from .panels.results_view import ResultsPlot, ResultsTableView
         except Exception as e:
             ResultsPlot = ResultsTableView = None
             self.missing["resultsTable"] = self.missing["resultsPlot"] = f"{type(e).__name__}: {e}"
@@ -187,7 +187,7 @@ class MainWindow(QMainWindow):
         self.results_table, self.results_plot = table, plot
 
         try:
-            from .dynamics_panel import DynamicsPanel
+            from .panels.dynamics_panel import DynamicsPanel
         except Exception as e:
             DynamicsPanel, self.missing["dynamicsPanel"] = None, f"{type(e).__name__}: {e}"
         panel = None
@@ -198,9 +198,9 @@ class MainWindow(QMainWindow):
         self.dynamics_panel = panel or _placeholder("dynamicsPanel", "Dynamics panel not available:\n"
                                                     + self.missing.get("dynamicsPanel", "?"))
         self.dynamics_panel.setObjectName("dynamicsPanel")
-        self.analysis = None  # the analysis views (raums_gui.app.analysis_controller)
+        self.analysis = None  # the analysis views (raums_gui.app.analysis.controller)
         try:
-            from .analysis_controller import AnalysisController
+            from .analysis.controller import AnalysisController
 
             self.analysis = AnalysisController(self, self.dynamics_panel, doc)
         except Exception as e:  # the analysis side must not take the window down

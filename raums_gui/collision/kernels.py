@@ -37,7 +37,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ..dynamics.kernels import _body_transforms
+from ..kinematics.frames import affine_mul as _affine_mul
 
 SPHERE = 0
 CAPSULE = 1
@@ -266,37 +266,6 @@ def _segment_box(p0x, p0y, p0z, p1x, p1y, p1z, hx, hy, hz, br):
             if v < best:
                 best = v
     return best if best > 0.0 else 0.0
-
-
-@njit(**_hot)
-def _affine_mul(A, B, C):
-    """C = A @ B for 4x4 rigid transforms."""
-    for r in range(3):
-        for s in range(4):
-            acc = A[r, 0] * B[0, s] + A[r, 1] * B[1, s] + A[r, 2] * B[2, s]
-            if s == 3:
-                acc += A[r, 3]
-            C[r, s] = acc
-    C[3, 0] = 0.0
-    C[3, 1] = 0.0
-    C[3, 2] = 0.0
-    C[3, 3] = 1.0
-
-
-# --------------------------------------------------------------------------- kinematics
-
-
-@njit(**_jit)
-def link_frames(jtype, parent_T_joint, body_T_link, q, out):
-    """out[s, i] = world_T_link[i] at q[s] (the frames of :mod:`raums_gui.model.robot`)."""
-    S = q.shape[0]
-    n = q.shape[1]
-    T = np.empty((n, 4, 4))
-    A = np.empty((4, 4))
-    for s in range(S):
-        _body_transforms(jtype, parent_T_joint, q[s], T, A)
-        for i in range(n):
-            _affine_mul(T[i], body_T_link[i], out[s, i])
 
 
 # --------------------------------------------------------------------------- GJK

@@ -75,6 +75,7 @@ import fcl
 import numpy as np
 
 from ..model.robot import RobotModel, as_model
+from ..kinematics.frames import link_frames
 from . import kernels as K
 from .geometry import MESH_MODES, GeometryError, Part, _fcl_transform, capsule_part, inside, make_part
 
@@ -402,7 +403,7 @@ class CollisionWorld:
         if q.ndim == 1:
             q = q[None, :]
         out = np.empty((q.shape[0], self.model.n, 4, 4))
-        K.link_frames(self._jtype, self._parent_T_joint, self._body_T_link, q, out)
+        link_frames(self._jtype, self._parent_T_joint, self._body_T_link, q, out)
         return out
 
     def check_state(self, q, distance_cap: float = DEFAULT_DISTANCE_CAP) -> dict:

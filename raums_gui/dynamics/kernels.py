@@ -27,6 +27,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..kinematics.frames import affine_mul as _affine_mul
+from ..kinematics.frames import body_transforms_into as _body_transforms
+from ..kinematics.frames import joint_frame as _joint_frame
+
 REVOLUTE = 0
 PRISMATIC = 1
 
@@ -55,61 +59,6 @@ def make_load_work(n):
 
 
 # --------------------------------------------------------------------------- small linear algebra
-
-
-@njit(**_jit)
-def _affine_mul(A, B, C):
-    """C = A @ B for 4x4 rigid transforms (last rows [0, 0, 0, 1])."""
-    for r in range(3):
-        for s in range(4):
-            acc = A[r, 0] * B[0, s] + A[r, 1] * B[1, s] + A[r, 2] * B[2, s]
-            if s == 3:
-                acc += A[r, 3]
-            C[r, s] = acc
-    C[3, 0] = 0.0
-    C[3, 1] = 0.0
-    C[3, 2] = 0.0
-    C[3, 3] = 1.0
-
-
-@njit(**_jit)
-def _joint_frame(P, jtype, q, C):
-    """C = P @ M_z(q): rotation about (revolute) or translation along (prismatic) local z."""
-    if jtype == REVOLUTE:
-        c = np.cos(q)
-        s = np.sin(q)
-        for r in range(3):
-            C[r, 0] = P[r, 0] * c + P[r, 1] * s
-            C[r, 1] = -P[r, 0] * s + P[r, 1] * c
-            C[r, 2] = P[r, 2]
-            C[r, 3] = P[r, 3]
-    else:
-        for r in range(3):
-            C[r, 0] = P[r, 0]
-            C[r, 1] = P[r, 1]
-            C[r, 2] = P[r, 2]
-            C[r, 3] = P[r, 3] + P[r, 2] * q
-    C[3, 0] = 0.0
-    C[3, 1] = 0.0
-    C[3, 2] = 0.0
-    C[3, 3] = 1.0
-
-
-@njit(**_jit)
-def body_transforms(jtype, parent_T_joint, q, T):
-    """T[i] = world_T_body[i] for one configuration q (n,)."""
-    _body_transforms(jtype, parent_T_joint, q, T, np.empty((4, 4)))
-
-
-@njit(**_jit)
-def _body_transforms(jtype, parent_T_joint, q, T, A):
-    n = q.shape[0]
-    for i in range(n):
-        _joint_frame(parent_T_joint[i], jtype[i], q[i], A)
-        if i == 0:
-            T[0, :, :] = A
-        else:
-            _affine_mul(T[i - 1], A, T[i])
 
 
 @njit(**_jit)

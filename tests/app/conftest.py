@@ -30,7 +30,7 @@ def isolated_gui_settings(tmp_path, monkeypatch):
 
 
 class FakeDialogs:
-    """Stands in for :data:`raums_gui.app.dialogs.dialogs`; records calls, answers from fields."""
+    """Stands in for :data:`raums_gui.app.dialogs.service.dialogs`; records calls, answers from fields."""
 
     def __init__(self):
         self.calls: list = []

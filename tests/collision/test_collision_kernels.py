@@ -8,6 +8,7 @@ from scipy.optimize import lsq_linear
 from raums_gui.collision import kernels as K
 from raums_gui.collision.geometry import _hull, bounding_ssv
 from raums_gui.kinematics import link_transforms
+from raums_gui.kinematics.frames import link_frames
 from raums_gui.model import DH, Inertia, Joint, Link, Manipulator, Pose, compile_manipulator
 from raums_gui.spatial import rpy_to_matrix
 
@@ -174,5 +175,5 @@ def test_compiled_link_frames_match_kinematics():
         m = compile_manipulator(Manipulator(links=links, dh_convention=convention, base=Pose((0.5, 0, 0.1), (0, 0, 0.3))))
         q = rng.normal(size=(25, 4))
         out = np.empty((25, 4, 4, 4))
-        K.link_frames(m.joint_type, m.parent_T_joint, m.body_T_link, q, out)
+        link_frames(m.joint_type, m.parent_T_joint, m.body_T_link, q, out)
         np.testing.assert_allclose(out, link_transforms(m, q), rtol=0, atol=1e-12)

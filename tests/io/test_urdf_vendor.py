@@ -151,7 +151,7 @@ def test_panda_opens_with_its_collision_meshes_quickly():
 def test_the_import_dialog_offers_the_tool_end_of_vendor_arms(source, rel_path, tip, joints):
     """File → Import URDF's first offer is the chain end these tests pick by hand (the tool
     frame, not a finger), or the one leaf."""
-    from raums_gui.app.urdf_dialog import preferred_chain_end
+    from raums_gui.app.dialogs.urdf_import import preferred_chain_end
     from raums_gui.io.urdf import urdf_chain_ends
 
     path = locate(source, rel_path)

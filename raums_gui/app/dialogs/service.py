@@ -1,0 +1,110 @@
+"""Every dialog the main window, the component tree and the property editor open.
+
+They all go through the module-level :data:`dialogs` object, so that tests (and scripts) can
+replace them: ``monkeypatch.setattr(dialogs, "ask_save_changes", lambda *a: "discard")``.
+"""
+from __future__ import annotations
+
+import os
+from typing import Optional
+
+from PySide6.QtWidgets import QFileDialog, QMessageBox
+
+SCENE_FILTER = "RAUMS scenes (*.json);;All files (*)"
+URDF_SAVE_FILTER = "URDF robot descriptions (*.urdf);;All files (*)"
+MESH_FILTER = "Meshes (*.stl *.obj *.ply *.dae *.glb *.gltf *.off);;All files (*)"
+RESULT_FILTERS = {
+    "CSV table (*.csv)": ".csv",
+    "Excel workbook (*.xlsx)": ".xlsx",
+    "PNG image of the plot (*.png)": ".png",
+    "SVG image of the plot (*.svg)": ".svg",
+}
+
+
+class Dialogs:
+    """The real dialogs (Qt file dialogs and message boxes)."""
+
+    def open_scene(self, parent, directory: str = "") -> Optional[str]:
+        path, _ = QFileDialog.getOpenFileName(parent, "Open scene", directory, SCENE_FILTER)
+        return path or None
+
+    def save_scene(self, parent, suggested: str = "") -> Optional[str]:
+        path, _ = QFileDialog.getSaveFileName(parent, "Save scene as", suggested, SCENE_FILTER)
+        return path or None
+
+    def open_mesh(self, parent, directory: str = "") -> Optional[str]:
+        path, _ = QFileDialog.getOpenFileName(parent, "Mesh file", directory, MESH_FILTER)
+        return path or None
+
+    def export_results(self, parent, suggested: str = "") -> Optional[str]:
+        filters = ";;".join(RESULT_FILTERS)
+        path, chosen = QFileDialog.getSaveFileName(parent, "Export results", suggested, filters)
+        if not path:
+            return None
+        ext = RESULT_FILTERS.get(chosen)
+        if ext and not path.lower().endswith(tuple(RESULT_FILTERS.values())):
+            path += ext
+        return path
+
+    def export_plot(self, parent, suggested: str = "") -> Optional[str]:
+        """A .png or .svg file for a plot of an analysis view (the chosen filter's ending is added
+        to a name without either)."""
+        png, svg = "PNG image (*.png)", "SVG drawing (*.svg)"
+        start = svg if suggested.lower().endswith(".svg") else png
+        path, chosen = QFileDialog.getSaveFileName(parent, "Export plot", suggested, f"{png};;{svg}", start)
+        if path and not path.lower().endswith((".png", ".svg")):
+            path += ".svg" if chosen == svg else ".png"
+        return path or None
+
+    def choose_report_folder(self, parent, suggested: str = "") -> Optional[str]:
+        """A folder for the engineering report (report.html and its CSV tables)."""
+        path = QFileDialog.getExistingDirectory(parent, "Write the report into the folder", suggested)
+        return path or None
+
+    def ask_save_changes(self, parent, name: str) -> str:
+        """"save", "discard" or "cancel"."""
+        box = QMessageBox(parent)
+        box.setIcon(QMessageBox.Icon.Warning)
+        box.setWindowTitle("Unsaved changes")
+        box.setText(f"Save the changes to {name}?")
+        box.setInformativeText("Your changes will be lost if you don't save them.")
+        box.setStandardButtons(QMessageBox.StandardButton.Save | QMessageBox.StandardButton.Discard
+                               | QMessageBox.StandardButton.Cancel)
+        box.setDefaultButton(QMessageBox.StandardButton.Save)
+        answer = box.exec()
+        return {QMessageBox.StandardButton.Save: "save",
+                QMessageBox.StandardButton.Discard: "discard"}.get(QMessageBox.StandardButton(answer), "cancel")
+
+    def ask_recover(self, parent, info) -> bool:
+        box = QMessageBox(parent)
+        box.setIcon(QMessageBox.Icon.Question)
+        box.setWindowTitle("Recover unsaved changes?")
+        box.setText("Recover unsaved changes?")
+        box.setInformativeText(info.describe() + "\nRecover them, or discard them for good?")
+        recover = box.addButton("Recover", QMessageBox.ButtonRole.AcceptRole)
+        box.addButton("Discard", QMessageBox.ButtonRole.DestructiveRole)
+        box.setDefaultButton(recover)
+        box.exec()
+        return box.clickedButton() is recover
+
+    def error(self, parent, title: str, text: str) -> None:
+        QMessageBox.critical(parent, title, text)
+
+    def info(self, parent, title: str, text: str) -> None:
+        QMessageBox.information(parent, title, text)
+
+    def import_urdf(self, parent, path: str = ""):
+        """File → Import URDF: the URDF import dialog (file, package folders, chain end); an
+        :class:`~raums_gui.app.dialogs.urdf_import.UrdfImport` with the imported scene, or None."""
+        from .urdf_import import ask_urdf_import
+
+        return ask_urdf_import(parent, path)
+
+    def save_urdf(self, parent, suggested: str = "") -> Optional[str]:
+        path, _ = QFileDialog.getSaveFileName(parent, "Export the manipulator as URDF", suggested, URDF_SAVE_FILTER)
+        if path and not os.path.splitext(path)[1]:
+            path += ".urdf"
+        return path or None
+
+
+dialogs = Dialogs()

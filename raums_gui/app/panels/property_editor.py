@@ -1,0 +1,988 @@
+"""The property editor: the fields of the selected component.
+
+Every edit becomes one command on the document's undo stack (consecutive edits of the same
+field merge). Before that, the edit is applied to a copy of the scene and validated
+(:meth:`SceneDocument.apply_edit`); a value that makes a new error appear is refused on the
+spot: the field turns red, the validator's message is shown under it and in the status bar,
+and the scene stays unchanged (Esc puts the field back to the scene's value).
+
+Angles are shown in degrees (or radians, :meth:`PropertyEditor.set_degrees`); the scene
+always holds radians.
+"""
+from __future__ import annotations
+
+import ast
+import math
+import operator
+import os
+from typing import Optional
+
+from PySide6.QtCore import QSize, Qt, Signal
+from PySide6.QtGui import QFont
+from PySide6.QtWidgets import (
+    QComboBox, QFormLayout, QFrame, QGroupBox, QHBoxLayout, QLabel, QLineEdit, QPushButton, QScrollArea,
+    QSizePolicy, QToolButton, QVBoxLayout, QWidget,
+)
+
+from ...model.components import (
+    DH, JOINT_TYPES, LOAD_TYPES, SHAPE_TYPES, Drive, EnvironmentObject, Joint,
+    Link, Load, Manipulator, Pose, Scene, Shape,
+)
+from ...spatial import dh_modified, matrix_to_rpy
+from ..document import commands
+from .. import icon
+from ..document.commands import AttrChange
+from ..dialogs.service import dialogs
+
+AXIS_COLORS = ("#d32f2f", "#388e3c", "#1976d2")
+
+
+# --------------------------------------------------------------------------- values
+
+
+_OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
+        ast.Pow: operator.pow, ast.USub: operator.neg, ast.UAdd: operator.pos}
+_NAMES = {"pi": math.pi, "e": math.e, "inf": math.inf}
+_FUNCS = {"sqrt": math.sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan, "radians": math.radians,
+          "degrees": math.degrees}
+
+
+def parse_number(text: str) -> float:
+    """A number from what the user typed: ``1.5``, ``1,5``, ``2e-3``, ``pi/2``, ``0.3**2/12``."""
+    t = text.strip().replace("π", "pi")
+    if "," in t and "." not in t:
+        t = t.replace(",", ".")
+    try:
+        return float(t)
+    except ValueError:
+        pass
+    try:
+        tree = ast.parse(t, mode="eval")
+    except SyntaxError:
+        raise ValueError(f"expected a number, got {text!r}") from None
+
+    def ev(node):
+        if isinstance(node, ast.Expression):
+            return ev(node.body)
+        if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) and not isinstance(node.value, bool):
+            return float(node.value)
+        if isinstance(node, ast.BinOp) and type(node.op) in _OPS:
+            return _OPS[type(node.op)](ev(node.left), ev(node.right))
+        if isinstance(node, ast.UnaryOp) and type(node.op) in _OPS:
+            return _OPS[type(node.op)](ev(node.operand))
+        if isinstance(node, ast.Name) and node.id in _NAMES:
+            return _NAMES[node.id]
+        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in _FUNCS
+                and len(node.args) == 1 and not node.keywords):
+            return _FUNCS[node.func.id](ev(node.args[0]))
+        raise ValueError
+
+    try:
+        return float(ev(tree))
+    except (ValueError, ZeroDivisionError, OverflowError, TypeError):
+        raise ValueError(f"expected a number, got {text!r}") from None
+
+
+def format_number(v) -> str:
+    if v is None:
+        return ""
+    try:
+        v = float(v)
+    except (TypeError, ValueError):
+        return str(v)
+    if v == 0:
+        return "0"
+    return f"{v:.10g}"
+
+
+class Binding:
+    """One value of the scene: ``owner.attr`` or ``owner.attr[index]``. ``tag`` tells apart the
+    edits of two fields on the same value (they must not merge into one undo step)."""
+
+    def __init__(self, owner, attr: str, index: Optional[int] = None, tag: Optional[str] = None):
+        self.owner = owner
+        self.attr = attr
+        self.index = index
+        self.tag = tag
+
+    def get(self):
+        v = getattr(self.owner, self.attr)
+        if self.index is None:
+            return v
+        return None if v is None or self.index >= len(v) else v[self.index]
+
+    def changes(self, value) -> list:
+        if self.index is None:
+            return [AttrChange(self.owner, self.attr, value)]
+        old = getattr(self.owner, self.attr)
+        seq = list(old) if old is not None else [0.0, 0.0, 0.0]
+        seq[self.index] = value
+        return [AttrChange(self.owner, self.attr, tuple(seq) if isinstance(old, tuple) or old is None else seq)]
+
+    def key(self):
+        return (id(self.owner), self.attr, self.index, self.tag)
+
+
+# --------------------------------------------------------------------------- fields
+
+
+class _FieldMixin:
+    """The binding and the error display shared by the field widgets."""
+
+    def _init_field(self, editor, binding: Binding, name: str) -> None:
+        self.editor = editor
+        self.binding = binding
+        self.row = None  # the FieldRow, once placed in one
+        self.base_tooltip = ""
+        self.error_text: Optional[str] = None
+        self._error_base = None
+        self.setObjectName(name)
+
+    def set_error(self, message: Optional[str], base=None) -> None:
+        self.error_text = message
+        self._error_base = base
+        self.setProperty("invalid", bool(message))
+        self.style().unpolish(self)
+        self.style().polish(self)
+        self.setToolTip(message or getattr(self, "base_tooltip", ""))
+        row = getattr(self, "row", None)
+        if row is not None:
+            row.update_error()
+
+
+class _LineField(QLineEdit, _FieldMixin):
+    """A one-line field bound to one value: shows the scene's value (:meth:`text_of`), commits on
+    Enter / focus out; Esc puts the scene's value back."""
+
+    def __init__(self, editor, binding: Binding, name=""):
+        super().__init__()
+        self._init_field(editor, binding, name)
+        self._shown = None
+        self.editingFinished.connect(self.commit)
+
+    def text_of(self, value) -> str:
+        return "" if value is None else str(value)
+
+    def load(self) -> None:
+        value = self.binding.get()
+        if self.error_text is not None:
+            if value == self._error_base:
+                return  # keep showing what was refused
+            self.set_error(None)
+        self._shown = self.text_of(value)
+        if self.text() != self._shown:
+            self.setText(self._shown)
+            self.setCursorPosition(0)
+
+    def keyPressEvent(self, event):
+        if event.key() == Qt.Key.Key_Escape and (self.text() != self._shown or self.error_text):
+            self.set_error(None)
+            self.setText(self._shown or "")
+            event.accept()
+            return
+        super().keyPressEvent(event)
+
+    def commit(self) -> bool:
+        raise NotImplementedError
+
+
+class NumberEdit(_LineField):
+    """A number field bound to one value."""
+
+    def __init__(self, editor, binding: Binding, *, angle=False, optional=False, placeholder="", name=""):
+        super().__init__(editor, binding, name)
+        self.angle = angle
+        self.optional = optional
+        self.setPlaceholderText(placeholder)
+        self.setMinimumWidth(34)
+        self.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+        self.load()
+
+    def shown_value(self, v):
+        if v is None:
+            return None
+        try:
+            v = float(v)
+        except (TypeError, ValueError):
+            return v
+        return math.degrees(v) if self.angle and self.editor.degrees else v
+
+    def text_of(self, value) -> str:
+        return format_number(self.shown_value(value))
+
+    def commit(self) -> bool:
+        text = self.text()
+        if text == self._shown and self.error_text is None:
+            return True
+        if not text.strip():
+            if not self.optional:
+                return self.editor.refuse(self, "expected a number, got nothing", self.binding.get())
+            value = None
+        else:
+            try:
+                value = parse_number(text)
+            except ValueError as e:
+                return self.editor.refuse(self, str(e), self.binding.get())
+            if self.angle and self.editor.degrees:
+                value = math.radians(value)
+        return self.editor.commit(self, self.binding.changes(value), self.binding)
+
+
+class TextEdit(_LineField):
+    """A text field; ``changes_fn(text)`` may build the edit (a rename that carries the loads along)."""
+
+    def __init__(self, editor, binding: Binding, *, changes_fn=None, name=""):
+        super().__init__(editor, binding, name)
+        self.changes_fn = changes_fn
+        self.load()
+
+    def commit(self) -> bool:
+        text = self.text().strip()
+        if text == self._shown and self.error_text is None:
+            return True
+        changes = self.changes_fn(text) if self.changes_fn else self.binding.changes(text)
+        return self.editor.commit(self, changes, self.binding)
+
+
+class ChoiceEdit(QComboBox, _FieldMixin):
+    """A choice among ``choices`` = [(value, text)]; ``changes_fn(value)`` may build the edit
+    (or return None to cancel it)."""
+
+    def __init__(self, editor, binding: Binding, choices, *, changes_fn=None, name="", getter=None):
+        super().__init__()
+        self._init_field(editor, binding, name)
+        self.changes_fn = changes_fn
+        self.getter = getter
+        self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+        self.setMinimumContentsLength(6)
+        for value, text in choices:
+            self.addItem(text, value)
+        self.load()
+        self.activated.connect(self._on_activated)
+
+    def current_value(self):
+        return self.getter() if self.getter else self.binding.get()
+
+    def load(self) -> None:
+        value = self.current_value()
+        i = self.findData(value)
+        if i < 0 and value is not None:
+            self.addItem(str(value), value)
+            i = self.count() - 1
+        self.blockSignals(True)
+        self.setCurrentIndex(i)
+        self.blockSignals(False)
+
+    def wheelEvent(self, event):
+        if self.hasFocus():
+            super().wheelEvent(event)
+        else:
+            event.ignore()
+
+    def _on_activated(self, i: int) -> None:
+        self.choose(self.itemData(i))
+
+    def choose(self, value) -> bool:
+        """Select ``value`` as the user would (tests call this)."""
+        if value == self.current_value():
+            self.load()
+            return True
+        changes = self.changes_fn(value) if self.changes_fn else self.binding.changes(value)
+        if changes is None:
+            self.load()
+            return False
+        ok = self.editor.commit(self, changes, self.binding)
+        if not ok:
+            self.load()
+        return ok
+
+
+class FieldRow(QWidget):
+    """A row of the form: one or more fields side by side, an error line under them."""
+
+    def __init__(self, fields, unit: str = "", axis_labels=None, extra=None):
+        super().__init__()
+        self.fields = list(fields)
+        outer = QVBoxLayout(self)
+        outer.setContentsMargins(0, 0, 0, 0)
+        outer.setSpacing(2)
+        line = QHBoxLayout()
+        line.setContentsMargins(0, 0, 0, 0)
+        line.setSpacing(3)
+        for k, f in enumerate(self.fields):
+            f.row = self
+            if axis_labels:
+                lab = QLabel(axis_labels[k])
+                lab.setObjectName("axisLabel")
+                color = AXIS_COLORS[k] if axis_labels[k] in ("x", "y", "z") else "#607d8b"
+                lab.setStyleSheet(f"color: {color}; font-weight: 600;")
+                line.addWidget(lab)
+            line.addWidget(f, 1)
+        if extra is not None:
+            line.addWidget(extra)
+        if unit:
+            u = QLabel(unit)
+            u.setObjectName("unitLabel")
+            u.setMinimumWidth(26)
+            line.addWidget(u)
+        outer.addLayout(line)
+        self.error_label = QLabel()
+        self.error_label.setObjectName("fieldError")
+        self.error_label.setWordWrap(True)
+        self.error_label.setStyleSheet("color: #c62828;")
+        self.error_label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.error_label.hide()
+        outer.addWidget(self.error_label)
+
+    def update_error(self) -> None:
+        msgs = [f.error_text for f in self.fields if f.error_text]
+        self.error_label.setText("\n".join(dict.fromkeys(msgs)))
+        self.error_label.setVisible(bool(msgs))
+
+    def load(self) -> None:
+        for f in self.fields:
+            f.load()
+
+
+# --------------------------------------------------------------------------- editor
+
+
+class ElidedLabel(QLabel):
+    """A one-line label that elides its text instead of widening its parent."""
+
+    def __init__(self, text: str = "", parent=None):
+        super().__init__(parent)
+        self._full = ""
+        self.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
+        self.setMinimumWidth(20)
+        self.set_full_text(text)
+
+    def set_full_text(self, text: str) -> None:
+        self._full = text or ""
+        self.setToolTip(self._full)
+        self._elide()
+
+    def full_text(self) -> str:
+        return self._full
+
+    def resizeEvent(self, event):
+        super().resizeEvent(event)
+        self._elide()
+
+    def _elide(self) -> None:
+        width = max(self.width(), 20)
+        super().setText(self.fontMetrics().elidedText(self._full, Qt.TextElideMode.ElideRight, width))
+
+
+def _short(place: str, base: str) -> str:
+    rel = place[len(base):].lstrip(".") if base and place.startswith(base) else place
+    return "prop_" + (rel.replace("[", "_").replace("]", "").replace(".", "_") or "value")
+
+
+class PropertyEditor(QWidget):
+    """Edits the document's selected component (objectName ``propertyEditor``)."""
+
+    statusMessage = Signal(str)
+    refused = Signal(str)  # the message of a refused edit
+
+    def __init__(self, document, parent=None):
+        super().__init__(parent)
+        self.setObjectName("propertyEditor")
+        self.document = document
+        self.degrees = True
+        self.group_actions: dict = {}
+        self.component = None
+        self._signature = None
+        self.rows: list[FieldRow] = []
+        self.fields: dict = {}
+
+        self.header_icon = QLabel()
+        self.header_icon.setFixedSize(28, 28)
+        self.title = ElidedLabel()
+        self.title.setObjectName("propertyTitle")
+        f = QFont(self.font())
+        f.setPointSizeF(f.pointSizeF() * 1.2)
+        f.setBold(True)
+        self.title.setFont(f)
+        self.subtitle = ElidedLabel()
+        self.subtitle.setObjectName("propertySubtitle")
+        self.subtitle.setStyleSheet("color: #6b7780;")
+        head = QHBoxLayout()
+        head.setContentsMargins(10, 8, 10, 6)
+        head.setSpacing(8)
+        head.addWidget(self.header_icon, 0, Qt.AlignmentFlag.AlignTop)
+        titles = QVBoxLayout()
+        titles.setSpacing(0)
+        titles.addWidget(self.title)
+        titles.addWidget(self.subtitle)
+        head.addLayout(titles, 1)
+        self.findings_label = QLabel()
+        self.findings_label.setObjectName("propertyFindings")
+        self.findings_label.setWordWrap(True)
+        self.findings_label.setTextFormat(Qt.TextFormat.RichText)
+        self.findings_label.hide()
+
+        self.scroll = QScrollArea()
+        self.scroll.setWidgetResizable(True)
+        self.scroll.setFrameShape(QFrame.Shape.NoFrame)
+        self.scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
+        self.content = QWidget()
+        self.content.setObjectName("propertyContent")
+        self.scroll.setWidget(self.content)
+
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.setSpacing(0)
+        layout.addLayout(head)
+        fl = QHBoxLayout()
+        fl.setContentsMargins(10, 0, 10, 6)
+        fl.addWidget(self.findings_label)
+        layout.addLayout(fl)
+        line = QFrame()
+        line.setFrameShape(QFrame.Shape.HLine)
+        line.setObjectName("propertySeparator")
+        layout.addWidget(line)
+        layout.addWidget(self.scroll, 1)
+
+        document.selectionChanged.connect(self._on_selection)
+        document.contentChanged.connect(self._on_content)
+        self.rebuild()
+
+    # ------------------------------------------------------------------ settings
+    def set_degrees(self, on: bool) -> None:
+        if bool(on) != self.degrees:
+            self.degrees = bool(on)
+            self.rebuild()
+
+    def set_group_actions(self, actions: dict) -> None:
+        """``{"environment": [QAction...], "loads": [...], "scene": [...]}``: buttons shown for groups."""
+        self.group_actions = actions
+        self.rebuild()
+
+    # ------------------------------------------------------------------ commit
+    def refuse(self, field, message: str, base) -> bool:
+        field.set_error(message, base)
+        self.refused.emit(message)
+        self.statusMessage.emit(f"Refused: {message}")
+        return False
+
+    def commit(self, field, changes, binding: Binding) -> bool:
+        doc = self.document
+        place = doc.place_of_attr(binding.owner, binding.attr, binding.index)
+        before = {(f.place, f.problem) for f in doc.findings() if f.severity == "warning"}
+        label = self._label_of(field)
+        refused = doc.apply_edit(changes, f"Set {label} of {self._component_name()}", component=self.component,
+                                 merge_key=binding.key())
+        if refused:
+            near = [f for f in refused if f.place == place or f.place.startswith(place + ".")
+                    or f.place.startswith(place + "[") or place.startswith(f.place)]
+            shown = near or refused
+            message = "; ".join(f.problem if f.place == place else f"{self._relative(f.place)}: {f.problem}"
+                                for f in shown)
+            field.set_error(message, binding.get())
+            self.refused.emit(message)
+            self.statusMessage.emit(f"Refused: {'; '.join(str(f) for f in shown)}")
+            return False
+        field.set_error(None)
+        field.load()  # the canonical text of the stored value ("17.40" -> "17.4"; noop edits too)
+        new_warnings = [f for f in doc.findings() if f.severity == "warning" and (f.place, f.problem) not in before]
+        if new_warnings:
+            self.statusMessage.emit(f"Warning: {new_warnings[0]}")
+        return True
+
+    def _relative(self, place: str) -> str:
+        base = self._base
+        if base and place.startswith(base) and len(place) > len(base):
+            return place[len(base):].lstrip(".")
+        return place
+
+    def _label_of(self, field) -> str:
+        return getattr(field, "label_text", None) or field.objectName().removeprefix("prop_")
+
+    def _component_name(self) -> str:
+        c = self.component
+        name = getattr(c, "name", None)
+        return repr(name) if name else type(c).__name__.lower()
+
+    # ------------------------------------------------------------------ building
+    def _compute_signature(self):
+        c = self.component
+        sig = [id(c), self.degrees, self.document.place_of(c)]
+        if isinstance(c, (Link, Joint)):
+            j = c.joint if isinstance(c, Link) else c
+            sig += [j.type, j.dh is None, self.document.scene.manipulator.dh_convention]
+        if isinstance(c, (Shape, EnvironmentObject)):
+            sig.append((c.shape if isinstance(c, EnvironmentObject) else c).type)
+        if isinstance(c, Load):
+            sig += [c.type, tuple(l.name for l in self.document.scene.manipulator.links)]
+        if isinstance(c, Drive):
+            link = self._link_of(c)
+            sig.append(link.joint.type if link else None)
+        if isinstance(c, (Link, Drive)):
+            sig.append((c.drive if isinstance(c, Link) else c).coulomb_asymmetric)
+        if isinstance(c, list):
+            sig.append(len(c))
+        return tuple(sig)
+
+    def _on_selection(self, _component=None) -> None:
+        self.rebuild()
+
+    def _on_content(self) -> None:
+        doc = self.document
+        if self.component is not None and not doc.contains(self.component):
+            if doc.selection is self.component:
+                doc.select(None)
+            self.rebuild()
+            return
+        if self._compute_signature() != self._signature:
+            self.rebuild()
+        else:
+            self.refresh()
+
+    def refresh(self) -> None:
+        for r in self.rows:
+            r.load()
+        self._update_header()
+
+    def field(self, name: str):
+        """The field widget named ``prop_<name>`` (e.g. ``mass``, ``com_1``, ``joint_dh_alpha``)."""
+        return self.fields.get(name if name.startswith("prop_") else f"prop_{name}")
+
+    def rebuild(self) -> None:
+        focused = self.focusWidget()
+        focus_name = focused.objectName() if focused is not None and self.isAncestorOf(focused) else None
+        doc = self.document
+        comp = doc.selection if doc.contains(doc.selection) else None
+        self.component = comp
+        old = self.scroll.takeWidget()
+        if old is not None:
+            old.deleteLater()
+        self.rows = []
+        self.fields = {}
+        self.content = QWidget()
+        self.content.setObjectName("propertyContent")
+        self._layout = QVBoxLayout(self.content)
+        self._layout.setContentsMargins(8, 8, 8, 8)
+        self._layout.setSpacing(8)
+        self._base = doc.place_of(comp) if comp is not None else ""
+        self._build_for(comp)
+        self._layout.addStretch(1)
+        self.scroll.setWidget(self.content)
+        self._signature = self._compute_signature()
+        self._update_header()
+        if focus_name and focus_name in self.fields:
+            self.fields[focus_name].setFocus()
+
+    def _update_header(self) -> None:
+        c = self.component
+        doc = self.document
+        title, kind, icon_name = self._describe(c)
+        self.title.set_full_text(title)
+        place = doc.place_of(c) if c is not None else None
+        self.subtitle.set_full_text(kind + (f"  ·  {place}" if place else ""))
+        self.header_icon.setPixmap(icon(icon_name).pixmap(QSize(28, 28)))
+        if c is None or place is None:
+            self.findings_label.hide()
+            return
+        mine = self._own_findings(c, place)
+        if not mine:
+            self.findings_label.hide()
+            return
+        lines = []
+        for f in mine[:4]:
+            color = "#c62828" if f.severity == "error" else "#9a5b00"
+            rel = f.place[len(place):].lstrip(".") or "this component"
+            problem = f.problem if len(f.problem) <= 110 else f.problem[:107] + "…"
+            lines.append(f'<span style="color:{color}"><b>{f.severity.capitalize()}</b> · {_html(rel)}: '
+                         f'{_html(problem)}</span>')
+        if len(mine) > 4:
+            lines.append(f"… and {len(mine) - 4} more")
+        self.findings_label.setText("<br>".join(lines))
+        self.findings_label.setToolTip("\n".join(f"{f.severity}: {f}" for f in mine))
+        self.findings_label.show()
+
+    def _own_findings(self, c, place: str) -> list:
+        """Findings about the component itself; those of its child components (links of the
+        manipulator, the environment and loads of the scene) are shown with the children."""
+        out = []
+        for f in self.document.findings():
+            p = f.place
+            if place == "":
+                if p.startswith(("manipulator", "environment", "loads")):
+                    continue
+            elif not (p == place or p.startswith(place + ".") or p.startswith(place + "[")):
+                continue
+            if isinstance(c, Manipulator) and p.startswith("manipulator.links["):
+                continue
+            out.append(f)
+        return out
+
+    def _describe(self, c):
+        doc = self.document
+        if c is None:
+            return ("No selection", "Select a component in the tree", "info")
+        if isinstance(c, Scene):
+            return (c.name or "Scene", "Scene", "scene")
+        if isinstance(c, Manipulator):
+            return (c.name or "Manipulator", "Manipulator", "manipulator")
+        if isinstance(c, Link):
+            i = next((k for k, l in enumerate(doc.scene.manipulator.links) if l is c), 0)
+            return (c.name, f"Link {i + 1} (joint {i + 1})", "link")
+        if isinstance(c, Joint):
+            link = self._link_of(c)
+            return (f"Joint of {link.name}" if link else "Joint", f"{c.type.capitalize()} joint", "joint")
+        if isinstance(c, Drive):
+            link = self._link_of(c)
+            return (f"Drive of {link.name}" if link else "Drive", "Drive", "drive")
+        if isinstance(c, Shape):
+            link = self._link_of(c)
+            kind = "Visual shape (display only)" if link and any(c is v for v in link.visual_shapes) else "Link shape"
+            return (f"{c.type.capitalize()} of {link.name}" if link else c.type.capitalize(), kind, c.type)
+        if isinstance(c, EnvironmentObject):
+            return (c.name, "Environment object", c.shape.type if c.shape.type in SHAPE_TYPES else "box")
+        if isinstance(c, Load):
+            return (c.name, f"Load ({c.type})", "moment" if c.type == "moment" else "force")
+        if c is doc.scene.environment:
+            return ("Environment", f"{len(c)} fixed object{'s' if len(c) != 1 else ''}", "environment")
+        if c is doc.scene.loads:
+            return ("Loads", f"{len(c)} external load{'s' if len(c) != 1 else ''}", "loads")
+        return (type(c).__name__, "", "info")
+
+    def _link_of(self, comp) -> Optional[Link]:
+        for l in self.document.scene.manipulator.links:
+            if comp is l.joint or comp is l.drive or any(comp is s for s in list(l.shapes) + list(l.visual_shapes)):
+                return l
+        return None
+
+    # ------------------------------------------------------------------ form helpers
+    def _section(self, title: str) -> QFormLayout:
+        box = QGroupBox(title)
+        box.setObjectName("propertySection")
+        form = QFormLayout(box)
+        form.setContentsMargins(8, 12, 8, 8)
+        form.setHorizontalSpacing(8)
+        form.setVerticalSpacing(6)
+        form.setLabelAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+        form.setFieldGrowthPolicy(QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
+        self._layout.addWidget(box)
+        return form
+
+    def _name(self, binding: Binding) -> str:
+        return _short(self.document.place_of_attr(binding.owner, binding.attr, binding.index), self._base)
+
+    def _register(self, form: QFormLayout, label: str, row: FieldRow, tip: str = "") -> FieldRow:
+        lab = QLabel(label)
+        if tip:
+            lab.setToolTip(tip)
+            for f in row.fields:
+                f.base_tooltip = tip
+                f.setToolTip(tip)
+        form.addRow(lab, row)
+        self.rows.append(row)
+        for f in row.fields:
+            f.label_text = label.lower()
+            self.fields[f.objectName()] = f
+        return row
+
+    def number(self, form, label, owner, attr, unit="", *, angle=False, optional=False, placeholder="", tip=""):
+        b = Binding(owner, attr)
+        e = NumberEdit(self, b, angle=angle, optional=optional, placeholder=placeholder, name=self._name(b))
+        return self._register(form, label, FieldRow([e], self._unit(unit, angle)), tip)
+
+    def numbers(self, form, label, specs, unit="", *, angle=False, labels=None, tip=""):
+        """Several numbers on one row: ``specs`` = [(owner, attr, index or None), ...]."""
+        edits = []
+        for owner, attr, index in specs:
+            b = Binding(owner, attr, index)
+            e = NumberEdit(self, b, angle=angle, name=self._name(b))
+            e.setAlignment(Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter)
+            edits.append(e)
+        return self._register(form, label, FieldRow(edits, self._unit(unit, angle), axis_labels=labels), tip)
+
+    def vector(self, form, label, owner, attr, unit="", *, angle=False, tip="", labels=("x", "y", "z")):
+        return self.numbers(form, label, [(owner, attr, k) for k in range(3)], unit, angle=angle, labels=labels, tip=tip)
+
+    def text(self, form, label, owner, attr, *, changes_fn=None, tip=""):
+        b = Binding(owner, attr)
+        e = TextEdit(self, b, changes_fn=changes_fn, name=self._name(b))
+        return self._register(form, label, FieldRow([e]), tip)
+
+    def choice(self, form, label, owner, attr, choices, *, changes_fn=None, getter=None, name=None, tip="", tag=None):
+        b = Binding(owner, attr, tag=tag)
+        e = ChoiceEdit(self, b, choices, changes_fn=changes_fn, name=name or self._name(b), getter=getter)
+        return self._register(form, label, FieldRow([e]), tip)
+
+    def _unit(self, unit: str, angle: bool) -> str:
+        if angle:
+            return ("°" if self.degrees else "rad") + unit
+        return unit
+
+    def _pose(self, title: str, pose: Pose, tip: str = "") -> QFormLayout:
+        form = self._section(title)
+        self.vector(form, "Position", pose, "xyz", "m", tip=tip or "Translation (m)")
+        self.vector(form, "Rotation", pose, "rpy", angle=True, labels=("r", "p", "y"),
+                    tip="Roll, pitch, yaw: R = Rz(yaw)·Ry(pitch)·Rx(roll)")
+        return form
+
+    # ------------------------------------------------------------------ per component
+    def _build_for(self, c) -> None:
+        doc = self.document
+        if c is None:
+            hint = QLabel("Select a component in the tree to edit its properties.\n\n"
+                          "Every edit can be undone (Ctrl+Z); values the scene cannot take are refused "
+                          "with the reason.")
+            hint.setWordWrap(True)
+            hint.setStyleSheet("color: #6b7780; padding: 8px;")
+            self._layout.addWidget(hint)
+        elif isinstance(c, Scene):
+            self._build_scene(c)
+        elif isinstance(c, Manipulator):
+            self._build_manipulator(c)
+        elif isinstance(c, Link):
+            self._build_link(c)
+        elif isinstance(c, Joint):
+            self._build_joint(c, self._link_of(c))
+        elif isinstance(c, Drive):
+            self._build_drive(c, self._link_of(c))
+        elif isinstance(c, Shape):
+            self._build_shape(c, "Shape")
+            self._pose("Placement in the link frame", c.origin)
+        elif isinstance(c, EnvironmentObject):
+            form = self._section("Object")
+            self.text(form, "Name", c, "name")
+            self._pose("Pose in the world", c.pose)
+            self._build_shape(c.shape, "Shape")
+            self._pose("Shape origin in the object frame", c.shape.origin)
+        elif isinstance(c, Load):
+            self._build_load(c)
+        elif c is doc.scene.environment or c is doc.scene.loads:
+            self._build_group(c)
+
+    def _build_scene(self, s: Scene) -> None:
+        form = self._section("Scene")
+        self.text(form, "Name", s, "name")
+        self.vector(form, "Gravity", s, "gravity", "m/s²", tip="Gravity vector in the world frame")
+        m = s.manipulator
+        info = self._section("Contents")
+        for label, value in (("Manipulator", f"{m.name} · {m.n} joints"),
+                             ("Environment", f"{len(s.environment)} objects"),
+                             ("Loads", f"{len(s.loads)}"),
+                             ("Motion", s.motion.type if s.motion else "none"),
+                             ("Simulation", f"{s.simulation.integrator}, {format_number(s.simulation.duration)} s"
+                              if s.simulation else "none")):
+            lab = QLabel(value)
+            lab.setWordWrap(True)
+            lab.setStyleSheet("color: #455a64;")
+            info.addRow(QLabel(label), lab)
+
+    def _build_manipulator(self, m: Manipulator) -> None:
+        form = self._section("Manipulator")
+        self.text(form, "Name", m, "name")
+        self.choice(form, "DH convention", m, "dh_convention",
+                    [("standard", "Standard (Fu–Gonzalez–Lee, Corke)"), ("modified", "Modified (Craig)")],
+                    tip="How the DH parameters of the joints are read")
+        self._pose("Base frame (in the world)", m.base)
+        self._pose("Tool point (in the last link frame)", m.tool)
+
+    def _build_link(self, link: Link) -> None:
+        form = self._section("Link")
+        self.text(form, "Name", link, "name",
+                  changes_fn=lambda name: commands.rename_link_changes(self.document.scene, link, name),
+                  tip="Loads acting on the link follow a rename")
+        self.number(form, "Mass", link, "mass", "kg")
+        self.vector(form, "Centre of mass", link, "com", "m", tip="In the link frame")
+        form = self._section("Inertia about the centre of mass")
+        I = link.inertia
+        self.numbers(form, "Moments", [(I, "ixx", None), (I, "iyy", None), (I, "izz", None)], "kg·m²",
+                     labels=("xx", "yy", "zz"), tip="Principal entries of the inertia tensor, link frame axes")
+        self.numbers(form, "Products", [(I, "ixy", None), (I, "ixz", None), (I, "iyz", None)], "kg·m²",
+                     labels=("xy", "xz", "yz"), tip="Off-diagonal entries of the inertia tensor")
+        self._build_joint(link.joint, link)
+        self._build_drive(link.drive, link)
+
+    def _build_joint(self, j: Joint, link: Optional[Link]) -> None:
+        rev = j.type == "revolute"
+        form = self._section("Joint")
+        self.choice(form, "Type", j, "type", [(t, t.capitalize()) for t in JOINT_TYPES])
+        self.choice(form, "Given by", j, "dh", [("dh", "DH parameters"), ("origin", "Origin and axis (URDF)")],
+                    getter=lambda: "dh" if j.dh is not None else "origin",
+                    changes_fn=lambda rep: self._representation_changes(j, rep), name=self._name(Binding(j, "kind")))
+        conv = self.document.scene.manipulator.dh_convention
+        if j.dh is not None:
+            form = self._section(f"DH parameters ({conv})")
+            dh = j.dh
+            self.number(form, "a", dh, "a", "m", tip="Link length")
+            self.number(form, "α", dh, "alpha", angle=True, tip="Link twist")
+            self.number(form, "d" + (" (+ q)" if not rev else ""), dh, "d", "m",
+                        tip="Link offset" + ("; the joint variable adds to it" if not rev else ""))
+            self.number(form, "θ" + (" (+ q)" if rev else ""), dh, "theta", angle=True,
+                        tip="Joint angle offset" + ("; the joint variable adds to it" if rev else ""))
+        else:
+            form = self._section("Joint frame")
+            if j.origin is not None:
+                self.vector(form, "Origin", j.origin, "xyz", "m", tip="Parent link frame → joint frame")
+                self.vector(form, "Origin rpy", j.origin, "rpy", angle=True, labels=("r", "p", "y"))
+            self.vector(form, "Axis", j, "axis", tip="Unit vector in the joint frame")
+        form = self._section("Limits")
+        pos_unit = "" if rev else "m"
+        self.number(form, "Lower", j.limits, "lower", pos_unit, angle=rev, optional=True, placeholder="none")
+        self.number(form, "Upper", j.limits, "upper", pos_unit, angle=rev, optional=True, placeholder="none")
+        self.number(form, "Velocity", j.limits, "velocity", "/s" if rev else "m/s", angle=rev, optional=True,
+                    placeholder="unlimited")
+        self.number(form, "Effort", j.limits, "effort", "N·m" if rev else "N", optional=True, placeholder="unlimited")
+
+    def _representation_changes(self, j: Joint, rep: str):
+        if rep == "dh":
+            return [AttrChange(j, "dh", DH()), AttrChange(j, "origin", None), AttrChange(j, "axis", None)]
+        conv = self.document.scene.manipulator.dh_convention
+        origin, axis = Pose(), (0.0, 0.0, 1.0)
+        if j.dh is not None and conv == "modified":  # exact: Rx(α)Tx(a)Rz(θ)Tz(d), then the motion about/along z
+            T = dh_modified(j.dh.a, j.dh.alpha, j.dh.d, j.dh.theta)
+            origin = Pose(tuple(float(v) for v in T[:3, 3]), tuple(float(v) for v in matrix_to_rpy(T[:3, :3])))
+        else:
+            self.statusMessage.emit("The joint frame starts at the parent frame: set its origin and axis")
+        return [AttrChange(j, "dh", None), AttrChange(j, "origin", origin), AttrChange(j, "axis", axis)]
+
+    def _build_drive(self, d: Drive, link: Optional[Link]) -> None:
+        rev = link is None or link.joint.type == "revolute"
+        form = self._section("Drive")
+        self.number(form, "Gear ratio", d, "gear_ratio", "", tip="Motor turns per joint turn")
+        self.number(form, "Rotor inertia", d, "rotor_inertia", "kg·m²", tip="Motor side; reflected as G²·Jm")
+        self.number(form, "Viscous friction", d, "viscous_friction", "N·m·s/rad" if rev else "N·s/m", tip="Joint side")
+        self._coulomb(form, d, "N·m" if rev else "N")
+        self.number(form, "Torque limit", d, "torque_limit", "N·m" if rev else "N", optional=True,
+                    placeholder="unlimited", tip="Joint side")
+        self.number(form, "Velocity limit", d, "velocity_limit", "/s" if rev else "m/s", angle=rev, optional=True,
+                    placeholder="unlimited", tip="Joint side")
+
+    def _coulomb(self, form, d: Drive, unit: str) -> None:
+        """Coulomb friction: one magnitude for both directions, or one per direction of the
+        joint velocity (the scene's number or pair [c_pos, c_neg]); the choice converts."""
+        self.choice(form, "Coulomb friction", d, "coulomb_friction",
+                    [("symmetric", "The same both ways"), ("asymmetric", "Per direction of motion")],
+                    getter=lambda: "asymmetric" if d.coulomb_asymmetric else "symmetric",
+                    changes_fn=lambda kind: self._coulomb_kind_changes(d, kind),
+                    name=self._name(Binding(d, "coulomb_kind")), tag="kind",
+                    tip="Asymmetric friction (as in Corke's PUMA 560 data) has one magnitude for each direction")
+        if d.coulomb_asymmetric:
+            row = self.numbers(form, "", [(d, "coulomb_friction", 0), (d, "coulomb_friction", 1)], unit,
+                               labels=("+q̇", "−q̇"), tip="Joint side, magnitudes ≥ 0: the drive adds +c while the "
+                                                           "joint moves forwards, −c while it moves backwards")
+            for f, side in zip(row.fields, ("q̇ > 0", "q̇ < 0")):
+                f.label_text = f"coulomb friction ({side})"
+        else:
+            row = self.number(form, "", d, "coulomb_friction", unit, tip="Joint side: +c while q̇ > 0, −c while q̇ < 0")
+            row.fields[0].label_text = "coulomb friction"
+
+    def _coulomb_kind_changes(self, d: Drive, kind: str):
+        c_pos, c_neg = d.coulomb_pair
+        if kind == "asymmetric":
+            return [AttrChange(d, "coulomb_friction", (c_pos, c_neg))]
+        if c_pos != c_neg:
+            self.statusMessage.emit("Coulomb friction: the mean of the two directions")
+        return [AttrChange(d, "coulomb_friction", 0.5 * (c_pos + c_neg))]
+
+    def _build_shape(self, s: Shape, title: str) -> None:
+        form = self._section(title)
+        self.choice(form, "Type", s, "type", [(t, t.capitalize()) for t in SHAPE_TYPES],
+                    changes_fn=lambda t: self._shape_type_changes(s, t))
+        if s.type == "box":
+            self.vector(form, "Size", s, "size", "m", labels=("x", "y", "z"), tip="Edge lengths, centred")
+        elif s.type == "sphere":
+            self.number(form, "Radius", s, "radius", "m")
+        elif s.type in ("cylinder", "capsule"):
+            self.number(form, "Radius", s, "radius", "m")
+            self.number(form, "Length", s, "length", "m",
+                        tip="Along z, centred" + ("; without the end caps" if s.type == "capsule" else ""))
+        elif s.type == "mesh":
+            b = Binding(s, "file")
+            e = TextEdit(self, b, name=self._name(b))
+            browse = QToolButton()
+            browse.setIcon(icon("browse"))
+            browse.setToolTip("Choose the mesh file")
+            browse.setObjectName("browseMesh")
+            browse.clicked.connect(lambda: self._browse_mesh(s, e))
+            row = FieldRow([e], extra=browse)
+            self._register(form, "File", row, "Relative to the scene file's folder")
+            self.vector(form, "Scale", s, "scale", "", labels=("x", "y", "z"))
+
+    def _mesh_path(self) -> Optional[str]:
+        from .component_tree import mesh_reference
+
+        doc = self.document
+        base = doc.path or doc.scene.source_path
+        path = dialogs.open_mesh(self.window(), os.path.dirname(base) if base else "")
+        return mesh_reference(path, base) if path else None
+
+    def _browse_mesh(self, s: Shape, edit) -> None:
+        path = self._mesh_path()
+        if path:
+            self.commit(edit, [AttrChange(s, "file", path)], Binding(s, "file"))
+
+    def _shape_type_changes(self, s: Shape, t: str):
+        defaults = commands.SHAPE_DEFAULTS[t]
+        radius = s.radius if s.radius is not None else defaults.get("radius")
+        new = dict(size=None, radius=None, length=None, file=None, scale=(1.0, 1.0, 1.0))
+        if t == "box":
+            new["size"] = tuple(s.size) if s.size else ((2 * radius,) * 3 if radius else defaults["size"])
+        elif t == "sphere":
+            new["radius"] = radius
+        elif t in ("cylinder", "capsule"):
+            new["radius"] = radius
+            new["length"] = s.length if s.length is not None else defaults["length"]
+        elif t == "mesh":
+            path = self._mesh_path()
+            if not path:
+                return None
+            new["file"] = path
+            new["scale"] = s.scale
+        changes = [AttrChange(s, "type", t)]
+        changes += [AttrChange(s, k, v) for k, v in new.items()]
+        return changes
+
+    def _build_load(self, l: Load) -> None:
+        form = self._section("Load")
+        self.text(form, "Name", l, "name")
+        self.choice(form, "Type", l, "type", [(t, t.capitalize()) for t in LOAD_TYPES])
+        names = [k.name for k in self.document.scene.manipulator.links]
+        self.choice(form, "Acts on link", l, "link", [(n, n) for n in names])
+        force = l.type == "force"
+        self.vector(form, "Force" if force else "Moment", l, "vector", "N" if force else "N·m")
+        if force:
+            self.vector(form, "Point", l, "point", "m", tip="Application point, in the link frame")
+        self.choice(form, "Vector frame", l, "frame", [("world", "World"), ("link", "Link")],
+                    tip="The frame the vector is given in")
+        form = self._section("Active")
+        self.number(form, "From", l, "start", "s", optional=True, placeholder="the start")
+        self.number(form, "Until", l, "end", "s", optional=True, placeholder="the end")
+
+    def _build_group(self, lst) -> None:
+        doc = self.document
+        key = "environment" if lst is doc.scene.environment else "loads"
+        form = self._section("Add")
+        box = QWidget()
+        grid = QVBoxLayout(box)
+        grid.setContentsMargins(0, 0, 0, 0)
+        grid.setSpacing(4)
+        for a in self.group_actions.get(key, []):
+            b = QPushButton(a.icon(), a.text().replace("&", ""))
+            b.setStyleSheet("text-align: left; padding: 4px 8px;")
+            b.setEnabled(a.isEnabled())
+            b.clicked.connect(a.trigger)
+            grid.addWidget(b)
+        form.addRow(box)
+        items = self._section("Contents")
+        if not lst:
+            items.addRow(QLabel("(none)"))
+        for item in lst:
+            if isinstance(item, EnvironmentObject):
+                from .component_tree import shape_summary
+
+                items.addRow(QLabel(item.name), ElidedLabel(shape_summary(item.shape)))
+            else:
+                items.addRow(QLabel(item.name), ElidedLabel(f"{item.type} on {item.link}"))
+
+
+def _html(s: str) -> str:
+    return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")

@@ -1,0 +1,993 @@
+"""Views of a run's :class:`~raums_gui.problems.results.ResultTable`: a table and graphs.
+
+- :class:`ResultsTableModel`: a Qt model straight over the table's numpy array (no per-row
+  Python objects; 100,000s of rows are fine). Its row count is the count the worker reported,
+  so rows appear (``beginInsertRows``/``endInsertRows``) as a run streams them in.
+- :class:`ResultsTableView` (objectName ``resultsTable``): the table, Ctrl+C copies the
+  selection as tab-separated text.
+- :class:`ResultsPlot` (objectName ``resultsPlot``): one pyqtgraph :class:`PlotWidget` per
+  quantity (q, q̇, q̈, τ per joint, energies, other numeric columns such as a clearance), x axes
+  linked; a chooser of quantities × joints, legends, a crosshair readout, a time cursor
+  (:class:`InfiniteLine`) for playback; live, throttled ``setData`` while a run goes; export
+  as PNG or SVG.
+"""
+from __future__ import annotations
+
+import math
+import time
+from typing import Optional
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt, QTimer, Signal
+from PySide6.QtGui import QAction, QGuiApplication, QKeySequence
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QCheckBox,
+    QHeaderView,
+    QLabel,
+    QMenu,
+    QSizePolicy,
+    QSplitter,
+    QTableView,
+    QToolButton,
+    QVBoxLayout,
+    QWidget,
+)
+
+from ..widgets.flow_layout import FlowLayout
+from ..widgets.plot_export import EXPORT_SCALE, export_plots, export_plots_as
+
+# --------------------------------------------------------------------------------------------
+# table model
+
+
+_DISPLAY = Qt.ItemDataRole.DisplayRole.value
+_ALIGN = Qt.ItemDataRole.TextAlignmentRole.value
+_USER = Qt.ItemDataRole.UserRole.value
+_LEFT = int((Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter).value)
+_RIGHT = int((Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter).value)
+
+
+class _LiveLabels:
+    """The label columns of a table, read live: a run may add labels to a column as it goes
+    (the contact pairs, for instance)."""
+
+    def __init__(self, table):
+        self._table = table
+        self._cols = set() if table is None else {k for k, c in enumerate(table.columns) if c.kind == "label"}
+
+    def __contains__(self, c) -> bool:
+        return c in self._cols
+
+    def get(self, c):
+        if c not in self._cols:
+            return None
+        return self._table.columns[c].labels
+
+
+def _label(labels, v: float) -> str:
+    if v != v:
+        return ""
+    k = int(v)
+    return labels[k] if 0 <= k < len(labels) else str(k)
+
+
+def _fmt(v: float, digits: int) -> str:
+    if v != v:  # NaN
+        return ""
+    return f"{v:.{digits}g}"
+
+
+class ResultsTableModel(QAbstractTableModel):
+    """A read-only model over a :class:`ResultTable`: one row per sample, one column per table
+    column. Headers carry units ("tau1 [N·m]"); label columns (``motion1``…) show their text."""
+
+    def __init__(self, table=None, parent=None):
+        super().__init__(parent)
+        self._table = None
+        self._rows = 0
+        self._headers: list[str] = []
+        self._labels = _LiveLabels(None)
+        if table is not None:
+            self.set_table(table)
+
+    # ---------------------------------------------------------------- feeding
+    @property
+    def table(self):
+        return self._table
+
+    def set_table(self, table, rows: Optional[int] = None) -> None:
+        """Show ``table`` (its first ``rows`` rows; default all it has). A table with the same
+        columns as the one shown, while no rows show, is swapped in without a model reset
+        (rows are inserted), which keeps the start of a run cheap for the view."""
+        rows_new = 0 if table is None else int(table.n_rows if rows is None else rows)
+        if (table is not None and self._table is not None and self._rows == 0
+                and table.header(units=True) == self._headers):
+            self._table = table
+            self._labels = _LiveLabels(table)
+            self.set_row_count(rows_new)
+            return
+        self.beginResetModel()
+        self._table = table
+        self._rows = 0 if table is None else int(table.n_rows if rows is None else rows)
+        if table is not None:
+            self._headers = table.header(units=True)
+            self._labels = _LiveLabels(table)
+        else:
+            self._headers, self._labels = [], _LiveLabels(None)
+        self.endResetModel()
+
+    def set_row_count(self, rows: int) -> None:
+        """The worker reported ``rows`` complete rows: announce the new ones."""
+        if self._table is None:
+            return
+        rows = int(min(rows, self._table.data.shape[0]))
+        if rows > self._rows:
+            self.beginInsertRows(QModelIndex(), self._rows, rows - 1)
+            self._rows = rows
+            self.endInsertRows()
+        elif rows < self._rows:
+            self.beginRemoveRows(QModelIndex(), rows, self._rows - 1)
+            self._rows = rows
+            self.endRemoveRows()
+
+    def clear(self) -> None:
+        self.set_table(None)
+
+    # ---------------------------------------------------------------- Qt model
+    def rowCount(self, parent=QModelIndex()):
+        return 0 if parent.isValid() else self._rows
+
+    def columnCount(self, parent=QModelIndex()):
+        return 0 if parent.isValid() or self._table is None else len(self._headers)
+
+    def flags(self, index):
+        if not index.isValid():
+            return Qt.ItemFlag.NoItemFlags
+        return Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable | Qt.ItemFlag.ItemNeverHasChildren
+
+    def data(self, index, role=Qt.ItemDataRole.DisplayRole):
+        if not index.isValid() or self._table is None:
+            return None
+        r, c = index.row(), index.column()
+        if r >= self._rows or c >= len(self._headers):
+            return None
+        if role == Qt.ItemDataRole.DisplayRole:
+            v = float(self._table.data[r, c])
+            labels = self._labels.get(c)
+            if labels is not None:
+                return _label(labels, v)
+            return _fmt(v, 10 if c == 0 else 7)
+        if role == Qt.ItemDataRole.ToolTipRole:
+            v = float(self._table.data[r, c])
+            labels = self._labels.get(c)
+            if labels is not None:
+                return None
+            return f"{self._headers[c]} = {v!r}"
+        if role == Qt.ItemDataRole.TextAlignmentRole:
+            return _LEFT if c in self._labels else _RIGHT
+        if role == Qt.ItemDataRole.UserRole:  # the raw number (label code for label columns)
+            return float(self._table.data[r, c])
+        return None
+
+    def multiData(self, index, span):
+        """All roles a delegate asks for in one call (Qt 6 asks for seven roles a cell: one
+        Python call instead of seven keeps repaints cheap while a worker thread computes)."""
+        if not index.isValid() or self._table is None:
+            return
+        r, c = index.row(), index.column()
+        if r >= self._rows or c >= len(self._headers):
+            return
+        for rd in span:
+            role = rd.role()
+            if role == _DISPLAY:
+                v = float(self._table.data[r, c])
+                labels = self._labels.get(c)
+                if labels is not None:
+                    rd.setData(_label(labels, v))
+                else:
+                    rd.setData(_fmt(v, 10 if c == 0 else 7))
+            elif role == _ALIGN:
+                rd.setData(_LEFT if c in self._labels else _RIGHT)
+            elif role == _USER:
+                rd.setData(float(self._table.data[r, c]))
+            else:
+                rd.clearData()
+
+    def headerData(self, section, orientation, role=Qt.ItemDataRole.DisplayRole):
+        if role != Qt.ItemDataRole.DisplayRole:
+            return None
+        if orientation == Qt.Orientation.Horizontal:
+            if 0 <= section < len(self._headers):
+                return self._headers[section]
+            return None
+        if 0 <= section < self._rows:
+            return str(section + 1)
+        return None
+
+    # ---------------------------------------------------------------- helpers
+    def cell_copy_text(self, r: int, c: int) -> str:
+        """Full-precision text of a cell (as in the CSV export)."""
+        v = float(self._table.data[r, c])
+        labels = self._labels.get(c)
+        if labels is not None:
+            return _label(labels, v)
+        return "" if v != v else repr(v)
+
+    def tsv(self, top: int, bottom: int, left: int, right: int, headers=False, mask=None) -> str:
+        """Tab-separated text of rows top..bottom and columns left..right (inclusive).
+        ``mask`` (bool, shape of the block) blanks unselected cells."""
+        lines = []
+        if headers:
+            lines.append("\t".join(self._headers[left : right + 1]))
+        data = self._table.data
+        label_cols = self._labels
+        for r in range(top, bottom + 1):
+            row = data[r, left : right + 1].tolist()
+            cells = []
+            for k, v in enumerate(row):
+                c = left + k
+                if mask is not None and not mask[r - top, k]:
+                    cells.append("")
+                elif v != v:
+                    cells.append("")
+                elif c in label_cols:
+                    cells.append(_label(label_cols.get(c), v))
+                else:
+                    cells.append(repr(v))
+            lines.append("\t".join(cells))
+        return "\n".join(lines) + "\n"
+
+
+class _RowHeader(QHeaderView):
+    """The vertical header (sample numbers). Its size hint is worked out from the row count
+    alone: Qt's own asks the model for the labels of ~200 rows each time rows arrive."""
+
+    def __init__(self, parent=None):
+        super().__init__(Qt.Orientation.Vertical, parent)
+        self.setSectionResizeMode(QHeaderView.ResizeMode.Fixed)
+        self.setDefaultAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+        self._hint_key = None
+        self._hint = None
+
+    def sizeHint(self):
+        from PySide6.QtCore import QSize
+
+        count = self.count()
+        key = (len(str(count)), self.defaultSectionSize())
+        if key != self._hint_key:
+            fm = self.fontMetrics()
+            self._hint = QSize(fm.horizontalAdvance("9" * key[0]) + 14, key[1])
+            self._hint_key = key
+        return self._hint
+
+
+class ResultsTableView(QTableView):
+    """The results table (objectName ``resultsTable``); Ctrl+C copies the selection as TSV."""
+
+    def __init__(self, parent=None, model: Optional[ResultsTableModel] = None):
+        super().__init__(parent)
+        self.setObjectName("resultsTable")
+        self.setModel(model if model is not None else ResultsTableModel(parent=self))
+        self.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectItems)
+        self.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
+        self.setAlternatingRowColors(True)
+        self.setWordWrap(False)
+        self.setVerticalHeader(_RowHeader(self))
+        vh = self.verticalHeader()
+        vh.setDefaultSectionSize(max(18, self.fontMetrics().height() + 4))
+        hh = self.horizontalHeader()
+        hh.setSectionResizeMode(QHeaderView.ResizeMode.Interactive)
+        hh.setDefaultSectionSize(108)
+        self._copy_action = QAction("Copy", self)
+        self._copy_action.setShortcut(QKeySequence.StandardKey.Copy)
+        self._copy_action.setShortcutContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
+        self._copy_action.triggered.connect(lambda: self.copy_selection())
+        self.addAction(self._copy_action)
+        self._copy_headers_action = QAction("Copy with headers", self)
+        self._copy_headers_action.triggered.connect(lambda: self.copy_selection(with_headers=True))
+        self.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
+        self.customContextMenuRequested.connect(self._context_menu)
+
+    def results_model(self) -> ResultsTableModel:
+        return self.model()
+
+    def keyPressEvent(self, event):
+        if event.matches(QKeySequence.StandardKey.Copy):
+            self.copy_selection()
+            event.accept()
+            return
+        super().keyPressEvent(event)
+
+    def _context_menu(self, pos):
+        menu = QMenu(self)
+        menu.addAction(self._copy_action)
+        menu.addAction(self._copy_headers_action)
+        menu.exec(self.viewport().mapToGlobal(pos))
+
+    def selection_tsv(self, with_headers=False) -> str:
+        """The selected cells as TSV (the bounding box of the selection; unselected cells blank)."""
+        model = self.model()
+        sm = self.selectionModel()
+        if sm is None or not isinstance(model, ResultsTableModel) or model.table is None:
+            return ""
+        ranges = [(r.top(), r.bottom(), r.left(), r.right()) for r in sm.selection() if r.isValid()]
+        if not ranges:
+            idx = self.currentIndex()
+            if not idx.isValid():
+                return ""
+            ranges = [(idx.row(), idx.row(), idx.column(), idx.column())]
+        top = min(r[0] for r in ranges)
+        bottom = min(max(r[1] for r in ranges), model.rowCount() - 1)
+        left = min(r[2] for r in ranges)
+        right = max(r[3] for r in ranges)
+        if bottom < top:
+            return ""
+        mask = None
+        if len(ranges) > 1:
+            mask = np.zeros((bottom - top + 1, right - left + 1), dtype=bool)
+            for t, b, l, r in ranges:
+                mask[t - top : b - top + 1, l - left : r - left + 1] = True
+        return model.tsv(top, bottom, left, right, headers=with_headers, mask=mask)
+
+    def copy_selection(self, with_headers=False) -> str:
+        text = self.selection_tsv(with_headers)
+        if text:
+            QGuiApplication.clipboard().setText(text)
+        return text
+
+    def select_row(self, row: int) -> None:
+        """Select sample ``row`` and scroll to it (playback)."""
+        model = self.model()
+        if model is None or not (0 <= row < model.rowCount()):
+            return
+        self.selectRow(row)
+        self.scrollTo(model.index(row, 0), QAbstractItemView.ScrollHint.EnsureVisible)
+
+
+# --------------------------------------------------------------------------------------------
+# plots
+
+JOINT_QUANTITIES = (
+    ("q", "q", "position"),
+    ("qd", "qd", "velocity"),  # q̇ and q̈: the combining dots do not show in every font
+    ("qdd", "qdd", "acceleration"),
+    ("tau", "τ", "drive force"),
+)
+ENERGY_COLUMNS = ("kinetic_energy", "potential_energy", "total_energy")
+QUANTITY_KEYS = ("q", "qd", "qdd", "tau", "energy", "other")
+QUANTITY_TITLES = {"q": "q", "qd": "qd", "qdd": "qdd", "tau": "τ", "energy": "energies", "other": "other"}
+QUANTITY_TIPS = {
+    "q": "joint positions q (rad or m)", "qd": "joint velocities qd (rad/s or m/s)",
+    "qdd": "joint accelerations qdd (rad/s² or m/s²)", "tau": "drive forces τ (N·m or N)",
+    "energy": "kinetic, potential and total energy (J)", "other": "further columns (clearance, …)",
+}
+DEFAULT_QUANTITIES = ("q", "tau")
+
+MAX_BINS = 1024  # a curve shows at most ~2 points a bin (min and max), so ~4,000 points
+
+_JOINT_COLORS = [
+    (31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189),
+    (140, 86, 75), (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207),
+]
+_ENERGY_COLORS = [(214, 39, 40), (31, 119, 180), (40, 40, 40)]
+
+
+def joint_color(j: int):
+    if j < len(_JOINT_COLORS):
+        return _JOINT_COLORS[j]
+    return pg.intColor(j, hues=12)
+
+
+class Envelope:
+    """A min/max envelope of all columns of a growing table, kept up to date incrementally:
+    each update reads only the rows that arrived since the last one (so a live plot of 2,000,000
+    samples costs as little as one of 2,000). Bins hold ``step`` rows; when there are more than
+    ``max_bins`` bins, neighbours merge and ``step`` doubles. While ``step`` is 1 the raw rows are
+    used. The time column (0) is taken as increasing."""
+
+    def __init__(self, max_bins: int = MAX_BINS):
+        self.max_bins = max_bins
+        self.reset()
+
+    def reset(self):
+        self.step = 1
+        self.done = 0  # rows folded into complete bins
+        self.bins = 0
+        self.t0 = self.t1 = None  # (cap,) first / last time of a bin
+        self.lo = self.hi = None  # (cap, C)
+        self.n = 0
+
+    def update(self, data: np.ndarray, n: int) -> None:
+        self.n = n
+        if self.step == 1 and n <= 2 * self.max_bins:
+            return  # raw rows suffice
+        if self.lo is None:
+            cap = 2 * self.max_bins + 2
+            C = data.shape[1]
+            self.t0, self.t1 = np.empty(cap), np.empty(cap)
+            self.lo, self.hi = np.empty((cap, C)), np.empty((cap, C))
+            self.step = max(1, int(2 ** math.ceil(math.log2(max(n, 1) / self.max_bins))))
+            self.done = 0
+            self.bins = 0
+        while n - self.done >= self.step:
+            k = min((n - self.done) // self.step, self.lo.shape[0] - self.bins)
+            block = data[self.done : self.done + k * self.step]
+            blk = block.reshape(k, self.step, block.shape[1])
+            b = self.bins
+            self.lo[b : b + k] = np.fmin.reduce(blk, axis=1)
+            self.hi[b : b + k] = np.fmax.reduce(blk, axis=1)
+            self.t0[b : b + k] = blk[:, 0, 0]
+            self.t1[b : b + k] = blk[:, -1, 0]
+            self.bins += k
+            self.done += k * self.step
+            if self.bins > self.max_bins:
+                self._merge()
+
+    def _merge(self):
+        m = self.bins // 2
+        if self.bins % 2:  # the odd last bin goes back to the raw tail
+            self.done -= self.step
+        lo, hi = self.lo, self.hi
+        lo[:m] = np.fmin(lo[0 : 2 * m : 2], lo[1 : 2 * m : 2])
+        hi[:m] = np.fmax(hi[0 : 2 * m : 2], hi[1 : 2 * m : 2])
+        self.t0[:m] = self.t0[0 : 2 * m : 2]
+        self.t1[:m] = self.t1[1 : 2 * m : 2]
+        self.bins = m
+        self.step *= 2
+
+    def xy(self, data: np.ndarray, column: int):
+        """(x, y) for one column: the raw rows or the envelope (then a raw tail)."""
+        n = self.n
+        if self.lo is None:
+            return data[:n, 0], data[:n, column]
+        b = self.bins
+        x = np.empty(2 * b)
+        y = np.empty(2 * b)
+        x[0::2] = self.t0[:b]
+        x[1::2] = self.t1[:b]
+        y[0::2] = self.lo[:b, column]
+        y[1::2] = self.hi[:b, column]
+        if self.done < n:
+            x = np.concatenate([x, data[self.done : n, 0]])
+            y = np.concatenate([y, data[self.done : n, column]])
+        return x, y
+
+
+def envelope_range(data: np.ndarray, i0: int, i1: int, columns, max_bins: int = MAX_BINS):
+    """(x, {column: y}) for rows i0..i1 (a zoomed view), min/max binned to about max_bins."""
+    m = i1 - i0
+    if m <= 2 * max_bins:
+        return data[i0:i1, 0], {c: data[i0:i1, c] for c in columns}
+    step = int(math.ceil(m / max_bins))
+    k = m // step
+    t = data[i0 : i0 + k * step : step, 0]
+    t_last = data[i0 + step - 1 : i0 + k * step : step, 0]
+    x = np.empty(2 * k)
+    x[0::2], x[1::2] = t, t_last
+    ys = {}
+    for c in columns:
+        blk = data[i0 : i0 + k * step, c].reshape(k, step)
+        y = np.empty(2 * k)
+        y[0::2] = np.fmin.reduce(blk, axis=1)
+        y[1::2] = np.fmax.reduce(blk, axis=1)
+        ys[c] = y
+    if i0 + k * step < i1:
+        x = np.concatenate([x, data[i0 + k * step : i1, 0]])
+        ys = {c: np.concatenate([y, data[i0 + k * step : i1, c]]) for c, y in ys.items()}
+    return x, ys
+
+
+class _Series:
+    """One curve: which table column, in which plot, drawn by which PlotDataItem."""
+
+    __slots__ = ("key", "quantity", "column", "name", "joint", "curve")
+
+    def __init__(self, key, quantity, column, name, joint, curve=None):
+        self.key, self.quantity, self.column, self.name, self.joint, self.curve = key, quantity, column, name, joint, curve
+
+
+class ResultsPlot(QWidget):
+    """Graphs of a result table (objectName ``resultsPlot``). See the module docstring."""
+
+    cursorMoved = Signal(float)  # the user dragged the time cursor (s)
+
+    def __init__(self, parent=None, min_interval_ms: int = 100):
+        super().__init__(parent)
+        self.setObjectName("resultsPlot")
+        self.min_interval_ms = min_interval_ms
+        self._table = None
+        self._rows = 0
+        self._live = False
+        self._n = 0
+        self._envelope = Envelope()
+        self._structure = None
+        self._zoomed = None  # (i0, i1) rows of a zoomed view drawn in detail
+        self._user_ranged: set = set()  # plots the user zoomed or panned during a live run
+        self._live_y: dict = {}
+        self._live_x = None
+        self._series: dict[tuple, _Series] = {}
+        self._quantities_present: list[str] = []
+        self._selected_quantities = set(DEFAULT_QUANTITIES)
+        self._selected_joints: Optional[set] = None  # None: all
+        self._cursor_t: Optional[float] = None
+        self._last_refresh_s = 0.0
+        self.refresh_count = 0
+
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.setSpacing(2)
+        # chooser
+        chooser = QWidget(self)
+        chooser.setObjectName("plotChooser")
+        # a flow layout: at narrow widths the row wraps instead of squeezing the boxes together
+        ch = FlowLayout(chooser, spacing=8, margins=(4, 2, 4, 2))
+        ch.addWidget = ch.add_widget
+        self.quantity_boxes: dict[str, QCheckBox] = {}
+        for key in QUANTITY_KEYS:
+            box = QCheckBox(QUANTITY_TITLES[key], chooser)
+            box.setObjectName(f"plotQuantity_{key}")
+            box.setToolTip(QUANTITY_TIPS[key])
+            box.setChecked(key in self._selected_quantities)
+            box.toggled.connect(self._on_chooser)
+            self.quantity_boxes[key] = box
+            ch.addWidget(box)
+        self.joints_button = QToolButton(chooser)
+        self.joints_button.setObjectName("plotJointsButton")
+        self.joints_button.setText("Joints")
+        self.joints_button.setToolTip("The joints whose curves show")
+        self.joints_button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
+        self._joints_menu = QMenu(self.joints_button)
+        self.joints_button.setMenu(self._joints_menu)
+        ch.addWidget(self.joints_button)
+        self.joint_actions: list[QAction] = []
+        self.readout = QLabel(" ", chooser)
+        self.readout.setObjectName("plotReadout")
+        self.readout.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.readout.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
+        self.readout.setMinimumWidth(0)
+        self.readout.setStyleSheet("QLabel { color: #445; }")
+        ch.add_widget(self.readout, fill=True)
+        self.export_button = QToolButton(chooser)
+        self.export_button.setText("Export…")
+        self.export_button.setObjectName("plotExportButton")
+        self.export_button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
+        menu = QMenu(self.export_button)
+        menu.addAction("PNG image…", lambda: self._export_dialog("png"))
+        menu.addAction("SVG drawing…", lambda: self._export_dialog("svg"))
+        self.export_button.setMenu(menu)
+        self.export_button.setProperty("flowRight", True)
+        ch.addWidget(self.export_button)
+        layout.addWidget(chooser)
+        # plots, one per quantity, created up front (first: q) so findChild(PlotWidget) finds q
+        self._splitter = QSplitter(Qt.Orientation.Vertical, self)
+        layout.addWidget(self._splitter, 1)
+        self.plots: dict[str, pg.PlotWidget] = {}
+        self._cursors: dict[str, pg.InfiniteLine] = {}
+        self._hover: dict[str, tuple] = {}
+        first = None
+        # QSplitter lists its widgets' QObjects newest first; made from the last quantity to the
+        # first and each inserted on top, q is both the top plot and the first child found
+        for key in reversed(QUANTITY_KEYS):
+            pw = pg.PlotWidget()
+            pw.setObjectName(f"resultsPlot_{key}")
+            pw.setBackground("w")
+            pi = pw.getPlotItem()
+            pi.showGrid(x=True, y=True, alpha=0.25)
+            pi.addLegend(offset=(-6, 6), labelTextSize="8pt", brush=pg.mkBrush(255, 255, 255, 200),
+                         pen=pg.mkPen(200, 200, 200))
+            pi.getAxis("bottom").enableAutoSIPrefix(False)
+            pi.setLabel("left", QUANTITY_TITLES[key])
+            cursor = pg.InfiniteLine(angle=90, movable=True, pen=pg.mkPen((200, 40, 40), width=1.5),
+                                     hoverPen=pg.mkPen((255, 0, 0), width=3))
+            cursor.setZValue(20)
+            cursor.setVisible(False)
+            cursor.sigDragged.connect(lambda line, k=key: self._on_cursor_dragged(k, line))
+            pi.addItem(cursor, ignoreBounds=True)
+            vline = pg.InfiniteLine(angle=90, movable=False, pen=pg.mkPen((120, 120, 120), style=Qt.PenStyle.DotLine))
+            hline = pg.InfiniteLine(angle=0, movable=False, pen=pg.mkPen((120, 120, 120), style=Qt.PenStyle.DotLine))
+            for line in (vline, hline):
+                line.setVisible(False)
+                line.setZValue(10)
+                pi.addItem(line, ignoreBounds=True)
+            self._hover[key] = (vline, hline)
+            pw.scene().sigMouseMoved.connect(lambda pos, k=key: self._on_mouse_moved(k, pos))
+            pi.vb.sigXRangeChanged.connect(self._on_x_range_changed)
+            pi.vb.sigRangeChangedManually.connect(lambda *_, k=key: self._user_ranged.add(k))
+            pi.getAxis("left").setWidth(62)  # no relayout when tick labels change width
+            self.plots[key] = pw
+            self._cursors[key] = cursor
+            self._splitter.insertWidget(0, pw)
+        self.plots = {key: self.plots[key] for key in QUANTITY_KEYS}
+        self._timer = QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.timeout.connect(self._refresh)
+        self._zoom_timer = QTimer(self)
+        self._zoom_timer.setSingleShot(True)
+        self._zoom_timer.setInterval(60)
+        self._zoom_timer.timeout.connect(self._refresh)
+        self._update_visibility()
+
+    # ---------------------------------------------------------------- feeding
+    @property
+    def table(self):
+        return self._table
+
+    @property
+    def rows(self) -> int:
+        return self._rows
+
+    def clear(self) -> None:
+        self.set_table(None)
+
+    def set_table(self, table, rows: Optional[int] = None, live: bool = False) -> None:
+        """Show ``table`` (``live``: a run is filling it; data follow through :meth:`update_rows`)."""
+        self._timer.stop()
+        self._table = table
+        self._rows = 0 if table is None else int(table.n_rows if rows is None else rows)
+        self._live = live
+        self._envelope.reset()
+        self._zoomed = None
+        structure = None if table is None else tuple((c.name, c.unit, c.kind) for c in table.columns)
+        if structure != self._structure:
+            self._structure = structure
+            self._build_series(table)
+            self._rebuild_joint_boxes()
+        else:
+            for s in self._series.values():
+                if s.curve is not None:
+                    s.curve.setData([], [])
+        self._update_visibility()
+        self._user_ranged = set()
+        self._live_y = {}
+        self._live_x = None
+        for pw in self.plots.values():
+            vb = pw.getPlotItem().vb
+            if live:
+                vb.disableAutoRange()  # ranges set by _live_ranges (cheap frames)
+            else:
+                vb.enableAutoRange()
+        self._refresh()
+
+    def _live_ranges(self, shown):
+        """While a run streams in, the view ranges change seldom: x spans the whole run as
+        expected from the table's capacity, y grows (with a margin) only when the data leave it.
+        Frames where only curves change are cheap to paint (axes are not redone)."""
+        data = self._table.data
+        n = self._rows
+        if n < 2:
+            return
+        t0 = float(data[0, 0])
+        t_last = float(data[n - 1, 0])
+        dt = float(data[1, 0] - data[0, 0])
+        t_end = t0 + dt * max(self._table.capacity - 1, 1) if dt > 0 else t_last
+        if t_end < t_last:
+            t_end = t_last
+        x = (t0, t_end)
+        by_quantity: dict = {}
+        for s in shown:
+            _, y = s.curve.getData() if s.curve is not None else (None, None)
+            if y is None or not len(y):
+                continue
+            lo, hi = float(np.nanmin(y)), float(np.nanmax(y))
+            if lo == lo and hi == hi:
+                a, b = by_quantity.get(s.quantity, (lo, hi))
+                by_quantity[s.quantity] = (min(a, lo), max(b, hi))
+        for key, (lo, hi) in by_quantity.items():
+            if key in self._user_ranged:
+                continue
+            vb = self.plots[key].getPlotItem().vb
+            cur = self._live_y.get(key)
+            if cur is None or lo < cur[0] or hi > cur[1]:
+                span = max(hi - lo, 1e-9 * max(abs(lo), abs(hi), 1.0), 1e-12)
+                cur = (lo - 0.12 * span, hi + 0.12 * span)
+                self._live_y[key] = cur
+                vb.setYRange(*cur, padding=0)
+            if self._live_x != x:
+                vb.setXRange(*x, padding=0.01)
+        self._live_x = x
+
+    def _build_series(self, table):
+        for s in self._series.values():
+            if s.curve is not None:
+                pi = self.plots[s.quantity].getPlotItem()
+                if pi.legend is not None:
+                    pi.legend.removeItem(s.curve)
+                pi.removeItem(s.curve)
+        self._series.clear()
+        self._quantities_present = []
+        self._n = 0
+        if table is None:
+            return
+        names = table.column_names
+        index = {nm: k for k, nm in enumerate(names)}
+        n = 0
+        while f"q{n + 1}" in index:
+            n += 1
+        self._n = n
+        cols = table.columns
+        used = {"t"}
+        for key, sym, _ in JOINT_QUANTITIES:
+            units = []
+            for j in range(n):
+                name = f"{key}{j + 1}"
+                if name not in index:
+                    continue
+                used.add(name)
+                units.append(cols[index[name]].unit)
+                self._series[(key, j)] = _Series((key, j), key, index[name], f"{sym}{j + 1}", j)
+            if units:
+                self._quantities_present.append(key)
+                u = sorted(set(units), key=units.index)
+                self.plots[key].getPlotItem().setLabel("left", f"{sym} [{' | '.join(u)}]")
+        energy = [nm for nm in ENERGY_COLUMNS if nm in index]
+        if energy:
+            self._quantities_present.append("energy")
+            for k, nm in enumerate(energy):
+                used.add(nm)
+                self._series[("energy", nm)] = _Series(("energy", nm), "energy", index[nm], nm.replace("_", " "), k)
+            self.plots["energy"].getPlotItem().setLabel("left", "energy [J]")
+        other = [c for c in cols if c.name not in used and c.kind == "number"]
+        if other:
+            self._quantities_present.append("other")
+            units = sorted({c.unit for c in other if c.unit})
+            for k, c in enumerate(other):
+                self._series[("other", c.name)] = _Series(("other", c.name), "other", index[c.name], c.name, k)
+            self.plots["other"].getPlotItem().setLabel("left", f"other [{' | '.join(units)}]" if units else "other")
+
+    def _ensure_curve(self, s: _Series):
+        """Curves are made when first shown (a PlotDataItem with its legend entry costs ~4 ms)."""
+        if s.curve is None:
+            legend = self.plots[s.quantity].getPlotItem().legend
+            if legend is not None:
+                count = sum(1 for x in self._series.values() if x.quantity == s.quantity)
+                cols = 1 if count <= 3 else min(count, 6)  # one row: short plots keep their curves
+                if legend.columnCount != cols:
+                    legend.setColumnCount(cols)
+            if s.quantity == "energy":
+                color = _ENERGY_COLORS[s.joint % len(_ENERGY_COLORS)]
+            else:
+                color = joint_color(s.joint)
+            s.curve = self.plots[s.quantity].getPlotItem().plot([], [], pen=pg.mkPen(color, width=1), name=s.name)
+        return s.curve
+
+    def update_rows(self, rows: int) -> None:
+        """The worker reported ``rows`` complete rows: redraw soon (throttled)."""
+        self._rows = max(self._rows, int(rows))
+        if not self._timer.isActive():
+            interval = max(self.min_interval_ms, int(4000 * self._last_refresh_s))
+            self._timer.start(interval)
+
+    def set_rows(self, rows: int) -> None:
+        """``rows`` rows are complete (drawn at the next :meth:`refresh`)."""
+        self._rows = max(self._rows, int(rows))
+
+    def refresh(self) -> None:
+        """Redraw now (the caller throttles)."""
+        self._timer.stop()
+        self._refresh()
+
+    def finish(self, rows: Optional[int] = None) -> None:
+        """The run has ended: draw all its rows now."""
+        if rows is not None:
+            self._rows = max(self._rows, int(rows))
+        self._timer.stop()
+        was_live = self._live
+        self._live = False
+        if was_live:
+            for key, pw in self.plots.items():
+                if key not in getattr(self, "_user_ranged", ()):
+                    pw.getPlotItem().vb.enableAutoRange()
+        self._refresh()
+
+    # ---------------------------------------------------------------- chooser
+    def _rebuild_joint_boxes(self):
+        menu = self._joints_menu
+        menu.clear()
+        self.joint_actions = []
+        every = menu.addAction("All joints")
+        every.triggered.connect(lambda: self.set_joints(None))
+        menu.addSeparator()
+        for j in range(self._n):
+            a = menu.addAction(f"Joint {j + 1}")
+            a.setObjectName(f"plotJoint_{j + 1}")
+            a.setCheckable(True)
+            a.setChecked(self._selected_joints is None or j in self._selected_joints)
+            a.toggled.connect(self._on_chooser)
+            self.joint_actions.append(a)
+        self.joints_button.setEnabled(self._n > 0)
+
+    def set_quantities(self, keys) -> None:
+        """Show these quantities (of "q", "qd", "qdd", "tau", "energy", "other")."""
+        keys = set(keys)
+        for key, box in self.quantity_boxes.items():
+            box.blockSignals(True)
+            box.setChecked(key in keys)
+            box.blockSignals(False)
+        self._on_chooser()
+
+    def set_joints(self, joints) -> None:
+        """Show these joints (0-based indices), or all with ``None``."""
+        self._selected_joints = None if joints is None else set(joints)
+        for j, a in enumerate(self.joint_actions):
+            a.blockSignals(True)
+            a.setChecked(self._selected_joints is None or j in self._selected_joints)
+            a.blockSignals(False)
+        self._on_chooser()
+
+    def _on_chooser(self, *_):
+        self._selected_quantities = {k for k, b in self.quantity_boxes.items() if b.isChecked()}
+        if self.joint_actions:
+            chosen = {j for j, a in enumerate(self.joint_actions) if a.isChecked()}
+            self._selected_joints = None if len(chosen) == len(self.joint_actions) else chosen
+        self._update_visibility()
+        self._refresh()
+
+    def visible_quantities(self) -> list[str]:
+        return [k for k in QUANTITY_KEYS if k in self._selected_quantities and
+                (k in self._quantities_present or (self._table is None and k in DEFAULT_QUANTITIES))]
+
+    def _series_visible(self, s: _Series) -> bool:
+        if s.quantity not in self._selected_quantities:
+            return False
+        if s.quantity in ("q", "qd", "qdd", "tau") and self._selected_joints is not None:
+            return s.joint in self._selected_joints
+        return True
+
+    def _update_visibility(self):
+        visible = set(self.visible_quantities())
+        for key, pw in self.plots.items():
+            pw.setVisible(key in visible)
+        for key in self.quantity_boxes:
+            self.quantity_boxes[key].setEnabled(self._table is None or key in self._quantities_present)
+        for s in self._series.values():
+            if s.curve is not None:
+                s.curve.setVisible(self._series_visible(s))
+        shown = [k for k in QUANTITY_KEYS if k in visible]
+        # x axes linked among the shown plots only (pyqtgraph aligns linked views by their
+        # on-screen geometry, which a hidden plot does not have)
+        for key, pw in self.plots.items():
+            vb = pw.getPlotItem().vb
+            target = self.plots[shown[0]].getPlotItem().vb if key in shown and key != shown[0] else None
+            if vb.linkedView(vb.XAxis) is not target:
+                pw.setXLink(target)
+        for k, key in enumerate(shown):
+            pi = self.plots[key].getPlotItem()
+            pi.setLabel("bottom", "t [s]" if k == len(shown) - 1 else None)
+            pi.showAxis("bottom", True)
+
+    # ---------------------------------------------------------------- drawing
+    def _visible_rows(self):
+        """Rows i0..i1 in the x range of the shown plots, or None when (nearly) all rows show."""
+        n = self._rows
+        if self._live or n < 4 * MAX_BINS or self._table is None:
+            return None
+        shown = self.visible_quantities()
+        if not shown:
+            return None
+        vb = self.plots[shown[0]].getPlotItem().vb
+        if vb.autoRangeEnabled()[0]:
+            return None  # following the data, not zoomed by the user
+        x0, x1 = vb.viewRange()[0]
+        t = self._table.data[:n, 0]
+        i0 = max(0, int(np.searchsorted(t, x0)) - 1)
+        i1 = min(n, int(np.searchsorted(t, x1)) + 1)
+        if i1 - i0 > 0.7 * n:
+            return None
+        return i0, i1
+
+    def _refresh(self):
+        table = self._table
+        if table is None:
+            return
+        t0 = time.perf_counter()
+        data = table.data
+        n = min(self._rows, data.shape[0])
+        self._rows = n
+        self._envelope.update(data, n)
+        shown = [s for s in self._series.values() if self._series_visible(s)]
+        zoom = self._visible_rows()
+        self._zoomed = zoom
+        if zoom is not None:
+            x, ys = envelope_range(data, zoom[0], zoom[1], [s.column for s in shown])
+            for s in shown:
+                self._ensure_curve(s).setData(x, ys[s.column])
+        else:
+            for s in shown:
+                x, y = self._envelope.xy(data, s.column)
+                self._ensure_curve(s).setData(x, y)
+        if self._live:
+            self._live_ranges(shown)
+        self.refresh_count += 1
+        self._last_refresh_s = time.perf_counter() - t0
+
+    def _on_x_range_changed(self, *_):
+        if not self._live and self._table is not None and self._rows >= 4 * MAX_BINS:
+            self._zoom_timer.start()
+
+    def curves(self, quantity: Optional[str] = None) -> list:
+        """The PlotDataItems made so far (of one quantity, or all)."""
+        return [s.curve for s in self._series.values()
+                if s.curve is not None and (quantity is None or s.quantity == quantity)]
+
+    def series_names(self, quantity: Optional[str] = None) -> list[str]:
+        return [s.name for s in self._series.values() if quantity is None or s.quantity == quantity]
+
+    # ---------------------------------------------------------------- cursor and readout
+    def set_cursor(self, t: Optional[float]) -> None:
+        """Put the time cursor at ``t`` s in every plot (None hides it)."""
+        self._cursor_t = t
+        for cursor in self._cursors.values():
+            if t is None:
+                cursor.setVisible(False)
+            else:
+                cursor.blockSignals(True)
+                cursor.setValue(float(t))
+                cursor.blockSignals(False)
+                cursor.setVisible(True)
+
+    def cursor_value(self) -> Optional[float]:
+        return self._cursor_t
+
+    def _on_cursor_dragged(self, key, line):
+        t = float(line.value())
+        self.set_cursor(t)
+        self.cursorMoved.emit(t)
+
+    def _row_at(self, t: float) -> int:
+        n = min(self._rows, self._table.data.shape[0])
+        times = self._table.data[:n, 0]
+        k = int(np.searchsorted(times, t))
+        if k <= 0:
+            return 0
+        if k >= n:
+            return n - 1
+        return k if abs(times[k] - t) < abs(times[k - 1] - t) else k - 1
+
+    def readout_text(self, key: str, t: float) -> str:
+        if self._table is None or self._rows == 0:
+            return ""
+        r = self._row_at(t)
+        data = self._table.data
+        parts = [f"t = {data[r, 0]:.6g} s"]
+        for s in self._series.values():
+            if s.quantity == key and self._series_visible(s):
+                parts.append(f"{s.name} = {data[r, s.column]:.6g}")
+        return "   ".join(parts)
+
+    def _on_mouse_moved(self, key, pos):
+        pw = self.plots[key]
+        vb = pw.getPlotItem().vb
+        vline, hline = self._hover[key]
+        if not vb.sceneBoundingRect().contains(pos):
+            vline.setVisible(False)
+            hline.setVisible(False)
+            return
+        p = vb.mapSceneToView(pos)
+        vline.setValue(p.x())
+        hline.setValue(p.y())
+        vline.setVisible(True)
+        hline.setVisible(True)
+        self.readout.setText(self.readout_text(key, p.x()))
+
+    # ---------------------------------------------------------------- export
+    def _export_dialog(self, kind):
+        """Ask for a file (dialogs.export_plot, ``results.<kind>`` suggested) and write the shown
+        graphs there; a failure is a message (dialogs.error)."""
+        return export_plots_as(self, self._export_plots, "results", ext=kind)
+
+    def _export_plots(self) -> list:
+        plots = [self.plots[k] for k in self.visible_quantities()]
+        return plots or [self.plots["q"]]
+
+    def export(self, path, scale: float = EXPORT_SCALE) -> str:
+        """Write the shown graphs, stacked, to ``path``: ``.png`` or ``.svg``, as the analysis
+        views' plots (:func:`~raums_gui.app.widgets.plot_export.export_plots`). Returns the path; raises
+        ValueError (another ending) or OSError (cannot write)."""
+        return export_plots(self._export_plots(), path, scale)
+
+    export_image = export
+
+
+__all__ = ["ResultsTableModel", "ResultsTableView", "ResultsPlot", "QUANTITY_KEYS"]

@@ -1,0 +1,1 @@
+"""The 3D view of the scene, its primitive meshes and the background mesh loader."""

@@ -1,0 +1,72 @@
+"""Reading mesh files for the 3D view off the GUI thread.
+
+:meth:`MeshLoader.request` answers at once with a mesh already in the shared cache
+(:func:`raums_gui.io.meshes.display_mesh`), else starts reading it on a background thread and
+returns None; :attr:`MeshLoader.loaded` then fires on the GUI thread with the request key and
+either ``(vertices, faces)`` or the :class:`~raums_gui.io.meshes.MeshError`'s message. A file
+asked for by several shapes is read once. One reader thread: parsing (pycollada, numpy) holds
+the GIL, so more threads would not read faster, and the GUI thread stays responsive between
+the reader's slices.
+"""
+from __future__ import annotations
+
+from concurrent.futures import ThreadPoolExecutor
+
+from PySide6.QtCore import QObject, QTimer, Signal
+
+from ...io.meshes import DISPLAY_MAX_FACES, MeshError, cached_display_mesh, display_mesh
+
+
+def _import_readers() -> None:
+    try:
+        import trimesh  # noqa: F401
+        import trimesh.exchange.dae  # noqa: F401  (pycollada)
+    except ImportError:  # reported when a mesh is read
+        pass
+
+
+class MeshLoader(QObject):
+    """Background reading of display meshes; one per 3D view (lives on the GUI thread)."""
+
+    loaded = Signal(object, object)  # key (path, scale, max_faces), (V, F) or an error message (str)
+    _done = Signal(object, object)  # from the reader thread, queued to this object's thread
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="raums-meshes")
+        self._pending: set = set()
+        self._done.connect(self._finish)
+        # trimesh and its readers take ~1 s to import: do it once the event loop runs (the
+        # window is up), before the first mesh is asked for
+        QTimer.singleShot(0, lambda: self._pool.submit(_import_readers))
+
+    @staticmethod
+    def key(path: str, scale=None, max_faces: int = DISPLAY_MAX_FACES) -> tuple:
+        s = tuple(float(v) for v in (scale if scale is not None else (1.0, 1.0, 1.0)))
+        return (path, s, int(max_faces))
+
+    def request(self, key):
+        """``(vertices, faces)`` when cached; else None, and :attr:`loaded` fires later."""
+        hit = cached_display_mesh(*key)
+        if hit is not None:
+            return hit
+        if key not in self._pending:
+            self._pending.add(key)
+            self._pool.submit(self._read, key)
+        return None
+
+    def _read(self, key) -> None:
+        try:
+            result = display_mesh(*key)
+        except MeshError as e:
+            result = str(e)
+        except Exception as e:  # a reader's own failure: report it like a bad file
+            result = f"{key[0]}: cannot read the mesh: {type(e).__name__}: {e}"
+        try:
+            self._done.emit(key, result)
+        except RuntimeError:  # the loader was deleted while the file was read
+            pass
+
+    def _finish(self, key, result) -> None:
+        self._pending.discard(key)
+        self.loaded.emit(key, result)

@@ -1,0 +1,1 @@
+"""Small reusable widgets: fields, playback bar, flow layout, plot export."""
