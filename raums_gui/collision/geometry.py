@@ -80,15 +80,10 @@ class MeshGeometry:
 LEAF_SIZE = 1
 
 
-def sphere_tree(V: np.ndarray, F: np.ndarray):
-    """A binary bounding-sphere tree over the triangles: arrays (centre (N, 3), radius (N,),
-    left (N,), right (N,), start (N,), count (N,), triangles (F, 3, 3), half (N, 3)); node 0 is
-    the root, leaves (count > 0) hold ``count`` triangles from ``start`` in the reordered
-    triangle array; ``half``: the half extents of each node's bounding box, centred on the
-    sphere's centre (:func:`raums_gui.collision.kernels.build_sphere_tree`)."""
-    tri = np.ascontiguousarray(V[F], dtype=float)
-    centre, radius, left, right, start, count, order, half = K.build_sphere_tree(tri, LEAF_SIZE)
-    return centre, radius, left, right, start, count, np.ascontiguousarray(tri[order]), half
+def sphere_tree(V: np.ndarray, F: np.ndarray) -> K.SphereTree:
+    """A binary bounding-sphere tree over the triangles of vertices ``V`` (mesh frame, m) and
+    faces ``F`` (:class:`raums_gui.collision.kernels.SphereTree`, triangles in tree order)."""
+    return K.build_sphere_tree(np.ascontiguousarray(V[F], dtype=float), LEAF_SIZE)
 
 
 def _winding_number(V, F, p) -> float:

@@ -25,10 +25,10 @@ def warm() -> float:
     world = CollisionWorld(scene)
     world.sweep(np.zeros(2), np.zeros((2, 2)))
     world.check_state(np.zeros(2))
-    from . import kernels
+    from .kernels import build_sphere_tree
 
     tri = np.array([[[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]] * 9) + np.arange(9.0)[:, None, None]
-    kernels.build_sphere_tree(tri, 4)  # compiled at the first non-convex mesh otherwise
+    build_sphere_tree(tri, 4)  # compiled at the first non-convex mesh otherwise
     return time.perf_counter() - t0
 
 

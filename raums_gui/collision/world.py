@@ -174,23 +174,39 @@ class CollisionWorld:
             raise ValueError(f"default_radius must be a positive number, got {default_radius!r}")
         manip = scene.manipulator
         self.model = as_model(model if model is not None else manip)
-        link_names = [l.name for l in manip.links]
-        if tuple(link_names) != tuple(self.model.link_names):
+        self.link_names = [l.name for l in manip.links]
+        if tuple(self.link_names) != tuple(self.model.link_names):
             raise ValueError("the model's links do not match the scene's manipulator")
         file = scene.source_path
-        base_dir = os.path.dirname(os.path.abspath(file)) if file else os.getcwd()
+        base_dir = os.path.dirname(os.path.abspath(file)) if file else os.getcwd()  # mesh files are relative to it
         self.source_path = file
         self.mesh_mode = mesh_mode
-        n = self.model.n
+        self.parts: list[Part] = []
+        link_parts = self._link_parts(manip, default_radius, base_dir)
+        obj_parts = self._environment_parts(scene.environment, base_dir)
+        allowed_self, allowed_env = self._allowed(allowed_pairs)
+        self._pair_list(link_parts, obj_parts, allowed_self, allowed_env, self_collision)
+        self._kernel_parts = _kernel_parts(self.parts)
+        self._pool = _bvh_pool(self.parts)
+        m = self.model
+        self._jtype = np.ascontiguousarray(m.joint_type, dtype=np.int64)
+        self._parent_T_joint = np.ascontiguousarray(m.parent_T_joint, dtype=float)
+        self._body_T_link = np.ascontiguousarray(m.body_T_link, dtype=float)
+        self._lock = threading.Lock()
 
-        # ---- parts
-        parts: list[Part] = []
-        link_parts: list[list[int]] = [[] for _ in range(n)]
+    # ------------------------------------------------------------------ construction helpers
+
+    def _link_parts(self, manip, default_radius: Optional[float], base_dir: str) -> list:
+        """The links' parts (their shapes, else default capsules) appended to ``self.parts``;
+        returns the part indices of each link."""
+        link_names, file = self.link_names, self.source_path
+        parts = self.parts
+        link_parts: list[list[int]] = [[] for _ in link_names]
         self.default_capsules: list[str] = []
         for i, link in enumerate(manip.links):
             for k, shape in enumerate(link.shapes):
                 link_parts[i].append(len(parts))
-                parts.append(make_part(shape, f"manipulator.links[{i}].shapes[{k}]", link.name, i, base_dir, file, mesh_mode))
+                parts.append(make_part(shape, f"manipulator.links[{i}].shapes[{k}]", link.name, i, base_dir, file, self.mesh_mode))
         segments = {i: self._default_segments(i) for i, link in enumerate(manip.links) if not link.shapes}
         if default_radius is None:
             longest = max([float(np.linalg.norm(b - a)) for segs in segments.values() for a, b in segs] + [0.0])
@@ -202,12 +218,18 @@ class CollisionWorld:
                 parts.append(capsule_part(p0, p1, self.default_radius, link_names[i], i, f"manipulator.links[{i}]"))
             if segs:
                 self.default_capsules.append(link_names[i])
-        self.links_without_geometry = [link_names[i] for i in range(n) if not link_parts[i]]
-        obj_names = []
+        self.links_without_geometry = [link_names[i] for i in range(len(link_names)) if not link_parts[i]]
+        return link_parts
+
+    def _environment_parts(self, environment, base_dir: str) -> list:
+        """The environment objects' parts (placed in the world) appended to ``self.parts``;
+        returns the part indices of each object."""
+        file = self.source_path
+        self.object_names = []
         obj_parts: list[list[int]] = []
-        for k, obj in enumerate(scene.environment):
+        for k, obj in enumerate(environment):
             place = f"environment[{k}]"
-            part = make_part(obj.shape, f"{place}.shape", obj.name, -1, base_dir, file, mesh_mode)
+            part = make_part(obj.shape, f"{place}.shape", obj.name, -1, base_dir, file, self.mesh_mode)
             try:
                 W = obj.pose.matrix()
             except Exception as e:
@@ -216,14 +238,15 @@ class CollisionWorld:
             tf = _fcl_transform(part.owner_T_part)
             for o in part.fcl_objects():
                 o.setTransform(tf)
-            obj_names.append(obj.name)
-            obj_parts.append([len(parts)])
-            parts.append(part)
-        self.parts = parts
-        self.link_names = link_names
-        self.object_names = obj_names
+            self.object_names.append(obj.name)
+            obj_parts.append([len(self.parts)])
+            self.parts.append(part)
+        return obj_parts
 
-        # ---- allowed pairs
+    def _allowed(self, allowed_pairs):
+        """The allowed pairs, checked: (link-link pairs as frozensets, (link, object) pairs);
+        sets ``self.allowed_pairs`` (sorted name pairs)."""
+        link_names, obj_names, file = self.link_names, self.object_names, self.source_path
         allowed_self, allowed_env = set(), set()
         for k, item in enumerate(allowed_pairs or ()):
             place = f"manipulator.allowed_collisions[{k}]"
@@ -243,8 +266,13 @@ class CollisionWorld:
                 what = ", ".join(repr(x) for x in unknown) if unknown else f"{a!r} and {b!r} (two environment objects)"
                 raise GeometryError(place, f"no link or environment object named {what}" if unknown else f"needs a link: {what}", file)
         self.allowed_pairs = sorted(tuple(sorted(s)) for s in allowed_self) + sorted(allowed_env)
+        return allowed_self, allowed_env
 
-        # ---- pairs and part pairs
+    def _pair_list(self, link_parts, obj_parts, allowed_self, allowed_env, self_collision: bool) -> None:
+        """The checked pairs (see the module docstring) and their part pairs: ``self.pairs``,
+        ``self.self_collision``; per part pair its parts, mode and pair (``_pa``, ``_pb``,
+        ``_mode``, ``_pair_of``)."""
+        link_names, parts, n = self.link_names, self.parts, self.model.n
         pairs, is_self = [], []
         pa, pb, pmode, pof = [], [], [], []
 
@@ -262,7 +290,7 @@ class CollisionWorld:
         for i in range(n):
             if not link_parts[i]:
                 continue
-            for k, name in enumerate(obj_names):
+            for k, name in enumerate(self.object_names):
                 if (link_names[i], name) not in allowed_env:
                     add_pair(link_names[i], name, link_parts[i], obj_parts[k], False)
         if self_collision:
@@ -279,60 +307,6 @@ class CollisionWorld:
         self._pb = np.array(pb, dtype=np.int64)
         self._mode = np.array(pmode, dtype=np.int64)
         self._pair_of = np.array(pof, dtype=np.int64)
-
-        # ---- kernel arrays
-        Kp = len(parts)
-        # part arrays (+ the two scratch parts at Kp, Kp + 1)
-        self._kind = np.array([p.kind for p in parts] + [K.MESH_CONVEX] * 2, dtype=np.int64)
-        self._owner = np.array([p.link for p in parts] + [-1, -1], dtype=np.int64)
-        self._base_T = np.ascontiguousarray(np.array([p.owner_T_part for p in parts] + [np.eye(4)] * 2, dtype=float).reshape(Kp + 2, 4, 4))
-        self._dims = np.ascontiguousarray(np.array([p.dims for p in parts] + [np.zeros(3)] * 2, dtype=float).reshape(Kp + 2, 3))
-        self._bseg = np.ascontiguousarray(np.array([p.bseg for p in parts] + [np.zeros((2, 3))] * 2, dtype=float).reshape(Kp + 2, 2, 3))
-        self._brad = np.array([p.brad for p in parts] + [0.0, 0.0], dtype=float)
-        self._core_r = np.array([p.brad if p.kind in _SSV_KINDS else 0.0 for p in parts] + [0.0, 0.0], dtype=float)
-        # convex hulls of the mesh parts, pooled: vertices (part frame) and vertex graphs (CSR);
-        # then two scratch parts (single triangles of BVH meshes, for the compiled BVH search)
-        vstart = np.full(Kp + 2, -1, dtype=np.int64)
-        verts, starts, adjs, nv, na = [np.zeros((0, 3))], [], [], 0, 0
-        tri_graph = (np.array([0, 2, 4], dtype=np.int64), np.array([1, 2, 0, 2, 0, 1], dtype=np.int64))
-        hulls = [(k, p.mesh.hull_vertices, p.mesh.hull_adj_start, p.mesh.hull_adj) for k, p in enumerate(parts) if p.mesh is not None]
-        hulls += [(Kp, np.zeros((3, 3)), *tri_graph), (Kp + 1, np.zeros((3, 3)), *tri_graph)]
-        for k, V, A0, A in hulls:
-            vstart[k] = nv
-            verts.append(V)
-            starts.append(np.asarray(A0[: len(V)], dtype=np.int64) + na)
-            adjs.append(np.asarray(A, dtype=np.int64) + nv)
-            nv += len(V)
-            na += len(A)
-        self._verts = np.ascontiguousarray(np.vstack(verts))
-        self._vstart = vstart
-        self._adj_start = np.concatenate(starts + [np.array([na], dtype=np.int64)]).astype(np.int64)
-        self._adj = np.concatenate(adjs).astype(np.int64)
-        # sphere trees of the BVH meshes, pooled
-        root = np.full(Kp + 2, -1, dtype=np.int64)
-        closed = np.zeros(Kp + 2, dtype=np.bool_)
-        tri_first = np.zeros(Kp + 2, dtype=np.int64)
-        trees, n_nodes, n_tris = [], 0, 0
-        for k, p in enumerate(parts):
-            if p.kind == K.MESH_BVH:
-                c, r, left, right, start, count, tris, half = p.mesh.tree
-                trees.append((c, r, np.where(left >= 0, left + n_nodes, -1), np.where(right >= 0, right + n_nodes, -1),
-                              start + n_tris, count, tris, half))
-                root[k], closed[k], tri_first[k] = n_nodes, p.mesh.watertight, n_tris
-                n_nodes += len(c)
-                n_tris += len(tris)
-        if not trees:
-            trees = [(np.zeros((1, 3)), np.zeros(1), np.full(1, -1, np.int64), np.full(1, -1, np.int64),
-                      np.zeros(1, np.int64), np.zeros(1, np.int64), np.zeros((1, 3, 3)), np.zeros((1, 3)))]
-        cat = [np.ascontiguousarray(np.concatenate([t[i] for t in trees])) for i in range(8)]
-        self._bvh = tuple(cat[:7]) + (root, closed, tri_first, Kp, Kp + 1, cat[7])
-        m = self.model
-        self._jtype = np.ascontiguousarray(m.joint_type, dtype=np.int64)
-        self._parent_T_joint = np.ascontiguousarray(m.parent_T_joint, dtype=float)
-        self._body_T_link = np.ascontiguousarray(m.body_T_link, dtype=float)
-        self._lock = threading.Lock()
-
-    # ------------------------------------------------------------------ construction helpers
 
     def _default_segments(self, i: int):
         """Kinematic segments of link i in its link frame (see the module docstring)."""
@@ -386,9 +360,7 @@ class CollisionWorld:
         mode = self._mode if analytic else np.full_like(self._mode, K.MODE_FCL)
         with self._lock:
             if Q:
-                K.pair_values(link_T, self._kind, self._owner, self._base_T, self._dims, self._bseg, self._brad,
-                              self._core_r, self._verts, self._vstart, self._adj_start, self._adj, self._bvh,
-                              self._pa, self._pb, mode, cap, val, flag, min_only)
+                K.pair_values(link_T, self._kernel_parts, self._pool, self._pa, self._pb, mode, cap, val, flag, min_only)
             n_fcl = self._refine(link_T, val, flag, mode, cap)
         dist = np.empty((S, P))
         exact = np.empty((S, P), dtype=bool)
@@ -426,7 +398,7 @@ class CollisionWorld:
         ss, jj = np.nonzero(flag == K.NEED_FCL)
         if not ss.size:
             return 0
-        parts, owner, base_T, pa, pb = self.parts, self._owner, self._base_T, self._pa, self._pb
+        parts, owner, base_T, pa, pb = self.parts, self._kernel_parts.owner, self._kernel_parts.base_T, self._pa, self._pb
         last = [-1] * len(parts)
         cur = [p.owner_T_part if p.link < 0 else None for p in parts]  # world_T_part now
         for s, j in zip(ss.tolist(), jj.tolist()):
@@ -475,6 +447,65 @@ class CollisionWorld:
             min_distance=min_distance, contact=contact, contact_pair=contact_pair, first_contacts=first,
             default_capsules=list(self.default_capsules), distance_cap=cap, fcl_queries=n_fcl,
         )
+
+
+def _kernel_parts(parts: list) -> K.Parts:
+    """The parts as kernel arrays (:class:`~raums_gui.collision.kernels.Parts`), plus one scratch
+    part at the end (a triangle or point loaded for GJK; :func:`_bvh_pool`); the convex hulls of
+    the mesh parts pooled (vertices in the part frame, vertex graphs in CSR form)."""
+    K_all = len(parts) + 1
+    vstart = np.full(K_all, -1, dtype=np.int64)
+    verts, starts, adjs, nv, na = [np.zeros((0, 3))], [], [], 0, 0
+    hulls = [(k, p.mesh.hull_vertices, p.mesh.hull_adj_start, p.mesh.hull_adj) for k, p in enumerate(parts) if p.mesh is not None]
+    hulls.append((len(parts), np.zeros((3, 3)), np.array([0, 2, 4], dtype=np.int64), np.array([1, 2, 0, 2, 0, 1], dtype=np.int64)))
+    for k, V, A0, A in hulls:
+        vstart[k] = nv
+        verts.append(V)
+        starts.append(np.asarray(A0[: len(V)], dtype=np.int64) + na)
+        adjs.append(np.asarray(A, dtype=np.int64) + nv)
+        nv += len(V)
+        na += len(A)
+    return K.Parts(
+        kind=np.array([p.kind for p in parts] + [K.MESH_CONVEX], dtype=np.int64),
+        owner=np.array([p.link for p in parts] + [-1], dtype=np.int64),
+        base_T=np.ascontiguousarray(np.array([p.owner_T_part for p in parts] + [np.eye(4)], dtype=float).reshape(K_all, 4, 4)),
+        dims=np.ascontiguousarray(np.array([p.dims for p in parts] + [np.zeros(3)], dtype=float).reshape(K_all, 3)),
+        bseg=np.ascontiguousarray(np.array([p.bseg for p in parts] + [np.zeros((2, 3))], dtype=float).reshape(K_all, 2, 3)),
+        brad=np.array([p.brad for p in parts] + [0.0], dtype=float),
+        core_r=np.array([p.brad if p.kind in _SSV_KINDS else 0.0 for p in parts] + [0.0], dtype=float),
+        verts=np.ascontiguousarray(np.vstack(verts)),
+        vstart=vstart,
+        adj_start=np.concatenate(starts + [np.array([na], dtype=np.int64)]).astype(np.int64),
+        adj=np.concatenate(adjs).astype(np.int64),
+    )
+
+
+def _bvh_pool(parts: list) -> K.BvhPool:
+    """The sphere trees of the BVH mesh parts, pooled (:class:`~raums_gui.collision.kernels.BvhPool`;
+    one empty node when there are none); the scratch part is the one after ``parts``."""
+    K_all = len(parts) + 1
+    root = np.full(K_all, -1, dtype=np.int64)
+    closed = np.zeros(K_all, dtype=np.bool_)
+    tri_first = np.zeros(K_all, dtype=np.int64)
+    trees, n_nodes, n_tris = [], 0, 0
+    for k, p in enumerate(parts):
+        if p.kind == K.MESH_BVH:
+            tree = p.mesh.tree
+            trees.append(tree._replace(left=np.where(tree.left >= 0, tree.left + n_nodes, -1),
+                                       right=np.where(tree.right >= 0, tree.right + n_nodes, -1), start=tree.start + n_tris))
+            root[k], closed[k], tri_first[k] = n_nodes, p.mesh.watertight, n_tris
+            n_nodes += len(tree.centre)
+            n_tris += len(tree.tris)
+    if not trees:
+        trees = [K.SphereTree(np.zeros((1, 3)), np.zeros(1), np.full(1, -1, np.int64), np.full(1, -1, np.int64),
+                              np.zeros(1, np.int64), np.zeros(1, np.int64), np.zeros((1, 3, 3)), np.zeros((1, 3)))]
+
+    def cat(field):
+        return np.ascontiguousarray(np.concatenate([getattr(t, field) for t in trees]))
+
+    return K.BvhPool(node_centre=cat("centre"), node_radius=cat("radius"), node_left=cat("left"), node_right=cat("right"),
+                     node_start=cat("start"), node_count=cat("count"), node_half=cat("half"), tris=cat("tris"),
+                     root=root, closed=closed, tri_first=tri_first, scratch=len(parts))
 
 
 def _mode(ka: int, kb: int) -> int:

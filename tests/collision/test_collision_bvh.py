@@ -6,7 +6,8 @@ from collision_helpers import link, obj, scene
 from scipy.optimize import minimize
 
 from raums_gui.collision import CollisionWorld
-from raums_gui.collision import kernels as K
+from raums_gui.collision.kernels.codes import MESH_BVH
+from raums_gui.collision.kernels.distance import box_triangle_distance, segment_triangle_distance, triangle_triangle_distance
 from raums_gui.collision.geometry import sphere_tree
 from raums_gui.model import Pose, Shape
 from raums_gui.spatial import rpy_to_matrix
@@ -37,7 +38,7 @@ def test_segment_triangle_distance():
     for _ in range(60):
         p0, p1 = rng.normal(size=(2, 3)) * 0.5
         T = _tri()
-        d = K.segment_triangle_distance(*p0, *p1, *T.ravel())
+        d = segment_triangle_distance(*p0, *p1, *T.ravel())
         f = lambda x: (((p0 + x[0] * (p1 - p0)) - (T[0] + x[1] * (T[1] - T[0]) + x[2] * (T[2] - T[0]))) ** 2).sum()
         ref = _qp(f, 3, [(0, 1), (0, 1), (0, 1)], [1])
         np.testing.assert_allclose(d, ref, rtol=0, atol=1e-6)
@@ -47,7 +48,7 @@ def test_box_triangle_distance():
     for _ in range(60):
         h = rng.uniform(0.05, 0.3, 3)
         T = _tri() + rng.normal(size=3) * 0.3
-        d = K.box_triangle_distance(*h, np.ascontiguousarray(T), np.empty(8))
+        d = box_triangle_distance(*h, np.ascontiguousarray(T), np.empty(8))
         f = lambda x: (((T[0] + x[0] * (T[1] - T[0]) + x[1] * (T[2] - T[0])) - x[2:]) ** 2).sum()
         ref = _qp(f, 5, [(0, 1), (0, 1)] + [(-v, v) for v in h], [0])
         np.testing.assert_allclose(d, ref, rtol=0, atol=1e-6)
@@ -56,7 +57,7 @@ def test_box_triangle_distance():
 def test_triangle_triangle_distance():
     for _ in range(60):
         A, B = _tri(), _tri() + rng.normal(size=3) * 0.3
-        d = K.triangle_triangle_distance(np.ascontiguousarray(A), np.ascontiguousarray(B))
+        d = triangle_triangle_distance(np.ascontiguousarray(A), np.ascontiguousarray(B))
         f = lambda x: (((A[0] + x[0] * (A[1] - A[0]) + x[1] * (A[2] - A[0])) - (B[0] + x[2] * (B[1] - B[0]) + x[3] * (B[2] - B[0]))) ** 2).sum()
         ref = _qp(f, 4, [(0, 1)] * 4, [0, 2])
         np.testing.assert_allclose(d, ref, rtol=0, atol=1e-6)
@@ -99,7 +100,7 @@ def test_link_through_a_torus(torus, name, shape):
     ring = obj("ring", Shape("mesh", file="torus.stl"), (1.5, 0.0, 0.0), (0.0, np.pi / 2, 0.0))
     w = CollisionWorld(scene([link("slider", kind="prismatic", shapes=[shape])], [ring], base=BASE_X,
                              source_path=str(torus / "s.json")))
-    assert w.parts[1].kind == K.MESH_BVH
+    assert w.parts[1].kind == MESH_BVH
     q = np.linspace(0.8, 2.2, 141)
     ours = w.sweep(q, q[:, None], distance_cap=np.inf)
     theirs = w.sweep(q, q[:, None], distance_cap=np.inf, analytic=False)
@@ -133,7 +134,7 @@ def test_mesh_mesh(torus, tmp_path):
     ring = obj("ring", Shape("mesh", file="torus.stl"), (1.5, 0.0, 0.1), (0.0, 0.4, 0.2))
     w = CollisionWorld(scene([link("slider", kind="prismatic", shapes=[bar])], [ring], base=BASE_X,
                              source_path=str(torus / "s.json")), mesh_mode="bvh")
-    assert [p.kind for p in w.parts] == [K.MESH_BVH, K.MESH_BVH]
+    assert [p.kind for p in w.parts] == [MESH_BVH, MESH_BVH]
     q = np.linspace(0.5, 2.5, 101)
     ours = w.sweep(q, q[:, None], distance_cap=np.inf)
     theirs = w.sweep(q, q[:, None], distance_cap=np.inf, analytic=False)
@@ -152,7 +153,7 @@ def test_inside_a_closed_mesh_is_contact(tmp_path):
     block = obj("block", Shape("mesh", file="two.stl"), (0.0, 0.0, 0.0))
     links = [link("ball", kind="prismatic", shapes=[Shape("sphere", radius=0.05)])]
     w = CollisionWorld(scene(links, [block], base=BASE_X, source_path=str(tmp_path / "s.json")))
-    assert w.parts[1].kind == K.MESH_BVH and w.parts[1].mesh.watertight
+    assert w.parts[1].kind == MESH_BVH and w.parts[1].mesh.watertight
     # along x at y = z = 0: inside cube a for x in (-0.45, 0.45); at 0.9 between the cubes,
     # inside their hull; at 1.3 outside the hull
     q = np.array([-0.2, 0.0, 0.2, 0.9, 1.3])

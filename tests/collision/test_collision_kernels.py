@@ -5,7 +5,9 @@ import pytest
 import trimesh
 from scipy.optimize import lsq_linear
 
-from raums_gui.collision import kernels as K
+from raums_gui.collision.kernels.codes import BOX, CAPSULE, CYLINDER, MESH_CONVEX
+from raums_gui.collision.kernels.distance import segment_box_distance_xyz, segment_distance, ssv_convex_distance_xyz
+from raums_gui.collision.kernels.gjk import _tri_closest, gjk_distance
 from raums_gui.collision.geometry import _hull, bounding_ssv
 from raums_gui.kinematics import link_transforms
 from raums_gui.kinematics.frames import link_frames
@@ -28,7 +30,7 @@ def test_segment_distance_against_bounded_least_squares():
             p1 = p0.copy()  # a point
         if rng.random() < 0.2:
             q1 = q0 + (p1 - p0) * rng.normal()  # parallel
-        d = K.segment_distance(p0, p1, q0, q1)
+        d = segment_distance(p0, p1, q0, q1)
         ref = _lsq_distance(np.column_stack([p1 - p0, -(q1 - q0)]), q0 - p0, [0, 0], [1, 1])
         np.testing.assert_allclose(d, ref, rtol=0, atol=1e-9)
 
@@ -41,11 +43,11 @@ def test_segment_box_distance_against_bounded_least_squares():
         if k % 5 == 0:
             p1 = p0.copy()
             p1[k % 3] += 0.5  # along an axis
-        d = K.segment_box_distance_xyz(*p0, *p1, *h)
+        d = segment_box_distance_xyz(*p0, *p1, *h)
         ref = _lsq_distance(np.column_stack([p1 - p0, -np.eye(3)]), -p0, np.r_[0.0, -h], np.r_[1.0, h])
         np.testing.assert_allclose(d, ref, rtol=0, atol=1e-9)
         # the capsule distance (radius 0.05) with the same segment
-        v = K.ssv_convex_distance_xyz(*p0, *p1, 0.05, K.BOX, *h)
+        v = ssv_convex_distance_xyz(*p0, *p1, 0.05, BOX, *h)
         if ref > 1e-9:
             np.testing.assert_allclose(v, ref - 0.05, rtol=0, atol=1e-9)
         elif ref < 1e-12:
@@ -65,9 +67,9 @@ def _gjk(kinds, dims, Ts, segs=None, verts=None, vstart=(-1, -1), adj_start=None
     verts = np.zeros((1, 3)) if verts is None else verts
     adj_start = np.zeros(1, np.int64) if adj_start is None else adj_start
     adj = np.zeros(0, np.int64) if adj is None else adj
-    return K.gjk_distance(0, 1, np.array(kinds), np.asarray(dims, float), WT, E, verts, np.array(vstart, np.int64), adj_start, adj,
-                          np.maximum(np.array(vstart, np.int64), 0), np.empty((4, 3)), np.empty((4, 3)), np.zeros(4, np.bool_),
-                          np.zeros(3, np.bool_))
+    return gjk_distance(0, 1, np.array(kinds), np.asarray(dims, float), WT, E, verts, adj_start, adj,
+                        np.maximum(np.array(vstart, np.int64), 0), np.empty((4, 3)), np.empty((4, 3)), np.zeros(4, np.bool_),
+                        np.zeros(3, np.bool_))
 
 
 def test_gjk_box_box_against_bounded_least_squares():
@@ -77,7 +79,7 @@ def test_gjk_box_box_against_bounded_least_squares():
         TA, TB = _pose(), _pose()
         if k % 4 == 0:
             TA[:3, :3] = TB[:3, :3] = np.eye(3)  # parallel faces
-        d = _gjk([K.BOX, K.BOX], [hA, hB], [TA, TB])
+        d = _gjk([BOX, BOX], [hA, hB], [TA, TB])
         A = np.hstack([TA[:3, :3], -TB[:3, :3]])
         ref = _lsq_distance(A, TB[:3, 3] - TA[:3, 3], np.r_[-hA, -hB], np.r_[hA, hB])
         if ref > 1e-9:
@@ -106,7 +108,7 @@ def test_gjk_cylinder_box_against_dense_sampling():
         h = rng.uniform(0.05, 0.3, 3)
         TA, TB = _pose(), _pose()
         TB[:3, 3] += np.array([0.9, 0.0, 0.0])
-        d = _gjk([K.CYLINDER, K.BOX], [[r, hl, 0.0], h], [TA, TB])
+        d = _gjk([CYLINDER, BOX], [[r, hl, 0.0], h], [TA, TB])
         w = (TA[:3, :3] @ pts.T).T + TA[:3, 3]
         local = (w - TB[:3, 3]) @ TB[:3, :3]
         q = np.abs(local) - h
@@ -120,7 +122,7 @@ def test_golden_capsule_cylinder_against_dense_sampling():
     for _ in range(200):
         p0, p1 = rng.uniform(-0.6, 0.6, (2, 3))
         r, hl = rng.uniform(0.05, 0.3), rng.uniform(0.05, 0.3)
-        v = K.ssv_convex_distance_xyz(*p0, *p1, 0.02, K.CYLINDER, r, hl, 0.0)
+        v = ssv_convex_distance_xyz(*p0, *p1, 0.02, CYLINDER, r, hl, 0.0)
         s = np.linspace(0, 1, 20001)[:, None]
         P = p0 + s * (p1 - p0)
         dr, dz = np.hypot(P[:, 0], P[:, 1]) - r, np.abs(P[:, 2]) - hl
@@ -142,7 +144,7 @@ def test_gjk_convex_mesh_against_triangles():
         TA = _pose()
         p0, p1 = rng.uniform(-1.0, 1.0, (2, 3))  # a capsule core (radius 0.03)
         TB = np.eye(4)
-        d = _gjk([K.MESH_CONVEX, K.CAPSULE], [[0, 0, 0], [0.03, 0, 0]], [TA, TB], segs=[[p0, p0], [p0, p1]], verts=HV,
+        d = _gjk([MESH_CONVEX, CAPSULE], [[0, 0, 0], [0.03, 0, 0]], [TA, TB], segs=[[p0, p0], [p0, p1]], verts=HV,
                  vstart=(0, -1), adj_start=adj_start, adj=both[:, 1].copy())
         W = (TA[:3, :3] @ HV.T).T + TA[:3, 3]
         # brute force: points along the core against every hull triangle
@@ -150,7 +152,7 @@ def test_gjk_convex_mesh_against_triangles():
         for x in p0 + np.linspace(0, 1, 201)[:, None] * (p1 - p0):
             near = HF[np.argsort(((W[HF].mean(axis=1) - x) ** 2).sum(axis=1))[:12]]  # the nearest faces suffice
             for f in near:
-                best = min(best, K._tri_closest(*(W[f[0]] - x), *(W[f[1]] - x), *(W[f[2]] - x), v, keep))
+                best = min(best, _tri_closest(*(W[f[0]] - x), *(W[f[1]] - x), *(W[f[2]] - x), v, keep))
         best = np.sqrt(best) - 0.03
         if best > 1e-3:
             assert d - 0.03 <= best + 1e-9 and d - 0.03 >= best - np.linalg.norm(p1 - p0) / 200
@@ -160,7 +162,7 @@ def test_bounding_ssv_contains_points():
     for _ in range(50):
         P = rng.normal(size=(200, 3)) * rng.uniform(0.01, 1.0, 3) @ rpy_to_matrix(rng.uniform(-3, 3, 3)) + rng.normal(size=3)
         seg, R = bounding_ssv(P)
-        d = np.array([K.segment_distance(seg[0], seg[1], p, p) for p in P])
+        d = np.array([segment_distance(seg[0], seg[1], p, p) for p in P])
         assert (d <= R).all()
 
 
