@@ -360,7 +360,8 @@ class CollisionWorld:
         mode = self._mode if analytic else np.full_like(self._mode, K.MODE_FCL)
         with self._lock:
             if Q:
-                K.pair_values(link_T, self._kernel_parts, self._pool, self._pa, self._pb, mode, cap, val, flag, min_only)
+                K.pair_values(link_T, tuple(self._kernel_parts), tuple(self._pool), self._pa, self._pb, mode, cap, val, flag,
+                              min_only)
             n_fcl = self._refine(link_T, val, flag, mode, cap)
         dist = np.empty((S, P))
         exact = np.empty((S, P), dtype=bool)

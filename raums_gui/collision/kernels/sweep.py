@@ -14,7 +14,7 @@ import numpy as np
 from numba import njit
 
 from ...kinematics.frames import affine_mul
-from .bvh import TOUCH, bvh_bvh_distance, bvh_convex_distance, part_holds
+from .bvh import TOUCH, BvhPool, bvh_bvh_distance, bvh_convex_distance, part_holds
 from .codes import (BOUND, BOX, EXACT, HOT, JIT, MESH_BVH, MODE_A_SSV, MODE_B_SSV, MODE_GJK, MODE_HULL, MODE_SSV,
                     NEED_FCL)
 from .distance import segment_box_distance, segment_distance_xyz, ssv_convex_distance, to_local
@@ -23,7 +23,7 @@ from .gjk import gjk_distance
 Parts = namedtuple("Parts", "kind owner base_T dims bseg brad core_r verts vstart adj_start adj")
 Parts.__doc__ = """The K parts of a world, as arrays: ``kind`` (K,) part kinds; ``owner`` (K,) the link index, -1 for
 the environment; ``base_T`` (K, 4, 4) link_T_part (world_T_part when owner is -1); ``dims`` (K, 3)
-shape sizes (m: box half extents; cylinder or capsule radius and half length; sphere radius);
+shape sizes (m: box half extents; cylinder or capsule radius and half length; sphere radius; 0 for meshes);
 ``bseg`` (K, 2, 3) the SSV segment's end points (part frame, m) and ``brad`` (K,) its radius
 (m); ``core_r`` (K,) the core radius (a sphere's or capsule's radius, else 0); ``verts`` the
 pooled hull vertices of the mesh parts (part frame, m) from ``vstart[k]`` (-1 for other parts),
@@ -143,13 +143,17 @@ def _holds(a, b, parts, pool, WT, E, sc):
 @njit(**JIT)
 def pair_values(link_T, parts, pool, pa, pb, mode, cap, val, flag, min_only=False):
     """Fill ``val`` (S, Q) and ``flag`` (S, Q) for the part pairs (pa[j], pb[j]) of ``mode[j]``
-    at every sample (``link_T`` (S, n, 4, 4) world_T_link; ``parts`` a :class:`Parts`, ``pool``
-    the :class:`~raums_gui.collision.kernels.bvh.BvhPool` of the BVH mesh parts). ``flag``:
-    EXACT, BOUND (a lower bound > cap) or NEED_FCL (a lower bound <= cap for FCL to refine).
+    at every sample (``link_T`` (S, n, 4, 4) world_T_link; ``parts`` the fields of a
+    :class:`Parts`, ``pool`` those of the :class:`~raums_gui.collision.kernels.bvh.BvhPool` of
+    the BVH mesh parts, both as plain tuples: numba types a plain tuple of arrays at each call in
+    C, a named tuple in Python, ~5 µs slower). ``flag``: EXACT, BOUND (a lower bound > cap) or
+    NEED_FCL (a lower bound <= cap for FCL to refine).
 
     ``min_only``: only the least distance over the pairs need be exact (and every contact
     found): at each sample the pairs are taken nearest bound first, and a pair is searched only
     up to the least distance found so far — the others get a lower bound above it (BOUND)."""
+    parts = Parts(*parts)
+    pool = BvhPool(*pool)
     K = parts.kind.shape[0]
     Q = pa.shape[0]
     kind, dims, brad, core_r = parts.kind, parts.dims, parts.brad, parts.core_r
