@@ -27,6 +27,5 @@ fi
 .venv/bin/python -m pip install -q --upgrade pip
 .venv/bin/python -m pip install -q -e ".[test,bench,urdf-data]"
 # compile the numba kernels now (cached), not at the first run in the window
-.venv/bin/python -m raums_gui.dynamics.warmup
-.venv/bin/python -m raums_gui.collision.warmup
+.venv/bin/python -m raums_gui.warmup
 echo "raums_gui is set up in .venv ($(.venv/bin/python --version))"

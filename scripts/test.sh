@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# Run the whole test suite: the core and the offscreen GUI tests without any display, then the
-# OpenGL tests under Xvfb with Mesa (pytest-xvfb starts the virtual screen). The GL tests must
-# not skip here: RAUMS_REQUIRE_GL=1 turns a missing GL context into a failure.
+# Run the whole test suite: the import contracts (the layers and the Qt-free core, written in
+# pyproject.toml), the core and the offscreen GUI tests without any display, then the OpenGL
+# tests under Xvfb with Mesa (pytest-xvfb starts the virtual screen). The GL tests must not skip
+# here: RAUMS_REQUIRE_GL=1 turns a missing GL context into a failure.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 PY=.venv/bin/python
 status=0
+
+.venv/bin/lint-imports || status=$?
 
 env -u DISPLAY QT_QPA_PLATFORM=offscreen "$PY" -m pytest -p no:xvfb -m "not gl" -q "$@" || status=$?
 

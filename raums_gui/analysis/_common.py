@@ -8,7 +8,7 @@ import numpy as np
 
 from ..model.components import Manipulator, Scene
 from ..model.robot import REVOLUTE, RobotModel, as_model, compile_manipulator
-from ..problems.loads import LoadArrays, compile_loads
+from ..model.loads import LoadArrays, compile_loads
 
 DEFAULT_GRAVITY = (0.0, 0.0, -9.81)
 METHODS = ("lagrange-euler", "newton-euler")
@@ -24,11 +24,6 @@ class Source:
     gravity: np.ndarray
     loads: LoadArrays
     scene: Optional[Scene] = None
-
-
-def _empty_loads() -> LoadArrays:
-    z = np.zeros(0, dtype=np.int64)
-    return LoadArrays(z, z.copy(), z.copy(), np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0), np.zeros(0))
 
 
 def resolve(source, gravity=None, loads=None) -> Source:
@@ -55,12 +50,7 @@ def resolve(source, gravity=None, loads=None) -> Source:
         model = as_model(source)
         g = DEFAULT_GRAVITY if gravity is None else gravity
         ld = () if loads is None else loads
-    if isinstance(ld, LoadArrays):
-        arrays = ld
-    elif len(ld) == 0:
-        arrays = _empty_loads()
-    else:
-        arrays = compile_loads(list(ld), model)
+    arrays = ld if isinstance(ld, LoadArrays) else compile_loads(list(ld), model)
     g = np.ascontiguousarray(np.asarray(g, dtype=float).reshape(3))
     return Source(model=model, manipulator=manipulator, gravity=g, loads=arrays, scene=scene)
 

@@ -26,6 +26,7 @@ from typing import Optional
 import numpy as np
 
 from ..dynamics.reactions import batch_load_forces
+from ..dynamics.rigid import model_arrays
 from ..problems.results import Column
 from ..problems.runner import Cancelled, RunError, forward_dynamics_run
 from ._common import resolve, cumtrapz
@@ -110,8 +111,7 @@ def energy_balance(table, source, gravity=None, loads=None, tolerance=DEFAULT_TO
     p_in = np.einsum("sj,sj->s", qd, tau)
     p_f = (model.viscous_friction * qd**2 + model.coulomb_torque(qd) * qd).sum(axis=1)
     Q = np.empty_like(q)
-    batch_load_forces(model.joint_type, model.parent_T_joint, np.ascontiguousarray(t), np.ascontiguousarray(q),
-                      *src.loads.args(), Q)
+    batch_load_forces(model_arrays(model), np.ascontiguousarray(t), np.ascontiguousarray(q), src.loads, Q)
     p_l = np.einsum("sj,sj->s", qd, Q)
     work = cumtrapz(p_in - p_f + p_l, t)
     residual = E - (E[0] if len(E) else 0.0) - work

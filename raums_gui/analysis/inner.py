@@ -17,7 +17,7 @@ import numpy as np
 
 from ..dynamics import kernels
 from ..dynamics.lagrange_euler import LagrangeEulerTerms, terms as le_terms
-from ..dynamics.rigid import method_code, model_args
+from ..dynamics.rigid import method_code, model_arrays, no_drives
 from ._common import resolve, samples
 
 _SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
@@ -194,15 +194,14 @@ def method_cross_check(source, t, q, qd, qdd, gravity=None, loads=None) -> Cross
     model = src.model
     t, q, qd, qdd = samples(model, t, q, qd, qdd)
     S, n = q.shape
-    args = model_args(model)
+    arrays = model_arrays(model)
+    rigid = no_drives(n)
     out = {}
-    zeros = np.zeros(n)
     for m in ("lagrange-euler", "newton-euler"):
         tau = np.empty_like(q)
-        kernels.batch_tau_full(method_code(m), *args, t, q, qd, qdd, src.gravity, *src.loads.args(),
-                               zeros, zeros, zeros, tau)
+        kernels.batch_drive_torque(method_code(m), arrays, t, q, qd, qdd, src.gravity, src.loads, rigid, tau)
         M = np.empty((S, n, n))
-        kernels.batch_mass(method_code(m), *args, q, M)
+        kernels.batch_mass(method_code(m), arrays, q, M)
         out[m] = (tau, M)
     d = np.abs(out["lagrange-euler"][0] - out["newton-euler"][0])
     k, j = np.unravel_index(int(np.argmax(d)), d.shape) if d.size else (0, 0)

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..dynamics.reactions import batch_reactions
-from ..dynamics.rigid import model_args
+from ..dynamics.rigid import model_arrays
 from ..model.robot import REVOLUTE
 from ..problems.results import Column
 from ._common import resolve, samples
@@ -104,8 +104,7 @@ def joint_reactions(source, t, q, qd, qdd, gravity=None, loads=None) -> JointRea
     t, q, qd, qdd = samples(model, t, q, qd, qdd)
     S, n = q.shape
     out = [np.empty((S, n, 3)) for _ in range(4)]
-    jt, P, _, mass, com, inertia = model_args(model)
-    batch_reactions(jt, P, mass, com, inertia, t, q, qd, qdd, src.gravity, *src.loads.args(), *out)
+    batch_reactions(model_arrays(model), t, q, qd, qdd, src.gravity, src.loads, *out)
     return JointReactions(t=t, force_joint=out[0], moment_joint=out[1], force_world=out[2], moment_world=out[3],
                           joint_type=np.asarray(model.joint_type))
 

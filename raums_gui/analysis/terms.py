@@ -23,7 +23,7 @@ import numpy as np
 
 from ..dynamics import kernels
 from ..dynamics.reactions import batch_load_forces
-from ..dynamics.rigid import method_code, model_args
+from ..dynamics.rigid import method_code, model_arrays
 from ..problems.results import Column
 from ._common import resolve, samples, torque_unit
 
@@ -49,17 +49,17 @@ def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagran
     model = src.model
     t, q, qd, qdd = samples(model, t, q, qd, qdd)
     code = method_code(method)
-    args = model_args(model)
+    arrays = model_arrays(model)
     zero = np.zeros_like(q)
     g0 = np.zeros(3)
     inertial = np.empty_like(q)
     coupling = np.empty_like(q)
     grav = np.empty_like(q)
-    kernels.batch_tau(code, *args, q, zero, qdd, g0, inertial)
-    kernels.batch_tau(code, *args, q, qd, zero, g0, coupling)
-    kernels.batch_tau(code, *args, q, zero, zero, src.gravity, grav)
+    kernels.batch_tau(code, arrays, q, zero, qdd, g0, inertial)
+    kernels.batch_tau(code, arrays, q, qd, zero, g0, coupling)
+    kernels.batch_tau(code, arrays, q, zero, zero, src.gravity, grav)
     Q = np.empty_like(q)
-    batch_load_forces(model.joint_type, model.parent_T_joint, t, q, *src.loads.args(), Q)
+    batch_load_forces(arrays, t, q, src.loads, Q)
     friction = model.friction_torque(qd)
     rotor = model.reflected_inertia * qdd
     return {"inertial": inertial, "coupling": coupling, "gravity": grav, "friction": friction,

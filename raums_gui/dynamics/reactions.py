@@ -2,7 +2,7 @@
 
 Frames as in :mod:`raums_gui.model.robot`: body frame i is joint frame i after its motion (origin
 on joint i's axis, z along it). Gravity ``g`` is a world-frame vector (m/s²). Loads are the
-arrays of :class:`raums_gui.problems.loads.LoadArrays` (see :func:`kernels.load_wrenches`).
+a :class:`raums_gui.model.loads.LoadArrays` (see :func:`kernels.load_wrenches`).
 
 The joint reaction of joint i is the wrench that link i−1 (the base for i = 0) exerts on link i,
 reduced to the joint-i origin: force f_i (N) and moment n_i (N·m) of the recursive Newton–Euler
@@ -21,23 +21,21 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .kernels import loads_at, make_load_work, ne_tau, wrench_generalized_forces
+from .kernels import loads_at, make_work, ne_tau, wrench_generalized_forces
+from .kernels.work import JIT
 
-_jit = dict(cache=True, nogil=True)
 
-
-@njit(**_jit)
-def ne_reactions(jtype, parent_T_joint, mass, com, inertia, q, qd, qdd, g, fext, next_,
-                 f_body, n_body, f_world, n_world, wk, tau):
+@njit(**JIT)
+def ne_reactions(model, q, qd, qdd, g, fext, next_, f_body, n_body, f_world, n_world, wk, tau):
     """Joint reactions at one sample (see the module docstring), from the Newton–Euler pass
-    of :func:`kernels.ne_tau`.
+    of :func:`kernels.ne_tau` on a :class:`kernels.ModelArrays` ``model``.
 
     ``fext``/``next_`` (n,3): external force and moment on each body about its origin, body
     coordinates. Outputs (n,3): ``f_body``/``n_body`` in body (joint) frame i, ``f_world``/
     ``n_world`` the same vectors in world axes (the moment still about the joint-i origin).
     ``wk`` a :func:`kernels.make_work` workspace, ``tau`` (n,) scratch."""
-    ne_tau(jtype, parent_T_joint, mass, com, inertia, q, qd, qdd, g, fext, next_, tau, wk)
-    T, F, N = wk[0], wk[5], wk[7]
+    ne_tau(model, q, qd, qdd, g, fext, next_, tau, wk)
+    T, F, N = wk.world_T_body, wk.force, wk.moment
     for i in range(q.shape[0]):
         Ti = T[i]
         for r in range(3):
@@ -47,30 +45,28 @@ def ne_reactions(jtype, parent_T_joint, mass, com, inertia, q, qd, qdd, g, fext,
             n_world[i, r] = Ti[r, 0] * N[i, 0] + Ti[r, 1] * N[i, 1] + Ti[r, 2] * N[i, 2]
 
 
-@njit(**_jit)
-def batch_reactions(jtype, P, mass, com, inertia, t, q, qd, qdd, g,
-                    load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-                    f_body, n_body, f_world, n_world):
-    """Joint reactions (S, n, 3) for a batch of samples (S, n) at times ``t`` (S,), loads included."""
+@njit(**JIT)
+def batch_reactions(model, t, q, qd, qdd, g, loads, f_body, n_body, f_world, n_world):
+    """Joint reactions (S, n, 3) for a batch of samples (S, n) at times ``t`` (S,), the
+    :class:`~raums_gui.model.loads.LoadArrays` ``loads`` included."""
     S, n = q.shape
-    wk, fext, next_, tau = make_load_work(n)
+    wk = make_work(n)
+    tau = np.empty(n)
     for k in range(S):
-        loads_at(jtype, P, q[k], t[k], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-                 wk, fext, next_)
-        ne_reactions(jtype, P, mass, com, inertia, q[k], qd[k], qdd[k], g, fext, next_,
+        loads_at(model, loads, q[k], t[k], wk)
+        ne_reactions(model, q[k], qd[k], qdd[k], g, wk.f_ext, wk.n_ext,
                      f_body[k], n_body[k], f_world[k], n_world[k], wk, tau)
 
 
-@njit(**_jit)
-def batch_load_forces(jtype, P, t, q, load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1, out):
+@njit(**JIT)
+def batch_load_forces(model, t, q, loads, out):
     """Generalized forces Q = Jᵀ F (S, n) of the external loads acting on the arm (N·m or N)."""
     S, n = q.shape
-    wk, fext, next_, Q = make_load_work(n)
+    wk = make_work(n)
     for k in range(S):
-        if load_link.shape[0] == 0:
+        if loads.link.shape[0] == 0:
             out[k, :] = 0.0
             continue
-        loads_at(jtype, P, q[k], t[k], load_link, load_kind, load_frame, load_vec, load_point, load_t0, load_t1,
-                 wk, fext, next_)
-        wrench_generalized_forces(jtype, wk[0], fext, next_, Q)
-        out[k, :] = Q
+        loads_at(model, loads, q[k], t[k], wk)
+        wrench_generalized_forces(model.joint_type, wk.world_T_body, wk.f_ext, wk.n_ext, wk.gen_force)
+        out[k, :] = wk.gen_force

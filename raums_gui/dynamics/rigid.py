@@ -1,4 +1,4 @@
-"""The rigid-body dynamics functions of the public API (CONTRACT.md), for either method.
+"""The rigid-body dynamics functions of the public API, for either method.
 
 ``q, qd, qdd, tau`` are (n,) for one sample or (S, n) for a batch; the mass matrix is (n, n) or
 (S, n, n). Rigid bodies only: no drive terms, no loads (those enter the problems).
@@ -24,15 +24,23 @@ def method_code(method: str) -> int:
         raise ValueError(f"unknown method {method!r}: use one of {', '.join(METHODS)}") from None
 
 
-def model_args(model: RobotModel):
-    """Inertial and kinematic arrays in the order the kernels take them."""
-    return (model.joint_type, model.parent_T_joint, model.pseudo_inertia, model.mass, model.com, model.inertia)
+def model_arrays(model: RobotModel) -> kernels.ModelArrays:
+    """The kinematic and inertial arrays the kernels read, named."""
+    return kernels.ModelArrays(model.joint_type, model.parent_T_joint, model.pseudo_inertia, model.mass, model.com,
+                               model.inertia)
 
 
-def drive_args(model: RobotModel):
-    """Drive arrays in the order the kernels take them (``kernels.drive_tau``): reflected rotor
-    inertia G²·Jm, viscous friction, Coulomb friction while q̇ > 0 and while q̇ < 0 (magnitudes)."""
-    return (model.reflected_inertia, model.viscous_friction, model.coulomb_pos, model.coulomb_neg)
+def drive_arrays(model: RobotModel) -> kernels.DriveArrays:
+    """The drive arrays the kernels read (``kernels.drive_tau``): reflected rotor inertia G²·Jm,
+    viscous friction, Coulomb friction while q̇ > 0 and while q̇ < 0 (magnitudes). Fresh writable
+    copies, as :func:`no_drives` makes: one array type for the compiled kernels."""
+    return kernels.DriveArrays(*(np.array(a, dtype=float) for a in (
+        model.reflected_inertia, model.viscous_friction, model.coulomb_pos, model.coulomb_neg)))
+
+
+def no_drives(n: int) -> kernels.DriveArrays:
+    """Drive arrays of n joints without rotor inertia or friction (rigid bodies only)."""
+    return kernels.DriveArrays(*(np.zeros(n) for _ in range(4)))
 
 
 def _batch(model: RobotModel, name: str, x) -> tuple[np.ndarray, bool]:
@@ -70,7 +78,7 @@ def inverse_dynamics(robot, q, qd, qdd, gravity=(0.0, 0.0, -9.81), method="lagra
     (q, s1), (qd, s2), (qdd, s3) = (_batch(model, k, v) for k, v in (("q", q), ("qd", qd), ("qdd", qdd)))
     q, qd, qdd = _broadcast([q, qd, qdd])
     out = np.empty_like(q)
-    kernels.batch_tau(method_code(method), *model_args(model), q, qd, qdd, _gravity(gravity), out)
+    kernels.batch_tau(method_code(method), model_arrays(model), q, qd, qdd, _gravity(gravity), out)
     return out[0] if (s1 and s2 and s3) else out
 
 
@@ -79,7 +87,7 @@ def mass_matrix(robot, q, method="lagrange-euler"):
     model = as_model(robot)
     q, single = _batch(model, "q", q)
     out = np.empty((q.shape[0], model.n, model.n))
-    kernels.batch_mass(method_code(method), *model_args(model), q, out)
+    kernels.batch_mass(method_code(method), model_arrays(model), q, out)
     return out[0] if single else out
 
 
@@ -90,7 +98,7 @@ def forward_dynamics(robot, q, qd, tau, gravity=(0.0, 0.0, -9.81), method="lagra
     (q, s1), (qd, s2), (tau, s3) = (_batch(model, k, v) for k, v in (("q", q), ("qd", qd), ("tau", tau)))
     q, qd, tau = _broadcast([q, qd, tau])
     out = np.empty_like(q)
-    bad = kernels.batch_forward(method_code(method), *model_args(model), q, qd, tau, _gravity(gravity), out)
+    bad = kernels.batch_forward(method_code(method), model_arrays(model), q, qd, tau, _gravity(gravity), out)
     if bad >= 0:
         raise DynamicsError(singular_message(model, q[bad], bad))
     return out[0] if (s1 and s2 and s3) else out

@@ -18,11 +18,11 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..dynamics import kernels
-from ..dynamics.rigid import DynamicsError, drive_args, method_code, model_args, singular_message
+from ..dynamics.rigid import DynamicsError, drive_arrays, method_code, model_arrays, singular_message
 from ..model.components import Scene
+from ..model.loads import compile_loads
 from ..model.robot import RobotModel, compile_manipulator
 from ..model.validation import SceneError, raise_on_errors, validate_scene
-from .loads import compile_loads
 from .results import ResultTable, classify_motion
 from .trajectories import Trajectory, sample_times
 
@@ -30,7 +30,7 @@ PROBLEMS = {
     "inverse-dynamics": "Inverse dynamics (RAUMS: direct problem) — forces from a motion",
     "forward-dynamics": "Forward dynamics (RAUMS: inverse problem) — motion from forces",
 }
-INTEGRATOR_CODES = {"euler": 0, "semi-implicit-euler": 1, "rk4": 2}
+INTEGRATOR_CODES = {"euler": kernels.EULER, "semi-implicit-euler": kernels.SEMI_IMPLICIT_EULER, "rk4": kernels.RK4}
 
 
 class Cancelled(Exception):
@@ -139,7 +139,7 @@ def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
         table.warnings.append(f"joint {j + 1} exceeds its drive's velocity limit at t = {t[k]:.6g} s")
     loads = compile_loads(scene.loads, model)
     g = np.asarray(scene.gravity, dtype=float)
-    args = model_args(model)
+    arrays, drives = model_arrays(model), drive_arrays(model)
     monitor = _contact_monitor(scene, model, table, check_contacts)
     stream = _Stream(table, len(t), on_chunk, should_cancel)
     start = 0
@@ -147,10 +147,10 @@ def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
         stop = start + stream.next_size(len(t) - start)
         sl = slice(start, stop)
         tau = np.empty((stop - start, model.n))
-        kernels.batch_drive_torque(code, *args, t[sl], q[sl], qd[sl], qdd[sl], g, *loads.args(), *drive_args(model), tau)
+        kernels.batch_drive_torque(code, arrays, t[sl], q[sl], qd[sl], qdd[sl], g, loads, drives, tau)
         ke = np.empty(stop - start)
         pe = np.empty(stop - start)
-        kernels.batch_energy(code, *args, model.reflected_inertia, g, q[sl], qd[sl], ke, pe)
+        kernels.batch_energy(code, arrays, drives, g, q[sl], qd[sl], ke, pe)
         table.append({
             "t": t[sl], "q": q[sl], "qd": qd[sl], "qdd": qdd[sl], "tau": tau,
             "kinetic_energy": ke, "potential_energy": pe, "total_energy": ke + pe,
@@ -165,8 +165,8 @@ def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
     return table
 
 
-def _torque_source(scene: Scene, model: RobotModel, method: str):
-    """(kind, t, tau, kp, kd, target, gravity_compensation) for the simulation kernel."""
+def _torque_source(scene: Scene, model: RobotModel, method: str) -> kernels.TorqueSource:
+    """The simulation's drive torques as the simulation kernel reads them."""
     sim = scene.simulation
     tq = sim.torques
     n = model.n
@@ -187,13 +187,14 @@ def _torque_source(scene: Scene, model: RobotModel, method: str):
         q, qd, qdd = traj.evaluate(ts)
         tau = np.empty_like(q)
         loads = compile_loads(scene.loads, model)
-        kernels.batch_drive_torque(method_code(method), *model_args(model), ts, q, qd, qdd,
-                                   np.asarray(scene.gravity, dtype=float), *loads.args(), *drive_args(model), tau)
+        kernels.batch_drive_torque(method_code(method), model_arrays(model), ts, q, qd, qdd,
+                                   np.asarray(scene.gravity, dtype=float), loads, drive_arrays(model), tau)
         table = (ts, tau)
     elif tq.type == "pd":
         kind = kernels.SRC_PD
         kp, kd, target = (np.asarray(getattr(tq, k), dtype=float) for k in ("kp", "kd", "target"))
-    return kind, np.ascontiguousarray(table[0]), np.ascontiguousarray(table[1]), kp, kd, target, bool(tq.gravity_compensation)
+    return kernels.TorqueSource(kind, np.ascontiguousarray(table[0]), np.ascontiguousarray(table[1]), kp, kd, target,
+                                bool(tq.gravity_compensation), model.torque_limit)
 
 
 def initial_state(scene: Scene, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -228,26 +229,21 @@ def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
     loads = compile_loads(scene.loads, model)
     q, qd = initial_state(scene, n)
     g = np.asarray(scene.gravity, dtype=float)
-    args = model_args(model)
-    integrator = INTEGRATOR_CODES[sim.integrator]
+    arrays, drives = model_arrays(model), drive_arrays(model)
+    steps = kernels.Integration(INTEGRATOR_CODES[sim.integrator], dt, model.q_lower, model.q_upper)
     monitor = _contact_monitor(scene, model, table, check_contacts)
     stream = _Stream(table, total, on_chunk, should_cancel)
     done = 0
     while done < total:
-        m = stream.next_size(total - done)
-        out = dict(t=np.empty(m), q=np.empty((m, n)), qd=np.empty((m, n)), qdd=np.empty((m, n)),
-                   tau=np.empty((m, n)), ke=np.empty(m), pe=np.empty(m), lim=np.empty((m, n), dtype=np.bool_))
-        status, rows = kernels.simulate(
-            code, integrator, *args, g, *loads.args(),
-            *drive_args(model), model.q_lower, model.q_upper,
-            *source, model.torque_limit, done, dt, q, qd,
-            out["t"], out["q"], out["qd"], out["qdd"], out["tau"], out["ke"], out["pe"], out["lim"])
+        out = kernels.SimRows.empty(stream.next_size(total - done), n)
+        status, rows = kernels.simulate(code, arrays, g, loads, drives, source, steps, done, q, qd, out)
         if rows:
+            r = out.head(rows)
             table.append({
-                "t": out["t"][:rows], "q": out["q"][:rows], "qd": out["qd"][:rows], "qdd": out["qdd"][:rows],
-                "tau": out["tau"][:rows], "kinetic_energy": out["ke"][:rows], "potential_energy": out["pe"][:rows],
-                "total_energy": out["ke"][:rows] + out["pe"][:rows],
-                "motion": classify_motion(out["qd"][:rows], out["qdd"][:rows], out["lim"][:rows]),
+                "t": r.t, "q": r.q, "qd": r.qd, "qdd": r.qdd, "tau": r.tau,
+                "kinetic_energy": r.kinetic_energy, "potential_energy": r.potential_energy,
+                "total_energy": r.kinetic_energy + r.potential_energy,
+                "motion": classify_motion(r.qd, r.qdd, r.at_limit),
             })
         if status != kernels.SIM_OK:
             table.status = "failed"

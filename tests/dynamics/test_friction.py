@@ -13,11 +13,11 @@ import pytest
 
 from arms import random_arm, scene_of
 from raums_gui.dynamics import inverse_dynamics, kernels
-from raums_gui.dynamics.rigid import drive_args, method_code, model_args
+from raums_gui.dynamics.rigid import drive_arrays, method_code, model_arrays
 from raums_gui.model.components import DH, Drive, Inertia, Joint, Link, Manipulator, Motion, Simulation, TorqueInput
+from raums_gui.model.loads import compile_loads
 from raums_gui.model.robot import compile_manipulator
 from raums_gui.problems import solve
-from raums_gui.problems.loads import compile_loads
 from raums_gui.problems.trajectories import Trajectory
 
 METHODS = ("lagrange-euler", "newton-euler")
@@ -34,9 +34,8 @@ def drive_torques(model, q, qd, qdd, method, gravity=GRAVITY):
     inverse-dynamics run calls."""
     q, qd, qdd = (np.ascontiguousarray(np.atleast_2d(np.asarray(x, dtype=float))) for x in (q, qd, qdd))
     out = np.empty_like(q)
-    kernels.batch_drive_torque(method_code(method), *model_args(model), np.zeros(len(q)), q, qd, qdd,
-                               np.asarray(gravity, dtype=float), *compile_loads([], model).args(),
-                               *drive_args(model), out)
+    kernels.batch_drive_torque(method_code(method), model_arrays(model), np.zeros(len(q)), q, qd, qdd,
+                               np.asarray(gravity, dtype=float), compile_loads([], model), drive_arrays(model), out)
     return out
 
 

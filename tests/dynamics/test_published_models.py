@@ -23,11 +23,11 @@ import numpy as np
 import pytest
 
 from raums_gui.dynamics import forward_dynamics, inverse_dynamics, kernels, mass_matrix
-from raums_gui.dynamics.rigid import drive_args, method_code, model_args
+from raums_gui.dynamics.rigid import drive_arrays, method_code, model_arrays
 from raums_gui.io import load_scene
+from raums_gui.model.loads import compile_loads
 from raums_gui.model.robot import REVOLUTE, compile_manipulator
 from raums_gui.model.validation import validate_scene
-from raums_gui.problems.loads import compile_loads
 
 SCENES_DIR = Path(__file__).resolve().parents[2] / "scenes"
 ALL_SCENES = sorted(SCENES_DIR.glob("*.json"))
@@ -186,9 +186,9 @@ def test_drive_terms_match_toolbox(rtb, scene_file, method):
     qd[::4, ::2] = 0.0  # at rest: no Coulomb friction
     reference = robot.rne(q, qd, qdd, gravity=scene.gravity)
     out = np.empty_like(q)
-    kernels.batch_drive_torque(method_code(method), *model_args(model), np.zeros(len(q)), q, qd, qdd,
-                               np.asarray(scene.gravity, dtype=float), *compile_loads([], model).args(),
-                               *drive_args(model), out)
+    kernels.batch_drive_torque(method_code(method), model_arrays(model), np.zeros(len(q)), q, qd, qdd,
+                               np.asarray(scene.gravity, dtype=float), compile_loads([], model), drive_arrays(model),
+                               out)
     np.testing.assert_allclose(out, reference, rtol=RTOL, atol=ATOL_TAU)
     if np.any(model.coulomb_pos):  # the PUMA: its Coulomb friction really is in the comparison
         no_coulomb = robot.nofriction(coulomb=True, viscous=False).rne(q, qd, qdd, gravity=scene.gravity)
