@@ -61,6 +61,20 @@ def planar_2r(m1=2.0, m2=1.5, l1=1.0, l2=0.8):
     return Manipulator(name="planar 2R", links=[link("upper", l1, m1), link("fore", l2, m2)])
 
 
+def standing_links() -> list:
+    """Three DH links standing straight up the z axis at q = 0: the shoulder 0.4 m, then the
+    upper arm 0.4 m and the forearm 0.3 m (1.1 m tall)."""
+    import math
+
+    return [
+        Link(name="shoulder", joint=Joint(dh=DH(d=0.4, alpha=math.pi / 2)), mass=3.0, com=(0, -0.2, 0),
+             inertia=Inertia(0.05, 0.05, 0.01)),
+        Link(name="upper", joint=Joint(dh=DH(a=0.4, theta=math.pi / 2)), mass=2.0, com=(-0.2, 0, 0),
+             inertia=Inertia(0.01, 0.03, 0.03)),
+        Link(name="fore", joint=Joint(dh=DH(a=0.3)), mass=1.0, com=(-0.15, 0, 0), inertia=Inertia(0.005, 0.01, 0.01)),
+    ]
+
+
 def scene_of(arm, motion=None, simulation=None, gravity=(0.0, -9.81, 0.0), loads=()):
     from raums_gui.model.components import Scene
 

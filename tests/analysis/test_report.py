@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from arms import planar_2r, scene_of
+from qt_free import GUI_TOOLKITS, gui_modules_loaded
 from raums_gui.analysis import build_report
 from raums_gui.io import save_scene
 from raums_gui.model.components import Drive, Limits, Load, Motion, Simulation, TorqueInput
@@ -113,12 +114,8 @@ def test_cli_report_bad_input_exit_2_one_line_nothing_written(tmp_path):
 
 
 def test_analysis_is_qt_free():
-    code = ("import sys, raums_gui.analysis, raums_gui.analysis.report, raums_gui.dynamics.reactions\n"
-            "print(','.join(sorted(k for k in sys.modules if k.split('.')[0] in "
-            "('PySide6', 'pyqtgraph', 'OpenGL', 'shiboken6', 'matplotlib'))))")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr
-    assert r.stdout.strip() == ""
+    modules = ["raums_gui.analysis", "raums_gui.analysis.report", "raums_gui.dynamics.reactions"]
+    assert gui_modules_loaded(modules, GUI_TOOLKITS + ("matplotlib",)) == []
 
 
 @pytest.mark.parametrize("name", ["planar_2link", "scara"])

@@ -14,7 +14,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 from PySide6.QtCore import QObject, QTimer, Signal
 
-from ...io.meshes import DISPLAY_MAX_FACES, MeshError, cached_display_mesh, display_mesh
+from ...io.meshes import MeshError, cached_display_mesh, display_mesh
 
 
 def _import_readers() -> None:
@@ -40,13 +40,9 @@ class MeshLoader(QObject):
         # window is up), before the first mesh is asked for
         QTimer.singleShot(0, lambda: self._pool.submit(_import_readers))
 
-    @staticmethod
-    def key(path: str, scale=None, max_faces: int = DISPLAY_MAX_FACES) -> tuple:
-        s = tuple(float(v) for v in (scale if scale is not None else (1.0, 1.0, 1.0)))
-        return (path, s, int(max_faces))
-
     def request(self, key):
-        """``(vertices, faces)`` when cached; else None, and :attr:`loaded` fires later."""
+        """``(vertices, faces)`` of the mesh of ``key`` (:func:`.geometry.mesh_key`) when cached;
+        else None, and :attr:`loaded` fires later."""
         hit = cached_display_mesh(*key)
         if hit is not None:
             return hit

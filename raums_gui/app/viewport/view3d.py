@@ -13,13 +13,12 @@ component is highlighted and colliding links/objects are red (:meth:`Viewport3D.
 A click (no drag) on a link, an object, a load or the base selects it (:meth:`Viewport3D.pick`).
 
 Without OpenGL (``QT_QPA_PLATFORM=offscreen``) the widget shows an explanatory label instead.
+What is drawn where (shapes, stick figures, arrows, bounds, the camera's and the picking ray's
+arithmetic) is computed in :mod:`.geometry` (numpy only); the GL view, its shader and the
+pyqtgraph items are made in :mod:`.gl_view`.
 """
 from __future__ import annotations
 
-import atexit
-import math
-import os
-import weakref
 from typing import Optional
 
 import numpy as np
@@ -27,16 +26,15 @@ from PySide6.QtCore import QEvent, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QGuiApplication, QVector3D
 from PySide6.QtWidgets import QLabel, QSizePolicy, QToolBar, QVBoxLayout, QWidget
 
-from ...io.meshes import cached_display_mesh, resolve_shape_file
-from ...model.components import Link, Manipulator, Motion, Shape, Simulation
-from ...spatial import inverse, rotation_z_to, transform
+from ...model.components import Manipulator, Motion, Simulation
+from ...spatial import transform
+from . import geometry as geo
+from .gl_view import (
+    clip_T_world, container_item, gl_available, grab_framebuffer, item_T_world, make_gl_view, mesh_item,
+    overlay_options, qt_transform,
+)
 from .mesh_loader import MeshLoader
 from .primitives import primitive
-
-NO_GL_PLATFORMS = ("offscreen", "minimal", "minimalegl")
-# "window": a QOpenGLWindow in a window container (default); "widget": pyqtgraph's GLViewWidget
-GL_BACKEND = os.environ.get("RAUMS_GL_BACKEND", "window").strip().lower()
-_OVERLAY = None
 
 # colours (r, g, b, a) in 0..1
 LINK_COLORS = ((0.93, 0.56, 0.16, 1.0), (0.85, 0.47, 0.10, 1.0))
@@ -57,197 +55,6 @@ VIEWS = {  # name: (elevation, azimuth) in degrees
     "top": (90.0, -90.0),  # from +z: x to the right, y up
     "iso": (28.0, -50.0),
 }
-
-_FRAGMENT = """
-#ifdef GL_ES
-precision mediump float;
-#endif
-varying vec4 v_color;
-varying vec3 v_normal;
-void main() {
-    vec3 n = normalize(v_normal);
-    float key = abs(dot(n, normalize(vec3(0.35, 0.55, 1.0))));
-    float fill = abs(dot(n, normalize(vec3(-0.7, -0.3, 0.35))));
-    vec3 rgb = v_color.rgb * (0.30 + 0.60 * key + 0.15 * fill);
-    gl_FragColor = vec4(min(rgb, vec3(1.0)), v_color.a);
-}
-"""
-_VERTEX = """
-uniform mat4 u_mvp;
-uniform mat3 u_normal;
-attribute vec4 a_position;
-attribute vec3 a_normal;
-attribute vec4 a_color;
-varying vec4 v_color;
-varying vec3 v_normal;
-void main() {
-    v_normal = normalize(u_normal * a_normal);
-    v_color = a_color;
-    gl_Position = u_mvp * a_position;
-}
-"""
-
-
-def _overlay_options():
-    from OpenGL import GL
-
-    # drawn over the solids (no depth test): joint axes and frames stay visible inside links
-    return {GL.GL_DEPTH_TEST: False, GL.GL_BLEND: True, GL.GL_CULL_FACE: False,
-            "glBlendFunc": (GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)}
-
-
-_PATCHED = False
-
-
-def _per_context_programs() -> None:
-    """pyqtgraph 0.14 keeps one compiled shader program per item *class* (GLLinePlotItem, used
-    by lines and the grid), valid only in the GL context that compiled it: a second view, or a
-    view whose context was made again, then fails with GL_INVALID_VALUE. Keep one per context."""
-    global _PATCHED
-    if _PATCHED:
-        return
-    from PySide6.QtGui import QOpenGLContext
-    from pyqtgraph.opengl.items.GLLinePlotItem import GLLinePlotItem
-    from pyqtgraph.opengl.items.GLScatterPlotItem import GLScatterPlotItem
-
-    for klass in (GLLinePlotItem, GLScatterPlotItem):
-        original = klass.__dict__["getShaderProgram"].__func__
-        cache: dict = {}
-
-        def get(klass=klass, original=original, cache=cache):
-            ctx = QOpenGLContext.currentContext()
-            key = id(ctx)
-            prog = cache.get(key)
-            if prog is None:
-                klass._shaderProgram = None
-                prog = original()
-                cache[key] = prog
-                ctx.aboutToBeDestroyed.connect(lambda key=key, cache=cache: cache.pop(key, None))
-            return prog
-
-        klass.getShaderProgram = staticmethod(get)
-    _PATCHED = True
-
-
-_GL_CONTAINERS: "weakref.WeakSet" = weakref.WeakSet()  # the window containers of the live 3D views
-
-
-@atexit.register
-def _delete_gl_windows() -> None:
-    """Delete the 3D views' window containers (and with them their OpenGL windows) before the
-    interpreter shuts down. Left to Qt, a container still alive at QApplication's exit would
-    reach for its QOpenGLWindow after Python has freed the window's wrapper (a crash on exit)."""
-    import shiboken6
-
-    for container in list(_GL_CONTAINERS):
-        try:
-            if shiboken6.isValid(container):
-                shiboken6.delete(container)
-        except RuntimeError:
-            pass
-
-
-def gl_available() -> bool:
-    """False on platforms without OpenGL widgets (offscreen, minimal)."""
-    return QGuiApplication.platformName().lower() not in NO_GL_PLATFORMS
-
-
-# --------------------------------------------------------------------------------------------
-# geometry (Qt-free, cached)
-
-
-def mesh_key(shape: Shape, scene_path: Optional[str]) -> tuple:
-    """The :class:`MeshLoader` key of a mesh shape: (absolute path, scale, display face budget)."""
-    return MeshLoader.key(resolve_shape_file(shape.file, scene_path), shape.scale)
-
-
-def drawn_shapes(link: Link, collision: bool = False) -> list:
-    """The shapes the 3D view draws for a link: its visual shapes (CAD meshes, say) when it has
-    some, else — or with ``collision`` — the collision shapes."""
-    return list(link.shapes) if collision or not link.visual_shapes else list(link.visual_shapes)
-
-
-def shape_geometry(shape: Shape, scene_path: Optional[str]):
-    """(vertices, faces) of a scene shape in its own frame (before its ``origin``); a mesh from
-    the shared cache, None while the mesh loader has not read it yet (never read here, on the
-    GUI thread)."""
-    t = shape.type
-    if t == "box":
-        sx, sy, sz = (float(x) for x in shape.size)
-        return primitive("box", sx, sy, sz)
-    if t == "sphere":
-        return primitive("sphere", float(shape.radius))
-    if t == "cylinder":
-        return primitive("cylinder", float(shape.radius), float(shape.length))
-    if t == "capsule":
-        return primitive("capsule", float(shape.radius), float(shape.length))
-    if t == "mesh":
-        return cached_display_mesh(*mesh_key(shape, scene_path))
-    raise ValueError(f"unknown shape type {t!r}")
-
-
-def shape_radius(shape: Shape, scene_path: Optional[str] = None):
-    """A bounding sphere (centre in the shape's parent frame, radius) of a shape; None for a
-    mesh not read yet."""
-    o = shape.origin.matrix() if shape.origin is not None else np.eye(4)
-    t = shape.type
-    try:
-        if t == "box":
-            r = 0.5 * float(np.linalg.norm(shape.size))
-        elif t == "sphere":
-            r = float(shape.radius)
-        elif t in ("cylinder", "capsule"):
-            half = 0.5 * float(shape.length) + (float(shape.radius) if t == "capsule" else 0.0)
-            r = math.hypot(half, float(shape.radius))
-        else:
-            geometry = shape_geometry(shape, scene_path)
-            if geometry is None:
-                return None
-            v = geometry[0]
-            lo, hi = v.min(axis=0), v.max(axis=0)
-            c = 0.5 * (lo + hi)
-            return (o @ np.append(c, 1.0))[:3], 0.5 * float(np.linalg.norm(hi - lo))
-    except Exception:
-        r = 0.0
-    return o[:3, 3].copy(), r
-
-
-def link_segments(model, links, convention: str, i: int) -> list[np.ndarray]:
-    """Points (link-i frame) of link i's stick figure: joint i's origin, the DH elbow (standard
-    DH with both a and d), the link frame's origin, then joint i+1's origin (or the tool point)."""
-    post_inv = inverse(model.body_T_link[i])
-    pts = [post_inv[:3, 3].copy()]  # joint (body) origin
-    link = links[i]
-    j = link.joint
-    if j.dh is not None and convention == "standard" and abs(j.dh.d) > 1e-12 and abs(j.dh.a) > 1e-12:
-        pts.append((post_inv @ np.array([0.0, 0.0, j.dh.d, 1.0]))[:3])
-    pts.append(np.zeros(3))
-    if i + 1 < model.n:
-        nxt = post_inv @ model.parent_T_joint[i + 1]
-        pts.append(nxt[:3, 3].copy())
-    else:
-        tool = post_inv @ model.body_T_tool
-        pts.append(tool[:3, 3].copy())
-    out = [pts[0]]
-    for p in pts[1:]:
-        if np.linalg.norm(p - out[-1]) > 1e-9:
-            out.append(p)
-    return out
-
-
-def segment_transform(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """The frame of a z-aligned, centred primitive spanning p -> q."""
-    d = q - p
-    return transform(rotation_z_to(d), 0.5 * (p + q))
-
-
-def _nice_step(span: float) -> float:
-    raw = max(span, 1e-6) / 10.0
-    e = 10 ** math.floor(math.log10(raw))
-    for m in (1, 2, 5, 10):
-        if raw <= m * e:
-            return m * e
-    return 10 * e
 
 
 # --------------------------------------------------------------------------------------------
@@ -294,7 +101,7 @@ class Viewport3D(QWidget):
         self.gl = gl_available()
         if self.gl:
             try:
-                self._make_view()
+                self.view, self.gl_widget, self._shader = make_gl_view(self, BACKGROUND)
             except Exception as exc:  # no usable OpenGL after all
                 self.gl = False
                 self.view = self.gl_widget = None
@@ -340,54 +147,6 @@ class Viewport3D(QWidget):
         self.fit_to_scene()
 
     # ---------------------------------------------------------------- construction
-    def _make_view(self):
-        """The GL view: by default a QOpenGLWindow in a window container (GL_BACKEND "window").
-        A QOpenGLWidget ("widget") switches its whole top-level window to OpenGL compositing,
-        so that with software GL (Mesa llvmpipe, Xvfb) every repaint of any widget of the main
-        window (a table, a plot) costs a full-window texture upload: 50-70 ms a frame at
-        1600x1000. The native child window keeps the rest of the window on the raster path."""
-        import pyqtgraph.opengl as gl
-        from pyqtgraph.opengl import shaders
-        from pyqtgraph.opengl.GLViewWidget import GLViewMixin
-        from PySide6.QtOpenGL import QOpenGLWindow
-
-        _per_context_programs()
-        outer = self
-        self._shader = shaders.ShaderProgram(f"raums-lit-{id(self)}", [
-            shaders.VertexShader(_VERTEX), shaders.FragmentShader(_FRAGMENT)])
-
-        if GL_BACKEND == "widget":
-            class _View(gl.GLViewWidget):
-                def initializeGL(self):
-                    # a new GL context (first show, or re-parenting): programs must be made again
-                    outer._shader.prog = None
-                    super().initializeGL()
-
-            self.view = _View(self)
-            self.view.setMinimumSize(160, 120)
-            self.gl_widget = self.view
-        else:
-            class _Window(GLViewMixin, QOpenGLWindow):
-                def __init__(self):
-                    super().__init__(QOpenGLWindow.UpdateBehavior.PartialUpdateBlit)
-
-                def devicePixelRatioF(self):
-                    return float(self.devicePixelRatio())
-
-                def initializeGL(self):
-                    outer._shader.prog = None
-                    super().initializeGL()
-
-            self.view = _Window()
-            self.gl_widget = QWidget.createWindowContainer(self.view, self)
-            _GL_CONTAINERS.add(self.gl_widget)
-            self.gl_widget.setMinimumSize(160, 120)
-            self.gl_widget.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
-        self.gl_widget.setObjectName("viewport3dGL")
-        self.view.setObjectName("viewport3dGLView")
-        self.view.setBackgroundColor(BACKGROUND)
-        self.view.opts["fov"] = 45
-
     def _make_actions(self):
         tb = self.toolbar
 
@@ -455,21 +214,8 @@ class Viewport3D(QWidget):
 
     # ---------------------------------------------------------------- state
     def home_configuration(self, n: int) -> np.ndarray:
-        """The motion's start, else the simulation's initial q, else zeros."""
-        scene = self.document.scene
-        m = scene.motion
-        for cand in (
-            getattr(m, "start", None) if m is not None and m.type in ("quintic", "trapezoidal") else None,
-            (m.points[0][1] if m is not None and m.type == "via-points" and m.points else None),
-            (m.q[0] if m is not None and m.type == "table" and m.q else None),
-            getattr(scene.simulation, "initial_q", None) if scene.simulation is not None else None,
-        ):
-            if cand is not None and len(cand) == n:
-                try:
-                    return np.asarray(cand, dtype=float)
-                except (TypeError, ValueError):
-                    pass
-        return np.zeros(n)
+        """The (n,) joint values a new scene is shown in (see :func:`geometry.home_configuration`)."""
+        return geo.home_configuration(self.document.scene, n)
 
     def configuration(self) -> Optional[np.ndarray]:
         return None if self._q is None else self._q.copy()
@@ -531,13 +277,7 @@ class Viewport3D(QWidget):
 
     def _measure(self, model):
         """Reach (for sizes of default capsules, axes, arrows and the grid)."""
-        scene = self.document.scene
-        reach = 0.0
-        if model is not None:
-            for i in range(model.n):
-                pts = link_segments(model, scene.manipulator.links, scene.manipulator.dh_convention, i)
-                reach += sum(float(np.linalg.norm(b - a)) for a, b in zip(pts, pts[1:]))
-        self._reach = reach if reach > 1e-6 else 1.0
+        self._reach = geo.reach(model, self.document.scene.manipulator)
         self._radius = float(np.clip(0.035 * self._reach, 0.008, 0.12))
 
     def _add(self, item, parent=None):
@@ -561,26 +301,12 @@ class Viewport3D(QWidget):
         self._clear_items()
 
     def _mesh(self, geometry, color, smooth=True):
-        import pyqtgraph.opengl as gl
-
-        v, f = geometry
-        md = gl.MeshData(vertexes=v, faces=f)
-        item = gl.GLMeshItem(meshdata=md, color=color, smooth=smooth, shader=self._shader,
-                             glOptions="opaque" if color[3] >= 1 else "translucent")
-        item._raums_base_color = color
-        return item
-
-    def _container(self):
-        from pyqtgraph.opengl import GLGraphicsItem
-
-        return GLGraphicsItem.GLGraphicsItem()
+        return mesh_item(geometry, color, self._shader, smooth)
 
     def _build_grid(self):
         import pyqtgraph.opengl as gl
 
-        span = max(2.0 * self._reach, 1.0)
-        step = _nice_step(span)
-        size = math.ceil(span / step) * step * 2
+        size, step = geo.grid_spacing(self._reach)
         g = gl.GLGridItem(color=(200, 205, 215, 70))
         g.setSize(x=size, y=size)
         g.setSpacing(x=step, y=step)
@@ -593,7 +319,7 @@ class Viewport3D(QWidget):
         geometry = None
         if shape.type == "mesh":
             try:
-                key = mesh_key(shape, scene_path)
+                key = geo.mesh_key(shape, scene_path)
             except Exception as exc:
                 geometry = str(exc)
             else:
@@ -604,7 +330,7 @@ class Viewport3D(QWidget):
                     return None
         else:
             try:
-                geometry = shape_geometry(shape, scene_path)
+                geometry = geo.shape_geometry(shape, scene_path)
             except Exception as exc:
                 geometry = str(exc)
         return self._place_shape(shape, geometry, color, parent, owner)
@@ -620,7 +346,7 @@ class Viewport3D(QWidget):
         item = self._mesh(geometry, color, smooth=shape.type in ("sphere", "cylinder", "capsule"))
         self._add(item, parent)
         if shape.origin is not None and not shape.origin.is_identity():
-            item.setTransform(_qt(shape.origin.matrix()))
+            item.setTransform(qt_transform(shape.origin.matrix()))
         self._by_component[id(shape)] = [item]
         if owner[0] == "link":
             _, i, link = owner
@@ -679,24 +405,20 @@ class Viewport3D(QWidget):
     def _build_robot(self, model, scene):
         import pyqtgraph.opengl as gl
 
-        global _OVERLAY
-        if _OVERLAY is None:
-            _OVERLAY = _overlay_options()
-
         man = scene.manipulator
         r = self._radius
         # base plate
         base = self._mesh(primitive("cylinder", 2.2 * r, 0.6 * r), BASE_COLOR)
         self.base_item = self._add(base)
-        self.base_item.setTransform(_qt(man.base.matrix() @ transform(p=(0.0, 0.0, -0.3 * r))))
+        self.base_item.setTransform(qt_transform(man.base.matrix() @ transform(p=(0.0, 0.0, -0.3 * r))))
         self._by_component.setdefault(id(man), [])
         parent = None
         for i, link in enumerate(man.links):
             color = LINK_COLORS[i % 2]
-            node = self._add(self._container(), parent)
+            node = self._add(container_item(), parent)
             self.link_items.append(node)
             self.link_meshes.append([])
-            shapes = drawn_shapes(link, self.show_collision)
+            shapes = geo.drawn_shapes(link, self.show_collision)
             owner = ("link", i, link)
             drawn = [self._shape_item(shape, color, node, owner) for shape in shapes]
             if all(it is None for it in drawn):  # no shapes, or all still being read: a stick figure
@@ -708,12 +430,10 @@ class Viewport3D(QWidget):
                 if shapes:
                     self._stand_ins[i] = stick
             # joint axis (through joint i's origin along its z; fixed in link i)
-            post_inv = inverse(model.body_T_link[i])
-            o, z = post_inv[:3, 3], post_inv[:3, 2]
             h = max(3.0 * r, 0.1 * self._reach)
             axis_color = JOINT_AXIS_COLOR if model.joint_type[i] == 0 else PRISMATIC_AXIS_COLOR
-            ax = gl.GLLinePlotItem(pos=np.array([o - h * z, o + h * z], dtype=np.float32), color=axis_color,
-                                   width=3.0, mode="lines", antialias=True, glOptions=_OVERLAY)
+            ax = gl.GLLinePlotItem(pos=geo.joint_axis_segment(model, i, h), color=axis_color,
+                                   width=3.0, mode="lines", antialias=True, glOptions=overlay_options())
             self._add(ax, node)
             ax.setDepthValue(10)
             self.joint_axis_items.append(ax)
@@ -721,56 +441,29 @@ class Viewport3D(QWidget):
             s = max(3.0 * r, 0.08 * self._reach)
             pos = np.array([[0, 0, 0], [s, 0, 0], [0, 0, 0], [0, s, 0], [0, 0, 0], [0, 0, s]], dtype=np.float32)
             col = np.array([[1, 0.2, 0.2, 1]] * 2 + [[0.2, 1, 0.2, 1]] * 2 + [[0.3, 0.5, 1, 1]] * 2, dtype=np.float32)
-            fr = gl.GLLinePlotItem(pos=pos, color=col, width=2.0, mode="lines", antialias=True, glOptions=_OVERLAY)
+            fr = gl.GLLinePlotItem(pos=pos, color=col, width=2.0, mode="lines", antialias=True,
+                                  glOptions=overlay_options())
             self._add(fr, node)
             fr.setDepthValue(10)
             self.link_frame_items.append(fr)
             parent = node
 
     def _stick_figure(self, model, man, i, node, color) -> list:
-        """Capsules along link i's segments (a sphere for a link of no length) under ``node``."""
-        r = self._radius
-        pts = link_segments(model, man.links, man.dh_convention, i)
+        """Link i's stick figure (:func:`geometry.stick_figure`) as items under ``node``."""
         items = []
-        if len(pts) == 1:
-            it = self._mesh(primitive("sphere", 1.25 * r), color)
-            self._add(it, node)
-            it.setTransform(_qt(transform(p=pts[0])))
-            items.append(it)
-        for a, b in zip(pts, pts[1:]):
-            L = float(np.linalg.norm(b - a))
-            it = self._mesh(primitive("capsule", r, L), color)
-            self._add(it, node)
-            it.setTransform(_qt(segment_transform(a, b)))
+        for part, node_T_part in geo.stick_figure(model, man, i, self._radius):
+            it = self._add(self._mesh(part, color), node)
+            it.setTransform(qt_transform(node_T_part))
             items.append(it)
         return items
 
     def _build_objects(self, scene):
         for obj in scene.environment:
-            node = self._add(self._container())
-            node.setTransform(_qt(obj.pose.matrix()))
+            node = self._add(container_item())
+            node.setTransform(qt_transform(obj.pose.matrix()))
             self.object_items[obj.name] = node
             self.object_meshes[obj.name] = []
             self._shape_item(obj.shape, OBJECT_COLOR, node, ("object", obj))
-
-    def _arrow_geometry(self, kind: str, length: float):
-        """(vertices, faces) of an arrow along +z from 0 to ``length`` (a moment: two heads)."""
-        r = 0.35 * self._radius
-        head = min(0.3 * length, 6 * r)
-        shaft = length - head * (2 if kind == "moment" else 1)
-        parts = []
-        cyl_v, cyl_f = primitive("cylinder", r, max(shaft, 1e-4))
-        parts.append((cyl_v + np.array([0, 0, shaft / 2], dtype=np.float32), cyl_f))
-        cone_v, cone_f = primitive("cone", 2.4 * r, head)
-        parts.append((cone_v + np.array([0, 0, length - head], dtype=np.float32), cone_f))
-        if kind == "moment":
-            parts.append((cone_v + np.array([0, 0, length - 2 * head], dtype=np.float32), cone_f))
-        verts, faces, off = [], [], 0
-        for v, f in parts:
-            verts.append(v)
-            faces.append(f + off)
-            off += len(v)
-        return np.vstack(verts).astype(np.float32), np.vstack(faces).astype(np.int32)
 
     def _build_loads(self, scene):
         model = self._model
@@ -787,23 +480,15 @@ class Viewport3D(QWidget):
                 continue
             kind = "moment" if load.type == "moment" else "force"
             color = MOMENT_COLOR if kind == "moment" else FORCE_COLOR
-            it = self._mesh(self._arrow_geometry(kind, length), color)
+            it = self._mesh(geo.arrow_geometry(kind, length, self._radius), color)
             self._add(it, self.link_items[i])
             self.load_items.append((load, it, i))
             self._by_component[id(load)] = [it]
 
     # ---------------------------------------------------------------- configuration
     def local_transforms(self, q):
-        """(local, world), each (n, 4, 4): local[0] = world_T_link[0], local[i] =
-        inv(world_T_link[i-1]) @ world_T_link[i]."""
-        from ...kinematics import link_transforms
-
-        W = link_transforms(self._model, np.asarray(q, dtype=float))
-        L = np.empty_like(W)
-        L[0] = W[0]
-        if len(W) > 1:
-            L[1:] = inverse(W[:-1]) @ W[1:]
-        return L, W
+        """(local, world) link transforms at ``q`` (see :func:`geometry.local_transforms`)."""
+        return geo.local_transforms(self._model, q)
 
     def set_configuration(self, q) -> None:
         """Put the manipulator in configuration ``q`` (rad or m per joint)."""
@@ -818,19 +503,13 @@ class Viewport3D(QWidget):
         if self.view is not None and self.link_items:
             L, W = self.local_transforms(q)
             for item, T in zip(self.link_items, L):
-                item.setTransform(_qt(T))
+                item.setTransform(qt_transform(T))
             self._place_loads(W)
         self.configurationChanged.emit(self._q.copy())
 
     def _place_loads(self, W):
         for load, item, i in self.load_items:
-            v = np.asarray(load.vector, dtype=float)
-            if load.frame == "world":
-                v = W[i][:3, :3].T @ v
-            p = np.asarray(load.point if load.point is not None else (0, 0, 0), dtype=float)
-            if load.type == "moment":
-                p = np.zeros(3)
-            item.setTransform(_qt(transform(rotation_z_to(v), p)))
+            item.setTransform(qt_transform(geo.load_transform(load, W[i])))
 
     # ---------------------------------------------------------------- colours
     def set_colliding(self, link_names=(), object_names=()) -> None:
@@ -866,7 +545,7 @@ class Viewport3D(QWidget):
             if id(item) in red:
                 c = COLLIDING_COLOR
             elif id(item) in sel_items:
-                c = _mix(base, SELECTED_COLOR, 0.4) if whole else SELECTED_COLOR
+                c = geo.mix(base, SELECTED_COLOR, 0.4) if whole else SELECTED_COLOR
             else:
                 c = base
             if item.opts.get("color") != c:
@@ -924,35 +603,9 @@ class Viewport3D(QWidget):
     # ---------------------------------------------------------------- camera
     def scene_bounds(self, configurations=None) -> tuple[np.ndarray, np.ndarray]:
         """World bounding box (lo, hi) of the manipulator (as posed, or in each of
-        ``configurations``, (k, n)) and the environment."""
-        pts = []
-        scene = self.document.scene
-        model = self._model
-        path = scene.source_path
+        ``configurations``, (k, n)) and the environment (see :func:`geometry.scene_bounds`)."""
         qs = [self._q] if configurations is None else list(np.asarray(configurations, dtype=float))
-        for q in qs:
-            if model is None or q is None or len(q) != model.n or not np.all(np.isfinite(q)):
-                continue
-            from ...kinematics import link_transforms
-
-            W = link_transforms(model, q)
-            man = scene.manipulator
-            pts.append((man.base.matrix()[:3, 3], 2.2 * self._radius))
-            for i, link in enumerate(man.links):
-                spheres = [shape_radius(s, path) for s in drawn_shapes(link, self.show_collision)]
-                if not spheres or None in spheres:  # no shapes, or meshes not read yet: the segments
-                    spheres = [(p, self._radius) for p in link_segments(model, man.links, man.dh_convention, i)]
-                for c, r in spheres:
-                    pts.append(((W[i] @ np.append(c, 1.0))[:3], r))
-        for obj in scene.environment:
-            sphere = shape_radius(obj.shape, path)
-            c, r = sphere if sphere is not None else (np.zeros(3), 0.0)  # a mesh not read yet: its frame
-            pts.append(((obj.pose.matrix() @ np.append(c, 1.0))[:3], r))
-        if not pts:
-            return np.array([-0.5, -0.5, 0.0]), np.array([0.5, 0.5, 1.0])
-        P = np.array([p for p, _ in pts])
-        R = np.array([r for _, r in pts])[:, None]
-        return (P - R).min(axis=0), (P + R).max(axis=0)
+        return geo.scene_bounds(self.document.scene, self._model, qs, self._radius, self.show_collision)
 
     def fit_to_scene(self, bounds=None) -> None:
         """Centre the scene (or the box ``bounds`` = (lo, hi)) and pick a distance at which all of
@@ -963,30 +616,12 @@ class Viewport3D(QWidget):
         if self.view is None:
             self._camera = (center, radius)
             return
-        fov = math.radians(self.view.opts.get("fov", 45))
-        w, h = max(self.view.width(), 1), max(self.view.height(), 1)
-        half = 0.5 * fov
-        half_v = math.atan(math.tan(half) * h / w)
-        dist = radius / math.sin(min(half, half_v)) * 1.12
+        dist = geo.fit_distance(radius, self.view.opts.get("fov", 45), self.view.width(), self.view.height())
         self.view.setCameraPosition(pos=QVector3D(*map(float, center)), distance=dist)
 
     def in_view(self, lo, hi, margin: float = 0.02) -> bool:
         """Whether the corners of the box (lo, hi) project inside the picture (and in front)."""
-        if self.view is None:
-            return True
-        from PySide6.QtGui import QVector4D
-
-        w, h = max(self.view.width(), 1), max(self.view.height(), 1)
-        m = self.view.projectionMatrix((0, 0, w, h), (0, 0, w, h)) * self.view.viewMatrix()
-        for x in (lo[0], hi[0]):
-            for y in (lo[1], hi[1]):
-                for z in (lo[2], hi[2]):
-                    p = m.map(QVector4D(float(x), float(y), float(z), 1.0))
-                    if p.w() <= 1e-9:
-                        return False
-                    if abs(p.x() / p.w()) > 1 - margin or abs(p.y() / p.w()) > 1 - margin:
-                        return False
-        return True
+        return self.view is None or geo.box_in_view(clip_T_world(self.view), lo, hi, margin)
 
     def ensure_motion_visible(self, configurations) -> bool:
         """After a run: when the arm, moving through ``configurations`` ((k, n) joint values),
@@ -1027,17 +662,7 @@ class Viewport3D(QWidget):
         """The rendered picture (QImage), or None without OpenGL."""
         if self.view is None:
             return None
-        if hasattr(self.view, "frameSwapped") and self.view.isExposed():
-            # a QOpenGLWindow draws on its own schedule: draw the current state first
-            from PySide6.QtCore import QEventLoop
-
-            loop = QEventLoop()
-            self.view.frameSwapped.connect(loop.quit)
-            QTimer.singleShot(2000, loop.quit)
-            self.view.update()
-            loop.exec()
-            self.view.frameSwapped.disconnect(loop.quit)
-        return self.view.grabFramebuffer()
+        return grab_framebuffer(self.view)
 
     def resizeEvent(self, event):
         super().resizeEvent(event)
@@ -1085,28 +710,19 @@ class Viewport3D(QWidget):
         The pointer's ray is cut with every visible mesh's triangles (Möller–Trumbore)."""
         if self.view is None:
             return None
-        from PySide6.QtGui import QVector4D
-
-        w, h = max(self.view.width(), 1), max(self.view.height(), 1)
-        clip_T_world, ok = (self.view.projectionMatrix((0, 0, w, h), (0, 0, w, h)) * self.view.viewMatrix()).inverted()
-        if not ok:
+        ray = geo.pixel_ray(clip_T_world(self.view), x, y, self.view.width(), self.view.height())
+        if ray is None:
             return None
-        nx, ny = 2.0 * x / w - 1.0, 1.0 - 2.0 * y / h
-
-        def unproject(z):
-            p = clip_T_world.map(QVector4D(nx, ny, z, 1.0))
-            return np.array([p.x(), p.y(), p.z(), p.w()]) / p.w()
-
-        near, far = unproject(-1.0), unproject(1.0)  # homogeneous world points
+        near, far = ray
         best, chosen = np.inf, None
         for component, items in self._pickable():
             for item in items:
                 if not item.visible() or "meshdata" not in item.opts:
                     continue
-                world_T_item = np.asarray(item.viewTransform().matrix(), dtype=float).reshape(4, 4)
-                item_T_world = np.linalg.inv(world_T_item)
-                o, e = item_T_world @ near, item_T_world @ far
-                s = _ray_hit(item.opts["meshdata"], o[:3], e[:3] - o[:3])
+                T = item_T_world(item)
+                o, e = T @ near, T @ far
+                md = item.opts["meshdata"]
+                s = geo.ray_hit(md.vertexes(), md.faces(), o[:3], e[:3] - o[:3])
                 if s < best:  # the same parameter along near -> far in every frame
                     best, chosen = s, component
         return chosen
@@ -1145,37 +761,4 @@ def grab_with_gl(widget):
     return img
 
 
-def _ray_hit(meshdata, origin, direction) -> float:
-    """The least s >= 0 at which origin + s·direction crosses a triangle of ``meshdata``
-    (a pyqtgraph MeshData), or inf."""
-    V = np.asarray(meshdata.vertexes(), dtype=float)
-    F = np.asarray(meshdata.faces())
-    if not len(F):
-        return np.inf
-    v0 = V[F[:, 0]]
-    e1 = V[F[:, 1]] - v0
-    e2 = V[F[:, 2]] - v0
-    p = np.cross(direction, e2)
-    det = np.einsum("ij,ij->i", e1, p)
-    ok = np.abs(det) > 1e-15
-    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
-    tv = origin - v0
-    u = np.einsum("ij,ij->i", tv, p) * inv
-    q = np.cross(tv, e1)
-    v = (q @ direction) * inv
-    s = np.einsum("ij,ij->i", e2, q) * inv
-    hit = ok & (u >= 0.0) & (v >= 0.0) & (u + v <= 1.0) & (s >= 0.0)
-    return float(s[hit].min()) if hit.any() else np.inf
-
-
-def _mix(a, b, w: float):
-    return tuple((1 - w) * x + w * y for x, y in zip(a[:3], b[:3])) + (a[3],)
-
-
-def _qt(T: np.ndarray):
-    from pyqtgraph import Transform3D
-
-    return Transform3D(np.asarray(T, dtype=float))
-
-
-__all__ = ["Viewport3D", "gl_available", "grab_with_gl", "shape_geometry", "drawn_shapes", "link_segments", "VIEWS"]
+__all__ = ["Viewport3D", "gl_available", "grab_with_gl", "VIEWS"]

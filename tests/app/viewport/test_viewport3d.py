@@ -11,6 +11,7 @@ import os
 
 import numpy as np
 import pytest
+from arms import standing_links
 
 if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
     pytest.skip("the 3D view tests need an X display (run them under Xvfb: pytest-xvfb, or "
@@ -38,13 +39,7 @@ W, H = 640, 480
 
 def standing_arm(shapes=False, environment=(), loads=()):
     """Three links standing straight up at q = 0 (joint 1 at the base, 1.1 m tall)."""
-    links = [
-        Link(name="shoulder", joint=Joint(dh=DH(d=0.4, alpha=math.pi / 2)), mass=3.0, com=(0, -0.2, 0),
-             inertia=Inertia(0.05, 0.05, 0.01)),
-        Link(name="upper", joint=Joint(dh=DH(a=0.4, theta=math.pi / 2)), mass=2.0, com=(-0.2, 0, 0),
-             inertia=Inertia(0.01, 0.03, 0.03)),
-        Link(name="fore", joint=Joint(dh=DH(a=0.3)), mass=1.0, com=(-0.15, 0, 0), inertia=Inertia(0.005, 0.01, 0.01)),
-    ]
+    links = standing_links()
     if shapes:
         links[0].shapes = [Shape(type="cylinder", radius=0.06, length=0.4,
                                  origin=Pose(xyz=(0, -0.2, 0), rpy=(math.pi / 2, 0, 0)))]
