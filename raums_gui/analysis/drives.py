@@ -4,7 +4,7 @@ Conventions (all stated per joint; N·m and rad/s for revolute, N and m/s for pr
 
 - **Link side** is the joint: τ the generalized force of the result table (rigid body + rotor
   inertia + friction − loads), q̇ the joint velocity.
-- **Motor side** through an ideal gear of ratio G (motor turns per joint turn, CONTRACT):
+- **Motor side** through an ideal gear of ratio G (motor turns per joint turn, docs/scene-format.md):
   motor torque τ_m = τ / G, motor speed ω_m = G·q̇ (so τ_m ω_m = τ q̇). The rotor's own inertia is
   already in τ (as G²J_m q̈), so τ_m is the motor's electromagnetic torque. A negative G only flips
   signs; peaks are of magnitudes. For a prismatic joint G is in rad/m (a screw), τ_m in N·m.

@@ -213,7 +213,7 @@ def compare_integrators(scene, integrators=None, halvings: int = 1, method="lagr
     """Rerun the scene's simulation to judge the integration.
 
     Runs: the scene's integrator at dt, dt/2, … (``halvings`` halvings); each of ``integrators``
-    (default: the three of CONTRACT) at dt; and the reference, RK4 at dt / 2**reference_halvings
+    (default: the three of docs/scene-format.md) at dt; and the reference, RK4 at dt / 2**reference_halvings
     (or the finest RK4 run, if finer). Each run's ``max_dq`` is max |q − q_ref| (rad or m) over
     its samples, the reference interpolated linearly onto them (its grid contains theirs).
     A run that fails (diverges) is kept with its partial table and message.

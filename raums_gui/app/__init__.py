@@ -1,7 +1,7 @@
 """The desktop application (the only Qt code of raums_gui).
 
-``create_main_window(scene_path=None)`` builds the main window (see CONTRACT.md, "Desktop
-application"); ``run(scene_path=None)`` starts the application and returns its exit status.
+``create_main_window(scene_path=None)`` builds the main window (see docs/architecture.md, "Public
+names"); ``run(scene_path=None)`` starts the application and returns its exit status.
 """
 from __future__ import annotations
 

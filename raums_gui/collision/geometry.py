@@ -4,7 +4,7 @@ A :class:`Part` is one shape of a link or of an environment object: its FCL geom
 the owner's frame (link frame or world) and a bounding swept-sphere volume (segment + radius, see
 :mod:`raums_gui.collision.kernels`).
 
-Shape conventions (CONTRACT SHAPE): box ``size`` = full edge lengths; cylinder and capsule along
+Shape conventions (docs/scene-format.md, SHAPE): box ``size`` = full edge lengths; cylinder and capsule along
 the local z axis, centred; a capsule's ``length`` is that of its cylindrical part (the distance
 between its two cap centres, as in FCL), so its total extent is ``length + 2 radius``; meshes are
 read with trimesh (STL, OBJ, PLY, OFF, glTF/GLB, DAE with pycollada), the file relative to the

@@ -1,4 +1,4 @@
-"""The rigid-body dynamics functions of the public API (CONTRACT.md), for either method.
+"""The rigid-body dynamics functions of the public API (docs/architecture.md), for either method.
 
 ``q, qd, qdd, tau`` are (n,) for one sample or (S, n) for a batch; the mass matrix is (n, n) or
 (S, n, n). Rigid bodies only: no drive terms, no loads (those enter the problems).

@@ -1,6 +1,6 @@
 """The scene as editable, Qt-free components.
 
-These mirror the scene file (CONTRACT.md, version 1) one to one. They are plain mutable
+These mirror the scene file (docs/scene-format.md, version 1) one to one. They are plain mutable
 dataclasses: the GUI edits them through undo commands, the algorithms never read them directly
 but a :class:`~raums_gui.model.robot.RobotModel` compiled from them.
 
@@ -255,7 +255,7 @@ TORQUE_TYPES = ("zero", "constant", "table", "from-motion", "pd")
 
 @dataclass
 class TorqueInput:
-    """Drive torques of a forward simulation (see CONTRACT ``SIMULATION.torques``)."""
+    """Drive torques of a forward simulation (``simulation.torques`` of docs/scene-format.md)."""
 
     type: str = "zero"
     tau: Optional[list] = None  # constant: [n]; table: rows [T][n]

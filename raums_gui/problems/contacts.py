@@ -34,7 +34,7 @@ def collision_world(scene: Scene, model: RobotModel):
 
 
 def _contract_entry(contact: dict) -> dict:
-    """A first contact as CONTRACT's ``raums check --json`` entry; ``self`` is true when the
+    """A first contact as a ``raums check --json`` entry (docs/architecture.md); ``self`` is true when the
     ``object`` is another link of the arm (self-collision)."""
     return {"t": float(contact["t"]), "link": contact["link"], "object": contact["object"],
             "distance": float(contact["distance"]), "self": bool(contact.get("self", False))}
@@ -115,7 +115,7 @@ class CheckReport:
     """What ``raums check`` reports: contacts along the scene's motion (or at its start)."""
 
     checked: str  # what was checked, in words
-    first_contacts: list = field(default_factory=list)  # CONTRACT objects {"t","link","object","distance","self"}
+    first_contacts: list = field(default_factory=list)  # check --json objects {"t","link","object","distance","self"}
     notes: list = field(default_factory=list)
     least_clearance: Optional[tuple] = None  # (distance m, t s, "link/object")
     pairs_checked: int = 0

@@ -1,6 +1,6 @@
 """The result table of a run: columns, units, streaming growth, export.
 
-Columns (joints numbered from 1, CONTRACT.md): ``t, q1..qn, qd1..qdn, qdd1..qddn, tau1..taun``,
+Columns (joints numbered from 1, docs/architecture.md): ``t, q1..qn, qd1..qdn, qdd1..qddn, tau1..taun``,
 then ``kinetic_energy, potential_energy, total_energy`` (J) and, per joint, ``motion1..motionn``:
 the character of motion of the link moved by that joint (:data:`MOTION_LABELS`). Further
 numeric or label columns may be added by later stages (collision clearance, for instance).

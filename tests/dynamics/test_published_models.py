@@ -210,7 +210,7 @@ def _se3(pin, T):
 
 
 def _pose(pose: dict | None) -> np.ndarray:
-    """4x4 of a scene-file pose, written out here from CONTRACT (R = Rz(yaw)·Ry(pitch)·Rx(roll))."""
+    """4x4 of a scene-file pose, written out here from docs/scene-format.md (R = Rz(yaw)·Ry(pitch)·Rx(roll))."""
     pose = pose or {}
     x, y, z = pose.get("xyz", [0.0, 0.0, 0.0])
     r, p, w = pose.get("rpy", [0.0, 0.0, 0.0])
