@@ -14,7 +14,7 @@ import weakref
 
 import numpy as np
 from PySide6.QtCore import QEventLoop, Qt, QTimer
-from PySide6.QtGui import QGuiApplication
+from PySide6.QtGui import QGuiApplication, QWindow
 from PySide6.QtWidgets import QWidget
 
 NO_GL_PLATFORMS = ("offscreen", "minimal", "minimalegl")
@@ -208,8 +208,9 @@ def clip_T_world(view) -> np.ndarray:
 
 def grab_framebuffer(view):
     """The view's current picture (QImage). A QOpenGLWindow draws on its own schedule: when it
-    is exposed, one frame of the current state is drawn first (waiting at most 2 s)."""
-    if hasattr(view, "frameSwapped") and view.isExposed():
+    is exposed, one frame of the current state is drawn first (waiting at most 2 s); a
+    QOpenGLWidget draws the frame it is asked for."""
+    if isinstance(view, QWindow) and view.isExposed():
         loop = QEventLoop()
         view.frameSwapped.connect(loop.quit)
         QTimer.singleShot(2000, loop.quit)
