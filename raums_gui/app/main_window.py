@@ -167,7 +167,8 @@ class MainWindow(QMainWindow):
         self.setCentralWidget(self.viewport)
 
         try:
-            from .panels.results_view import ResultsPlot, ResultsTableView
+            from .panels.results_plot import ResultsPlot
+            from .panels.results_table import ResultsTableView
         except Exception as e:
             ResultsPlot = ResultsTableView = None
             self.missing["resultsTable"] = self.missing["resultsPlot"] = f"{type(e).__name__}: {e}"

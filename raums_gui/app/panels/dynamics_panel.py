@@ -384,7 +384,7 @@ class DynamicsPanel(QWidget):
     # ================================================================ wiring
     def attach_results(self, table_view=None, plot=None) -> None:
         """Stream results into this table view (its model becomes a ResultsTableModel) and plot."""
-        from .results_view import ResultsTableModel
+        from .results_table import ResultsTableModel
 
         if table_view is not None and hasattr(table_view, "setModel"):
             if not isinstance(table_view.model(), ResultsTableModel):
@@ -858,7 +858,7 @@ class DynamicsPanel(QWidget):
         elif ext in (".png", ".svg"):
             plot = self.plot
             if plot is None:
-                from .results_view import ResultsPlot
+                from .results_plot import ResultsPlot
 
                 if self._own_plot is None:
                     self._own_plot = ResultsPlot()

@@ -22,7 +22,8 @@ import pyqtgraph as pg  # noqa: E402
 
 from raums_gui.app.document.scene_document import SceneDocument  # noqa: E402
 from raums_gui.app.panels.dynamics_panel import DynamicsPanel, parse_vector  # noqa: E402
-from raums_gui.app.panels.results_view import ResultsPlot, ResultsTableModel, ResultsTableView  # noqa: E402
+from raums_gui.app.panels.results_plot import ResultsPlot  # noqa: E402
+from raums_gui.app.panels.results_table import ResultsTableModel, ResultsTableView  # noqa: E402
 from raums_gui.app.viewport.view3d import Viewport3D  # noqa: E402
 from raums_gui.model.components import (  # noqa: E402
     DH, Inertia, Joint, Link, Manipulator, Motion, Scene, Simulation, TorqueInput,

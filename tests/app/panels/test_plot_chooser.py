@@ -8,7 +8,7 @@ pytest.importorskip("pytestqt")
 
 from PySide6.QtWidgets import QWidget  # noqa: E402
 
-from raums_gui.app.panels.results_view import ResultsPlot  # noqa: E402
+from raums_gui.app.panels.results_plot import ResultsPlot  # noqa: E402
 
 
 def _chooser_widgets(plot):

@@ -284,7 +284,8 @@ def test_live_run_with_the_3d_view_keeps_the_event_loop_free(make_view, qtbot):
     from PySide6.QtWidgets import QHBoxLayout, QWidget
 
     from raums_gui.app.panels.dynamics_panel import DynamicsPanel
-    from raums_gui.app.panels.results_view import ResultsPlot, ResultsTableView
+    from raums_gui.app.panels.results_plot import ResultsPlot
+    from raums_gui.app.panels.results_table import ResultsTableView
     from raums_gui.model.components import Simulation, TorqueInput
     from raums_gui.problems.runner import solve
 

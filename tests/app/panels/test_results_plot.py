@@ -1,8 +1,6 @@
-"""The results table model/view and the results plot (offscreen Qt is enough)."""
+"""The results plot (offscreen Qt is enough)."""
 from __future__ import annotations
 
-import math
-import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -11,171 +9,16 @@ import pytest
 
 pytest.importorskip("pytestqt")
 
-from PySide6.QtCore import QModelIndex, Qt  # noqa: E402
-from PySide6.QtGui import QGuiApplication, QImage  # noqa: E402
+from PySide6.QtGui import QImage  # noqa: E402
 
 import pyqtgraph as pg  # noqa: E402
 
-from raums_gui.app.panels.results_view import (  # noqa: E402
-    MAX_BINS, Envelope, ResultsPlot, ResultsTableModel, ResultsTableView, envelope_range,
-)
-from raums_gui.model.components import DH, Inertia, Joint, Link, Manipulator  # noqa: E402
-from raums_gui.model.robot import compile_manipulator  # noqa: E402
-from raums_gui.problems.results import Column, ResultTable, classify_motion  # noqa: E402
+from raums_gui.app.panels.results_plot import MAX_BINS, Envelope, ResultsPlot, envelope_range  # noqa: E402
+from raums_gui.problems.results import Column  # noqa: E402
 from test_analysis_views import check_svg, rendered_svg  # noqa: E402  (the analysis plots' export checks)
+from test_results_table import make_table  # noqa: E402
 
 
-def _model(n=3, prismatic_last=True):
-    links = []
-    for i in range(n):
-        kind = "prismatic" if (prismatic_last and i == n - 1) else "revolute"
-        links.append(Link(name=f"l{i + 1}", joint=Joint(type=kind, dh=DH(a=0.3, d=0.1)), mass=1.0,
-                          inertia=Inertia(0.01, 0.01, 0.01)))
-    return compile_manipulator(Manipulator(links=links))
-
-
-def make_table(rows=500, n=3, capacity=None, fill=None):
-    """A table like a run's: t, q, qd, qdd, tau, energies, motion labels."""
-    model = _model(n)
-    table = ResultTable.for_model(model, capacity or rows, problem="inverse-dynamics")
-    fill = rows if fill is None else fill
-    t = np.arange(fill) * 1e-3
-    k = np.arange(1, n + 1)
-    q = np.sin(t[:, None] * k)
-    qd = k * np.cos(t[:, None] * k)
-    qdd = -(k**2) * np.sin(t[:, None] * k)
-    table.append({
-        "t": t, "q": q, "qd": qd, "qdd": qdd, "tau": 2 * q, "kinetic_energy": t, "potential_energy": -t,
-        "total_energy": 0 * t, "motion": classify_motion(qd, qdd),
-    })
-    return table
-
-
-# ----------------------------------------------------------------------------- table model
-
-
-def test_model_passes_qtmodeltester(qtmodeltester):
-    model = ResultsTableModel(make_table(200))
-    qtmodeltester.check(model, force_py=True)
-
-
-def test_model_stays_consistent_while_rows_stream_in(qtmodeltester):
-    table = make_table(1000, capacity=1000)
-    model = ResultsTableModel()
-    model.set_table(table, rows=0)
-    qtmodeltester.check(model, force_py=True)  # the tester keeps watching the signals below
-    inserted = []
-    model.rowsInserted.connect(lambda parent, first, last: inserted.append((first, last)))
-    for rows in (10, 10, 250, 999, 1000):
-        model.set_row_count(rows)
-        assert model.rowCount() == rows
-    assert inserted == [(0, 9), (10, 249), (250, 998), (999, 999)]
-    qtmodeltester.check(model, force_py=True)
-
-
-def test_headers_carry_units_and_labels_show_text():
-    table = make_table(50, n=3)
-    model = ResultsTableModel(table)
-    headers = [model.headerData(c, Qt.Orientation.Horizontal) for c in range(model.columnCount())]
-    assert headers[0] == "t [s]"
-    assert "q1 [rad]" in headers and "q3 [m]" in headers
-    assert "tau1 [N·m]" in headers and "tau3 [N]" in headers
-    assert "kinetic_energy [J]" in headers
-    assert "motion1" in headers
-    assert model.headerData(0, Qt.Orientation.Vertical) == "1"
-    assert model.headerData(10**6, Qt.Orientation.Horizontal) is None
-    c = table.index("motion2")
-    texts = {model.data(model.index(r, c)) for r in range(50)}
-    assert texts <= {"rest", "accelerating", "decelerating", "uniform", "at-limit", "blocked"}
-    assert "decelerating" in texts and "" not in texts
-    # numbers as text, the raw value in UserRole, full precision in the tooltip
-    k = table.index("q2")
-    idx = model.index(7, k)
-    assert float(model.data(idx)) == pytest.approx(table.data[7, k], rel=1e-6)
-    assert model.data(idx, Qt.ItemDataRole.UserRole) == table.data[7, k]
-    assert repr(float(table.data[7, k])) in model.data(idx, Qt.ItemDataRole.ToolTipRole)
-    assert model.data(QModelIndex()) is None
-
-
-def test_model_only_shows_the_reported_rows():
-    table = make_table(100, capacity=1000)  # the table holds 100, the worker reported 40
-    model = ResultsTableModel()
-    model.set_table(table, rows=40)
-    assert model.rowCount() == 40
-    assert model.data(model.index(39, 0)) is not None
-    assert model.data(model.index(40, 0)) is None  # not a valid index
-
-
-def test_model_is_fast_for_100000_rows():
-    table = make_table(100_000)
-    model = ResultsTableModel()
-    t0 = time.perf_counter()
-    model.set_table(table, rows=0)
-    for rows in range(1000, 100_001, 1000):  # 100 partial results
-        model.set_row_count(rows)
-    grow = time.perf_counter() - t0
-    assert model.rowCount() == 100_000
-    t0 = time.perf_counter()
-    for r in range(0, 100_000, 100):
-        for c in range(model.columnCount()):
-            model.data(model.index(r, c))
-    read = (time.perf_counter() - t0) / (1000 * model.columnCount())
-    assert grow < 0.5, f"growing to 100,000 rows took {grow:.3f} s"
-    assert read < 1e-4, f"data() takes {read * 1e6:.1f} µs a cell"
-
-
-def test_view_with_100000_rows_shows_and_scrolls_quickly(qtbot):
-    view = ResultsTableView()
-    qtbot.addWidget(view)
-    view.resize(800, 400)
-    view.show()
-    qtbot.waitExposed(view)
-    table = make_table(100_000)
-    t0 = time.perf_counter()
-    view.model().set_table(table, rows=0)
-    for rows in range(5000, 100_001, 5000):
-        view.model().set_row_count(rows)
-        QGuiApplication.processEvents()
-    view.select_row(99_999)
-    QGuiApplication.processEvents()
-    elapsed = time.perf_counter() - t0
-    assert view.objectName() == "resultsTable"
-    assert view.currentIndex().row() == 99_999
-    assert elapsed < 2.0
-
-
-def test_ctrl_c_copies_the_selection_as_tsv(qtbot):
-    view = ResultsTableView()
-    qtbot.addWidget(view)
-    table = make_table(20)
-    view.model().set_table(table)
-    view.show()
-    qtbot.waitExposed(view)
-    sm = view.selectionModel()
-    from PySide6.QtCore import QItemSelection, QItemSelectionModel
-
-    sel = QItemSelection(view.model().index(2, 0), view.model().index(4, 2))
-    sm.select(sel, QItemSelectionModel.SelectionFlag.ClearAndSelect)
-    view.setFocus()
-    QGuiApplication.clipboard().clear()
-    qtbot.keyClick(view, Qt.Key.Key_C, Qt.KeyboardModifier.ControlModifier)
-    text = QGuiApplication.clipboard().text()
-    lines = text.rstrip("\n").split("\n")
-    assert len(lines) == 3
-    for r, line in zip(range(2, 5), lines):
-        cells = line.split("\t")
-        assert [float(c) for c in cells] == [table.data[r, c] for c in range(3)]
-    with_headers = view.selection_tsv(with_headers=True)
-    assert with_headers.split("\n")[0] == "t [s]\tq1 [rad]\tq2 [rad]"
-    # label columns copy as text; two separate ranges: the cells between stay empty
-    c = table.index("motion1")
-    sel = QItemSelection(view.model().index(0, 0), view.model().index(0, 0))
-    sel.select(view.model().index(1, c), view.model().index(1, c))
-    sm.select(sel, QItemSelectionModel.SelectionFlag.ClearAndSelect)
-    rows = view.selection_tsv().rstrip("\n").split("\n")
-    assert rows[0].split("\t")[0] == repr(float(table.data[0, 0]))
-    assert rows[0].split("\t")[-1] == ""
-    assert rows[1].split("\t")[-1] in ("rest", "accelerating", "decelerating", "uniform")
 
 
 # ----------------------------------------------------------------------------- envelope
@@ -342,7 +185,7 @@ MIN_CURVE_PIXELS = 50  # a drawn curve covers at least this many pixels of its c
 
 def test_export_png_and_svg(qtbot, tmp_path):
     from raums_gui.app.widgets.plot_export import EXPORT_MIN_SIZE, EXPORT_SCALE
-    from raums_gui.app.panels.results_view import joint_color
+    from raums_gui.app.panels.results_plot import joint_color
 
     plot = _plot(qtbot)
     plot.set_table(make_table(400))
@@ -394,17 +237,3 @@ def test_export_menu_asks_for_the_file_and_reports_failures(qtbot, tmp_path, fak
     (title, text), = fake_dialogs.errors
     assert title == "Cannot export the plot" and "does not exist" in text
     assert not (tmp_path / "missing").exists()
-
-
-def test_label_columns_may_gain_labels_during_a_run():
-    table = make_table(10)
-    table.add_column(Column("contact_pair", "", "label", ("",)))
-    k = table.index("contact_pair")
-    table.data[:10, k] = 0
-    model = ResultsTableModel(table)
-    assert model.data(model.index(3, k)) == ""
-    table.columns[k] = Column("contact_pair", "", "label", ("", "hand/wall"))  # as the runner does
-    table.data[3, k] = 1
-    assert model.data(model.index(3, k)) == "hand/wall"
-    table.data[4, k] = 7  # a code without a label yet: shown as the number, never an error
-    assert model.data(model.index(4, k)) == "7"
