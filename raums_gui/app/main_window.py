@@ -29,7 +29,7 @@ from ..io.scene_json import load_scene, save_scene
 from ..model.validation import SceneError
 from . import APPLICATION, ORGANIZATION, RESOURCES, SCENES, icon
 from .document.autosave import Autosave
-from .document.commands import new_scene
+from ..model.edits import new_scene
 from .panels.component_tree import ComponentTreePanel
 from .dialogs.service import RESULT_FILTERS, dialogs
 from .document.scene_document import SceneDocument

@@ -1,14 +1,17 @@
 """The open scene as seen by the GUI: the Qt-free :class:`Scene`, its file, one undo stack,
 the selection, and signals that the widgets subscribe to.
 
-Widgets never change the scene directly: they push commands (:mod:`raums_gui.app.document.commands`)
-onto :attr:`SceneDocument.undo_stack`; each command's redo/undo edits the scene and emits
+Widgets never change the scene directly: they hand edits (:mod:`raums_gui.model.edits`) to the
+document, which pushes them as commands (:mod:`raums_gui.app.document.commands`) onto
+:attr:`SceneDocument.undo_stack`; each command's redo/undo edits the scene and emits
 :attr:`SceneDocument.changed` (or :attr:`structureChanged` when components are added, removed
 or reordered).
 
-Property edits go through :meth:`SceneDocument.apply_edit`, which first applies the edit to a
-copy of the scene and validates it: an edit that makes a new error appear is refused (the scene
-stays unchanged) and the findings are returned for the widget to show.
+Every edit of values (the property editor's, the dynamics panel's) goes through
+:meth:`SceneDocument.apply_edit`, which first applies the edit to a copy of the scene and
+validates it: an edit that makes a new error appear is refused (the scene stays unchanged) and
+the findings are returned for the widget to show. Structural edits go through
+:meth:`SceneDocument.apply_structural`.
 """
 from __future__ import annotations
 
@@ -20,8 +23,10 @@ from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QUndoStack
 
 from ...model.components import Scene
+from ...model.edits import Edit
 from ...model.robot import RobotModel, compile_manipulator
 from ...model.validation import Finding, validate_scene
+from .commands import SceneCommand
 
 # attributes whose key in the scene file differs from the component's attribute name
 _ATTR_KEYS = {("Simulation", "initial_q"): "initial.q", ("Simulation", "initial_qd"): "initial.qd"}
@@ -178,23 +183,31 @@ class SceneDocument(QObject):
         after = [f for f in validate_scene(trial_scene) if f.severity == "error"]
         return [f for f in after if f.place not in before]
 
-    def apply_edit(self, changes, text: str, *, component=None, merge_key=None,
-                   structural: bool = False, validate: bool = True) -> list[Finding]:
-        """Push an edit (a list of :mod:`~raums_gui.app.document.commands` changes) as one undoable
-        command, unless it makes a new validation error appear: then nothing changes and the
-        new errors are returned."""
-        from .commands import SceneCommand
-
+    def apply_edit(self, changes, text: str, *, component=None, merge_key=None) -> list[Finding]:
+        """Push an edit of values (a list of :mod:`~raums_gui.model.edits` changes) as one
+        undoable command, unless it makes a new validation error appear: then nothing changes
+        and the new errors are returned (empty: the edit was made, or changed nothing)."""
         changes = [c for c in changes if not c.is_noop()]
         if not changes:
             return []
-        if validate:
-            refused = self.trial(changes)
-            if refused:
-                return refused
-        self.push(SceneCommand(self, changes, text, component=component, merge_key=merge_key,
-                               structural=structural))
+        refused = self.trial(changes)
+        if refused:
+            return refused
+        self.push(SceneCommand(self, changes, text, component=component, merge_key=merge_key))
         return []
+
+    def apply_structural(self, edit: Optional[Edit]) -> bool:
+        """Push a structural :class:`~raums_gui.model.edits.Edit` (components added, removed,
+        reordered) as one undoable command and select ``edit.select``; False for None (an edit
+        that cannot be made, such as moving the first link up).
+
+        Structural edits are not refused: their builders keep the scene consistent (per-joint
+        vectors and loads follow the links), and the places of the errors a scene already has
+        move with its components, so "a new error" cannot be told from an old one that moved."""
+        if edit is None:
+            return False
+        self.push(SceneCommand(self, edit.changes, edit.text, structural=True, select=edit.select))
+        return True
 
     # ------------------------------------------------------------------ derived
     def robot_model(self) -> Optional[RobotModel]:
@@ -213,7 +226,3 @@ class SceneDocument(QObject):
         self.revision += 1
         self._model = None
         self.contentChanged.emit()
-
-    # kept for callers of the first version
-    def _invalidate(self, *_):
-        self._model = None

@@ -15,7 +15,7 @@ from PySide6.QtWidgets import (
 )
 
 from ...model.components import SHAPE_TYPES, Drive, EnvironmentObject, Link, Load, Scene, Shape
-from ..document import commands
+from ...model import edits
 from .. import icon
 from ..dialogs.service import dialogs
 
@@ -539,11 +539,16 @@ class ComponentTreePanel(QWidget):
         return node.obj if node is not None else None
 
     # ------------------------------------------------------------------ edits
+    def _apply(self, edit: edits.Edit):
+        """Make a structural edit; the component it selects."""
+        self.document.apply_structural(edit)
+        return edit.select
+
     def add_link(self) -> Link:
         links = self.document.scene.manipulator.links
         target = self._target_link()
         index = next((k + 1 for k, l in enumerate(links) if l is target), None)
-        link = commands.add_link(self.document, index)
+        link = self._apply(edits.add_link(self.document.scene, index))
         self.statusMessage.emit(f"Added link {link.name!r}")
         return link
 
@@ -561,8 +566,8 @@ class ComponentTreePanel(QWidget):
             if not file:
                 return None
         scene = self.document.scene
-        obj = commands.default_object(scene, kind, file)
-        commands.add_item(self.document, scene.environment, obj, f"Add {kind} {obj.name!r}")
+        obj = edits.default_object(scene, kind, file)
+        self._apply(edits.add_item(scene.environment, obj, f"Add {kind} {obj.name!r}"))
         self.statusMessage.emit(f"Added environment object {obj.name!r}")
         return obj
 
@@ -574,21 +579,21 @@ class ComponentTreePanel(QWidget):
             file = self._mesh_file()
             if not file:
                 return None
-        shape = commands.default_shape(kind, file)
+        shape = edits.default_shape(kind, file)
         if kind != "mesh":
             for attr in ("size", "radius", "length"):
                 v = getattr(shape, attr)
                 if v is not None:
                     setattr(shape, attr, tuple(x * 0.25 for x in v) if isinstance(v, tuple) else v * 0.25)
-        commands.add_item(self.document, link.shapes, shape, f"Add {kind} to link {link.name!r}")
+        self._apply(edits.add_item(link.shapes, shape, f"Add {kind} to link {link.name!r}"))
         return shape
 
     def add_load(self, kind: str) -> Optional[Load]:
         scene = self.document.scene
         if not scene.manipulator.links:
             return None
-        load = commands.default_load(scene, kind, self._target_link())
-        commands.add_item(self.document, scene.loads, load, f"Add {kind} {load.name!r}")
+        load = edits.default_load(scene, kind, self._target_link())
+        self._apply(edits.add_item(scene.loads, load, f"Add {kind} {load.name!r}"))
         self.statusMessage.emit(f"Added {kind} {load.name!r} on link {load.link!r}")
         return load
 
@@ -598,15 +603,15 @@ class ComponentTreePanel(QWidget):
             return False
         doc, obj = self.document, node.obj
         if node.kind == "link":
-            commands.remove_link(doc, obj)
+            self._apply(edits.remove_link(doc.scene, obj))
         elif node.kind == "shape":
             link = node.parent.obj
             what = f"visual {obj.type}" if is_visual(node) else obj.type
-            commands.remove_item(doc, node.owner_list, obj, f"Remove {what} of link {link.name!r}", select_after=None)
+            self._apply(edits.remove_item(node.owner_list, obj, f"Remove {what} of link {link.name!r}"))
             if not doc.contains(doc.selection):
                 doc.select(link)
         elif node.kind in ("object", "load"):
-            commands.remove_item(doc, node.owner_list, obj, f"Remove {node.kind} {obj.name!r}")
+            self._apply(edits.remove_item(node.owner_list, obj, f"Remove {node.kind} {obj.name!r}"))
             if not doc.contains(doc.selection):
                 doc.select(node.owner_list)
         else:
@@ -620,16 +625,17 @@ class ComponentTreePanel(QWidget):
             return None
         doc, obj = self.document, node.obj
         if node.kind == "link":
-            return commands.duplicate_link(doc, obj)
+            return self._apply(edits.duplicate_link(doc.scene, obj))
         if node.kind == "shape":
             what = f"visual {obj.type}" if is_visual(node) else obj.type
-            return commands.duplicate_item(doc, node.owner_list, obj, f"Duplicate {what} of link {node.parent.obj.name!r}")
+            return self._apply(edits.duplicate_item(node.owner_list, obj,
+                                                    f"Duplicate {what} of link {node.parent.obj.name!r}"))
         if node.kind == "object":
-            return commands.duplicate_item(doc, node.owner_list, obj, f"Duplicate object {obj.name!r}",
-                                           names=[o.name for o in node.owner_list])
+            return self._apply(edits.duplicate_item(node.owner_list, obj, f"Duplicate object {obj.name!r}",
+                                                    names=[o.name for o in node.owner_list]))
         if node.kind == "load":
-            return commands.duplicate_item(doc, node.owner_list, obj, f"Duplicate load {obj.name!r}",
-                                           names=[l.name for l in node.owner_list])
+            return self._apply(edits.duplicate_item(node.owner_list, obj, f"Duplicate load {obj.name!r}",
+                                                    names=[l.name for l in node.owner_list]))
         return None
 
     def move_selected(self, delta: int) -> bool:
@@ -638,11 +644,11 @@ class ComponentTreePanel(QWidget):
             return False
         doc, obj = self.document, node.obj
         if node.kind == "link":
-            return commands.move_link(doc, obj, delta)
+            return doc.apply_structural(edits.move_link(doc.scene, obj, delta))
         if node.kind in ("shape", "object", "load"):
             name = getattr(obj, "name", None) or obj.type
-            return commands.move_item(doc, node.owner_list, obj, delta,
-                                      f"Move {node.kind} {name!r} {'up' if delta < 0 else 'down'}")
+            return doc.apply_structural(edits.move_item(node.owner_list, obj, delta,
+                                                        f"Move {node.kind} {name!r} {'up' if delta < 0 else 'down'}"))
         return False
 
     # ------------------------------------------------------------------ context menu

@@ -7,33 +7,30 @@ The two problems of RAUMS (``problemSelector``):
 - "Forward dynamics — inverse problem (RAUMS)" (``"forward-dynamics"``): the motion under the
   *simulation*'s drive torques.
 
-Edits of the motion and the simulation go through undoable commands on the document's undo
-stack. ``runButton`` runs the selected problem on a snapshot of the open scene in a worker thread
-(:class:`~raums_gui.app.threads.solve_worker.SolveWorker`); it is disabled while the run lasts, ``cancelButton``
-stops it. Results stream into the views given to :meth:`DynamicsPanel.attach_results`; the
-:class:`~raums_gui.app.widgets.playback.PlaybackBar` at the bottom plays the motion back in the
-viewport given to :meth:`DynamicsPanel.attach_viewport`.
+The inputs (the motion, the simulation) are fields of :mod:`raums_gui.app.widgets.fields`, bound
+to the scene through :class:`~raums_gui.model.edits.InputBinding`: every edit is validated by
+the document like a property edit (:meth:`SceneDocument.apply_edit`), and a value the scene
+cannot take (a zero step, a negative duration) is refused with the validator's message under
+the field. ``runButton`` runs the selected problem on a snapshot of the open scene in a worker
+thread (:class:`~raums_gui.app.threads.solve_worker.SolveWorker`); it is disabled while the run
+lasts, ``cancelButton`` stops it. Results stream into the views given to
+:meth:`DynamicsPanel.attach_results`; the :class:`~raums_gui.app.widgets.playback.PlaybackBar`
+at the bottom plays the motion back in the viewport given to :meth:`DynamicsPanel.attach_viewport`.
 """
 from __future__ import annotations
 
-import copy
-import math
 import os
 import time
 from typing import Optional
 
 import numpy as np
 from PySide6.QtCore import Qt, QTimer, Signal
-from PySide6.QtGui import QUndoCommand
 from PySide6.QtWidgets import (
-    QCheckBox,
     QComboBox,
-    QDoubleSpinBox,
     QFormLayout,
     QGroupBox,
     QHBoxLayout,
     QLabel,
-    QLineEdit,
     QMessageBox,
     QProgressBar,
     QPushButton,
@@ -43,7 +40,9 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from ...model.components import INTEGRATORS, MOTION_TYPES, ON_CONTACT, TORQUE_TYPES, Motion, Simulation, TorqueInput
+from ...model.components import INTEGRATORS, MOTION_TYPES, ON_CONTACT, TORQUE_TYPES
+from ...model.edits import POINT_TO_POINT, InputBinding
+from ..widgets.fields import CheckEdit, ChoiceEdit, FieldForm, FieldRow, NumberEdit, VectorEdit, add_row
 from ..widgets.playback import PlaybackBar
 from ..threads.solve_worker import SolveWorker
 
@@ -59,125 +58,10 @@ LIVE_TICK_MS = 40  # the live views' scheduler tick
 LIVE_PLOT_INTERVAL = 0.2  # s between redraws of the graphs while a run streams in (at least)
 LIVE_TABLE_INTERVAL = 0.3  # s between row announcements to the table (each one repaints it)
 LIVE_VIEWPORT_INTERVAL = 0.15  # s between viewport updates
+_PART_NAMES = {"motion": "motion", "simulation": "simulation", "torques": "drive torques"}
 
 
-# --------------------------------------------------------------------------------------------
-# undoable attribute edits
-
-
-class _SetAttributeCommand(QUndoCommand):
-    """Fallback: ``setattr(obj, attr, value)``, undone by the old value; emits ``changed(obj)``."""
-
-    def __init__(self, document, obj, attr, value, text):
-        super().__init__(text)
-        self.document, self.obj, self.attr = document, obj, attr
-        self.new = value
-        self.old = getattr(obj, attr)
-
-    def redo(self):
-        setattr(self.obj, self.attr, self.new)
-        self.document.changed.emit(self.obj)
-
-    def undo(self):
-        setattr(self.obj, self.attr, self.old)
-        self.document.changed.emit(self.obj)
-
-
-def make_set_command(document, obj, attr, value, text):
-    """An undo command setting ``obj.attr = value``: 4a's ``SetAttributeCommand`` when there is
-    one, else a :class:`SceneCommand` of one :class:`AttrChange`, else a private command."""
-    from ..document import commands
-
-    cls = getattr(commands, "SetAttributeCommand", None)
-    if cls is not None:
-        return cls(document, obj, attr, value, text)
-    scene_command = getattr(commands, "SceneCommand", None)
-    attr_change = getattr(commands, "AttrChange", None)
-    if scene_command is not None and attr_change is not None:
-        return scene_command(document, [attr_change(obj, attr, value)], text, component=obj)
-    return _SetAttributeCommand(document, obj, attr, value, text)
-
-
-# --------------------------------------------------------------------------------------------
-# small editors
-
-
-def _format_vector(v) -> str:
-    if v is None:
-        return ""
-    return ", ".join(f"{float(x):.10g}" for x in v)
-
-
-def parse_vector(text: str):
-    """'0, 1.57 -1' -> [0.0, 1.57, -1.0]; '' -> None; ValueError on a bad number."""
-    text = text.strip().strip("[]()")
-    if not text:
-        return None
-    parts = [p for p in text.replace(";", ",").replace(" ", ",").split(",") if p.strip()]
-    out = []
-    for p in parts:
-        p = p.strip()
-        if p.lower().endswith("deg"):
-            out.append(math.radians(float(p[:-3])))
-        else:
-            out.append(float(p))
-    return out
-
-
-class VectorEdit(QLineEdit):
-    """A line edit of comma-separated numbers (rad or m; '30deg' for degrees)."""
-
-    vectorEdited = Signal(object)  # list of floats, or None for empty
-
-    def __init__(self, parent=None, allow_empty=True):
-        super().__init__(parent)
-        self.allow_empty = allow_empty
-        self.setPlaceholderText("e.g. 0, 1.5708, -90deg")
-        self.setMinimumWidth(60)
-        self.editingFinished.connect(self._finished)
-        self._last = None
-
-    def set_vector(self, v):
-        self._last = None if v is None else list(v)
-        self.setText(_format_vector(v))
-        self._mark(True)
-
-    def _mark(self, ok, message=""):
-        self.setStyleSheet("" if ok else "QLineEdit { background: #ffd8d8; }")
-        self.setToolTip(message)
-
-    def _finished(self):
-        try:
-            v = parse_vector(self.text())
-        except ValueError as exc:
-            self._mark(False, f"not a list of numbers: {exc}")
-            return
-        if v is None and not self.allow_empty:
-            self._mark(False, "a value is needed")
-            return
-        self._mark(True)
-        if v != self._last:
-            self._last = v
-            self.vectorEdited.emit(v)
-
-
-def _spin(minimum, maximum, decimals, suffix, step):
-    s = QDoubleSpinBox()
-    s.setRange(minimum, maximum)
-    s.setDecimals(decimals)
-    s.setSuffix(suffix)
-    s.setSingleStep(step)
-    s.setKeyboardTracking(False)
-    s.setAccelerated(True)
-    s.setMinimumWidth(70)
-    return s
-
-
-# --------------------------------------------------------------------------------------------
-# the panel
-
-
-class DynamicsPanel(QWidget):
+class DynamicsPanel(QWidget, FieldForm):
     """Problem and method choice, their inputs, run / cancel, progress, playback."""
 
     runStarted = Signal()
@@ -185,6 +69,8 @@ class DynamicsPanel(QWidget):
     partialResult = Signal(object)  # the growing table
     runFailed = Signal(str)
     runCancelled = Signal(object)
+    statusMessage = Signal(str)  # what a refused input edit (or a new warning) says
+    refused = Signal(str)  # the message of a refused input edit
 
     def __init__(self, document, parent=None):
         super().__init__(parent)
@@ -199,7 +85,6 @@ class DynamicsPanel(QWidget):
         self.viewport = None
         self._worker: Optional[SolveWorker] = None
         self._shown_table = None
-        self._refreshing = False
         self._error_box = None
         self._own_plot = None
         self._live_rows = 0
@@ -210,9 +95,32 @@ class DynamicsPanel(QWidget):
         self._live_timer = QTimer(self)
         self._live_timer.setInterval(LIVE_TICK_MS)
         self._live_timer.timeout.connect(self._live_tick)
+        self._rows: list[FieldRow] = []
 
         outer = QVBoxLayout(self)
         outer.setContentsMargins(4, 4, 4, 4)
+        outer.addWidget(self._build_inputs(), 1)
+        for combo in self.findChildren(QComboBox):
+            combo.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+            combo.setMinimumContentsLength(8)
+        outer.addLayout(self._build_run_row())
+        self.status = QLabel("")
+        self.status.setObjectName("runStatus")
+        self.status.setWordWrap(True)
+        self.status.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Minimum)
+        outer.addWidget(self.status)
+        self.playback = PlaybackBar(self)
+        outer.addWidget(self.playback)
+
+        document.sceneReset.connect(self._on_scene_reset)
+        document.structureChanged.connect(self.refresh)
+        document.changed.connect(self._on_changed)
+        self._on_problem_changed()
+        self.refresh()
+
+    # ================================================================ building
+    def _build_inputs(self) -> QScrollArea:
+        """The problem, the motion and the simulation, in a scroll area."""
         scroll = QScrollArea(self)
         scroll.setWidgetResizable(True)
         scroll.setFrameShape(QScrollArea.Shape.NoFrame)
@@ -221,9 +129,13 @@ class DynamicsPanel(QWidget):
         scroll.setWidget(body)
         lay = QVBoxLayout(body)
         lay.setContentsMargins(0, 0, 0, 0)
-        outer.addWidget(scroll, 1)
+        lay.addWidget(self._build_problem_box())
+        lay.addWidget(self._build_motion_box())
+        lay.addWidget(self._build_sim_box())
+        lay.addStretch(1)
+        return scroll
 
-        # problem and method
+    def _build_problem_box(self) -> QGroupBox:
         box = QGroupBox("Problem")
         form = QFormLayout(box)
         self.problemSelector = QComboBox()
@@ -240,110 +152,46 @@ class DynamicsPanel(QWidget):
         for text, data in METHOD_ITEMS:
             self.methodSelector.addItem(text, data)
         form.addRow("Method", self.methodSelector)
-        lay.addWidget(box)
+        return box
 
-        # motion
+    def _build_motion_box(self) -> QGroupBox:
         self.motion_box = QGroupBox("Motion (input of inverse dynamics)")
         self.motion_box.setObjectName("motionInputs")
-        mf = QFormLayout(self.motion_box)
-        self.motionType = QComboBox()
-        self.motionType.setObjectName("motionType")
-        for t in MOTION_TYPES:
-            self.motionType.addItem(t, t)
-        self.motionType.currentIndexChanged.connect(
-            lambda: self._edit_motion("type", self.motionType.currentData(), "Change the motion type"))
-        mf.addRow("Type", self.motionType)
-        self.motionDuration = _spin(1e-6, 1e6, 4, " s", 0.1)
-        self.motionDuration.setObjectName("motionDuration")
-        self.motionDuration.valueChanged.connect(
-            lambda v: self._edit_motion("duration", float(v), "Change the motion's duration"))
-        mf.addRow("Duration", self.motionDuration)
-        self.motionDt = _spin(1e-7, 1e3, 7, " s", 0.001)
-        self.motionDt.setObjectName("motionDt")
-        self.motionDt.valueChanged.connect(lambda v: self._edit_motion("dt", float(v), "Change the motion's step"))
-        mf.addRow("Step dt", self.motionDt)
-        self.motionStart = VectorEdit(allow_empty=False)
-        self.motionStart.setObjectName("motionStart")
-        self.motionStart.vectorEdited.connect(lambda v: self._edit_motion("start", v, "Change the motion's start"))
-        mf.addRow("Start q", self.motionStart)
-        self.motionGoal = VectorEdit(allow_empty=False)
-        self.motionGoal.setObjectName("motionGoal")
-        self.motionGoal.vectorEdited.connect(lambda v: self._edit_motion("goal", v, "Change the motion's goal"))
-        mf.addRow("Goal q", self.motionGoal)
+        form = QFormLayout(self.motion_box)
+        self.motionType = self._choice(form, "Type", "motion", "type", "motionType", MOTION_TYPES)
+        self.motionDuration = self._number(form, "Duration", "motion", "duration", "motionDuration", "s")
+        self.motionDt = self._number(form, "Step dt", "motion", "dt", "motionDt", "s")
+        self.motionStart = self._vector(form, "Start q", "motion", "start", "motionStart", optional=False)
+        self.motionGoal = self._vector(form, "Goal q", "motion", "goal", "motionGoal", optional=False)
         self.motion_note = QLabel("")
         self.motion_note.setWordWrap(True)
-        mf.addRow(self.motion_note)
-        lay.addWidget(self.motion_box)
+        form.addRow(self.motion_note)
+        return self.motion_box
 
-        # simulation
+    def _build_sim_box(self) -> QGroupBox:
         self.sim_box = QGroupBox("Simulation (input of forward dynamics)")
         self.sim_box.setObjectName("simulationInputs")
-        sf = QFormLayout(self.sim_box)
-        self.simIntegrator = QComboBox()
-        self.simIntegrator.setObjectName("simIntegrator")
-        for t in INTEGRATORS:
-            self.simIntegrator.addItem(t, t)
-        self.simIntegrator.setToolTip("euler: the seed paper's equations (8)–(9)")
-        self.simIntegrator.currentIndexChanged.connect(
-            lambda: self._edit_sim("integrator", self.simIntegrator.currentData(), "Change the integrator"))
-        sf.addRow("Integrator", self.simIntegrator)
-        self.simDt = _spin(1e-7, 1e3, 7, " s", 0.0001)
-        self.simDt.setObjectName("simDt")
-        self.simDt.valueChanged.connect(lambda v: self._edit_sim("dt", float(v), "Change the simulation step"))
-        sf.addRow("Step dt", self.simDt)
-        self.simDuration = _spin(1e-6, 1e7, 4, " s", 0.1)
-        self.simDuration.setObjectName("simDuration")
-        self.simDuration.valueChanged.connect(
-            lambda v: self._edit_sim("duration", float(v), "Change the simulation's duration"))
-        sf.addRow("Duration", self.simDuration)
-        self.simInitialQ = VectorEdit()
-        self.simInitialQ.setObjectName("simInitialQ")
-        self.simInitialQ.vectorEdited.connect(lambda v: self._edit_sim("initial_q", v, "Change the initial q"))
-        sf.addRow("Initial q", self.simInitialQ)
-        self.simInitialQd = VectorEdit()
-        self.simInitialQd.setObjectName("simInitialQd")
-        self.simInitialQd.vectorEdited.connect(lambda v: self._edit_sim("initial_qd", v, "Change the initial q̇"))
-        sf.addRow("Initial qd", self.simInitialQd)
-        self.simTorqueType = QComboBox()
-        self.simTorqueType.setObjectName("simTorqueType")
-        for t in TORQUE_TYPES:
-            self.simTorqueType.addItem(t, t)
-        self.simTorqueType.currentIndexChanged.connect(self._on_torque_type)
-        sf.addRow("Torques", self.simTorqueType)
-        self.simTau = VectorEdit()
-        self.simTau.setObjectName("simTau")
-        self.simTau.vectorEdited.connect(lambda v: self._edit_torques("tau", v, "Change the constant torques"))
-        sf.addRow("τ (constant)", self.simTau)
-        self.simKp = VectorEdit()
-        self.simKp.setObjectName("simKp")
-        self.simKp.vectorEdited.connect(lambda v: self._edit_torques("kp", v, "Change the PD gains kp"))
-        sf.addRow("kp", self.simKp)
-        self.simKd = VectorEdit()
-        self.simKd.setObjectName("simKd")
-        self.simKd.vectorEdited.connect(lambda v: self._edit_torques("kd", v, "Change the PD gains kd"))
-        sf.addRow("kd", self.simKd)
-        self.simTarget = VectorEdit()
-        self.simTarget.setObjectName("simTarget")
-        self.simTarget.vectorEdited.connect(lambda v: self._edit_torques("target", v, "Change the PD target"))
-        sf.addRow("PD target", self.simTarget)
-        self.simGravityComp = QCheckBox("gravity compensation")
-        self.simGravityComp.setObjectName("simGravityComp")
-        self.simGravityComp.toggled.connect(
-            lambda b: self._edit_torques("gravity_compensation", bool(b), "Toggle gravity compensation"))
-        sf.addRow("", self.simGravityComp)
-        self._torque_rows = {"constant": [self.simTau], "pd": [self.simKp, self.simKd, self.simTarget, self.simGravityComp]}
-        self._sim_form = sf
-        self.simOnContact = QComboBox()
-        self.simOnContact.setObjectName("simOnContact")
-        for t in ON_CONTACT:
-            self.simOnContact.addItem(t, t)
-        self.simOnContact.currentIndexChanged.connect(
-            lambda: self._edit_sim("on_contact", self.simOnContact.currentData(), "Change what a contact does"))
-        sf.addRow("On contact", self.simOnContact)
-        lay.addWidget(self.sim_box)
-        lay.addStretch(1)
+        form = self._sim_form = QFormLayout(self.sim_box)
+        self.simIntegrator = self._choice(form, "Integrator", "simulation", "integrator", "simIntegrator",
+                                          INTEGRATORS, tip="euler: the seed paper's equations (8)–(9)")
+        self.simDt = self._number(form, "Step dt", "simulation", "dt", "simDt", "s")
+        self.simDuration = self._number(form, "Duration", "simulation", "duration", "simDuration", "s")
+        self.simInitialQ = self._vector(form, "Initial q", "simulation", "initial_q", "simInitialQ")
+        self.simInitialQd = self._vector(form, "Initial qd", "simulation", "initial_qd", "simInitialQd")
+        self.simTorqueType = self._choice(form, "Torques", "torques", "type", "simTorqueType", TORQUE_TYPES)
+        self.simTau = self._vector(form, "τ (constant)", "torques", "tau", "simTau")
+        self.simKp = self._vector(form, "kp", "torques", "kp", "simKp")
+        self.simKd = self._vector(form, "kd", "torques", "kd", "simKd")
+        self.simTarget = self._vector(form, "PD target", "torques", "target", "simTarget")
+        self.simGravityComp = CheckEdit(self, self._input("torques", "gravity_compensation"), "gravity compensation",
+                                        name="simGravityComp")
+        self._add(form, "", self.simGravityComp)
+        self._torque_rows = {"constant": [self.simTau.row],
+                             "pd": [f.row for f in (self.simKp, self.simKd, self.simTarget, self.simGravityComp)]}
+        self.simOnContact = self._choice(form, "On contact", "simulation", "on_contact", "simOnContact", ON_CONTACT)
+        return self.sim_box
 
-        # run row
+    def _build_run_row(self) -> QHBoxLayout:
         run_row = QHBoxLayout()
         self.runButton = QPushButton("Run")
         self.runButton.setObjectName("runButton")
@@ -362,24 +210,32 @@ class DynamicsPanel(QWidget):
         self.progress.setTextVisible(True)
         self.progress.setFormat("%p%")
         run_row.addWidget(self.progress, 1)
-        outer.addLayout(run_row)
-        self.status = QLabel("")
-        self.status.setObjectName("runStatus")
-        self.status.setWordWrap(True)
-        self.status.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Minimum)
-        outer.addWidget(self.status)
-        self.playback = PlaybackBar(self)
-        outer.addWidget(self.playback)
+        return run_row
 
-        document.sceneReset.connect(self._on_scene_reset)
-        document.structureChanged.connect(self.refresh)
-        document.changed.connect(self._on_changed)
-        for combo in self.findChildren(QComboBox):
-            if combo.parent() is not self.playback:
-                combo.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
-                combo.setMinimumContentsLength(8)
-        self._on_problem_changed()
-        self.refresh()
+    # ---------------------------------------------------------------- fields
+    def _input(self, part: str, attr: str) -> InputBinding:
+        return InputBinding(lambda: self.document.scene, part, attr)
+
+    def _add(self, form: QFormLayout, label: str, field, unit: str = "", tip: str = ""):
+        self._rows.append(add_row(form, label, FieldRow([field], unit), tip))
+        return field
+
+    def _number(self, form, label, part, attr, name, unit) -> NumberEdit:
+        return self._add(form, label, NumberEdit(self, self._input(part, attr), name=name), unit)
+
+    def _vector(self, form, label, part, attr, name, optional=True) -> VectorEdit:
+        return self._add(form, label, VectorEdit(self, self._input(part, attr), optional=optional, name=name))
+
+    def _choice(self, form, label, part, attr, name, values, tip="") -> ChoiceEdit:
+        return self._add(form, label, ChoiceEdit(self, self._input(part, attr), [(v, v) for v in values], name=name),
+                         tip=tip)
+
+    def edit_text(self, field) -> str:
+        return f"Change the {_PART_NAMES[field.binding.part]}: {field.label_text}"
+
+    def edit_component(self, field):
+        return field.binding.owner
+
 
     # ================================================================ wiring
     def attach_results(self, table_view=None, plot=None) -> None:
@@ -449,177 +305,31 @@ class DynamicsPanel(QWidget):
             self.plot.set_table(None)
             self._prepare_views()
 
-    def _on_changed(self, component):
-        if not self._refreshing:
-            self.refresh()
-
-    def _n(self) -> int:
-        return len(self.document.scene.manipulator.links)
-
-    @staticmethod
-    def _set_combo(combo, value):
-        i = combo.findData(value)
-        combo.setCurrentIndex(i if i >= 0 else 0)
+    def _on_changed(self, _component):
+        self.refresh()
 
     def refresh(self) -> None:
-        """Show the document's motion and simulation in the editors."""
-        self._refreshing = True
-        try:
-            scene = self.document.scene
-            m = scene.motion
-            self._set_combo(self.motionType, m.type if m else "quintic")
-            self.motionDuration.setValue(float(m.duration) if m and m.duration is not None else 1.0)
-            self.motionDt.setValue(float(m.dt) if m and m.dt is not None else 0.01)
-            self.motionStart.set_vector(m.start if m else None)
-            self.motionGoal.set_vector(m.goal if m else None)
-            simple = m is None or m.type in ("quintic", "trapezoidal")
-            for w in (self.motionDuration, self.motionStart, self.motionGoal):
-                w.setEnabled(simple)
-            self.motionDt.setEnabled(m is None or m.type != "table")
-            if m is None:
-                self.motion_note.setText("The scene has no motion yet: editing a field makes one.")
-            elif not simple:
-                count = len(m.points or []) if m.type == "via-points" else len(m.t or [])
-                self.motion_note.setText(f"{m.type}: {count} points, edited in the scene file.")
-            else:
-                self.motion_note.setText("")
-            s = scene.simulation
-            self._set_combo(self.simIntegrator, s.integrator if s else "rk4")
-            self.simDt.setValue(float(s.dt) if s else 1e-3)
-            self.simDuration.setValue(float(s.duration) if s else 1.0)
-            self.simInitialQ.set_vector(s.initial_q if s else None)
-            self.simInitialQd.set_vector(s.initial_qd if s else None)
-            tq = s.torques if s else TorqueInput()
-            self._set_combo(self.simTorqueType, tq.type)
-            self.simTau.set_vector(tq.tau if tq.type == "constant" else None)
-            self.simKp.set_vector(tq.kp)
-            self.simKd.set_vector(tq.kd)
-            self.simTarget.set_vector(tq.target)
-            self.simGravityComp.setChecked(bool(tq.gravity_compensation))
-            self._set_combo(self.simOnContact, s.on_contact if s else "continue")
-            self._show_torque_rows(tq.type)
-        finally:
-            self._refreshing = False
+        """Show the document's motion and simulation in the fields."""
+        for row in self._rows:
+            row.load()
+        m = self.document.scene.motion
+        simple = m is None or m.type in POINT_TO_POINT
+        for w in (self.motionDuration, self.motionStart, self.motionGoal):
+            w.setEnabled(simple)
+        self.motionDt.setEnabled(m is None or m.type != "table")
+        if m is None:
+            self.motion_note.setText("The scene has no motion yet: editing a field makes one.")
+        elif not simple:
+            count = len(m.points or []) if m.type == "via-points" else len(m.t or [])
+            self.motion_note.setText(f"{m.type}: {count} points, edited in the scene file.")
+        else:
+            self.motion_note.setText("")
+        self._show_torque_rows(self.simTorqueType.current_value())
 
     def _show_torque_rows(self, kind):
-        for key, widgets in self._torque_rows.items():
-            for w in widgets:
-                self._sim_form.setRowVisible(w, key == kind)
-
-    # ---------------------------------------------------------------- edits
-    def _push(self, obj, attr, value, text):
-        try:
-            same = getattr(obj, attr) == value
-            same = bool(same) and type(getattr(obj, attr)) is type(value)
-        except Exception:
-            same = False
-        if same:
-            return
-        self.document.push(make_set_command(self.document, obj, attr, value, text))
-
-    def _default_motion(self) -> Motion:
-        n = self._n()
-        return Motion(type="quintic", duration=1.0, dt=0.01, start=[0.0] * n, goal=[0.0] * n)
-
-    def _edit_motion(self, attr, value, text):
-        if self._refreshing:
-            return
-        scene = self.document.scene
-        if scene.motion is None:
-            m = self._default_motion()
-            setattr(m, attr, value)
-            self._push(scene, "motion", m, "Add a motion")
-            return
-        m = scene.motion
-        if attr == "type" and value in ("quintic", "trapezoidal") and m.type not in ("quintic", "trapezoidal"):
-            # from points to a point-to-point motion: give it the points' ends
-            new = copy.deepcopy(m)
-            new.type = value
-            q0, q1, T = self._motion_ends(m)
-            new.start, new.goal, new.duration = q0, q1, T
-            new.dt = new.dt or 0.01
-            self._push(scene, "motion", new, f"Make the motion {value}")
-            return
-        if attr == "type" and value == "via-points" and not m.points:
-            new = copy.deepcopy(m)
-            new.type = value
-            q0, q1, T = self._motion_ends(m)
-            new.points = [(0.0, list(q0)), (T, list(q1))]
-            new.dt = new.dt or 0.01
-            self._push(scene, "motion", new, "Make the motion via-points")
-            return
-        if attr == "type" and value == "table" and not m.t:
-            new = copy.deepcopy(m)
-            new.type = value
-            q0, q1, T = self._motion_ends(m)
-            new.t, new.q = [0.0, T], [list(q0), list(q1)]
-            self._push(scene, "motion", new, "Make the motion a table")
-            return
-        self._push(m, attr, value, text)
-
-    def _motion_ends(self, m):
-        n = self._n()
-        try:
-            if m.type in ("quintic", "trapezoidal"):
-                return list(m.start or [0.0] * n), list(m.goal or [0.0] * n), float(m.duration or 1.0)
-            if m.type == "via-points" and m.points:
-                return list(m.points[0][1]), list(m.points[-1][1]), float(m.points[-1][0])
-            if m.type == "table" and m.t:
-                return list(m.q[0]), list(m.q[-1]), float(m.t[-1])
-        except Exception:
-            pass
-        return [0.0] * n, [0.0] * n, 1.0
-
-    def _edit_sim(self, attr, value, text):
-        if self._refreshing:
-            return
-        scene = self.document.scene
-        if scene.simulation is None:
-            sim = Simulation()
-            setattr(sim, attr, value)
-            self._push(scene, "simulation", sim, "Add a simulation")
-            return
-        self._push(scene.simulation, attr, value, text)
-
-    def _edit_torques(self, attr, value, text):
-        if self._refreshing:
-            return
-        scene = self.document.scene
-        if scene.simulation is None:
-            sim = Simulation()
-            setattr(sim.torques, attr, value)
-            self._push(scene, "simulation", sim, "Add a simulation")
-            return
-        self._push(scene.simulation.torques, attr, value, text)
-
-    def _on_torque_type(self, *_):
-        kind = self.simTorqueType.currentData()
-        self._show_torque_rows(kind)
-        if self._refreshing:
-            return
-        scene = self.document.scene
-        n = self._n()
-        sim = scene.simulation
-        if sim is None:
-            sim = Simulation()
-            sim.torques.type = kind
-            self._fill_torque_defaults(sim.torques, n)
-            self._push(scene, "simulation", sim, "Add a simulation")
-            return
-        new = copy.deepcopy(sim.torques)
-        new.type = kind
-        self._fill_torque_defaults(new, n)
-        self._push(sim, "torques", new, f"Drive torques: {kind}")
-
-    @staticmethod
-    def _fill_torque_defaults(tq: TorqueInput, n: int):
-        if tq.type == "constant" and (tq.tau is None or len(tq.tau) != n or
-                                      (tq.tau and isinstance(tq.tau[0], (list, tuple)))):
-            tq.tau = [0.0] * n
-        if tq.type == "pd":
-            tq.kp = tq.kp if tq.kp is not None and len(tq.kp) == n else [100.0] * n
-            tq.kd = tq.kd if tq.kd is not None and len(tq.kd) == n else [20.0] * n
-            tq.target = tq.target if tq.target is not None and len(tq.target) == n else [0.0] * n
+        for key, rows in self._torque_rows.items():
+            for row in rows:
+                self._sim_form.setRowVisible(row, key == kind)
 
     # ================================================================ running
     def is_running(self) -> bool:
@@ -872,4 +582,4 @@ class DynamicsPanel(QWidget):
         return path
 
 
-__all__ = ["DynamicsPanel", "PROBLEM_ITEMS", "METHOD_ITEMS", "make_set_command", "parse_vector"]
+__all__ = ["DynamicsPanel", "PROBLEM_ITEMS", "METHOD_ITEMS"]

@@ -11,17 +11,14 @@ always holds radians.
 """
 from __future__ import annotations
 
-import ast
-import math
-import operator
 import os
 from typing import Optional
 
 from PySide6.QtCore import QSize, Qt, Signal
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import (
-    QComboBox, QFormLayout, QFrame, QGroupBox, QHBoxLayout, QLabel, QLineEdit, QPushButton, QScrollArea,
-    QSizePolicy, QToolButton, QVBoxLayout, QWidget,
+    QFormLayout, QFrame, QGroupBox, QHBoxLayout, QLabel, QPushButton, QScrollArea, QSizePolicy, QToolButton,
+    QVBoxLayout, QWidget,
 )
 
 from ...model.components import (
@@ -29,320 +26,11 @@ from ...model.components import (
     Link, Load, Manipulator, Pose, Scene, Shape,
 )
 from ...spatial import dh_modified, matrix_to_rpy
-from ..document import commands
+from ...model.edits import SHAPE_DEFAULTS, AttrChange, Binding, rename_link_changes
+from ...model.expressions import format_number
 from .. import icon
-from ..document.commands import AttrChange
 from ..dialogs.service import dialogs
-
-AXIS_COLORS = ("#d32f2f", "#388e3c", "#1976d2")
-
-
-# --------------------------------------------------------------------------- values
-
-
-_OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
-        ast.Pow: operator.pow, ast.USub: operator.neg, ast.UAdd: operator.pos}
-_NAMES = {"pi": math.pi, "e": math.e, "inf": math.inf}
-_FUNCS = {"sqrt": math.sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan, "radians": math.radians,
-          "degrees": math.degrees}
-
-
-def parse_number(text: str) -> float:
-    """A number from what the user typed: ``1.5``, ``1,5``, ``2e-3``, ``pi/2``, ``0.3**2/12``."""
-    t = text.strip().replace("π", "pi")
-    if "," in t and "." not in t:
-        t = t.replace(",", ".")
-    try:
-        return float(t)
-    except ValueError:
-        pass
-    try:
-        tree = ast.parse(t, mode="eval")
-    except SyntaxError:
-        raise ValueError(f"expected a number, got {text!r}") from None
-
-    def ev(node):
-        if isinstance(node, ast.Expression):
-            return ev(node.body)
-        if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) and not isinstance(node.value, bool):
-            return float(node.value)
-        if isinstance(node, ast.BinOp) and type(node.op) in _OPS:
-            return _OPS[type(node.op)](ev(node.left), ev(node.right))
-        if isinstance(node, ast.UnaryOp) and type(node.op) in _OPS:
-            return _OPS[type(node.op)](ev(node.operand))
-        if isinstance(node, ast.Name) and node.id in _NAMES:
-            return _NAMES[node.id]
-        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in _FUNCS
-                and len(node.args) == 1 and not node.keywords):
-            return _FUNCS[node.func.id](ev(node.args[0]))
-        raise ValueError
-
-    try:
-        return float(ev(tree))
-    except (ValueError, ZeroDivisionError, OverflowError, TypeError):
-        raise ValueError(f"expected a number, got {text!r}") from None
-
-
-def format_number(v) -> str:
-    if v is None:
-        return ""
-    try:
-        v = float(v)
-    except (TypeError, ValueError):
-        return str(v)
-    if v == 0:
-        return "0"
-    return f"{v:.10g}"
-
-
-class Binding:
-    """One value of the scene: ``owner.attr`` or ``owner.attr[index]``. ``tag`` tells apart the
-    edits of two fields on the same value (they must not merge into one undo step)."""
-
-    def __init__(self, owner, attr: str, index: Optional[int] = None, tag: Optional[str] = None):
-        self.owner = owner
-        self.attr = attr
-        self.index = index
-        self.tag = tag
-
-    def get(self):
-        v = getattr(self.owner, self.attr)
-        if self.index is None:
-            return v
-        return None if v is None or self.index >= len(v) else v[self.index]
-
-    def changes(self, value) -> list:
-        if self.index is None:
-            return [AttrChange(self.owner, self.attr, value)]
-        old = getattr(self.owner, self.attr)
-        seq = list(old) if old is not None else [0.0, 0.0, 0.0]
-        seq[self.index] = value
-        return [AttrChange(self.owner, self.attr, tuple(seq) if isinstance(old, tuple) or old is None else seq)]
-
-    def key(self):
-        return (id(self.owner), self.attr, self.index, self.tag)
-
-
-# --------------------------------------------------------------------------- fields
-
-
-class _FieldMixin:
-    """The binding and the error display shared by the field widgets."""
-
-    def _init_field(self, editor, binding: Binding, name: str) -> None:
-        self.editor = editor
-        self.binding = binding
-        self.row = None  # the FieldRow, once placed in one
-        self.base_tooltip = ""
-        self.error_text: Optional[str] = None
-        self._error_base = None
-        self.setObjectName(name)
-
-    def set_error(self, message: Optional[str], base=None) -> None:
-        self.error_text = message
-        self._error_base = base
-        self.setProperty("invalid", bool(message))
-        self.style().unpolish(self)
-        self.style().polish(self)
-        self.setToolTip(message or getattr(self, "base_tooltip", ""))
-        row = getattr(self, "row", None)
-        if row is not None:
-            row.update_error()
-
-
-class _LineField(QLineEdit, _FieldMixin):
-    """A one-line field bound to one value: shows the scene's value (:meth:`text_of`), commits on
-    Enter / focus out; Esc puts the scene's value back."""
-
-    def __init__(self, editor, binding: Binding, name=""):
-        super().__init__()
-        self._init_field(editor, binding, name)
-        self._shown = None
-        self.editingFinished.connect(self.commit)
-
-    def text_of(self, value) -> str:
-        return "" if value is None else str(value)
-
-    def load(self) -> None:
-        value = self.binding.get()
-        if self.error_text is not None:
-            if value == self._error_base:
-                return  # keep showing what was refused
-            self.set_error(None)
-        self._shown = self.text_of(value)
-        if self.text() != self._shown:
-            self.setText(self._shown)
-            self.setCursorPosition(0)
-
-    def keyPressEvent(self, event):
-        if event.key() == Qt.Key.Key_Escape and (self.text() != self._shown or self.error_text):
-            self.set_error(None)
-            self.setText(self._shown or "")
-            event.accept()
-            return
-        super().keyPressEvent(event)
-
-    def commit(self) -> bool:
-        raise NotImplementedError
-
-
-class NumberEdit(_LineField):
-    """A number field bound to one value."""
-
-    def __init__(self, editor, binding: Binding, *, angle=False, optional=False, placeholder="", name=""):
-        super().__init__(editor, binding, name)
-        self.angle = angle
-        self.optional = optional
-        self.setPlaceholderText(placeholder)
-        self.setMinimumWidth(34)
-        self.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
-        self.load()
-
-    def shown_value(self, v):
-        if v is None:
-            return None
-        try:
-            v = float(v)
-        except (TypeError, ValueError):
-            return v
-        return math.degrees(v) if self.angle and self.editor.degrees else v
-
-    def text_of(self, value) -> str:
-        return format_number(self.shown_value(value))
-
-    def commit(self) -> bool:
-        text = self.text()
-        if text == self._shown and self.error_text is None:
-            return True
-        if not text.strip():
-            if not self.optional:
-                return self.editor.refuse(self, "expected a number, got nothing", self.binding.get())
-            value = None
-        else:
-            try:
-                value = parse_number(text)
-            except ValueError as e:
-                return self.editor.refuse(self, str(e), self.binding.get())
-            if self.angle and self.editor.degrees:
-                value = math.radians(value)
-        return self.editor.commit(self, self.binding.changes(value), self.binding)
-
-
-class TextEdit(_LineField):
-    """A text field; ``changes_fn(text)`` may build the edit (a rename that carries the loads along)."""
-
-    def __init__(self, editor, binding: Binding, *, changes_fn=None, name=""):
-        super().__init__(editor, binding, name)
-        self.changes_fn = changes_fn
-        self.load()
-
-    def commit(self) -> bool:
-        text = self.text().strip()
-        if text == self._shown and self.error_text is None:
-            return True
-        changes = self.changes_fn(text) if self.changes_fn else self.binding.changes(text)
-        return self.editor.commit(self, changes, self.binding)
-
-
-class ChoiceEdit(QComboBox, _FieldMixin):
-    """A choice among ``choices`` = [(value, text)]; ``changes_fn(value)`` may build the edit
-    (or return None to cancel it)."""
-
-    def __init__(self, editor, binding: Binding, choices, *, changes_fn=None, name="", getter=None):
-        super().__init__()
-        self._init_field(editor, binding, name)
-        self.changes_fn = changes_fn
-        self.getter = getter
-        self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
-        self.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
-        self.setMinimumContentsLength(6)
-        for value, text in choices:
-            self.addItem(text, value)
-        self.load()
-        self.activated.connect(self._on_activated)
-
-    def current_value(self):
-        return self.getter() if self.getter else self.binding.get()
-
-    def load(self) -> None:
-        value = self.current_value()
-        i = self.findData(value)
-        if i < 0 and value is not None:
-            self.addItem(str(value), value)
-            i = self.count() - 1
-        self.blockSignals(True)
-        self.setCurrentIndex(i)
-        self.blockSignals(False)
-
-    def wheelEvent(self, event):
-        if self.hasFocus():
-            super().wheelEvent(event)
-        else:
-            event.ignore()
-
-    def _on_activated(self, i: int) -> None:
-        self.choose(self.itemData(i))
-
-    def choose(self, value) -> bool:
-        """Select ``value`` as the user would (tests call this)."""
-        if value == self.current_value():
-            self.load()
-            return True
-        changes = self.changes_fn(value) if self.changes_fn else self.binding.changes(value)
-        if changes is None:
-            self.load()
-            return False
-        ok = self.editor.commit(self, changes, self.binding)
-        if not ok:
-            self.load()
-        return ok
-
-
-class FieldRow(QWidget):
-    """A row of the form: one or more fields side by side, an error line under them."""
-
-    def __init__(self, fields, unit: str = "", axis_labels=None, extra=None):
-        super().__init__()
-        self.fields = list(fields)
-        outer = QVBoxLayout(self)
-        outer.setContentsMargins(0, 0, 0, 0)
-        outer.setSpacing(2)
-        line = QHBoxLayout()
-        line.setContentsMargins(0, 0, 0, 0)
-        line.setSpacing(3)
-        for k, f in enumerate(self.fields):
-            f.row = self
-            if axis_labels:
-                lab = QLabel(axis_labels[k])
-                lab.setObjectName("axisLabel")
-                color = AXIS_COLORS[k] if axis_labels[k] in ("x", "y", "z") else "#607d8b"
-                lab.setStyleSheet(f"color: {color}; font-weight: 600;")
-                line.addWidget(lab)
-            line.addWidget(f, 1)
-        if extra is not None:
-            line.addWidget(extra)
-        if unit:
-            u = QLabel(unit)
-            u.setObjectName("unitLabel")
-            u.setMinimumWidth(26)
-            line.addWidget(u)
-        outer.addLayout(line)
-        self.error_label = QLabel()
-        self.error_label.setObjectName("fieldError")
-        self.error_label.setWordWrap(True)
-        self.error_label.setStyleSheet("color: #c62828;")
-        self.error_label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
-        self.error_label.hide()
-        outer.addWidget(self.error_label)
-
-    def update_error(self) -> None:
-        msgs = [f.error_text for f in self.fields if f.error_text]
-        self.error_label.setText("\n".join(dict.fromkeys(msgs)))
-        self.error_label.setVisible(bool(msgs))
-
-    def load(self) -> None:
-        for f in self.fields:
-            f.load()
+from ..widgets.fields import ChoiceEdit, FieldForm, FieldRow, NumberEdit, TextEdit, add_row
 
 
 # --------------------------------------------------------------------------- editor
@@ -380,7 +68,7 @@ def _short(place: str, base: str) -> str:
     return "prop_" + (rel.replace("[", "_").replace("]", "").replace(".", "_") or "value")
 
 
-class PropertyEditor(QWidget):
+class PropertyEditor(QWidget, FieldForm):
     """Edits the document's selected component (objectName ``propertyEditor``)."""
 
     statusMessage = Signal(str)
@@ -460,45 +148,13 @@ class PropertyEditor(QWidget):
         self.group_actions = actions
         self.rebuild()
 
-    # ------------------------------------------------------------------ commit
-    def refuse(self, field, message: str, base) -> bool:
-        field.set_error(message, base)
-        self.refused.emit(message)
-        self.statusMessage.emit(f"Refused: {message}")
-        return False
+    # ------------------------------------------------------------------ commit (FieldForm)
+    def edit_text(self, field) -> str:
+        label = field.label_text or field.objectName().removeprefix("prop_")
+        return f"Set {label} of {self._component_name()}"
 
-    def commit(self, field, changes, binding: Binding) -> bool:
-        doc = self.document
-        place = doc.place_of_attr(binding.owner, binding.attr, binding.index)
-        before = {(f.place, f.problem) for f in doc.findings() if f.severity == "warning"}
-        label = self._label_of(field)
-        refused = doc.apply_edit(changes, f"Set {label} of {self._component_name()}", component=self.component,
-                                 merge_key=binding.key())
-        if refused:
-            near = [f for f in refused if f.place == place or f.place.startswith(place + ".")
-                    or f.place.startswith(place + "[") or place.startswith(f.place)]
-            shown = near or refused
-            message = "; ".join(f.problem if f.place == place else f"{self._relative(f.place)}: {f.problem}"
-                                for f in shown)
-            field.set_error(message, binding.get())
-            self.refused.emit(message)
-            self.statusMessage.emit(f"Refused: {'; '.join(str(f) for f in shown)}")
-            return False
-        field.set_error(None)
-        field.load()  # the canonical text of the stored value ("17.40" -> "17.4"; noop edits too)
-        new_warnings = [f for f in doc.findings() if f.severity == "warning" and (f.place, f.problem) not in before]
-        if new_warnings:
-            self.statusMessage.emit(f"Warning: {new_warnings[0]}")
-        return True
-
-    def _relative(self, place: str) -> str:
-        base = self._base
-        if base and place.startswith(base) and len(place) > len(base):
-            return place[len(base):].lstrip(".")
-        return place
-
-    def _label_of(self, field) -> str:
-        return getattr(field, "label_text", None) or field.objectName().removeprefix("prop_")
+    def edit_component(self, field):
+        return self.component
 
     def _component_name(self) -> str:
         c = self.component
@@ -565,7 +221,7 @@ class PropertyEditor(QWidget):
         self._layout = QVBoxLayout(self.content)
         self._layout.setContentsMargins(8, 8, 8, 8)
         self._layout.setSpacing(8)
-        self._base = doc.place_of(comp) if comp is not None else ""
+        self.field_base = doc.place_of(comp) if comp is not None else ""
         self._build_for(comp)
         self._layout.addStretch(1)
         self.scroll.setWidget(self.content)
@@ -669,19 +325,12 @@ class PropertyEditor(QWidget):
         return form
 
     def _name(self, binding: Binding) -> str:
-        return _short(self.document.place_of_attr(binding.owner, binding.attr, binding.index), self._base)
+        return _short(self.document.place_of_attr(binding.owner, binding.attr, binding.index), self.field_base)
 
     def _register(self, form: QFormLayout, label: str, row: FieldRow, tip: str = "") -> FieldRow:
-        lab = QLabel(label)
-        if tip:
-            lab.setToolTip(tip)
-            for f in row.fields:
-                f.base_tooltip = tip
-                f.setToolTip(tip)
-        form.addRow(lab, row)
+        add_row(form, label, row, tip)
         self.rows.append(row)
         for f in row.fields:
-            f.label_text = label.lower()
             self.fields[f.objectName()] = f
         return row
 
@@ -788,7 +437,7 @@ class PropertyEditor(QWidget):
     def _build_link(self, link: Link) -> None:
         form = self._section("Link")
         self.text(form, "Name", link, "name",
-                  changes_fn=lambda name: commands.rename_link_changes(self.document.scene, link, name),
+                  changes_fn=lambda name: rename_link_changes(self.document.scene, link, name),
                   tip="Loads acting on the link follow a rename")
         self.number(form, "Mass", link, "mass", "kg")
         self.vector(form, "Centre of mass", link, "com", "m", tip="In the link frame")
@@ -918,10 +567,10 @@ class PropertyEditor(QWidget):
     def _browse_mesh(self, s: Shape, edit) -> None:
         path = self._mesh_path()
         if path:
-            self.commit(edit, [AttrChange(s, "file", path)], Binding(s, "file"))
+            self.commit(edit, [AttrChange(s, "file", path)])
 
     def _shape_type_changes(self, s: Shape, t: str):
-        defaults = commands.SHAPE_DEFAULTS[t]
+        defaults = SHAPE_DEFAULTS[t]
         radius = s.radius if s.radius is not None else defaults.get("radius")
         new = dict(size=None, radius=None, length=None, file=None, scale=(1.0, 1.0, 1.0))
         if t == "box":

@@ -5,6 +5,7 @@ Runs offscreen (``QT_QPA_PLATFORM=offscreen``); also passes on xcb.
 """
 from __future__ import annotations
 
+import copy
 import math
 import time
 import xml.etree.ElementTree as ET
@@ -16,18 +17,20 @@ pytest.importorskip("pytestqt")
 
 from PySide6.QtCore import QObject, Qt, QTimer  # noqa: E402
 from PySide6.QtGui import QGuiApplication, QImage  # noqa: E402
-from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QPushButton, QWidget  # noqa: E402
+from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QLineEdit, QPushButton, QWidget  # noqa: E402
 
 import pyqtgraph as pg  # noqa: E402
 
 from raums_gui.app.document.scene_document import SceneDocument  # noqa: E402
-from raums_gui.app.panels.dynamics_panel import DynamicsPanel, parse_vector  # noqa: E402
+from raums_gui.app.panels.dynamics_panel import DynamicsPanel  # noqa: E402
 from raums_gui.app.panels.results_plot import ResultsPlot  # noqa: E402
 from raums_gui.app.panels.results_table import ResultsTableModel, ResultsTableView  # noqa: E402
 from raums_gui.app.viewport.view3d import Viewport3D  # noqa: E402
 from raums_gui.model.components import (  # noqa: E402
     DH, Inertia, Joint, Link, Manipulator, Motion, Scene, Simulation, TorqueInput,
 )
+from raums_gui.model.expressions import parse_number  # noqa: E402
+from raums_gui.model.validation import validate_scene  # noqa: E402
 from raums_gui.problems.runner import solve  # noqa: E402
 
 SIX_DH = [(0.0, math.pi / 2, 0.5), (0.4, 0.0, 0.0), (0.05, math.pi / 2, 0.0),
@@ -391,13 +394,63 @@ def test_a_scene_without_motion_gets_one_on_first_edit(qtbot):
     assert r.document.scene.motion is None
 
 
-def test_parse_vector():
-    assert parse_vector("") is None
-    assert parse_vector("[1, 2; 3]") == [1.0, 2.0, 3.0]
-    assert parse_vector("1 2 3") == [1.0, 2.0, 3.0]
-    assert parse_vector("90deg")[0] == pytest.approx(math.pi / 2)
-    with pytest.raises(ValueError):
-        parse_vector("1, a")
+def _type_into(qtbot, field, text):
+    """Type like a user: select all, type, press Enter."""
+    field.setFocus()
+    field.selectAll()
+    qtbot.keyClicks(field, text)
+    qtbot.keyClick(field, Qt.Key.Key_Return)
+
+
+@pytest.mark.parametrize("name, attr, owner, text", [
+    ("motionDuration", "duration", "motion", "-1"),
+    ("motionDt", "dt", "motion", "0"),
+    ("simDuration", "duration", "simulation", "-0.5"),
+    ("simDt", "dt", "simulation", "0*pi"),
+])
+def test_invalid_duration_or_step_is_refused_with_the_validators_message(qtbot, name, attr, owner, text):
+    r = Rig(qtbot, six_link_scene())
+    doc = r.document
+    field = r.panel.findChild(QLineEdit, name)
+    before = copy.deepcopy(doc.scene)
+    depth = doc.undo_stack.count()
+    refused = []
+    r.panel.refused.connect(refused.append)
+    _type_into(qtbot, field, text)
+    assert doc.scene == before  # nothing changed
+    assert doc.undo_stack.count() == depth  # and there is nothing to undo
+    # the validator's own message, shown under the field
+    expected = [f.problem for f in validate_scene(_with(before, owner, attr, parse_number(text)))
+                if f.place == f"{owner}.{attr}"]
+    assert expected and expected[0].startswith("must be positive")
+    assert refused == [expected[0]]
+    assert field.error_text == expected[0]
+    assert field.row.error_label.isVisibleTo(r.panel) and field.row.error_label.text() == expected[0]
+    assert field.text() == text  # what was refused stays to be corrected
+    # a valid value is taken and clears the message
+    _type_into(qtbot, field, "0.25")
+    assert getattr(getattr(doc.scene, owner), attr) == 0.25
+    assert doc.undo_stack.count() == depth + 1
+    assert field.error_text is None and not field.row.error_label.isVisibleTo(r.panel)
+
+
+def _with(scene, owner, attr, value):
+    trial = copy.deepcopy(scene)
+    setattr(getattr(trial, owner), attr, value)
+    return trial
+
+
+def test_input_fields_read_expressions(rig, qtbot):
+    scene = rig.document.scene
+    _type_into(qtbot, rig.panel.motionDuration, "2*pi")
+    assert scene.motion.duration == pytest.approx(2 * math.pi)
+    _type_into(qtbot, rig.panel.motionGoal, "pi/2; -1.5e-3 30deg 0 0 0")
+    assert scene.motion.goal == pytest.approx([math.pi / 2, -1.5e-3, math.radians(30), 0.0, 0.0, 0.0])
+    depth = rig.document.undo_stack.count()
+    _type_into(qtbot, rig.panel.motionGoal, "1, 2")  # two values for six joints: the validator says no
+    assert scene.motion.goal[0] == pytest.approx(math.pi / 2)
+    assert rig.document.undo_stack.count() == depth
+    assert "6" in rig.panel.motionGoal.error_text
 
 
 def test_export_results(rig, tmp_path):
