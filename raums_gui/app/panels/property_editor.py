@@ -6,8 +6,9 @@ field merge). Before that, the edit is applied to a copy of the scene and valida
 spot: the field turns red, the validator's message is shown under it and in the status bar,
 and the scene stays unchanged (Esc puts the field back to the scene's value).
 
-Angles are shown in degrees (or radians, :meth:`PropertyEditor.set_degrees`); the scene
-always holds radians.
+The fields are those of :mod:`raums_gui.app.widgets.fields` (numbers read as expressions:
+``pi/2``, ``2*pi``, ``30deg``). Angles are shown in degrees (or radians,
+:meth:`PropertyEditor.set_degrees`); the scene always holds radians.
 """
 from __future__ import annotations
 
