@@ -1,4 +1,4 @@
-"""How long opening a vendor arm with its CAD meshes takes in the application (issue #5: < 2 s).
+"""How long opening a vendor arm with its CAD meshes takes in the application (< 2 s).
 
     xvfb-run -s "-screen 0 1600x1000x24" env QT_QPA_PLATFORM=xcb \\
         .venv/bin/python benchmarks/bench_urdf_open.py [--robot panda|ur5|xarm7|kinova|iiwa]
@@ -48,7 +48,7 @@ def child(path: str, tip, start: float) -> dict:
     sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
     from PySide6.QtCore import QEventLoop, QTimer
 
-    from raums_gui.app.main_window import create_main_window
+    from raums_gui.app import create_main_window
     from raums_gui.io.urdf import import_urdf_with_report, urdf_chain_ends
 
     out = {}

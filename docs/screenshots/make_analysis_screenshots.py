@@ -20,7 +20,7 @@ os.environ["RAUMS_GUI_CONFIG_DIR"] = tempfile.mkdtemp(prefix="raums-shots-")  # 
 os.environ["RAUMS_GUI_DATA_DIR"] = tempfile.mkdtemp(prefix="raums-shots-data-")
 
 from raums_gui.app import SCENES, create_main_window  # noqa: E402
-from raums_gui.app.main_window import application  # noqa: E402
+from raums_gui.app.application import application  # noqa: E402
 from raums_gui.app.viewport.view3d import grab_with_gl  # noqa: E402
 
 app = application()

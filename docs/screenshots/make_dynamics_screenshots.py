@@ -19,13 +19,12 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT))
 
-from PySide6.QtWidgets import QApplication  # noqa: E402
+from raums_gui.app.application import application  # noqa: E402
 
-app = QApplication.instance() or QApplication(sys.argv[:1])
-app.setStyle("Fusion")
+app = application()
 
 from raums_gui.app.document.scene_document import SceneDocument  # noqa: E402
-from raums_gui.app.viewport.view3d import Viewport3D  # noqa: E402
+from raums_gui.app.viewport.view3d import Viewport3D, grab_with_gl  # noqa: E402
 from raums_gui.io import load_scene  # noqa: E402
 from raums_gui.model.components import DH, Inertia, Joint, Link, Manipulator, Motion, Scene  # noqa: E402
 
@@ -112,35 +111,30 @@ if env_path.exists():
     view.close()
 
 # 4. the main window after a forward-dynamics run on the PUMA 560, played back to the middle
-try:
-    from raums_gui.app import create_main_window
-except ImportError:
-    create_main_window = None
-if create_main_window is not None:
-    w = create_main_window(str(ROOT / "scenes" / "puma560.json"))
-    w.resize(1600, 1000)
-    w.show()
-    pump(0.5)
-    panel = w.dynamics_panel
-    panel.show_error = lambda m: print("run error:", m)
-    panel.set_problem("forward-dynamics")
-    done = []
-    panel.runFinished.connect(done.append)
-    panel.run()
-    t0 = time.perf_counter()
-    while not done and time.perf_counter() - t0 < 60:
-        pump(0.05)
-    table = panel.last_table
-    panel.playback.seek_row(table.n_rows // 3)
-    w.results_plot.set_quantities(["q", "qd", "tau"])
-    w.viewport.fit_to_scene()
-    pump(0.5)
-    from raums_gui.app.viewport.view3d import grab_with_gl
+from raums_gui.app import create_main_window  # noqa: E402
 
-    img = grab_with_gl(w)
-    img.save(str(HERE / "main_window_forward_dynamics_run.png"))
-    print("wrote", HERE / "main_window_forward_dynamics_run.png")
-    panel.export_results(HERE / "results_plot_forward_dynamics.png")
-    print("wrote", HERE / "results_plot_forward_dynamics.png")
-    w.document.undo_stack.setClean()
-    w.close()
+w = create_main_window(str(ROOT / "scenes" / "puma560.json"))
+w.resize(1600, 1000)
+w.show()
+pump(0.5)
+panel = w.dynamics_panel
+panel.show_error = lambda m: print("run error:", m)
+panel.set_problem("forward-dynamics")
+done = []
+panel.runFinished.connect(done.append)
+panel.run()
+t0 = time.perf_counter()
+while not done and time.perf_counter() - t0 < 60:
+    pump(0.05)
+table = panel.last_table
+panel.playback.seek_row(table.n_rows // 3)
+w.results_plot.set_quantities(["q", "qd", "tau"])
+w.viewport.fit_to_scene()
+pump(0.5)
+img = grab_with_gl(w)
+img.save(str(HERE / "main_window_forward_dynamics_run.png"))
+print("wrote", HERE / "main_window_forward_dynamics_run.png")
+panel.export_results(HERE / "results_plot_forward_dynamics.png")
+print("wrote", HERE / "results_plot_forward_dynamics.png")
+w.document.undo_stack.setClean()
+w.close()

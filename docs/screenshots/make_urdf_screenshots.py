@@ -19,7 +19,8 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1]))
 os.environ["RAUMS_GUI_CONFIG_DIR"] = tempfile.mkdtemp(prefix="raums-shots-")  # not the user's settings
 
-from raums_gui.app.main_window import application, create_main_window  # noqa: E402
+from raums_gui.app import create_main_window  # noqa: E402
+from raums_gui.app.application import application  # noqa: E402
 from raums_gui.app.dialogs.urdf_import import UrdfImportDialog  # noqa: E402
 from raums_gui.app.viewport.view3d import Viewport3D, grab_with_gl  # noqa: E402
 

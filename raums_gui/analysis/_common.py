@@ -11,7 +11,6 @@ from ..model.robot import REVOLUTE, RobotModel, as_model, compile_manipulator
 from ..problems.loads import LoadArrays, compile_loads
 
 DEFAULT_GRAVITY = (0.0, 0.0, -9.81)
-METHODS = ("lagrange-euler", "newton-euler")
 
 
 @dataclass(frozen=True)

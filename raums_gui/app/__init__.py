@@ -1,7 +1,8 @@
 """The desktop application (the only Qt code of raums_gui).
 
-``create_main_window(scene_path=None)`` builds the main window (see CONTRACT.md, "Desktop
-application"); ``run(scene_path=None)`` starts the application and returns its exit status.
+``create_main_window(scene_path=None)`` builds the main window; ``run(scene_path=None)`` starts
+the application and returns its exit status; :func:`raums_gui.app.application.application` is the
+QApplication, set up once.
 """
 from __future__ import annotations
 
@@ -26,6 +27,11 @@ def icon(name: str):
     return _icons[name]
 
 
+def plural(count: int, word: str) -> str:
+    """"1 warning", "2 warnings"."""
+    return f"{count} {word}{'s' if count != 1 else ''}"
+
+
 def create_main_window(scene_path=None):
     """The main window on ``scene_path`` (or on the bundled example scene, else a new one)."""
     from .main_window import create_main_window as _create
@@ -35,9 +41,9 @@ def create_main_window(scene_path=None):
 
 def run(scene_path=None) -> int:
     """Run the desktop application; returns the exit status."""
-    from .main_window import run as _run
+    from .application import run as _run
 
     return _run(scene_path)
 
 
-__all__ = ["create_main_window", "run", "icon", "ORGANIZATION", "APPLICATION"]
+__all__ = ["create_main_window", "run", "icon", "plural", "ORGANIZATION", "APPLICATION"]

@@ -11,6 +11,9 @@ from ..model.robot import RobotModel, as_model
 from . import kernels
 
 METHODS = {"lagrange-euler": kernels.METHOD_LE, "newton-euler": kernels.METHOD_NE}
+DEFAULT_METHOD = "lagrange-euler"
+# how people name each method: (title, abbreviation)
+METHOD_LABELS = {"lagrange-euler": ("Lagrange–Euler", "LE"), "newton-euler": ("Newton–Euler", "NE")}
 
 
 class DynamicsError(ValueError):

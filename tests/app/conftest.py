@@ -2,6 +2,7 @@
 
 - Without a display the tests run on Qt's ``offscreen`` platform (the OpenGL tests run under
   Xvfb through pytest-xvfb, which sets DISPLAY).
+- The QApplication is the program's own (:func:`raums_gui.app.application.application`).
 - Settings and recovery files go to the test's tmp folder, never to the user's.
 - Every dialog is replaced by :class:`FakeDialogs` (answers set per test), so nothing blocks.
 """
@@ -14,6 +15,15 @@ if not os.environ.get("DISPLAY"):
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 import pytest
+
+
+@pytest.fixture(scope="session", autouse=True)
+def raums_application():
+    """The QApplication set up as the program sets it up (style, pyqtgraph workarounds, garbage
+    collection on the GUI thread, the switch interval), made before pytest-qt would make its own."""
+    from raums_gui.app.application import application
+
+    return application()
 
 
 @pytest.fixture(autouse=True)

@@ -10,7 +10,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QComboBox, QDockWidget, QMainWindow, QTableView, QTreeView, QWidget
 
-from raums_gui.app import main_window as mw
+from raums_gui.app.document import files
 
 CONTRACT_WIDGETS = ["componentTree", "propertyEditor", "viewport3d", "dynamicsPanel", "resultsTable", "resultsPlot"]
 CONTRACT_ACTIONS = ["actionOpen", "actionSave", "actionSaveAs", "actionExportResults", "actionUndo", "actionRedo"]
@@ -24,12 +24,11 @@ def test_create_main_window_is_a_qmainwindow_with_the_contract_names(window):
     assert isinstance(window.findChild(QTableView, "resultsTable"), QTableView)
     for name in CONTRACT_ACTIONS:
         assert window.findChild(QAction, name) is not None, name
-    if "dynamicsPanel" not in window.missing:
-        combo = window.findChild(QComboBox, "problemSelector")
-        data = {combo.itemData(i) for i in range(combo.count())}
-        assert {"inverse-dynamics", "forward-dynamics"} <= data
-        for name in ("runButton", "cancelButton"):
-            assert window.findChild(QWidget, name) is not None
+    combo = window.findChild(QComboBox, "problemSelector")
+    data = {combo.itemData(i) for i in range(combo.count())}
+    assert {"inverse-dynamics", "forward-dynamics"} <= data
+    for name in ("runButton", "cancelButton"):
+        assert window.findChild(QWidget, name) is not None
 
 
 @pytest.mark.parametrize("name, keys", [
@@ -141,7 +140,7 @@ def test_starts_on_the_bundled_scene_or_a_new_one(make_window):
     w = make_window(None)
     doc = w.document
     assert doc.path is None  # an unsaved copy: Save asks for a name, the example stays as it is
-    if mw.DEFAULT_SCENE.exists():
+    if files.DEFAULT_SCENE.exists():
         assert doc.scene.manipulator.n == 6
         assert doc.scene.source_path and Path(doc.scene.source_path).name == "puma560.json"
     else:
@@ -151,7 +150,7 @@ def test_starts_on_the_bundled_scene_or_a_new_one(make_window):
 
 
 def test_start_without_the_bundled_scene_is_a_new_scene(make_window, monkeypatch, tmp_path):
-    monkeypatch.setattr(mw, "DEFAULT_SCENE", tmp_path / "missing.json")
+    monkeypatch.setattr(files, "DEFAULT_SCENE", tmp_path / "missing.json")
     w = make_window(None)
     assert w.document.scene.manipulator.n == 1
     assert not w.document.errors()
@@ -169,26 +168,26 @@ def test_bad_scene_is_reported_not_a_crash(make_window, tmp_path, fake_dialogs):
     assert w.document.path is None  # started on a new scene
     # opening it from a running window: message again, the open scene stays
     before = w.document.scene
-    assert not w.open_file(bad)
+    assert not w.files.open_file(bad)
     assert w.document.scene is before
     assert len(fake_dialogs.errors) == 2
     garbage = tmp_path / "garbage.json"
     garbage.write_text("{ not json")
-    assert not w.open_file(garbage)
+    assert not w.files.open_file(garbage)
     assert "not valid JSON" in fake_dialogs.errors[-1][1]
-    assert not w.open_file(tmp_path / "nowhere.json")
+    assert not w.files.open_file(tmp_path / "nowhere.json")
     assert "cannot read the file" in fake_dialogs.errors[-1][1]
 
 
 def test_recent_files(window, scene_file, tmp_path, make_window):
     other = tmp_path / "other.json"
-    assert window.save_file_as(other)
-    assert window.recent_files()[:2] == [str(other), str(scene_file.resolve())]
-    window._fill_recent_menu()
+    assert window.files.save_file_as(other)
+    assert window.files.recent_files()[:2] == [str(other), str(scene_file.resolve())]
+    window.files.fill_recent_menu(window.recent_menu)
     texts = [a.text() for a in window.recent_menu.actions()]
     assert any("other.json" in t for t in texts)
     w2 = make_window(None)
-    assert w2.recent_files()[0] == str(other)
+    assert w2.files.recent_files()[0] == str(other)
 
 
 def test_f5_runs_and_escape_cancels_through_the_dynamics_panel(window, monkeypatch):
@@ -204,8 +203,6 @@ def test_f5_runs_and_escape_cancels_through_the_dynamics_panel(window, monkeypat
 
 
 def test_run_action_follows_the_run_button(window):
-    if "dynamicsPanel" in window.missing:
-        pytest.skip("no dynamics panel yet")
     run_button = window.findChild(QWidget, "runButton")
     run_button.setEnabled(False)
     assert not window.actionRun.isEnabled()
@@ -217,13 +214,13 @@ def test_export_results_delegates_to_the_dynamics_panel(window, monkeypatch, fak
     panel = window.dynamics_panel
     got = []
     monkeypatch.setattr(panel, "export_results", lambda path: got.append(path), raising=False)
-    assert window.export_results(str(tmp_path / "r.csv"))
+    assert window.files.export_results(str(tmp_path / "r.csv"))
     fake_dialogs.export_path = str(tmp_path / "plot.svg")
     window.actionExportResults.setEnabled(True)
     window.actionExportResults.trigger()
     assert got == [str(tmp_path / "r.csv"), str(tmp_path / "plot.svg")]
     fake_dialogs.export_path = None
-    assert not window.export_results()
+    assert not window.files.export_results()
 
 
 def test_export_error_is_shown(window, monkeypatch, fake_dialogs, tmp_path):
@@ -231,7 +228,7 @@ def test_export_error_is_shown(window, monkeypatch, fake_dialogs, tmp_path):
         raise ValueError("there are no results to export yet: run a problem first")
 
     monkeypatch.setattr(window.dynamics_panel, "export_results", fail, raising=False)
-    assert not window.export_results(str(tmp_path / "r.csv"))
+    assert not window.files.export_results(str(tmp_path / "r.csv"))
     assert "no results" in fake_dialogs.errors[-1][1]
 
 
@@ -252,7 +249,7 @@ def test_problems_indicator(window):
 
 
 def test_check_scene_and_help(window, fake_dialogs):
-    window.actionCheck.trigger()
+    window.actionCheckScene.trigger()
     assert fake_dialogs.infos[-1][0] == "Scene check"
     window.actionShortcuts.trigger()
     assert "Ctrl+S" in fake_dialogs.infos[-1][1]

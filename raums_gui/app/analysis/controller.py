@@ -1,8 +1,9 @@
-"""Wiring of the analysis views into the main window (issue #6).
+"""Wiring of the analysis views into the main window.
 
 :class:`AnalysisController` keeps the session's :class:`RunHistory` (a record per run the
 dynamics panel finishes: ``runFinished``, with the scene snapshot the run used), hands each view
-the run it is about, and owns the "Analysis" menu's actions:
+the run it is about, and does what the "Analysis" menu's actions ask (the menu is declared in
+:mod:`raums_gui.app.actions.table`):
 
 - torque terms, joint reactions and drive sizing follow the latest **inverse-dynamics** run (the
   latest forward run until there is one);
@@ -22,16 +23,13 @@ a worker thread.
 """
 from __future__ import annotations
 
-import gc
 import os
-import time
 from html import escape
 from typing import Optional
 
-from PySide6.QtCore import QObject, QTimer, QUrl, Signal
-from PySide6.QtGui import QAction, QKeySequence
+from PySide6.QtCore import QObject, QUrl, Signal
 
-from ..threads import solve_worker as _worker
+from ...dynamics import DEFAULT_METHOD
 from .views import DriveSizingView, EnergyView, JointReactionsView, TorqueTermsView
 from ..dialogs.service import dialogs
 from .inner_workings import InnerWorkingsView
@@ -47,60 +45,6 @@ VIEWS = (
     ("inner", "innerWorkingsDock", "Inner Workings", "actionShowInnerWorkings", "&Inner Workings", "Ctrl+5"),
     ("runs", "runHistoryDock", "Run History", "actionShowRunHistory", "Run &History", "Ctrl+6"),
 )
-
-
-class GuiThreadCollector(QObject):
-    """Python's cyclic garbage collector on the GUI thread only: automatic collection off, a
-    timer every :attr:`INTERVAL_MS` collects as the interpreter would (young generations past
-    their thresholds), full collections at most every :attr:`FULL_EVERY_S` and not while a run
-    or an analysis job is going (they pause the GUI; the automatic ones took up to a second
-    in the test session).
-
-    Why: the analysis jobs (and the solver) run Python in worker threads; an automatic
-    collection that starts there deletes the Qt objects of unreachable cycles (closed windows,
-    cleared plot items) in that thread. When the GUI thread deletes Qt objects at the same
-    time, each waits for the other for good — the worker in ~QObject for the interpreter lock,
-    the GUI thread in ~QAction for Qt's lock the worker holds (seen in the offscreen tests).
-    pyqtgraph's ``GarbageCollector`` does the same with a 0.5 s timer, whose young collections
-    grow to 50 ms and more here."""
-
-    INTERVAL_MS = 50
-    FULL_EVERY_S = 30.0
-
-    def __init__(self, parent=None):
-        super().__init__(parent)
-        self.threshold = gc.get_threshold()
-        self.last_full = time.monotonic()
-        gc.disable()
-        self.timer = QTimer(self)
-        self.timer.setInterval(self.INTERVAL_MS)
-        self.timer.timeout.connect(self.check)
-        self.timer.start()
-
-    def check(self) -> None:
-        (c0, c1, c2), (t0, t1, t2) = gc.get_count(), self.threshold
-        if c0 <= t0:
-            return
-        generation = 0
-        if c1 >= t1:
-            generation = 1
-            if c2 >= t2 and time.monotonic() - self.last_full >= self.FULL_EVERY_S and not _worker._ACTIVE:
-                generation = 2
-        gc.collect(generation)
-        if generation == 2:
-            self.last_full = time.monotonic()
-
-
-_GC: dict = {"collector": None}
-
-
-def collect_garbage_on_gui_thread() -> GuiThreadCollector:
-    """Install the :class:`GuiThreadCollector` (once; it lives as long as the application)."""
-    if _GC["collector"] is None:
-        from PySide6.QtCore import QCoreApplication
-
-        _GC["collector"] = GuiThreadCollector(QCoreApplication.instance())
-    return _GC["collector"]
 
 
 def _report_job(scene, folder, method, envelope):
@@ -119,7 +63,6 @@ class AnalysisController(QObject):
 
     def __init__(self, window, panel, document):
         super().__init__(window)
-        collect_garbage_on_gui_thread()
         self.window = window
         self.panel = panel
         self.document = document
@@ -131,7 +74,6 @@ class AnalysisController(QObject):
         self.inner = InnerWorkingsView()
         self.runs = RunHistoryView(self.history)
         self.docks: dict = {}
-        self.actions: dict = {}
         self.report_paths: list = []
         self.report_error: Optional[str] = None
         self.report_runner = TaskRunner("report", self)
@@ -152,47 +94,6 @@ class AnalysisController(QObject):
         for attr, name, title, *_ in VIEWS:
             self.docks[attr] = make_dock(name, title, getattr(self, attr))
         return list(self.docks.values())
-
-    def make_actions(self) -> dict:
-        w = self.window
-        for attr, _name, title, action_name, text, shortcut in VIEWS:
-            a = QAction(text, w)
-            a.setObjectName(action_name)
-            a.setShortcut(QKeySequence(shortcut))
-            a.setStatusTip(f"Show the {title} view")
-            a.triggered.connect(lambda _c=False, attr=attr: self.show_view(attr))
-            w.addAction(a)
-            self.actions[attr] = a
-
-        def act(name, text, tip, slot):
-            a = QAction(text, w)
-            a.setObjectName(name)
-            a.setStatusTip(tip)
-            a.setToolTip(tip)
-            a.triggered.connect(lambda _c=False: slot())
-            w.addAction(a)
-            self.actions[name] = a
-            return a
-
-        act("actionCompareIntegrators", "&Compare Integrators",
-            "Rerun the simulation with other integrators and steps, and compare (in the background)",
-            self.compare_integrators)
-        act("actionRoundTrip", "Compute Round &Trip",
-            "Recover the motion from its own computed torques by a forward simulation, and show the error",
-            self.compute_round_trip)
-        act("actionWriteReport", "Write &Report…",
-            "Write the engineering report of the scene (HTML with charts, and CSV tables) into a folder",
-            self.write_report)
-        return self.actions
-
-    def fill_menu(self, menu) -> None:
-        for attr, *_ in VIEWS:
-            menu.addAction(self.actions[attr])
-        menu.addSeparator()
-        for name in ("actionCompareIntegrators", "actionRoundTrip"):
-            menu.addAction(self.actions[name])
-        menu.addSeparator()
-        menu.addAction(self.actions["actionWriteReport"])
 
     def show_view(self, attr: str) -> None:
         d = self.docks.get(attr)
@@ -249,7 +150,7 @@ class AnalysisController(QObject):
 
     def _method(self) -> str:
         f = getattr(self.panel, "_method", None)
-        return f() if callable(f) else "lagrange-euler"
+        return f() if callable(f) else DEFAULT_METHOD
 
     def _message(self, text: str, ms: int = 8000) -> None:
         sb = self.window.statusBar() if hasattr(self.window, "statusBar") else None

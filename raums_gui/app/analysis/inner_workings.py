@@ -29,6 +29,7 @@ from .base import (
     mono_font, num, rich_label, splitter, vbox,
 )
 from ..threads.tasks import TaskRunner
+from ...dynamics import DEFAULT_METHOD
 
 ZERO_TOL = 1e-12  # entries below this share of a matrix's largest show as 0 (rounding noise)
 GROUP_TITLES = {
@@ -465,7 +466,7 @@ class InnerWorkingsView(QWidget):
         self.round_trip_error = None
         self.rt_button.setEnabled(False)
         self.rt_label.setText(f"<span style='color:{MUTED}'>simulating the motion's torques…</span>")
-        self.rt_job.start(_round_trips, rec.scene, rec.method or "lagrange-euler")  # one still going is cancelled
+        self.rt_job.start(_round_trips, rec.scene, rec.method or DEFAULT_METHOD)  # one still going is cancelled
         return True
 
     def cancel_round_trip(self) -> bool:

@@ -20,6 +20,7 @@ import pyqtgraph as pg
 from PySide6.QtCore import QObject, Qt, Signal
 from PySide6.QtWidgets import QAbstractItemView, QComboBox, QHeaderView, QLabel, QTreeWidget, QTreeWidgetItem, QWidget
 
+from ...dynamics import METHOD_LABELS
 from .base import (
     MUTED, VIEW_SIZE_HINT, Page, caption, cell, color, export_button, header_label, hbox, make_plot, make_table, num,
     pct, sample_indices, splitter, vbox,
@@ -29,7 +30,11 @@ from ..threads.tasks import TaskRunner
 MAX_RUNS = 20
 PROBLEM_SHORT = {"inverse-dynamics": "inverse dynamics", "forward-dynamics": "forward dynamics"}
 PROBLEM_TINY = {"inverse-dynamics": "inverse", "forward-dynamics": "forward"}
-METHOD_SHORT = {"lagrange-euler": "LE", "newton-euler": "NE"}
+
+
+def _abbreviation(method: str) -> str:
+    """"LE", "NE" (an unknown method: its name)."""
+    return METHOD_LABELS[method][1] if method in METHOD_LABELS else method
 
 
 @dataclass
@@ -71,12 +76,12 @@ class RunRecord:
 
     def short(self) -> str:
         """"#3 inverse dynamics · LE" """
-        return f"#{self.number} {PROBLEM_SHORT.get(self.problem, self.problem)} · {METHOD_SHORT.get(self.method, self.method)}"
+        return f"#{self.number} {PROBLEM_SHORT.get(self.problem, self.problem)} · {_abbreviation(self.method)}"
 
     def describe(self) -> str:
         """One line for a view's header."""
         parts = [f"<b>Run #{self.number}</b>", PROBLEM_SHORT.get(self.problem, self.problem),
-                 METHOD_SHORT.get(self.method, self.method)]
+                 _abbreviation(self.method)]
         if self.integrator:
             parts.append(f"{self.integrator}, dt = {self.dt:g} s")
         parts.append(f"{self.rows} samples")
@@ -216,7 +221,7 @@ class RunHistoryView(QWidget):
             self.list.clear()
             for r in reversed(recs):
                 it = QTreeWidgetItem([str(r.number), PROBLEM_TINY.get(r.problem, r.problem),
-                                      METHOD_SHORT.get(r.method, r.method), r.finished.strftime("%H:%M:%S"),
+                                      _abbreviation(r.method), r.finished.strftime("%H:%M:%S"),
                                       str(r.rows), r.status])
                 it.setData(0, Qt.ItemDataRole.UserRole, r.number)
                 it.setToolTip(1, f"{r.scene_name}\n{r.integrator + ', dt = ' + format(r.dt, 'g') + ' s' if r.integrator else ''}")
@@ -228,7 +233,7 @@ class RunHistoryView(QWidget):
                 combo.clear()
                 for r in reversed(recs):
                     combo.addItem(f"#{r.number} {PROBLEM_TINY.get(r.problem, r.problem)} · "
-                                  f"{METHOD_SHORT.get(r.method, r.method)} · {r.rows} rows", r.number)
+                                  f"{_abbreviation(r.method)} · {r.rows} rows", r.number)
                     combo.setItemData(combo.count() - 1, f"{r.short()}, {r.finished.strftime('%H:%M:%S')}, {r.scene_name}",
                                       Qt.ItemDataRole.ToolTipRole)
             newest = [r.number for r in reversed(recs) if r.rows > 0]

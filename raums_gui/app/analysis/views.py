@@ -43,6 +43,7 @@ from .base import (
     color, export_button, header_label, hbox, make_plot, make_table, num, pct, rich_label, sample_indices, set_banner,
     set_legend_columns, splitter, tint, vbox,
 )
+from ...dynamics import DEFAULT_METHOD
 from ...model.robot import REVOLUTE
 from ..threads.tasks import TaskRunner
 
@@ -154,7 +155,7 @@ def _terms_job(record) -> TermsResult:
     src = resolve(record.scene)
     model = src.model
     k, t, q, qd, qdd, tau = analysis_rows(record.table, model.n)
-    terms = torque_terms(src, t, q, qd, qdd, method=record.method or "lagrange-euler")
+    terms = torque_terms(src, t, q, qd, qdd, method=record.method or DEFAULT_METHOD)
     return TermsResult(t=t, tau=tau, terms=terms, names=tuple(model.link_names),
                        units=[torque_unit(model, j) for j in range(model.n)], stride=k)
 
@@ -908,7 +909,7 @@ class EnergyView(_RunView):
             self.compare_page.show_placeholder("Comparing integrators needs a scene with a simulation: run forward "
                                                "dynamics first.")
             return False
-        method = method or (rec.method if rec is not None else "lagrange-euler")
+        method = method or (rec.method if rec is not None else DEFAULT_METHOD)
         self.comparison = None
         self.compare_error = None
         self.compare_button.setEnabled(False)

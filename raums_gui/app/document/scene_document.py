@@ -213,7 +213,3 @@ class SceneDocument(QObject):
         self.revision += 1
         self._model = None
         self.contentChanged.emit()
-
-    # kept for callers of the first version
-    def _invalidate(self, *_):
-        self._model = None

@@ -43,6 +43,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ...dynamics import METHOD_LABELS
 from ...model.components import INTEGRATORS, MOTION_TYPES, ON_CONTACT, TORQUE_TYPES, Motion, Simulation, TorqueInput
 from ..widgets.playback import PlaybackBar
 from ..threads.solve_worker import SolveWorker
@@ -50,10 +51,6 @@ from ..threads.solve_worker import SolveWorker
 PROBLEM_ITEMS = (
     ("Inverse dynamics — direct problem (RAUMS)", "inverse-dynamics"),
     ("Forward dynamics — inverse problem (RAUMS)", "forward-dynamics"),
-)
-METHOD_ITEMS = (
-    ("Lagrange–Euler", "lagrange-euler"),
-    ("Newton–Euler", "newton-euler"),
 )
 LIVE_TICK_MS = 40  # the live views' scheduler tick
 LIVE_PLOT_INTERVAL = 0.2  # s between redraws of the graphs while a run streams in (at least)
@@ -237,8 +234,8 @@ class DynamicsPanel(QWidget):
         form.addRow("Problem", self.problemSelector)
         self.methodSelector = QComboBox()
         self.methodSelector.setObjectName("methodSelector")
-        for text, data in METHOD_ITEMS:
-            self.methodSelector.addItem(text, data)
+        for method, (title, _abbreviation) in METHOD_LABELS.items():
+            self.methodSelector.addItem(title, method)
         form.addRow("Method", self.methodSelector)
         lay.addWidget(box)
 
@@ -872,4 +869,4 @@ class DynamicsPanel(QWidget):
         return path
 
 
-__all__ = ["DynamicsPanel", "PROBLEM_ITEMS", "METHOD_ITEMS", "make_set_command", "parse_vector"]
+__all__ = ["DynamicsPanel", "PROBLEM_ITEMS", "make_set_command", "parse_vector"]

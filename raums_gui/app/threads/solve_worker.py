@@ -25,13 +25,10 @@ from typing import Optional
 
 from PySide6.QtCore import QCoreApplication, QObject, QThread, Signal, Slot
 
+from ...dynamics import DEFAULT_METHOD
 from ...problems.runner import Cancelled, RunError, solve
 
 MAX_RATE = 30.0  # signals a second, at most, for progress and for partial
-# While a run goes, the interpreter hands its lock over every RUN_SWITCH_INTERVAL s (default
-# 5 ms): the GUI thread enters Python hundreds of times a repaint (model data, paint hooks), and
-# each entry may wait for the worker's Python parts (between the nogil kernels) to let go.
-RUN_SWITCH_INTERVAL = 0.0005
 
 # Workers whose thread is still running are kept alive here, so that closing a window during a
 # run never destroys a running QThread ("QThread: Destroyed while thread is still running").
@@ -135,7 +132,7 @@ class SolveWorker(QObject):
         self.ended_at = None
 
     # ------------------------------------------------------------------ control
-    def start(self, document_or_scene, problem: str, method: str = "lagrange-euler") -> None:
+    def start(self, document_or_scene, problem: str, method: str = DEFAULT_METHOD) -> None:
         """Run ``problem`` on a snapshot of the document's scene (or on a copy of a scene)."""
         if self.is_running():
             raise RuntimeError("a run is already going")
@@ -158,7 +155,6 @@ class SolveWorker(QObject):
         self._thread, self._job = thread, job
         _ACTIVE.add(self)
         _install_quit_hook()
-        _switch_interval(+1)
         self.started_at = time.perf_counter()
         thread.start()
 
@@ -229,7 +225,6 @@ class SolveWorker(QObject):
     @Slot()
     def _on_thread_finished(self):
         _ACTIVE.discard(self)
-        _switch_interval(-1)
         if self._thread is not None:
             self._thread.deleteLater()
             self._job.deleteLater()
@@ -244,22 +239,6 @@ def shutdown_all(timeout_ms: int = 5000) -> None:
 
 
 _HOOKED: set = set()
-_SWITCH = {"runs": 0, "saved": None}
-
-
-def _switch_interval(delta: int) -> None:
-    import sys
-
-    if delta > 0:
-        if _SWITCH["runs"] == 0:
-            _SWITCH["saved"] = sys.getswitchinterval()
-            sys.setswitchinterval(min(RUN_SWITCH_INTERVAL, _SWITCH["saved"]))
-        _SWITCH["runs"] += 1
-    else:
-        _SWITCH["runs"] = max(0, _SWITCH["runs"] - 1)
-        if _SWITCH["runs"] == 0 and _SWITCH["saved"] is not None:
-            sys.setswitchinterval(_SWITCH["saved"])
-            _SWITCH["saved"] = None
 
 
 def _install_quit_hook():

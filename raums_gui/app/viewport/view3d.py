@@ -96,39 +96,6 @@ def _overlay_options():
             "glBlendFunc": (GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)}
 
 
-_PATCHED = False
-
-
-def _per_context_programs() -> None:
-    """pyqtgraph 0.14 keeps one compiled shader program per item *class* (GLLinePlotItem, used
-    by lines and the grid), valid only in the GL context that compiled it: a second view, or a
-    view whose context was made again, then fails with GL_INVALID_VALUE. Keep one per context."""
-    global _PATCHED
-    if _PATCHED:
-        return
-    from PySide6.QtGui import QOpenGLContext
-    from pyqtgraph.opengl.items.GLLinePlotItem import GLLinePlotItem
-    from pyqtgraph.opengl.items.GLScatterPlotItem import GLScatterPlotItem
-
-    for klass in (GLLinePlotItem, GLScatterPlotItem):
-        original = klass.__dict__["getShaderProgram"].__func__
-        cache: dict = {}
-
-        def get(klass=klass, original=original, cache=cache):
-            ctx = QOpenGLContext.currentContext()
-            key = id(ctx)
-            prog = cache.get(key)
-            if prog is None:
-                klass._shaderProgram = None
-                prog = original()
-                cache[key] = prog
-                ctx.aboutToBeDestroyed.connect(lambda key=key, cache=cache: cache.pop(key, None))
-            return prog
-
-        klass.getShaderProgram = staticmethod(get)
-    _PATCHED = True
-
-
 _GL_CONTAINERS: "weakref.WeakSet" = weakref.WeakSet()  # the window containers of the live 3D views
 
 
@@ -351,7 +318,6 @@ class Viewport3D(QWidget):
         from pyqtgraph.opengl.GLViewWidget import GLViewMixin
         from PySide6.QtOpenGL import QOpenGLWindow
 
-        _per_context_programs()
         outer = self
         self._shader = shaders.ShaderProgram(f"raums-lit-{id(self)}", [
             shaders.VertexShader(_VERTEX), shaders.FragmentShader(_FRAGMENT)])

@@ -16,7 +16,6 @@ from __future__ import annotations
 import contextlib
 import os
 import re
-import sys
 from typing import Optional
 
 import pyqtgraph as pg
@@ -30,41 +29,6 @@ from ..dialogs.service import dialogs
 EXPORT_MIN_SIZE = (900, 380)  # logical px: a plot smaller on the screen is laid out this large for a file
 EXPORT_SCALE = 2  # device pixels of an exported PNG per logical pixel (as on a high-density screen)
 _EXPORT_DIR: dict = {"last": None}  # the folder of the last export (the next one starts there)
-
-
-@contextlib.contextmanager
-def _svg_close_path_fix():
-    """pyqtgraph 0.14's SVGExporter reads path data as "x,y" pairs only; Qt 6.12 writes a
-    closing "Z", which it cannot read (ValueError). While exporting, rewrite each "Z" as a line
-    back to the subpath's start, which draws the same."""
-    mod = sys.modules.get("pyqtgraph.exporters.SVGExporter")
-    orig = getattr(mod, "correctCoordinates", None)
-    if orig is None:
-        yield
-        return
-
-    def fixed(node, defs, item, options):
-        for path in node.getElementsByTagName("path"):
-            d = path.getAttribute("d").strip()
-            if "Z" not in d and "z" not in d:
-                continue
-            out, start = [], None
-            for tok in d.replace("Z", " Z ").replace("z", " Z ").split():
-                if tok == "Z":
-                    if start is not None:
-                        out.append("L" + start)
-                    continue
-                if tok[0] == "M":
-                    start = tok[1:]
-                out.append(tok)
-            path.setAttribute("d", " ".join(out))
-        return orig(node, defs, item, options)
-
-    mod.correctCoordinates = fixed
-    try:
-        yield
-    finally:
-        mod.correctCoordinates = orig
 
 
 def _root(plot):
@@ -139,7 +103,7 @@ def _svg_of(plot, prefix: str) -> tuple[str, float, float]:
     the ids of each plot from 1, and a clip path found by the wrong id clips the wrong plot)."""
     from pyqtgraph import exporters
 
-    with _laid_out_for_export(plot) as (w, h), _svg_close_path_fix():
+    with _laid_out_for_export(plot) as (w, h):
         data = exporters.SVGExporter(_root(plot)).export(toBytes=True)
     text = data.decode("utf-8") if isinstance(data, (bytes, bytearray)) else str(data)
     body = text[text.index(">", text.index("<svg")) + 1:text.rindex("</svg>")]

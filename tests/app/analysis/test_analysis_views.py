@@ -13,7 +13,7 @@ import pytest
 pytest.importorskip("pytestqt")
 
 from PySide6.QtCore import Qt  # noqa: E402
-from PySide6.QtGui import QGuiApplication  # noqa: E402
+from PySide6.QtGui import QAction, QGuiApplication  # noqa: E402
 from PySide6.QtWidgets import QDockWidget, QMenu  # noqa: E402
 
 from raums_gui import analysis  # noqa: E402
@@ -328,7 +328,7 @@ def test_report_action_writes_html(window, qtbot, fake_dialogs, tmp_path):
     folder = tmp_path / "report"
     fake_dialogs.report_folder = str(folder)
     a = window.analysis
-    window.findChild(type(a.actions["actionWriteReport"]), "actionWriteReport").trigger()
+    window.findChild(QAction, "actionWriteReport").trigger()
     assert fake_dialogs.asked("choose_report_folder") == 1
     qtbot.waitUntil(lambda: not a.report_busy(), timeout=TIMEOUT)
     assert a.report_error is None, a.report_error

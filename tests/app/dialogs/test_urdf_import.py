@@ -128,7 +128,7 @@ def test_import_replaces_the_scene_then_saves_with_relative_meshes(window, fake_
     window.property_editor.field("mass").editingFinished.emit()
     assert window.document.dirty
     fake_dialogs.save_changes_answer = "cancel"
-    assert not window.import_urdf()  # unsaved changes kept
+    assert not window.files.import_urdf()  # unsaved changes kept
     assert window.document.scene is not scene
     fake_dialogs.save_changes_answer = "discard"
     assert window.actionImportUrdf.shortcut().toString() == "Ctrl+I"
@@ -150,7 +150,7 @@ def test_import_replaces_the_scene_then_saves_with_relative_meshes(window, fake_
     # Save As in another folder: the meshes are written relative to the scene file
     fake_dialogs.save_scene_path = str(tmp_path / "work" / "arm.json")
     (tmp_path / "work").mkdir()
-    assert window.save_file_as()
+    assert window.files.save_file_as()
     saved = load_scene(tmp_path / "work" / "arm.json")
     files = [s.file for l in saved.manipulator.links for s in l.shapes + l.visual_shapes if s.type == "mesh"]
     files += [o.shape.file for o in saved.environment if o.shape.type == "mesh"]
@@ -177,7 +177,7 @@ def test_export_urdf_writes_a_file_that_imports_to_the_same_arm(window, fake_dia
     np.testing.assert_allclose(mass_matrix(back.manipulator, q), mass_matrix(m, q), rtol=RTOL_SAME_ARM, atol=1e-14)
     # a folder that cannot be written: a dialog, no traceback, nothing half-written
     fake_dialogs.save_urdf_path = str(tmp_path / "missing" / "deeper" / "arm.urdf")
-    assert not window.export_urdf()
+    assert not window.files.export_urdf()
     assert fake_dialogs.errors and fake_dialogs.errors[-1][0] == "Cannot export URDF"
     assert not (tmp_path / "missing").exists()
 

@@ -30,7 +30,7 @@ def test_save_and_reopen_give_the_same_scene(window, make_window, tmp_path):
     window.tree_panel.add_link()
     out = tmp_path / "saved" / "copy.json"
     out.parent.mkdir()
-    assert window.save_file(out)
+    assert window.files.save_file(out)
     assert not doc.dirty and not window.isWindowModified()
     assert doc.path == str(out)
     assert "copy.json[*]" in window.windowTitle()
@@ -40,11 +40,11 @@ def test_save_and_reopen_give_the_same_scene(window, make_window, tmp_path):
 
 def test_save_as_asks_for_a_name_and_adds_json(window, fake_dialogs, tmp_path):
     fake_dialogs.save_scene_path = str(tmp_path / "named")
-    assert window.save_file_as()
+    assert window.files.save_file_as()
     assert (tmp_path / "named.json").exists()
     assert window.document.path == str(tmp_path / "named.json")
     fake_dialogs.save_scene_path = None
-    assert not window.save_file_as()  # cancelled
+    assert not window.files.save_file_as()  # cancelled
 
 
 def test_save_of_an_untitled_scene_is_save_as(make_window, fake_dialogs, tmp_path):
@@ -61,7 +61,7 @@ def test_invalid_scene_is_not_saved_and_says_why(window, fake_dialogs, scene_fil
     for _ in range(3):
         doc.select(doc.scene.manipulator.links[0])
         window.tree_panel.remove_selected()
-    assert not window.save_file()
+    assert not window.files.save_file()
     title, text = fake_dialogs.errors[-1]
     assert str(scene_file.resolve()) in text and "manipulator.links" in text and "no links" in text
     assert scene_file.read_bytes() == before
@@ -76,7 +76,7 @@ def test_failed_write_keeps_the_old_file(window, fake_dialogs, scene_file, monke
         raise OSError(28, "No space left on device")
 
     monkeypatch.setattr(os, "replace", broken_replace)
-    assert not window.save_file()
+    assert not window.files.save_file()
     assert "No space left on device" in fake_dialogs.errors[-1][1]
     assert scene_file.read_bytes() == before
     assert window.document.dirty
@@ -90,7 +90,7 @@ def test_open_via_dialog_and_prompt_over_unsaved_changes(window, fake_dialogs, t
     edit_mass(window, 5)
     fake_dialogs.open_scene_path = str(other)
     fake_dialogs.save_changes_answer = "cancel"
-    assert not window.open_file()
+    assert not window.files.open_file()
     assert window.document.scene.name == "Test arm"
     fake_dialogs.save_changes_answer = "discard"
     window.actionOpen.trigger()
@@ -102,7 +102,7 @@ def test_open_via_dialog_and_prompt_over_unsaved_changes(window, fake_dialogs, t
 def test_new_scene(window, fake_dialogs):
     edit_mass(window, 5)
     fake_dialogs.save_changes_answer = "cancel"
-    assert not window.new_file()
+    assert not window.files.new_file()
     fake_dialogs.save_changes_answer = "discard"
     window.actionNew.trigger()
     assert window.document.path is None and window.document.scene.manipulator.n == 1
@@ -117,7 +117,7 @@ def test_mesh_paths_follow_save_as_into_another_folder(window, tmp_path, fake_di
     assert obj.shape.file == "meshes/part.stl"
     out = tmp_path / "elsewhere" / "deep" / "arm.json"
     out.parent.mkdir(parents=True)
-    assert window.save_file(out)
+    assert window.files.save_file(out)
     saved = json.loads(out.read_text())
     rel = saved["environment"][-1]["shape"]["file"]
     assert os.path.normpath(os.path.join(out.parent, rel)) == str(mesh)
@@ -152,7 +152,7 @@ def test_recovery_is_removed_by_a_clean_save(window, tmp_path):
     edit_mass(window, 6)
     assert window.autosave.write_now()
     assert recovery_files(tmp_path)
-    assert window.save_file()
+    assert window.files.save_file()
     assert recovery_files(tmp_path) == []
 
 
@@ -193,7 +193,7 @@ def test_recovery_is_offered_after_a_crash(make_window, scene_file, tmp_path, fa
     assert load_scene(scene_file).manipulator.links[0].mass == 4.0  # the file itself untouched
     # the recovered work is protected again by w2's own recovery file
     assert len(recovery_files(tmp_path)) == 1
-    assert w2.save_file()
+    assert w2.files.save_file()
     assert recovery_files(tmp_path) == []
 
 
@@ -212,7 +212,7 @@ def test_declined_recovery_is_deleted(make_window, scene_file, tmp_path, fake_di
 
 def test_check_recovery_can_be_called_again(make_window, scene_file, tmp_path, fake_dialogs):
     w2 = make_window(scene_file)
-    assert not w2.check_recovery()
+    assert not w2.files.check_recovery()
     # another session crashed meanwhile: write its recovery file by hand
     scene = load_scene(scene_file)
     scene.name = "Recovered"
@@ -224,7 +224,7 @@ def test_check_recovery_can_be_called_again(make_window, scene_file, tmp_path, f
     rec = folder / f"{key}.json"
     rec.write_text(json.dumps(data))
     os.utime(rec, (time.time() + 5, time.time() + 5))
-    assert w2.check_recovery()
+    assert w2.files.check_recovery()
     assert w2.document.scene.name == "Recovered"
 
 
