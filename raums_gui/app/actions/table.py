@@ -25,6 +25,15 @@ def show_shortcuts(window) -> None:
     dialogs.info(window, "Keyboard shortcuts", "\n".join(f"{keys:<18} {text}" for keys, text in rows))
 
 
+def check_scene(window) -> list:
+    """Run → Check Scene: the scene's errors and warnings in a dialog; returns them."""
+    findings = window.document.findings()
+    text = ("\n".join(f"{f.severity.upper()}: {f}" for f in findings) if findings
+            else "The scene is valid: no errors, no warnings.")
+    dialogs.info(window, "Scene check", text)
+    return findings
+
+
 def show_about(window) -> None:
     dialogs.info(window, "About RAUMS", ABOUT)
 
@@ -66,7 +75,7 @@ RUN_ACTIONS = (
     Action("actionRun", "&Run", "dynamics_panel.run", ("F5",), "run", "Run the selected problem on the scene"),
     Action("actionCancel", "&Cancel Run", "dynamics_panel.cancel", ("Esc",), "cancel", "Cancel the running problem",
            enabled=False),
-    Action("actionCheckScene", "C&heck Scene", "check_scene", ("F7",), "check",
+    Action("actionCheckScene", "C&heck Scene", check_scene, ("F7",), "check",
            "Validate the scene and list its errors and warnings"),
 )
 

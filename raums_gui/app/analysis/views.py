@@ -1,4 +1,4 @@
-"""Engineering-analysis views of a run (issue #6), each fed a :class:`RunRecord` and computing
+"""Engineering-analysis views of a run, each fed a :class:`RunRecord` and computing
 with :mod:`raums_gui.analysis` in a worker thread (:class:`TaskRunner`), the result applied
 on the GUI thread:
 

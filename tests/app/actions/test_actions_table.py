@@ -102,7 +102,7 @@ def test_the_toolbar_holds_the_declared_entries(window):
 
 def test_a_declared_action_runs_its_callback(window, fake_dialogs):
     spec = next(s for s in ACTIONS if s.id == "actionCheckScene")
-    assert isinstance(spec, Action) and spec.call == "check_scene"
+    assert isinstance(spec, Action) and callable(spec.call)
     window.actionCheckScene.trigger()
     assert fake_dialogs.infos[-1][0] == "Scene check"
     window.actionShortcuts.trigger()
