@@ -190,8 +190,8 @@ class MainWindow(QMainWindow):
         if not self.files.maybe_save():
             event.ignore()
             return
-        save_window(self, STATE_VERSION)
         settings().setValue("view/degrees", self.actionDegrees.isChecked())
+        save_window(self, STATE_VERSION)  # and the settings written out
         self.autosave.stop()
         self.analysis.shutdown()
         self.dynamics_panel.shutdown()

@@ -59,6 +59,7 @@ def restore_window(window, state_version: int) -> None:
 
 
 def save_window(window, state_version: int) -> None:
+    """Keep ``window``'s geometry and dock layout for the next start (the settings written out)."""
     s = settings()
     s.setValue("window/geometry", window.saveGeometry())
     s.setValue("window/state", window.saveState(state_version))

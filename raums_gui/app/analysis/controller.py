@@ -186,19 +186,20 @@ class AnalysisController(QObject):
         self.report_paths, self.report_error = [], None
         self.drives.set_report_status(f"Writing the report into {escape(folder)}…", "info")
         self._message(f"Writing the report into {folder}…", 0)
-        if "actionWriteReport" in self.actions:
-            self.actions["actionWriteReport"].setEnabled(False)
-        self.drives.report_button.setEnabled(False)
+        self._report_enabled(False)
         self.report_runner.submit(_report_job, scene, folder, self._method(), self.drives.envelope)
         return True
 
     def report_busy(self) -> bool:
         return self.report_runner.is_busy()
 
+    def _report_enabled(self, enabled: bool) -> None:
+        """Both ways to start a report: Analysis → Write Report… and the drive view's button."""
+        self.window.actionWriteReport.setEnabled(enabled)
+        self.drives.report_button.setEnabled(enabled)
+
     def _report_done(self):
-        if "actionWriteReport" in self.actions:
-            self.actions["actionWriteReport"].setEnabled(True)
-        self.drives.report_button.setEnabled(True)
+        self._report_enabled(True)
 
     def _on_report(self, result):
         paths, warnings = result
