@@ -40,6 +40,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ...dynamics import METHOD_LABELS
 from ...model.components import INTEGRATORS, MOTION_TYPES, ON_CONTACT, TORQUE_TYPES
 from ...model.edits import POINT_TO_POINT, InputBinding
 from ..widgets.fields import CheckEdit, ChoiceEdit, FieldForm, FieldRow, NumberEdit, VectorEdit, add_row
@@ -49,10 +50,6 @@ from ..threads.solve_worker import SolveWorker
 PROBLEM_ITEMS = (
     ("Inverse dynamics — direct problem (RAUMS)", "inverse-dynamics"),
     ("Forward dynamics — inverse problem (RAUMS)", "forward-dynamics"),
-)
-METHOD_ITEMS = (
-    ("Lagrange–Euler", "lagrange-euler"),
-    ("Newton–Euler", "newton-euler"),
 )
 LIVE_TICK_MS = 40  # the live views' scheduler tick
 LIVE_PLOT_INTERVAL = 0.2  # s between redraws of the graphs while a run streams in (at least)
@@ -149,8 +146,8 @@ class DynamicsPanel(QWidget, FieldForm):
         form.addRow("Problem", self.problemSelector)
         self.methodSelector = QComboBox()
         self.methodSelector.setObjectName("methodSelector")
-        for text, data in METHOD_ITEMS:
-            self.methodSelector.addItem(text, data)
+        for method, (title, _abbreviation) in METHOD_LABELS.items():
+            self.methodSelector.addItem(title, method)
         form.addRow("Method", self.methodSelector)
         return box
 
@@ -582,4 +579,4 @@ class DynamicsPanel(QWidget, FieldForm):
         return path
 
 
-__all__ = ["DynamicsPanel", "PROBLEM_ITEMS", "METHOD_ITEMS"]
+__all__ = ["DynamicsPanel", "PROBLEM_ITEMS"]

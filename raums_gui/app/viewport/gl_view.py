@@ -51,7 +51,6 @@ void main() {
 """
 
 _OVERLAY = None
-_PATCHED = False
 _GL_CONTAINERS: "weakref.WeakSet" = weakref.WeakSet()  # the window containers of the live 3D views
 
 
@@ -70,36 +69,6 @@ def overlay_options() -> dict:
         _OVERLAY = {GL.GL_DEPTH_TEST: False, GL.GL_BLEND: True, GL.GL_CULL_FACE: False,
                     "glBlendFunc": (GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)}
     return _OVERLAY
-
-
-def _per_context_programs() -> None:
-    """pyqtgraph 0.14 keeps one compiled shader program per item *class* (GLLinePlotItem, used
-    by lines and the grid), valid only in the GL context that compiled it: a second view, or a
-    view whose context was made again, then fails with GL_INVALID_VALUE. Keep one per context."""
-    global _PATCHED
-    if _PATCHED:
-        return
-    from PySide6.QtGui import QOpenGLContext
-    from pyqtgraph.opengl.items.GLLinePlotItem import GLLinePlotItem
-    from pyqtgraph.opengl.items.GLScatterPlotItem import GLScatterPlotItem
-
-    for klass in (GLLinePlotItem, GLScatterPlotItem):
-        original = klass.__dict__["getShaderProgram"].__func__
-        cache: dict = {}
-
-        def get(klass=klass, original=original, cache=cache):
-            ctx = QOpenGLContext.currentContext()
-            key = id(ctx)
-            prog = cache.get(key)
-            if prog is None:
-                klass._shaderProgram = None
-                prog = original()
-                cache[key] = prog
-                ctx.aboutToBeDestroyed.connect(lambda key=key, cache=cache: cache.pop(key, None))
-            return prog
-
-        klass.getShaderProgram = staticmethod(get)
-    _PATCHED = True
 
 
 @atexit.register
@@ -132,7 +101,6 @@ def make_gl_view(parent: QWidget, background):
     from pyqtgraph.opengl.GLViewWidget import GLViewMixin
     from PySide6.QtOpenGL import QOpenGLWindow
 
-    _per_context_programs()
     shader = shaders.ShaderProgram(f"raums-lit-{id(parent)}", [
         shaders.VertexShader(_VERTEX), shaders.FragmentShader(_FRAGMENT)])
 
