@@ -9,6 +9,7 @@ import numpy as np
 from ..model.components import Manipulator, Scene
 from ..model.robot import REVOLUTE, RobotModel, as_model, compile_manipulator
 from ..problems.loads import LoadArrays, compile_loads
+from ..problems.runner import Cancelled
 
 DEFAULT_GRAVITY = (0.0, 0.0, -9.81)
 METHODS = ("lagrange-euler", "newton-euler")
@@ -76,6 +77,19 @@ def samples(model: RobotModel, t, q, qd, qdd):
         raise ValueError(f"q: expected {model.n} joints, got {q.shape[1]}")
     t = np.zeros(S) if t is None else np.ascontiguousarray(np.broadcast_to(np.asarray(t, dtype=float), (S,)))
     return t, q, qd, qdd
+
+
+CHUNK = 2048  # samples a per-sample analysis computes between two polls of should_cancel
+
+
+def chunks(count: int, should_cancel=None, size: int = CHUNK):
+    """Ranges ``(a, b)`` covering ``range(count)`` in order, ``size`` samples each; before each,
+    ``should_cancel()`` (when given) is polled, and :class:`~raums_gui.problems.runner.Cancelled`
+    (with no table) raised when it says so."""
+    for a in range(0, count, size):
+        if should_cancel is not None and should_cancel():
+            raise Cancelled(None)
+        yield a, min(a + size, count)
 
 
 def table_arrays(table, n: int):

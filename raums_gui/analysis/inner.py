@@ -18,7 +18,7 @@ import numpy as np
 from ..dynamics import kernels
 from ..dynamics.lagrange_euler import LagrangeEulerTerms, terms as le_terms
 from ..dynamics.rigid import method_code, model_args
-from ._common import resolve, samples
+from ._common import chunks, resolve, samples
 
 _SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 
@@ -187,23 +187,22 @@ class CrossCheck:
     max_abs_mass: float
 
 
-def method_cross_check(source, t, q, qd, qdd, gravity=None, loads=None) -> CrossCheck:
+def method_cross_check(source, t, q, qd, qdd, gravity=None, loads=None, should_cancel=None) -> CrossCheck:
     """Compare both methods on the same samples (loads included: LE takes them through Jᵀ F,
-    NE inside its recursion — independent paths)."""
+    NE inside its recursion — independent paths). ``should_cancel()`` is polled between chunks
+    of samples (:func:`~raums_gui.analysis._common.chunks`)."""
     src = resolve(source, gravity, loads)
     model = src.model
     t, q, qd, qdd = samples(model, t, q, qd, qdd)
     S, n = q.shape
     args = model_args(model)
-    out = {}
+    out = {m: (np.empty_like(q), np.empty((S, n, n))) for m in ("lagrange-euler", "newton-euler")}
     zeros = np.zeros(n)
-    for m in ("lagrange-euler", "newton-euler"):
-        tau = np.empty_like(q)
-        kernels.batch_tau_full(method_code(m), *args, t, q, qd, qdd, src.gravity, *src.loads.args(),
-                               zeros, zeros, zeros, tau)
-        M = np.empty((S, n, n))
-        kernels.batch_mass(method_code(m), *args, q, M)
-        out[m] = (tau, M)
+    for a, b in chunks(S, should_cancel):
+        for m, (tau, M) in out.items():
+            kernels.batch_tau_full(method_code(m), *args, t[a:b], q[a:b], qd[a:b], qdd[a:b], src.gravity,
+                                   *src.loads.args(), zeros, zeros, zeros, tau[a:b])
+            kernels.batch_mass(method_code(m), *args, q[a:b], M[a:b])
     d = np.abs(out["lagrange-euler"][0] - out["newton-euler"][0])
     k, j = np.unravel_index(int(np.argmax(d)), d.shape) if d.size else (0, 0)
     scale = float(np.max(np.abs(out["newton-euler"][0]), initial=0.0))

@@ -24,7 +24,7 @@ from ..dynamics.reactions import batch_reactions
 from ..dynamics.rigid import model_args
 from ..model.robot import REVOLUTE
 from ..problems.results import Column
-from ._common import resolve, samples
+from ._common import chunks, resolve, samples
 
 
 COMPONENTS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
@@ -95,17 +95,20 @@ class JointReactions:
         return out
 
 
-def joint_reactions(source, t, q, qd, qdd, gravity=None, loads=None) -> JointReactions:
+def joint_reactions(source, t, q, qd, qdd, gravity=None, loads=None, should_cancel=None) -> JointReactions:
     """Joint reactions along samples. ``source``: Scene (gravity and loads default to the
     scene's), Manipulator or RobotModel; ``t`` (S,) s (the loads' time windows), ``q, qd, qdd``
-    (S, n) SI; ``gravity`` world, m/s²; ``loads`` a list of Load or LoadArrays."""
+    (S, n) SI; ``gravity`` world, m/s²; ``loads`` a list of Load or LoadArrays.
+    ``should_cancel()`` is polled between chunks of samples (:func:`~raums_gui.analysis._common.chunks`)."""
     src = resolve(source, gravity, loads)
     model = src.model
     t, q, qd, qdd = samples(model, t, q, qd, qdd)
     S, n = q.shape
     out = [np.empty((S, n, 3)) for _ in range(4)]
     jt, P, _, mass, com, inertia = model_args(model)
-    batch_reactions(jt, P, mass, com, inertia, t, q, qd, qdd, src.gravity, *src.loads.args(), *out)
+    for a, b in chunks(S, should_cancel):
+        batch_reactions(jt, P, mass, com, inertia, t[a:b], q[a:b], qd[a:b], qdd[a:b], src.gravity,
+                        *src.loads.args(), *(o[a:b] for o in out))
     return JointReactions(t=t, force_joint=out[0], moment_joint=out[1], force_world=out[2], moment_world=out[3],
                           joint_type=np.asarray(model.joint_type))
 

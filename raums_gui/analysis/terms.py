@@ -25,7 +25,7 @@ from ..dynamics import kernels
 from ..dynamics.reactions import batch_load_forces
 from ..dynamics.rigid import method_code, model_args
 from ..problems.results import Column
-from ._common import resolve, samples, torque_unit
+from ._common import chunks, resolve, samples, torque_unit
 
 TERM_NAMES = ("inertial", "coupling", "gravity", "friction", "loads", "rotor")
 TERM_LABELS = {
@@ -38,13 +38,15 @@ TERM_LABELS = {
 }
 
 
-def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagrange-euler") -> dict:
+def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagrange-euler",
+                 should_cancel=None) -> dict:
     """The six torque terms along samples, ``{name: (S, n) array}`` in :data:`TERM_NAMES` order.
 
     ``source`` is a Scene (gravity and loads default to the scene's), a Manipulator or a
     RobotModel; ``t`` (S,) s (used for the loads' time windows; None = all at t = 0), ``q``,
     ``qd``, ``qdd`` (S, n) or (n,) in rad, rad/s, rad/s² (m, m/s, m/s² for prismatic joints);
-    ``gravity`` world frame, m/s²; ``loads`` a list of Load or LoadArrays."""
+    ``gravity`` world frame, m/s²; ``loads`` a list of Load or LoadArrays. ``should_cancel()``
+    is polled between chunks of samples (:func:`~raums_gui.analysis._common.chunks`)."""
     src = resolve(source, gravity, loads)
     model = src.model
     t, q, qd, qdd = samples(model, t, q, qd, qdd)
@@ -55,11 +57,12 @@ def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagran
     inertial = np.empty_like(q)
     coupling = np.empty_like(q)
     grav = np.empty_like(q)
-    kernels.batch_tau(code, *args, q, zero, qdd, g0, inertial)
-    kernels.batch_tau(code, *args, q, qd, zero, g0, coupling)
-    kernels.batch_tau(code, *args, q, zero, zero, src.gravity, grav)
     Q = np.empty_like(q)
-    batch_load_forces(model.joint_type, model.parent_T_joint, t, q, *src.loads.args(), Q)
+    for a, b in chunks(len(q), should_cancel):
+        kernels.batch_tau(code, *args, q[a:b], zero[a:b], qdd[a:b], g0, inertial[a:b])
+        kernels.batch_tau(code, *args, q[a:b], qd[a:b], zero[a:b], g0, coupling[a:b])
+        kernels.batch_tau(code, *args, q[a:b], zero[a:b], zero[a:b], src.gravity, grav[a:b])
+        batch_load_forces(model.joint_type, model.parent_T_joint, t[a:b], q[a:b], *src.loads.args(), Q[a:b])
     friction = model.friction_torque(qd)
     rotor = model.reflected_inertia * qdd
     return {"inertial": inertial, "coupling": coupling, "gravity": grav, "friction": friction,

@@ -27,7 +27,7 @@ from PySide6.QtWidgets import (
 from ..io.meshes import rebased_mesh_files
 from ..io.scene_json import load_scene, save_scene
 from ..model.validation import SceneError
-from . import APPLICATION, ORGANIZATION, RESOURCES, SCENES, icon
+from . import APPLICATION, ORGANIZATION, RESOURCES, SCENES, icon, threads
 from .document.autosave import Autosave
 from .document.commands import new_scene
 from .panels.component_tree import ComponentTreePanel
@@ -901,16 +901,7 @@ class MainWindow(QMainWindow):
             return
         self.save_settings()
         self.autosave.stop()
-        if self.analysis is not None:
-            self.analysis.shutdown()
-        for name in ("shutdown", "cancel"):
-            f = getattr(self.dynamics_panel, name, None)
-            if callable(f):
-                try:
-                    f()
-                except Exception:
-                    pass
-                break
+        threads.shutdown()  # every job off the GUI thread is cancelled and waited for
         event.accept()
 
     # ------------------------------------------------------------------ help

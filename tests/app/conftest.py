@@ -4,6 +4,8 @@
   Xvfb through pytest-xvfb, which sets DISPLAY).
 - Settings and recovery files go to the test's tmp folder, never to the user's.
 - Every dialog is replaced by :class:`FakeDialogs` (answers set per test), so nothing blocks.
+- ``paced_solve`` paces runs by what a view shows, so that assertions on live updates hold
+  whatever the machine's speed.
 """
 from __future__ import annotations
 
@@ -186,3 +188,42 @@ def make_window(qtbot):
 @pytest.fixture
 def window(make_window, scene_file):
     return make_window(scene_file)
+
+
+PACED_CHUNKS = 5  # the first chunks of a paced run, each held until a view has shown them
+
+
+@pytest.fixture
+def paced_solve(monkeypatch):
+    """``paced_solve(signal)``: runs of the solve worker go through the real ``solve``, whose
+    first :data:`PACED_CHUNKS` (``paced_solve.chunks``) chunks each wait until ``signal`` (a view's: the results table's
+    ``rowsInserted``, the 3D view's ``configurationChanged``) has fired — so the view updates at
+    least that often during a run whatever the machine's speed; the rest runs free. (The wait's
+    timeout only keeps a broken build from hanging.)"""
+    import threading
+
+    from raums_gui.app.threads import solve_worker
+
+    real = solve_worker.solve
+
+    def install(signal):
+        shown = threading.Event()
+        signal.connect(lambda *a: shown.set())
+
+        def paced(scene, problem, method, on_chunk=None, should_cancel=None):
+            count = [0]
+
+            def chunk(table, fraction):
+                count[0] += 1
+                held = count[0] <= PACED_CHUNKS and fraction < 1.0
+                shown.clear()
+                on_chunk(table, fraction)
+                if held:
+                    shown.wait(30.0)
+
+            return real(scene, problem, method, on_chunk=chunk, should_cancel=should_cancel)
+
+        monkeypatch.setattr(solve_worker, "solve", paced)
+
+    install.chunks = PACED_CHUNKS
+    return install

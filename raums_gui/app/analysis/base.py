@@ -5,21 +5,20 @@ plotting, and :class:`CancellableJob` for the long jobs a view's Cancel button s
 from __future__ import annotations
 
 import re
-import threading
-import time
-from typing import Callable, Optional
+from typing import Optional
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QObject, QRectF, QSize, Qt, QTimer, Signal
+from PySide6.QtCore import QRectF, QSize, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QColor, QFont, QFontDatabase, QPainter, QPen
 from PySide6.QtWidgets import (
-    QAbstractItemView, QButtonGroup, QFrame, QGroupBox, QHBoxLayout, QHeaderView, QLabel, QLayout, QMenu,
+    QAbstractItemView, QButtonGroup, QComboBox, QFrame, QGroupBox, QHBoxLayout, QHeaderView, QLabel, QLayout, QMenu,
     QPushButton, QSizePolicy, QSplitter, QStackedLayout, QStyle, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
     QToolButton, QVBoxLayout, QWidget,
 )
 
-from ..widgets.plot_export import EXPORT_MIN_SIZE, EXPORT_SCALE, export_plots, export_plots_as  # noqa: F401 (used by the views)
+from ..threads import Job
+from ..widgets.plot_export import export_plots_as
 
 MAX_PLOT_POINTS = 5000  # curves of the analysis views show at most this many samples
 MAX_ANALYSIS_ROWS = 100_000  # per-sample analyses (terms, reactions, cross-check) of longer runs take every k-th row
@@ -463,115 +462,131 @@ def export_button(name: str, plots, stem: str, tip: str = "Write the plots of th
 # cancellable jobs
 
 
-class CancelToken:
-    """What a cancellable job in a worker thread shares with its view: the job passes
-    :meth:`should_cancel` and :meth:`on_progress` to the Qt-free analysis function; the view
-    calls :meth:`cancel` (from the GUI thread) and reads ``fraction`` / ``text`` on a timer.
-    A job that was cancelled returns :data:`CANCELLED` (see :func:`run_cancellable`)."""
-
-    def __init__(self):
-        self._event = threading.Event()
-        self.fraction = 0.0
-        self.text = ""
-        self.cancelled_at: Optional[float] = None  # time.perf_counter() of the cancel request
-
-    def cancel(self) -> None:
-        if not self._event.is_set():
-            self.cancelled_at = time.perf_counter()
-            self._event.set()
-
-    def should_cancel(self) -> bool:
-        return self._event.is_set()
-
-    def on_progress(self, fraction: float, text: str = "") -> None:
-        self.fraction, self.text = float(fraction), text
-
-
-CANCELLED = "cancelled"  # the result of a cancelled job
-
-
-def run_cancellable(token: CancelToken, fn: Callable, *args):
-    """``fn(*args, should_cancel=…, on_progress=…)`` in the worker thread, or :data:`CANCELLED`
-    when it was cancelled (:class:`raums_gui.problems.runner.Cancelled`)."""
-    from ...problems.runner import Cancelled
-
-    try:
-        return fn(*args, should_cancel=token.should_cancel, on_progress=token.on_progress)
-    except Cancelled:
-        return CANCELLED
-
-
-class CancellableJob(QObject):
+class CancellableJob(Job):
     """A view's long job that its Cancel button (``button``, objectName ``button_name``, enabled
-    while the job runs) stops: a :class:`TaskRunner` (``runner``), a
-    :class:`CancelToken` a submission (``token``), the ``state`` — "idle", "running",
-    "cancelling", "cancelled", "done" or "failed" — and ``latency``, the seconds from Cancel
-    to the job's end. Signals (GUI thread): ``finished(result)``, ``failed(message)``,
-    ``cancelling()`` (Cancel pressed), ``cancelled()`` (the job has stopped)."""
+    while the job runs) stops: :meth:`submit_cancellable` runs it, ``token`` holds its progress;
+    ``cancelling()`` follows Cancel, then ``cancelled(None)`` once the job has stopped, and
+    ``latency`` is the seconds between the two."""
 
-    finished = Signal(object)
-    failed = Signal(str)
     cancelling = Signal()
-    cancelled = Signal()
 
     def __init__(self, name: str, button_name: str, tip: str, parent=None):
-        from ..threads.tasks import TaskRunner
-
-        super().__init__(parent)
-        self.runner = TaskRunner(name, self)
-        self.runner.finished.connect(self._on_finished)
-        self.runner.failed.connect(self._on_failed)
+        super().__init__(name, parent)
         self.button = QPushButton("Cancel")
         self.button.setObjectName(button_name)
         self.button.setToolTip(tip)
         self.button.setEnabled(False)
         self.button.clicked.connect(lambda _c=False: self.cancel())
-        self.token: Optional[CancelToken] = None
-        self.state = "idle"
-        self.latency: Optional[float] = None
 
-    def start(self, fn: Callable, *args) -> None:
-        """Run ``fn(*args, should_cancel=…, on_progress=…)`` in the worker thread (one still
-        going is cancelled: its result is not wanted)."""
-        self.drop()
-        self.token, self.state, self.latency = CancelToken(), "running", None
+    @property
+    def latency(self) -> Optional[float]:
+        if self.state != "cancelled" or self.cancel_requested_at is None:
+            return None
+        return self.ended_at - self.cancel_requested_at
+
+    def start(self, compute):
         self.button.setEnabled(True)
-        self.runner.submit(run_cancellable, self.token, fn, *args)
+        return super().start(compute)
 
     def cancel(self) -> bool:
-        """Ask the job going to stop; False when none is going."""
-        if self.state != "running" or self.token is None:
+        if not super().cancel():
             return False
-        self.token.cancel()
-        self.state = "cancelling"
         self.button.setEnabled(False)
         self.cancelling.emit()
         return True
 
-    def drop(self) -> None:
-        """Cancel and forget the job going, if any (no signal follows for it)."""
-        if self.token is not None:
-            self.token.cancel()
-        self.token = None
-        self.state = "idle"
-        self.runner.forget()
+    def forget(self) -> None:
+        super().forget()
         self.button.setEnabled(False)
+
+    def _ending(self, outcome: str, value) -> None:
+        self.button.setEnabled(False)
+
+
+# --------------------------------------------------------------------------------------------
+# the views of a run
+
+
+def joint_items(combo: QComboBox, names, extra=()) -> None:
+    """Fill a joint selector ("1 · waist", …), keeping the chosen index where it still exists."""
+    old = combo.currentIndex()
+    combo.blockSignals(True)
+    combo.clear()
+    for j, name in enumerate(names):
+        combo.addItem(f"Joint {j + 1} · {name}", j)
+    for text, data in extra:
+        combo.addItem(text, data)
+    combo.setCurrentIndex(old if 0 <= old < combo.count() else 0)
+    combo.blockSignals(False)
+
+
+class RunView(QWidget):
+    """The base of the views of one run: ``set_record`` snapshots what the computation needs
+    (:meth:`_job_args`: a function and its plain arguments, ``should_cancel=`` too when
+    :attr:`polls_cancel`) and runs it off the GUI thread
+    (``runner``, a :class:`~raums_gui.app.threads.Job`); :meth:`_apply` shows its result on the
+    GUI thread. ``result`` is the last result applied."""
+
+    placeholder_text = "Run a problem (F5) to see this analysis."
+    polls_cancel = False  # the job function takes should_cancel= (and polls it)
+    computed = Signal()
+
+    def __init__(self, name: str, parent=None):
+        super().__init__(parent)
+        self.setObjectName(name)
+        self.record = None
+        self.result = None
+        self.error: Optional[str] = None
+        self.runner = Job(name, self)
+        self.runner.finished.connect(self._on_result)
+        self.runner.failed.connect(self._on_failed)
+        outer = vbox(self, margins=(4, 4, 4, 4), spacing=4)
+        self.page = Page(self.placeholder_text)
+        outer.addWidget(self.page, 1)
+        self.body = vbox(self.page.content, margins=(0, 0, 0, 0), spacing=4)
+        self.header = header_label(f"{name}Header")
+
+    def sizeHint(self):
+        return VIEW_SIZE_HINT
+
+    def set_record(self, record) -> None:
+        """Show the analysis of ``record`` (None: the placeholder)."""
+        self.record = record
+        if record is None or record.rows == 0 or record.scene is None:
+            self.result = None
+            self.runner.forget()
+            self.page.show_placeholder(self.placeholder_text)
+            return
+        self.header.setText(record.describe() + f" <span style='color:{MUTED}'>— computing…</span>")
+        self._submit()
+
+    def _submit(self):
+        fn, *args = self._job_args()
+        if self.polls_cancel:
+            self.runner.start(lambda token: fn(*args, should_cancel=token.should_cancel))
+        else:
+            self.runner.submit(fn, *args)
+
+    def _job_args(self) -> tuple:
+        raise NotImplementedError
 
     def is_busy(self) -> bool:
         return self.runner.is_busy()
 
-    def _on_finished(self, result) -> None:
-        self.button.setEnabled(False)
-        if result is CANCELLED:
-            if self.token is not None and self.token.cancelled_at is not None:
-                self.latency = time.perf_counter() - self.token.cancelled_at
-            self.state = "cancelled"
-            self.cancelled.emit()
-        else:
-            self.state = "done"
-            self.finished.emit(result)
+    def _on_result(self, result):
+        self.result = result
+        self.error = None
+        if self.record is not None:
+            self.header.setText(self.record.describe())
+        self._apply(result)
+        self.page.show_content()
+        self.computed.emit()
 
-    def _on_failed(self, message: str) -> None:
-        self.button.setEnabled(False)
-        self.state = "failed"
-        self.failed.emit(message)
+    def _on_failed(self, message):
+        self.error = message
+        self.result = None
+        self.page.show_placeholder(f"The analysis failed:\n{message.strip().splitlines()[0]}")
+        self.computed.emit()
+
+    def _apply(self, result) -> None:
+        raise NotImplementedError

@@ -10,9 +10,9 @@ the run it is about, and owns the "Analysis" menu's actions:
 - inner workings follow the run the results table shows, at the playback's sample;
 - the run history lists every run (and compares two).
 
-The integrator comparison and the round trip can be cancelled (their views' Cancel buttons,
-:meth:`AnalysisController.cancel_long_work`); closing the window cancels them before waiting for
-the worker threads. Every analysis plot exports itself as PNG or SVG ("Export…").
+The views compute off the GUI thread in :class:`~raums_gui.app.threads.Job` objects; the
+integrator comparison and the round trip can be cancelled (their views' Cancel buttons); closing the window cancels every job and waits
+for it (:func:`raums_gui.app.threads.shutdown`). Every analysis plot exports itself as PNG or SVG ("Export…").
 
 Each view is a dock widget, tabbed with the Results Plot under the 3D view. "Write Report…"
 (``actionWriteReport``, also the drive view's "Report…") asks for a folder
@@ -31,12 +31,14 @@ from typing import Optional
 from PySide6.QtCore import QObject, QTimer, QUrl, Signal
 from PySide6.QtGui import QAction, QKeySequence
 
-from ..threads import solve_worker as _worker
-from .views import DriveSizingView, EnergyView, JointReactionsView, TorqueTermsView
 from ..dialogs.service import dialogs
+from ..threads import Job, running
+from .drive_sizing import DriveSizingView
+from .energy import EnergyView
 from .inner_workings import InnerWorkingsView
+from .joint_reactions import JointReactionsView
 from .run_history import RunHistory, RunHistoryView
-from ..threads.tasks import TaskRunner
+from .torque_terms import TorqueTermsView
 
 # (attribute, dock objectName, title, action objectName, menu text, shortcut)
 VIEWS = (
@@ -84,7 +86,7 @@ class GuiThreadCollector(QObject):
         generation = 0
         if c1 >= t1:
             generation = 1
-            if c2 >= t2 and time.monotonic() - self.last_full >= self.FULL_EVERY_S and not _worker._ACTIVE:
+            if c2 >= t2 and time.monotonic() - self.last_full >= self.FULL_EVERY_S and not running():
                 generation = 2
         gc.collect(generation)
         if generation == 2:
@@ -134,7 +136,7 @@ class AnalysisController(QObject):
         self.actions: dict = {}
         self.report_paths: list = []
         self.report_error: Optional[str] = None
-        self.report_runner = TaskRunner("report", self)
+        self.report_runner = Job("report", self)
         self.report_runner.finished.connect(self._on_report)
         self.report_runner.failed.connect(self._on_report_failed)
         self.drives.reportRequested.connect(lambda: self.write_report())
@@ -321,30 +323,15 @@ class AnalysisController(QObject):
         dialogs.error(self.window, "Cannot write the report", message)
         self.reportFailed.emit(message)
 
-    # ---------------------------------------------------------------- closing
-    def runners(self) -> list:
-        views = (self.terms, self.reactions, self.drives, self.energy, self.inner, self.runs)
-        out = [self.report_runner]
-        for v in views:
-            for name in ("runner", "compare_runner", "cross_runner", "rt_runner"):
-                r = getattr(v, name, None)
-                if r is not None:
-                    out.append(r)
-        return out
+    # ---------------------------------------------------------------- jobs
+    def jobs(self) -> list:
+        """The jobs of the analysis side (the report's and the views')."""
+        e, inner = self.energy, self.inner
+        return [self.report_runner, self.terms.runner, self.reactions.runner, self.drives.runner, e.runner,
+                e.compare, inner.runner, inner.cross_runner, inner.rt_job, self.runs.runner]
 
     def busy(self) -> bool:
-        return any(r.is_busy() for r in self.runners())
-
-    def cancel_long_work(self) -> None:
-        """Cancel the integrator comparison and the round trip, if going (their views say "cancelled")."""
-        self.energy.cancel_comparison()
-        self.inner.cancel_round_trip()
-
-    def shutdown(self, timeout_ms: int = 10000) -> None:
-        """Before the window closes: the long jobs are cancelled, then every job is waited for."""
-        self.cancel_long_work()
-        for r in self.runners():
-            r.shutdown(timeout_ms)
+        return any(j.is_busy() for j in self.jobs())
 
 
 __all__ = ["AnalysisController", "VIEWS"]

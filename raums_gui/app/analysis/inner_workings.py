@@ -28,7 +28,7 @@ from .base import (
     MUTED, VIEW_SIZE_HINT, CancellableJob, Page, analysis_rows, caption, group_box, header_label, hbox,
     mono_font, num, rich_label, splitter, vbox,
 )
-from ..threads.tasks import TaskRunner
+from ..threads import Job
 
 ZERO_TOL = 1e-12  # entries below this share of a matrix's largest show as 0 (rounding noise)
 GROUP_TITLES = {
@@ -264,13 +264,13 @@ def _inner_job(record, row, h_ikm):
     return row, inner_workings_at(record.table, row, resolve(record.scene, loads=()), include_h_ikm=h_ikm)
 
 
-def _cross_job(record):
+def _cross_job(record, should_cancel):
     from ...analysis import method_cross_check
     from ...analysis._common import resolve
 
     src = resolve(record.scene)
     _, t, q, qd, qdd, _ = analysis_rows(record.table, src.model.n)
-    return method_cross_check(src, t, q, qd, qdd)
+    return method_cross_check(src, t, q, qd, qdd, should_cancel=should_cancel)
 
 
 def _round_trips(scene, method, should_cancel=None, on_progress=None):
@@ -310,14 +310,14 @@ class InnerWorkingsView(QWidget):
         self.round_trip_error: Optional[str] = None
         self._dirty = False
         self._cross_pending = False
-        self.runner = TaskRunner("inner-workings", self)
+        self.runner = Job("inner-workings", self)
         self.runner.finished.connect(self._on_inner)
         self.runner.failed.connect(self._on_inner_failed)
-        self.cross_runner = TaskRunner("cross-check", self)
+        self.cross_runner = Job("cross-check", self)
         self.cross_runner.finished.connect(self._on_cross)
         self.cross_runner.failed.connect(lambda m: self.cross_label.setText(f"Cross-check failed: {m.splitlines()[0]}"))
         self.rt_job = CancellableJob("round-trip", "roundTripCancelButton", "Stop the round trip's simulation", self)
-        self.rt_runner, self.rt_cancel_button = self.rt_job.runner, self.rt_job.button
+        self.rt_cancel_button = self.rt_job.button
         self.rt_job.finished.connect(self._on_round_trip)
         self.rt_job.failed.connect(self._on_round_trip_failed)
         self.rt_job.cancelling.connect(
@@ -366,7 +366,7 @@ class InnerWorkingsView(QWidget):
             self.round_trip = None
             self.round_trip_error = None
             self.cross_runner.forget()
-            self.rt_job.drop()
+            self.rt_job.forget()
             self.rt_button.setEnabled(record is not None and getattr(record.scene, "motion", None) is not None)
             self.rt_label.setText("Simulate the motion's own torques (rk4, the motion's dt) from its start and compare "
                                   "with the motion." if self.rt_button.isEnabled() else
@@ -388,7 +388,8 @@ class InnerWorkingsView(QWidget):
     def _start_cross(self):
         if self._cross_pending and self.record is not None:
             self._cross_pending = False
-            self.cross_runner.submit(_cross_job, self.record)
+            record = self.record
+            self.cross_runner.start(lambda token: _cross_job(record, token.should_cancel))
 
     def set_row(self, row: int) -> None:
         """The selected sample moved (results table row / playback frame)."""
@@ -465,7 +466,7 @@ class InnerWorkingsView(QWidget):
         self.round_trip_error = None
         self.rt_button.setEnabled(False)
         self.rt_label.setText(f"<span style='color:{MUTED}'>simulating the motion's torques…</span>")
-        self.rt_job.start(_round_trips, rec.scene, rec.method or "lagrange-euler")  # one still going is cancelled
+        self.rt_job.submit_cancellable(_round_trips, rec.scene, rec.method or "lagrange-euler")  # one still going is cancelled
         return True
 
     def cancel_round_trip(self) -> bool:
@@ -473,7 +474,7 @@ class InnerWorkingsView(QWidget):
         "cancelled". False when none is going."""
         return self.rt_job.cancel()
 
-    def _on_round_trip_cancelled(self) -> None:
+    def _on_round_trip_cancelled(self, _partial=None) -> None:
         self.rt_button.setEnabled(True)
         self.rt_label.setText("Round trip cancelled. “Compute round trip” starts it again.")
 

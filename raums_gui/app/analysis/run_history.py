@@ -24,7 +24,7 @@ from .base import (
     MUTED, VIEW_SIZE_HINT, Page, caption, cell, color, export_button, header_label, hbox, make_plot, make_table, num,
     pct, sample_indices, splitter, vbox,
 )
-from ..threads.tasks import TaskRunner
+from ..threads import Job
 
 MAX_RUNS = 20
 PROBLEM_SHORT = {"inverse-dynamics": "inverse dynamics", "forward-dynamics": "forward dynamics"}
@@ -139,7 +139,7 @@ class RunHistoryView(QWidget):
         self.history = history
         self.difference = None  # the last RunDifference shown
         self._pair = None
-        self.runner = TaskRunner("compare-runs", self)
+        self.runner = Job("compare-runs", self)
         self.runner.finished.connect(self._on_difference)
         self.runner.failed.connect(self._on_failed)
 

@@ -6,15 +6,18 @@ returns None; :attr:`MeshLoader.loaded` then fires on the GUI thread with the re
 either ``(vertices, faces)`` or the :class:`~raums_gui.io.meshes.MeshError`'s message. A file
 asked for by several shapes is read once. One reader thread: parsing (pycollada, numpy) holds
 the GIL, so more threads would not read faster, and the GUI thread stays responsive between
-the reader's slices.
+the reader's slices. The reader is registered with :mod:`raums_gui.app.threads.registry`:
+closing the window drops the reads not started and waits for the one going.
 """
 from __future__ import annotations
 
 from concurrent.futures import ThreadPoolExecutor
+from typing import Optional
 
 from PySide6.QtCore import QObject, QTimer, Signal
 
 from ...io.meshes import DISPLAY_MAX_FACES, MeshError, cached_display_mesh, display_mesh
+from ..threads import register
 
 
 def _import_readers() -> None:
@@ -33,12 +36,14 @@ class MeshLoader(QObject):
 
     def __init__(self, parent=None):
         super().__init__(parent)
-        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="raums-meshes")
+        self._pool: Optional[ThreadPoolExecutor] = None  # made at the first read
+        self._stopped_pool: Optional[ThreadPoolExecutor] = None  # stopped, not waited for yet
         self._pending: set = set()
         self._done.connect(self._finish)
         # trimesh and its readers take ~1 s to import: do it once the event loop runs (the
         # window is up), before the first mesh is asked for
-        QTimer.singleShot(0, lambda: self._pool.submit(_import_readers))
+        QTimer.singleShot(0, lambda: self._submit(_import_readers))
+        register(self)
 
     @staticmethod
     def key(path: str, scale=None, max_faces: int = DISPLAY_MAX_FACES) -> tuple:
@@ -52,8 +57,27 @@ class MeshLoader(QObject):
             return hit
         if key not in self._pending:
             self._pending.add(key)
-            self._pool.submit(self._read, key)
+            self._submit(self._read, key)
         return None
+
+    def stop(self) -> None:
+        """For closing: the reads not started are dropped (a later request reads anew)."""
+        if self._pool is not None:
+            self._pool.shutdown(wait=False, cancel_futures=True)
+            self._stopped_pool, self._pool = self._pool, None
+            self._pending.clear()
+
+    def wait(self, timeout_ms: int = 10000) -> bool:
+        """Block until the read going (one file: not cut short, so ``timeout_ms`` is not used) has ended."""
+        if self._stopped_pool is not None:
+            self._stopped_pool.shutdown(wait=True)
+            self._stopped_pool = None
+        return True
+
+    def _submit(self, fn, *args) -> None:
+        if self._pool is None:
+            self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="raums-meshes")
+        self._pool.submit(fn, *args)
 
     def _read(self, key) -> None:
         try:

@@ -137,7 +137,7 @@ def test_joint_reactions_view(window, qtbot):
         np.testing.assert_allclose(view.curves["Mz"].getData()[1], rigid[:, j], atol=1e-9)
     view.set_frame("world")
     np.testing.assert_allclose(view.wrench(), r.wrench_world()[:, n - 1, :])
-    from raums_gui.app.analysis.views import BASE
+    from raums_gui.app.analysis.joint_reactions import BASE
 
     view.set_joint(BASE)
     np.testing.assert_allclose(view.wrench(), r.wrench_world()[:, 0, :])
@@ -389,7 +389,7 @@ def test_closing_during_analysis_waits_for_the_threads(make_window, qtbot, swing
     assert w.analysis.busy()
     w.document.undo_stack.setClean()
     w.close()
-    assert not w.analysis.energy.compare_runner._thread or w.analysis.energy.compare_runner.wait(1)
+    assert not w.analysis.energy.compare._thread or w.analysis.energy.compare.wait(1)
 
 
 @pytest.mark.parametrize("value,text", [(0.0, "0"), (1234.5678, "1235"), (-0.5, "−0.5"), (float("nan"), "—"),
@@ -408,12 +408,12 @@ def test_sample_indices_keep_ends():
     assert idx[0] == 0 and idx[-1] == 99999 and len(idx) == 1000 and np.all(np.diff(idx) > 0)
 
 
-def test_task_runner_latest_wins(qtbot):
+def test_job_latest_wins(qtbot):
     import threading
 
-    from raums_gui.app.threads.tasks import TaskRunner
+    from raums_gui.app.threads import Job
 
-    r = TaskRunner("test")
+    r = Job("test")
     gate = threading.Event()
     got = []
     r.finished.connect(got.append)
@@ -479,7 +479,7 @@ def check_png(path, plots, colour=None, atol=12):
     """A real picture of ``plots`` (stacked): decodes, each plot as large as on the screen but at
     least EXPORT_MIN_SIZE, at EXPORT_SCALE; not one flat colour, some ink; with ``colour``
     (r, g, b), pixels of that curve colour in it."""
-    from raums_gui.app.analysis.base import EXPORT_MIN_SIZE, EXPORT_SCALE
+    from raums_gui.app.widgets.plot_export import EXPORT_MIN_SIZE, EXPORT_SCALE
 
     assert path.stat().st_size > 0
     px = _pixels(path)
@@ -537,6 +537,21 @@ def plot_names_asked(fake_dialogs) -> list[str]:
     return [c[1] for c in fake_dialogs.calls if c[0] == "export_plot"]
 
 
+def _settled_ranges(plots, rounds: int = 50):
+    """The plots' view ranges once painting them no longer changes them (each round paints them
+    and hands the events it posted to the event loop)."""
+    last = None
+    for _ in range(rounds):
+        for p in plots:
+            p.grab()
+        QGuiApplication.processEvents()
+        now = [p.getPlotItem().viewRange() for p in plots]
+        if now == last:
+            return now
+        last = now
+    raise AssertionError(f"the plots' ranges did not settle in {rounds} paints")
+
+
 def test_every_analysis_view_exports_its_plots(make_window, qtbot, swing_file, scene_file, fake_dialogs,
                                                tmp_path):
     w = make_window(scene_file)
@@ -551,7 +566,7 @@ def test_every_analysis_view_exports_its_plots(make_window, qtbot, swing_file, s
     out = tmp_path / "exports"
     out.mkdir()
     # (view, button, the colour of a curve it draws, path/polyline elements at least: curves + axes)
-    from raums_gui.app.analysis.views import TERM_COLORS
+    from raums_gui.app.analysis.torque_terms import TERM_COLORS
 
     inertial = tuple(int(TERM_COLORS["inertial"][k:k + 2], 16) for k in (1, 3, 5))
     e = a.energy
@@ -565,8 +580,7 @@ def test_every_analysis_view_exports_its_plots(make_window, qtbot, swing_file, s
         a.show_view(attr)
         qtbot.waitUntil(lambda: button.isVisible(), timeout=5000)
         name = button.objectName()
-        qtbot.wait(200)  # the plots of a view just shown lay out and auto-range when painted
-        ranges = [p.getPlotItem().viewRange() for p in plots]
+        ranges = _settled_ranges(plots)  # the plots of a view just shown lay out and auto-range when painted
         for ext in ("png", "svg"):
             fake_dialogs.export_plot_path = out / f"{name}.{ext}"
             button.click()
@@ -679,7 +693,8 @@ def test_export_plot_dialog_adds_the_filters_ending(qtbot, monkeypatch, chosen, 
 
 # -------------------------------------------------------------------------------------------- cancelling
 
-CANCEL_WITHIN_S = 3.0  # from Cancel to the view saying "cancelled" (a chunk of the solver is ~1/30 s)
+# Promptness is asserted in events — the job stopped mid-way, at the end of the chunk it was
+# computing — never in seconds (the waits' timeouts only keep a broken build from hanging).
 
 
 def test_compare_integrators_cancels_quickly(make_window, qtbot):
@@ -697,8 +712,7 @@ def test_compare_integrators_cancels_quickly(make_window, qtbot):
     qtbot.waitUntil(lambda: "%" in view.compare_page.placeholder.text(), timeout=5000)  # the progress shows
     view.cancel_button.click()
     assert view.compare.state == "cancelling"
-    qtbot.waitUntil(lambda: view.compare.state == "cancelled", timeout=int(CANCEL_WITHIN_S * 1000))
-    assert view.compare.latency < CANCEL_WITHIN_S
+    qtbot.waitUntil(lambda: view.compare.state == "cancelled", timeout=TIMEOUT)
     print(f"compare integrators cancelled after {100 * view.compare.token.fraction:.1f} % in "
           f"{1000 * view.compare.latency:.0f} ms")
     assert view.compare.token.fraction < 0.5  # stopped mid-way
@@ -721,14 +735,14 @@ def test_round_trip_cancels_quickly(make_window, qtbot, tmp_path, scene):
     assert view.rt_job.state == "running" and view.rt_cancel_button.isEnabled()
     qtbot.waitUntil(lambda: view.rt_job.token.fraction > 0.0, timeout=TIMEOUT)
     view.rt_cancel_button.click()
-    qtbot.waitUntil(lambda: view.rt_job.state == "cancelled", timeout=int(CANCEL_WITHIN_S * 1000))
-    assert view.rt_job.latency < CANCEL_WITHIN_S and view.rt_job.token.fraction < 1.0
+    qtbot.waitUntil(lambda: view.rt_job.state == "cancelled", timeout=TIMEOUT)
+    assert view.rt_job.token.fraction < 1.0  # stopped mid-way
     print(f"round trip cancelled after {100 * view.rt_job.token.fraction:.1f} % in {1000 * view.rt_job.latency:.0f} ms")
     assert "cancelled" in view.rt_label.text() and view.round_trip is None and view.round_trip_error is None
     assert view.rt_button.isEnabled() and not view.rt_cancel_button.isEnabled()
     # it runs again to the end afterwards
     w.analysis.compute_round_trip()
-    qtbot.waitUntil(lambda: view.rt_job.state == "done", timeout=TIMEOUT)
+    qtbot.waitUntil(lambda: view.rt_job.state == "finished", timeout=TIMEOUT)
     assert view.round_trip.status == "complete" and view.round_trip.table.n_rows == 30001
 
 
@@ -746,4 +760,4 @@ def test_closing_cancels_the_long_analyses(make_window, qtbot):
     w.document.undo_stack.setClean()
     w.close()  # shutdown cancels, then waits
     assert token.should_cancel()
-    assert view.compare_runner.wait(int(CANCEL_WITHIN_S * 1000))
+    assert view.compare.wait(0)  # the thread had ended when close returned

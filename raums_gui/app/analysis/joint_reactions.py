@@ -1,0 +1,159 @@
+"""The joint-reactions view (``jointReactionsView``): the force and moment each joint carries
+(joint or world axes), per joint or the base, and the bearing-load peaks (``reactionsPeaks``);
+"Export…" (``reactionsExport``) writes the plots. Computed off the GUI thread
+(:func:`raums_gui.analysis.joint_reactions`).
+"""
+from __future__ import annotations
+
+from typing import Optional
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import QComboBox, QWidget
+
+from .base import (
+    MUTED, RunView, Segmented, analysis_rows, caption, cell, color, export_button, hbox, joint_items, make_plot,
+    make_table, num, rich_label, sample_indices, set_legend_columns, splitter, vbox,
+)
+from ...model.robot import REVOLUTE
+
+# --------------------------------------------------------------------------------------------
+# joint reactions
+
+
+def _reactions_job(record, should_cancel=None):
+    from ...analysis import joint_reactions
+    from ...analysis._common import resolve
+
+    src = resolve(record.scene)
+    k, t, q, qd, qdd, _ = analysis_rows(record.table, src.model.n)
+    r = joint_reactions(src, t, q, qd, qdd, should_cancel=should_cancel)
+    return r, tuple(src.model.link_names), r.peaks(), k
+
+
+BASE = -1  # the selector's entry for the base
+
+
+class JointReactionsView(RunView):
+    """Force and moment through each joint (see the module docstring)."""
+
+    polls_cancel = True
+    placeholder_text = "Run a problem (F5) to see the forces and moments the joints and the base carry."
+
+    def __init__(self, parent=None):
+        super().__init__("jointReactionsView", parent)
+        self.joint = 0
+        self.frame = "joint"
+        self.curves: dict = {}
+        self.joint_box = QComboBox()
+        self.joint_box.setObjectName("reactionsJoint")
+        self.joint_box.currentIndexChanged.connect(lambda i: self.set_joint(self.joint_box.currentData()))
+        self.frame_switch = Segmented([("joint", "Joint frame", "Components in the joint's own frame (z = joint axis)"),
+                                       ("world", "World frame", "Components in world axes")], "reactionsFrame")
+        self.frame_switch.changed.connect(self.set_frame)
+        self.export_button = export_button("reactionsExport", lambda: [self.force_plot, self.moment_plot],
+                                           "joint_reactions")
+        self.body.addLayout(hbox(self.header, self.joint_box, self.frame_switch, self.export_button, stretch_at=0))
+        left = QWidget()
+        ll = vbox(left, margins=(0, 0, 0, 0), spacing=2)
+        self.what = caption("")
+        ll.addWidget(self.what)
+        self.force_plot = make_plot("reactionsForcePlot", "F [N]", bottom="")
+        self.moment_plot = make_plot("reactionsMomentPlot", "M [N·m]")
+        self.moment_plot.setXLink(self.force_plot)
+        ll.addWidget(splitter(self.force_plot, self.moment_plot, vertical=True), 1)
+        right = QWidget()
+        rl = vbox(right, margins=(0, 0, 0, 0), spacing=3)
+        self.base_label = rich_label("baseReaction", panel=True)
+        rl.addWidget(self.base_label)
+        rl.addWidget(caption("Peak bearing loads per joint (joint frame)"))
+        self.peaks = make_table("reactionsPeaks", ["Joint", "axial F [N]", "radial F [N]", "bending M [N·m]",
+                                                   "|F| [N]", "|M| [N·m]"])
+        rl.addWidget(self.peaks, 1)
+        self.body.addWidget(splitter(left, right, stretch=(3, 2), sizes=(640, 460)), 1)
+
+    def _job_args(self):
+        return (_reactions_job, self.record)
+
+    def _apply(self, result):
+        r, names, peaks, stride = result
+        if stride > 1:
+            self.header.setText(self.record.describe() + f" <span style='color:{MUTED}'>(1 sample in {stride})</span>")
+        joint_items(self.joint_box, names, extra=[("Base (what it exerts on link 1, world axes)", BASE)])
+        if self.joint != BASE:
+            self.joint = min(self.joint, len(names) - 1)
+        self.peaks.setRowCount(len(names))
+        keys = ("axial_force", "radial_force", "bending_moment", "force_magnitude", "moment_magnitude")
+        scale = max([p[k] for p in peaks for k in keys if np.isfinite(p[k])], default=0.0)
+        for j, p in enumerate(peaks):
+            self.peaks.setItem(j, 0, cell(f"{j + 1} · {names[j]}", align_left=True))
+            for c, key in enumerate(keys):
+                v = p[key] if p[key] > 1e-12 * scale else 0.0  # rounding noise: 0
+                self.peaks.setItem(j, c + 1, cell(num(v), f"at t = {p['t_' + key]:.4g} s" if v else "zero",
+                                                  value=p[key]))
+        Fw, Mw = r.force_world[:, 0, :], r.moment_world[:, 0, :]
+        fm, mm = np.linalg.norm(Fw, axis=1), np.linalg.norm(Mw, axis=1)
+        if len(r.t):
+            i, k = int(np.argmax(fm)), int(np.argmax(mm))
+            self.base_label.setText(
+                f"<b>Base reaction</b> (base → link 1, world axes, about joint 1's origin; the mount carries the "
+                f"opposite): peak |F| = <b>{num(fm[i])} N</b> at t = {r.t[i]:.3g} s, "
+                f"peak |M| = <b>{num(mm[k])} N·m</b> at t = {r.t[k]:.3g} s; "
+                f"F at t = 0: [{', '.join(num(v if abs(v) > 1e-12 * fm.max() else 0.0, 3) for v in Fw[0])}] N")
+        self._draw()
+
+    def set_joint(self, j) -> None:
+        """A joint index (from 0) or :data:`BASE`."""
+        self.joint = int(j) if j is not None else 0
+        i = self.joint_box.findData(self.joint)
+        if i >= 0 and self.joint_box.currentIndex() != i:
+            self.joint_box.setCurrentIndex(i)
+        self.frame_switch.setEnabled(self.joint != BASE)
+        self._draw()
+
+    def set_frame(self, frame: str) -> None:
+        """"joint" or "world"."""
+        self.frame = frame
+        if self.frame_switch.value() != frame:
+            self.frame_switch.set_value(frame)
+        self._draw()
+
+    def wrench(self) -> Optional[np.ndarray]:
+        """(S, 6) Fx..Mz of the selection as drawn."""
+        if self.result is None:
+            return None
+        r = self.result[0]
+        j = 0 if self.joint == BASE else self.joint
+        world = self.joint == BASE or self.frame == "world"
+        w = r.wrench_world() if world else r.wrench_joint()
+        return w[:, j, :]
+
+    def _draw(self):
+        self.force_plot.clear()
+        self.moment_plot.clear()
+        self.curves = {}
+        if self.result is None:
+            return
+        r = self.result[0]
+        w = self.wrench()
+        idx = sample_indices(len(r.t))
+        x = r.t[idx]
+        world = self.joint == BASE or self.frame == "world"
+        j = 0 if self.joint == BASE else self.joint
+        axial = None if world else (5 if r.joint_type[j] == REVOLUTE else 2)
+        for c, comp in enumerate(("Fx", "Fy", "Fz", "Mx", "My", "Mz")):
+            pw = self.force_plot if c < 3 else self.moment_plot
+            name = comp + (" (joint axis: the drive)" if c == axial else "")
+            pen = pg.mkPen(color((0, 2, 3)[c % 3]), width=2.2 if c == axial else 1.4,
+                           style=Qt.PenStyle.DashLine if c == axial else Qt.PenStyle.SolidLine)
+            self.curves[comp] = pw.plot(x, w[idx, c], pen=pen, name=name)
+        where = "world axes" if world else f"joint {j + 1}'s frame"
+        who = "base → link 1" if self.joint == BASE else f"joint {j + 1}"
+        self.what.setText(f"Force and moment through {who}, in {where} (moments about the joint's origin)")
+        for pw in (self.force_plot, self.moment_plot):
+            set_legend_columns(pw, 3)
+            pw.getPlotItem().enableAutoRange()
+
+
+__all__ = ["JointReactionsView", "BASE"]

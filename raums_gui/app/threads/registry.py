@@ -1,0 +1,72 @@
+"""The one registry of work going on off the GUI thread, and :func:`shutdown` for closing.
+
+Two kinds of entries, both with ``stop()`` (ask to end: cooperative, returns at once) and
+``wait(timeout_ms) -> bool`` (block until the threads have ended):
+
+- :class:`~raums_gui.app.threads.jobs.Job` objects, held (strongly: a running QThread must
+  outlive its window) from the start of their thread to its end; :func:`running` lists them;
+- services with threads of their own (the 3D view's mesh reader), held weakly from
+  :func:`register` on: they end when they are no longer used, or at :func:`shutdown`.
+
+:func:`shutdown` stops every entry first (they wind down in parallel), then waits for each; the
+main window calls it when it closes, and the application's ``aboutToQuit`` once more.
+"""
+from __future__ import annotations
+
+import sys
+import weakref
+
+RUN_SWITCH_INTERVAL = 0.0005
+"""While a job runs, the interpreter hands its lock over every RUN_SWITCH_INTERVAL s (default
+5 ms): the GUI thread enters Python hundreds of times a repaint (model data, paint hooks), and
+each entry may wait for a worker's Python parts (between the nogil kernels) to let go."""
+
+_RUNNING: set = set()  # jobs whose thread runs
+_SERVICES: "weakref.WeakSet" = weakref.WeakSet()
+_SAVED_INTERVAL: list = []  # the interpreter's switch interval while jobs run
+_HOOKED: set = set()  # ids of the applications whose aboutToQuit calls shutdown()
+
+
+def running() -> list:
+    """The jobs whose thread is running now."""
+    return list(_RUNNING)
+
+
+def register(service) -> None:
+    """Have :func:`shutdown` stop and wait for ``service`` (held weakly)."""
+    _SERVICES.add(service)
+    _hook_quit()
+
+
+def job_started(job) -> None:
+    """Called by a job as its thread starts."""
+    if not _RUNNING:
+        _SAVED_INTERVAL.append(sys.getswitchinterval())
+        sys.setswitchinterval(min(RUN_SWITCH_INTERVAL, _SAVED_INTERVAL[-1]))
+    _RUNNING.add(job)
+    _hook_quit()
+
+
+def job_ended(job) -> None:
+    """Called by a job once its thread has ended."""
+    _RUNNING.discard(job)
+    if not _RUNNING and _SAVED_INTERVAL:
+        sys.setswitchinterval(_SAVED_INTERVAL.pop())
+
+
+def shutdown(timeout_ms: int = 10000) -> bool:
+    """Stop every job and service, then wait (up to ``timeout_ms`` each) for their threads.
+    True when all have ended."""
+    entries = list(_RUNNING) + list(_SERVICES)
+    for e in entries:
+        e.stop()
+    return all([e.wait(timeout_ms) for e in entries])
+
+
+def _hook_quit() -> None:
+    from PySide6.QtCore import QCoreApplication
+
+    app = QCoreApplication.instance()
+    if app is not None and id(app) not in _HOOKED:
+        app.aboutToQuit.connect(shutdown)
+        _HOOKED.add(id(app))
