@@ -213,10 +213,11 @@ def method_cross_check(source, t, q, qd, qdd, gravity=None, loads=None, should_c
                       max_abs_mass=float(np.abs(out["lagrange-euler"][1] - out["newton-euler"][1]).max(initial=0.0)))
 
 
-def method_cross_check_of(table, source, gravity=None, loads=None) -> CrossCheck:
+def method_cross_check_of(table, source, gravity=None, loads=None, should_cancel=None) -> CrossCheck:
     src = resolve(source, gravity, loads)
     n = src.model.n
-    return method_cross_check(src, table.column("t"), table.block("q", n), table.block("qd", n), table.block("qdd", n))
+    return method_cross_check(src, table.column("t"), table.block("q", n), table.block("qd", n), table.block("qdd", n),
+                              should_cancel=should_cancel)
 
 
 # --------------------------------------------------------------------------- round trip

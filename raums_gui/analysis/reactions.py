@@ -113,11 +113,12 @@ def joint_reactions(source, t, q, qd, qdd, gravity=None, loads=None, should_canc
                           joint_type=np.asarray(model.joint_type))
 
 
-def joint_reactions_of(table, source, gravity=None, loads=None) -> JointReactions:
+def joint_reactions_of(table, source, gravity=None, loads=None, should_cancel=None) -> JointReactions:
     """:func:`joint_reactions` along the rows of a ResultTable."""
     src = resolve(source, gravity, loads)
     n = src.model.n
-    return joint_reactions(src, table.column("t"), table.block("q", n), table.block("qd", n), table.block("qdd", n))
+    return joint_reactions(src, table.column("t"), table.block("q", n), table.block("qd", n), table.block("qdd", n),
+                           should_cancel=should_cancel)
 
 
 def reaction_column_names(n: int, world: bool = False) -> list[str]:
@@ -125,10 +126,10 @@ def reaction_column_names(n: int, world: bool = False) -> list[str]:
     return [f"{c}{j + 1}{sfx}" for j in range(n) for c in COMPONENTS]
 
 
-def add_reaction_columns(table, source, gravity=None, loads=None, world=True) -> JointReactions:
+def add_reaction_columns(table, source, gravity=None, loads=None, world=True, should_cancel=None) -> JointReactions:
     """Add ``Fx1, Fy1, Fz1, Mx1, My1, Mz1, …`` (joint frames) and, with ``world``, ``Fx1_world …``
     to ``table`` (N, N·m). Returns the reactions."""
-    r = joint_reactions_of(table, source, gravity=gravity, loads=loads)
+    r = joint_reactions_of(table, source, gravity=gravity, loads=loads, should_cancel=should_cancel)
     for frame, w in (("", r.wrench_joint()), ("_world", r.wrench_world())):
         if frame and not world:
             continue

@@ -83,14 +83,18 @@ class Report:
         return paths
 
 
-def build_report(scene, method="lagrange-euler", compare=True, envelope="rectangle", on_progress=None) -> Report:
+def build_report(scene, method="lagrange-euler", compare=True, envelope="rectangle", on_progress=None,
+                 should_cancel=None) -> Report:
     """Run the analyses on ``scene``: inverse dynamics along its motion (drive sizing, terms,
     reactions, cross-check, round trip) and, with a simulation, the forward run (energy balance,
     integrator comparison when ``compare``). Without a motion the drives are sized on the
-    simulation. Raises SceneError when the scene has neither."""
-    from ..problems.runner import RunError, forward_dynamics_run, inverse_dynamics_run
+    simulation. Raises SceneError when the scene has neither. ``should_cancel()`` is polled
+    between the stages and inside the long ones (:class:`~raums_gui.problems.runner.Cancelled`)."""
+    from ..problems.runner import Cancelled, RunError, forward_dynamics_run, inverse_dynamics_run
 
     def progress(msg):
+        if should_cancel is not None and should_cancel():
+            raise Cancelled(None)
         if on_progress is not None:
             on_progress(msg)
 
@@ -103,13 +107,13 @@ def build_report(scene, method="lagrange-euler", compare=True, envelope="rectang
     inverse = forward = None
     if scene.motion is not None:
         progress("inverse dynamics")
-        inverse = inverse_dynamics_run(scene, method=method)
+        inverse = inverse_dynamics_run(scene, method=method, should_cancel=should_cancel)
         warnings += [f"inverse dynamics: {w}" for w in inverse.warnings]
     balance = comparison = None
     if scene.simulation is not None:
         progress("forward dynamics")
         try:
-            forward = forward_dynamics_run(scene, method=method)
+            forward = forward_dynamics_run(scene, method=method, should_cancel=should_cancel)
         except RunError as e:
             forward = e.table
             warnings.append(f"forward dynamics: {e}")
@@ -120,24 +124,25 @@ def build_report(scene, method="lagrange-euler", compare=True, envelope="rectang
             warnings += balance.warnings(scene.simulation.integrator, float(scene.simulation.dt))
         if compare:
             progress("integrator comparison")
-            comparison = compare_integrators(scene, method=method)
+            comparison = compare_integrators(scene, method=method, should_cancel=should_cancel)
     sized = inverse if inverse is not None else forward
     if sized is None or sized.n_rows == 0:
         raise SceneError("simulation", "the simulation produced no samples", scene.source_path)
     progress("torque terms and reactions")
-    terms = add_torque_term_columns(sized, src, method=method)
-    reactions = add_reaction_columns(sized, src)
+    terms = add_torque_term_columns(sized, src, method=method, should_cancel=should_cancel)
+    reactions = add_reaction_columns(sized, src, should_cancel=should_cancel)
     sizing = drive_sizing(src, sized, envelope=envelope)
     warnings += [f"drive sizing: {f}" for f in sizing.failures()]
-    cross = method_cross_check_of(sized, src)
+    progress("cross-check")
+    cross = method_cross_check_of(sized, src, should_cancel=should_cancel)
     rt = rt_smooth = None
     if inverse is not None:
         progress("round trip")
-        rt = round_trip(scene, method=method)
+        rt = round_trip(scene, method=method, should_cancel=should_cancel)
         if rt.status != "complete":
             warnings.append(f"round trip: {rt.message}")
         if np.any(model.coulomb_friction != 0):
-            rt_smooth = round_trip(scene, method=method, coulomb=False)
+            rt_smooth = round_trip(scene, method=method, coulomb=False, should_cancel=should_cancel)
     tau = np.abs(sized.block("tau", model.n))
     peak = tau.max(axis=0)
     # the most loaded instant: largest Σᵢ |τᵢ| / max|τᵢ| (each drive against its own peak)

@@ -69,21 +69,21 @@ def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagran
             "loads": -Q, "rotor": rotor}
 
 
-def torque_terms_of(table, source, method=None, gravity=None, loads=None) -> dict:
+def torque_terms_of(table, source, method=None, gravity=None, loads=None, should_cancel=None) -> dict:
     """:func:`torque_terms` along the rows of a ResultTable (``method`` defaults to the table's)."""
     src = resolve(source, gravity, loads)
     n = src.model.n
     method = method or table.method or "lagrange-euler"
     return torque_terms(src, table.column("t"), table.block("q", n), table.block("qd", n),
-                        table.block("qdd", n), method=method)
+                        table.block("qdd", n), method=method, should_cancel=should_cancel)
 
 
-def add_torque_term_columns(table, source, method=None, gravity=None, loads=None) -> dict:
+def add_torque_term_columns(table, source, method=None, gravity=None, loads=None, should_cancel=None) -> dict:
     """Add ``tau_inertial1..n, tau_coupling1..n, tau_gravity1..n, tau_friction1..n,
     tau_loads1..n, tau_rotor1..n`` to ``table`` (columns already there are overwritten).
     Returns the terms (as :func:`torque_terms`)."""
     src = resolve(source, gravity, loads)
-    terms = torque_terms_of(table, src, method=method)
+    terms = torque_terms_of(table, src, method=method, should_cancel=should_cancel)
     model = src.model
     cols = [Column(f"tau_{name}{j + 1}", torque_unit(model, j)) for name in TERM_NAMES for j in range(model.n)]
     table.set_columns(cols, np.concatenate([terms[name] for name in TERM_NAMES], axis=1))

@@ -1,10 +1,12 @@
 """Cancelling the long analyses mid-way: the integrator comparison and the round trip poll a
-``should_cancel`` callable (passed down to the solver) and end with a clean ``Cancelled``."""
+``should_cancel`` callable (passed down to the solver), the per-sample analyses poll it between
+chunks of samples, and all end with a clean ``Cancelled``."""
 import numpy as np
 import pytest
 
-from arms import planar_2r, scene_of
-from raums_gui.analysis import compare_integrators, round_trip
+from arms import planar_2r, random_arm, random_state, scene_of
+from raums_gui.analysis import compare_integrators, joint_reactions, method_cross_check, round_trip, torque_terms
+from raums_gui.analysis._common import CHUNK
 from raums_gui.analysis.energy import ComparisonCancelled
 from raums_gui.model.components import Motion, Simulation, TorqueInput
 from raums_gui.problems.runner import Cancelled
@@ -88,3 +90,47 @@ def test_cancelled_round_trip_stops_early():
                                                         goal=[1.0, -1.0])),
                     should_cancel=lambda: False, on_progress=fractions.append)
     assert rt.status == "complete" and rt.table.n_rows == 101 and fractions[-1] == 1.0
+
+
+@pytest.mark.parametrize("analysis", ["torque_terms", "joint_reactions", "method_cross_check"])
+def test_per_sample_analyses_stop_between_chunks(analysis):
+    """The per-sample analyses poll should_cancel before each chunk of samples: cancelled after
+    two chunks, they raise Cancelled at the third poll; never cancelled, they give what one call
+    on all the samples gives (the chunks are a partition)."""
+    rng = np.random.default_rng(7)
+    arm = random_arm(rng, 4)
+    S = 3 * CHUNK + 5  # four chunks
+    q, qd, qdd = random_state(rng, 4, S)
+    t = np.linspace(0.0, 1.0, S)
+    fn = {"torque_terms": torque_terms, "joint_reactions": joint_reactions, "method_cross_check": method_cross_check}[analysis]
+    cancel = CancelAfter(2)
+    with pytest.raises(Cancelled):
+        fn(arm, t, q, qd, qdd, should_cancel=cancel)
+    assert cancel.calls == 3
+    polled = CancelAfter(10)
+    chunked = fn(arm, t, q, qd, qdd, should_cancel=polled)
+    assert polled.calls == 4  # one poll a chunk
+    tail = fn(arm, t[-5:], q[-5:], qd[-5:], qdd[-5:])  # the last chunk alone
+    if analysis == "torque_terms":
+        for name, v in chunked.items():
+            np.testing.assert_allclose(v[-5:], tail[name], rtol=1e-12, atol=1e-12)
+    elif analysis == "joint_reactions":
+        np.testing.assert_allclose(chunked.wrench_joint()[-5:], tail.wrench_joint(), rtol=1e-12, atol=1e-12)
+    else:
+        np.testing.assert_allclose(chunked.tau_le[-5:], tail.tau_le, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(chunked.tau_ne[-5:], tail.tau_ne, rtol=1e-12, atol=1e-12)
+
+
+def test_report_stops_at_its_first_poll_after_a_cancel():
+    from raums_gui.analysis import build_report
+
+    arm = planar_2r()
+    scene = scene_of(arm, motion=Motion(type="quintic", duration=1.0, dt=1e-3, start=[0.0, 0.0], goal=[1.0, -0.5]),
+                     simulation=Simulation(duration=1.0, dt=1e-3, integrator="rk4", initial_q=[0.0, 0.0],
+                                           initial_qd=[0.0, 0.0], torques=TorqueInput(type="zero")))
+    stages = []
+    cancel = CancelAfter(1)  # the first poll says go on, the second stop
+    with pytest.raises(Cancelled):
+        build_report(scene, on_progress=stages.append, should_cancel=cancel)
+    assert stages == ["inverse dynamics"]  # stopped inside the inverse run, before the next stage
+    assert cancel.calls == 2

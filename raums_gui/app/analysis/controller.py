@@ -105,10 +105,10 @@ def collect_garbage_on_gui_thread() -> GuiThreadCollector:
     return _GC["collector"]
 
 
-def _report_job(scene, folder, method, envelope):
+def _report_job(scene, folder, method, envelope, should_cancel):
     from ...analysis import build_report
 
-    report = build_report(scene, method=method, envelope=envelope)
+    report = build_report(scene, method=method, envelope=envelope, should_cancel=should_cancel)
     paths = report.write(folder)
     return paths, list(report.warnings)
 
@@ -139,6 +139,7 @@ class AnalysisController(QObject):
         self.report_runner = Job("report", self)
         self.report_runner.finished.connect(self._on_report)
         self.report_runner.failed.connect(self._on_report_failed)
+        self.report_runner.cancelled.connect(self._on_report_cancelled)
         self.drives.reportRequested.connect(lambda: self.write_report())
 
         finished = getattr(panel, "runFinished", None)
@@ -290,7 +291,8 @@ class AnalysisController(QObject):
         if "actionWriteReport" in self.actions:
             self.actions["actionWriteReport"].setEnabled(False)
         self.drives.report_button.setEnabled(False)
-        self.report_runner.submit(_report_job, scene, folder, self._method(), self.drives.envelope)
+        method, envelope = self._method(), self.drives.envelope
+        self.report_runner.start(lambda token: _report_job(scene, folder, method, envelope, token.should_cancel))
         return True
 
     def report_busy(self) -> bool:
@@ -313,6 +315,10 @@ class AnalysisController(QObject):
         self.drives.set_report_status(text, "ok")
         self._message(f"Report written: {html}", 10000)
         self.reportWritten.emit(paths)
+
+    def _on_report_cancelled(self, _partial=None):
+        self._report_done()
+        self.drives.set_report_status("The report was cancelled.", "info")
 
     def _on_report_failed(self, message):
         self._report_done()
