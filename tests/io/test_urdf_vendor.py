@@ -140,11 +140,8 @@ def test_panda_opens_with_its_collision_meshes_quickly():
           f"in {1e3 * seconds:.0f} ms")
     assert len(meshes) >= 8
     assert seconds < MAX_IMPORT_SECONDS
-    t = time.perf_counter()
-    for s in shapes:
-        if s.type == "mesh":
-            load_mesh(s.file, s.scale)
-    assert time.perf_counter() - t < 0.1  # cached
+    # read once: asked again, a file gives the cached mesh itself
+    assert all(load_mesh(s.file) is load_mesh(s.file) for s in shapes if s.type == "mesh")
 
 
 @pytest.mark.parametrize("source,rel_path,tip,joints", CASES, ids=[c[1].split("/")[-1] + "@" + c[0] for c in CASES])
