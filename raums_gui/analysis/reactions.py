@@ -24,7 +24,7 @@ from ..dynamics.reactions import batch_reactions
 from ..dynamics.rigid import model_arrays
 from ..model.robot import REVOLUTE
 from ..problems.results import Column
-from ._common import resolve, samples
+from ._common import chunks, resolve, samples
 
 
 COMPONENTS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
@@ -95,25 +95,29 @@ class JointReactions:
         return out
 
 
-def joint_reactions(source, t, q, qd, qdd, gravity=None, loads=None) -> JointReactions:
+def joint_reactions(source, t, q, qd, qdd, gravity=None, loads=None, should_cancel=None) -> JointReactions:
     """Joint reactions along samples. ``source``: Scene (gravity and loads default to the
     scene's), Manipulator or RobotModel; ``t`` (S,) s (the loads' time windows), ``q, qd, qdd``
-    (S, n) SI; ``gravity`` world, m/s²; ``loads`` a list of Load or LoadArrays."""
+    (S, n) SI; ``gravity`` world, m/s²; ``loads`` a list of Load or LoadArrays.
+    ``should_cancel()`` is polled between chunks of samples (:func:`~raums_gui.analysis._common.chunks`)."""
     src = resolve(source, gravity, loads)
     model = src.model
     t, q, qd, qdd = samples(model, t, q, qd, qdd)
     S, n = q.shape
     out = [np.empty((S, n, 3)) for _ in range(4)]
-    batch_reactions(model_arrays(model), t, q, qd, qdd, src.gravity, src.loads, *out)
+    arrays = model_arrays(model)
+    for a, b in chunks(S, should_cancel):
+        batch_reactions(arrays, t[a:b], q[a:b], qd[a:b], qdd[a:b], src.gravity, src.loads, *(o[a:b] for o in out))
     return JointReactions(t=t, force_joint=out[0], moment_joint=out[1], force_world=out[2], moment_world=out[3],
                           joint_type=np.asarray(model.joint_type))
 
 
-def joint_reactions_of(table, source, gravity=None, loads=None) -> JointReactions:
+def joint_reactions_of(table, source, gravity=None, loads=None, should_cancel=None) -> JointReactions:
     """:func:`joint_reactions` along the rows of a ResultTable."""
     src = resolve(source, gravity, loads)
     n = src.model.n
-    return joint_reactions(src, table.column("t"), table.block("q", n), table.block("qd", n), table.block("qdd", n))
+    return joint_reactions(src, table.column("t"), table.block("q", n), table.block("qd", n), table.block("qdd", n),
+                           should_cancel=should_cancel)
 
 
 def reaction_column_names(n: int, world: bool = False) -> list[str]:
@@ -121,10 +125,10 @@ def reaction_column_names(n: int, world: bool = False) -> list[str]:
     return [f"{c}{j + 1}{sfx}" for j in range(n) for c in COMPONENTS]
 
 
-def add_reaction_columns(table, source, gravity=None, loads=None, world=True) -> JointReactions:
+def add_reaction_columns(table, source, gravity=None, loads=None, world=True, should_cancel=None) -> JointReactions:
     """Add ``Fx1, Fy1, Fz1, Mx1, My1, Mz1, …`` (joint frames) and, with ``world``, ``Fx1_world …``
     to ``table`` (N, N·m). Returns the reactions."""
-    r = joint_reactions_of(table, source, gravity=gravity, loads=loads)
+    r = joint_reactions_of(table, source, gravity=gravity, loads=loads, should_cancel=should_cancel)
     for frame, w in (("", r.wrench_joint()), ("_world", r.wrench_world())):
         if frame and not world:
             continue

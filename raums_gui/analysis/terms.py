@@ -25,7 +25,7 @@ from ..dynamics import kernels
 from ..dynamics.reactions import batch_load_forces
 from ..dynamics.rigid import method_code, model_arrays
 from ..problems.results import Column
-from ._common import resolve, samples, torque_unit
+from ._common import chunks, resolve, samples, torque_unit
 
 TERM_NAMES = ("inertial", "coupling", "gravity", "friction", "loads", "rotor")
 TERM_LABELS = {
@@ -38,13 +38,15 @@ TERM_LABELS = {
 }
 
 
-def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagrange-euler") -> dict:
+def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagrange-euler",
+                 should_cancel=None) -> dict:
     """The six torque terms along samples, ``{name: (S, n) array}`` in :data:`TERM_NAMES` order.
 
     ``source`` is a Scene (gravity and loads default to the scene's), a Manipulator or a
     RobotModel; ``t`` (S,) s (used for the loads' time windows; None = all at t = 0), ``q``,
     ``qd``, ``qdd`` (S, n) or (n,) in rad, rad/s, rad/s² (m, m/s, m/s² for prismatic joints);
-    ``gravity`` world frame, m/s²; ``loads`` a list of Load or LoadArrays."""
+    ``gravity`` world frame, m/s²; ``loads`` a list of Load or LoadArrays. ``should_cancel()``
+    is polled between chunks of samples (:func:`~raums_gui.analysis._common.chunks`)."""
     src = resolve(source, gravity, loads)
     model = src.model
     t, q, qd, qdd = samples(model, t, q, qd, qdd)
@@ -55,32 +57,33 @@ def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagran
     inertial = np.empty_like(q)
     coupling = np.empty_like(q)
     grav = np.empty_like(q)
-    kernels.batch_tau(code, arrays, q, zero, qdd, g0, inertial)
-    kernels.batch_tau(code, arrays, q, qd, zero, g0, coupling)
-    kernels.batch_tau(code, arrays, q, zero, zero, src.gravity, grav)
     Q = np.empty_like(q)
-    batch_load_forces(arrays, t, q, src.loads, Q)
+    for a, b in chunks(len(q), should_cancel):
+        kernels.batch_tau(code, arrays, q[a:b], zero[a:b], qdd[a:b], g0, inertial[a:b])
+        kernels.batch_tau(code, arrays, q[a:b], qd[a:b], zero[a:b], g0, coupling[a:b])
+        kernels.batch_tau(code, arrays, q[a:b], zero[a:b], zero[a:b], src.gravity, grav[a:b])
+        batch_load_forces(arrays, t[a:b], q[a:b], src.loads, Q[a:b])
     friction = model.friction_torque(qd)
     rotor = model.reflected_inertia * qdd
     return {"inertial": inertial, "coupling": coupling, "gravity": grav, "friction": friction,
             "loads": -Q, "rotor": rotor}
 
 
-def torque_terms_of(table, source, method=None, gravity=None, loads=None) -> dict:
+def torque_terms_of(table, source, method=None, gravity=None, loads=None, should_cancel=None) -> dict:
     """:func:`torque_terms` along the rows of a ResultTable (``method`` defaults to the table's)."""
     src = resolve(source, gravity, loads)
     n = src.model.n
     method = method or table.method or "lagrange-euler"
     return torque_terms(src, table.column("t"), table.block("q", n), table.block("qd", n),
-                        table.block("qdd", n), method=method)
+                        table.block("qdd", n), method=method, should_cancel=should_cancel)
 
 
-def add_torque_term_columns(table, source, method=None, gravity=None, loads=None) -> dict:
+def add_torque_term_columns(table, source, method=None, gravity=None, loads=None, should_cancel=None) -> dict:
     """Add ``tau_inertial1..n, tau_coupling1..n, tau_gravity1..n, tau_friction1..n,
     tau_loads1..n, tau_rotor1..n`` to ``table`` (columns already there are overwritten).
     Returns the terms (as :func:`torque_terms`)."""
     src = resolve(source, gravity, loads)
-    terms = torque_terms_of(table, src, method=method)
+    terms = torque_terms_of(table, src, method=method, should_cancel=should_cancel)
     model = src.model
     cols = [Column(f"tau_{name}{j + 1}", torque_unit(model, j)) for name in TERM_NAMES for j in range(model.n)]
     table.set_columns(cols, np.concatenate([terms[name] for name in TERM_NAMES], axis=1))

@@ -14,7 +14,7 @@ from PySide6.QtGui import QColor, QPalette
 from PySide6.QtWidgets import QApplication
 
 from . import APPLICATION, ORGANIZATION, RESOURCES, compat, icon
-from .threads import solve_worker
+from .threads import running
 
 # The interpreter hands its lock to a waiting thread every SWITCH_INTERVAL s (Python's default:
 # 5 ms). While a run or an analysis job computes in a worker thread, the GUI thread enters Python
@@ -70,7 +70,7 @@ class GuiThreadCollector(QObject):
         generation = 0
         if c1 >= t1:
             generation = 1
-            if c2 >= t2 and time.monotonic() - self.last_full >= self.FULL_EVERY_S and not solve_worker._ACTIVE:
+            if c2 >= t2 and time.monotonic() - self.last_full >= self.FULL_EVERY_S and not running():
                 generation = 2
         gc.collect(generation)
         if generation == 2:

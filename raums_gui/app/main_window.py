@@ -14,7 +14,7 @@ from PySide6.QtCore import QEvent, QObject, Qt
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import QAbstractButton, QDockWidget, QMainWindow, QTabWidget, QWidget
 
-from . import icon
+from . import icon, threads
 from .actions import ACTIONS, MENUS, TOOLBAR, build_actions, build_menus, build_toolbar
 from .analysis.controller import AnalysisController
 from .application import application
@@ -194,8 +194,7 @@ class MainWindow(QMainWindow):
         settings().setValue("view/degrees", self.actionDegrees.isChecked())
         save_window(self, STATE_VERSION)  # and the settings written out
         self.autosave.stop()
-        self.analysis.shutdown()
-        self.dynamics_panel.shutdown()
+        threads.shutdown()  # every job off the GUI thread is cancelled and waited for
         event.accept()
 
 

@@ -11,9 +11,9 @@ the run it is about, and does what the "Analysis" menu's actions ask (the menu i
 - inner workings follow the run the results table shows, at the playback's sample;
 - the run history lists every run (and compares two).
 
-The integrator comparison and the round trip can be cancelled (their views' Cancel buttons,
-:meth:`AnalysisController.cancel_long_work`); closing the window cancels them before waiting for
-the worker threads. Every analysis plot exports itself as PNG or SVG ("Export…").
+The views compute off the GUI thread in :class:`~raums_gui.app.threads.Job` objects; the
+integrator comparison and the round trip can be cancelled (their views' Cancel buttons); closing the window cancels every job and waits
+for it (:func:`raums_gui.app.threads.shutdown`). Every analysis plot exports itself as PNG or SVG ("Export…").
 
 Each view is a dock widget, tabbed with the Results Plot under the 3D view. "Write Report…"
 (``actionWriteReport``, also the drive view's "Report…") asks for a folder
@@ -30,11 +30,14 @@ from typing import Optional
 from PySide6.QtCore import QObject, QUrl, Signal
 
 from ...dynamics import DEFAULT_METHOD
-from .views import DriveSizingView, EnergyView, JointReactionsView, TorqueTermsView
 from ..dialogs.service import dialogs
+from ..threads import Job
+from .drive_sizing import DriveSizingView
+from .energy import EnergyView
 from .inner_workings import InnerWorkingsView
+from .joint_reactions import JointReactionsView
 from .run_history import RunHistory, RunHistoryView
-from ..threads.tasks import TaskRunner
+from .torque_terms import TorqueTermsView
 
 # (attribute, dock objectName, title, action objectName, menu text, shortcut)
 VIEWS = (
@@ -47,10 +50,10 @@ VIEWS = (
 )
 
 
-def _report_job(scene, folder, method, envelope):
+def _report_job(scene, folder, method, envelope, should_cancel):
     from ...analysis import build_report
 
-    report = build_report(scene, method=method, envelope=envelope)
+    report = build_report(scene, method=method, envelope=envelope, should_cancel=should_cancel)
     paths = report.write(folder)
     return paths, list(report.warnings)
 
@@ -76,9 +79,10 @@ class AnalysisController(QObject):
         self.docks: dict = {}
         self.report_paths: list = []
         self.report_error: Optional[str] = None
-        self.report_runner = TaskRunner("report", self)
+        self.report_runner = Job("report", self)
         self.report_runner.finished.connect(self._on_report)
         self.report_runner.failed.connect(self._on_report_failed)
+        self.report_runner.cancelled.connect(self._on_report_cancelled)
         self.drives.reportRequested.connect(lambda: self.write_report())
 
         finished = getattr(panel, "runFinished", None)
@@ -187,7 +191,8 @@ class AnalysisController(QObject):
         self.drives.set_report_status(f"Writing the report into {escape(folder)}…", "info")
         self._message(f"Writing the report into {folder}…", 0)
         self._report_enabled(False)
-        self.report_runner.submit(_report_job, scene, folder, self._method(), self.drives.envelope)
+        method, envelope = self._method(), self.drives.envelope
+        self.report_runner.start(lambda token: _report_job(scene, folder, method, envelope, token.should_cancel))
         return True
 
     def report_busy(self) -> bool:
@@ -214,6 +219,10 @@ class AnalysisController(QObject):
         self._message(f"Report written: {html}", 10000)
         self.reportWritten.emit(paths)
 
+    def _on_report_cancelled(self, _partial=None):
+        self._report_done()
+        self.drives.set_report_status("The report was cancelled.", "info")
+
     def _on_report_failed(self, message):
         self._report_done()
         self.report_error = message
@@ -223,30 +232,15 @@ class AnalysisController(QObject):
         dialogs.error(self.window, "Cannot write the report", message)
         self.reportFailed.emit(message)
 
-    # ---------------------------------------------------------------- closing
-    def runners(self) -> list:
-        views = (self.terms, self.reactions, self.drives, self.energy, self.inner, self.runs)
-        out = [self.report_runner]
-        for v in views:
-            for name in ("runner", "compare_runner", "cross_runner", "rt_runner"):
-                r = getattr(v, name, None)
-                if r is not None:
-                    out.append(r)
-        return out
+    # ---------------------------------------------------------------- jobs
+    def jobs(self) -> list:
+        """The jobs of the analysis side (the report's and the views')."""
+        e, inner = self.energy, self.inner
+        return [self.report_runner, self.terms.runner, self.reactions.runner, self.drives.runner, e.runner,
+                e.compare, inner.runner, inner.cross_runner, inner.rt_job, self.runs.runner]
 
     def busy(self) -> bool:
-        return any(r.is_busy() for r in self.runners())
-
-    def cancel_long_work(self) -> None:
-        """Cancel the integrator comparison and the round trip, if going (their views say "cancelled")."""
-        self.energy.cancel_comparison()
-        self.inner.cancel_round_trip()
-
-    def shutdown(self, timeout_ms: int = 10000) -> None:
-        """Before the window closes: the long jobs are cancelled, then every job is waited for."""
-        self.cancel_long_work()
-        for r in self.runners():
-            r.shutdown(timeout_ms)
+        return any(j.is_busy() for j in self.jobs())
 
 
 __all__ = ["AnalysisController", "VIEWS"]
