@@ -39,7 +39,7 @@ def dropped_file(mime) -> Optional[str]:
     return None
 
 
-def prepare_imported(scene) -> tuple:
+def _prepare_imported(scene) -> tuple:
     """An imported arm made ready to run: the pairs touching at q = 0 allowed and, when it has
     neither, a starter motion and simulation within its limits. Returns (the allowed pairs'
     warnings, whether the starter problems were added)."""
@@ -250,7 +250,7 @@ class FileController(QObject):
         scene = request.scene
         QApplication.setOverrideCursor(Qt.CursorShape.WaitCursor)
         try:
-            allowed, started = prepare_imported(scene)
+            allowed, started = _prepare_imported(scene)
         finally:
             QApplication.restoreOverrideCursor()
         self._replace(scene, None)
@@ -330,4 +330,4 @@ class FileController(QObject):
         return True
 
 
-__all__ = ["FileController", "DEFAULT_SCENE", "MAX_RECENT", "dropped_file", "prepare_imported"]
+__all__ = ["FileController", "DEFAULT_SCENE", "MAX_RECENT", "dropped_file"]
