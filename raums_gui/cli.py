@@ -10,6 +10,8 @@ import json
 import os
 import sys
 
+from .studies.cli import add_study_parser, run_study_command
+
 EXIT_BAD_INPUT = 2
 
 
@@ -50,6 +52,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="torque-speed envelope of the drives (default: the limits as a rectangle)")
     r.add_argument("--no-compare", action="store_true", help="skip the integrator comparison")
     r.add_argument("--quiet", action="store_true", help="no warnings on stderr")
+    r.add_argument("--study", help="a study folder (raums study --out): adds its section to the report")
+    add_study_parser(sub)
     return p
 
 
@@ -127,7 +131,16 @@ def _cmd_report(a) -> int:
 
     if os.path.exists(a.out) and not os.path.isdir(a.out):
         return _fail(f"{a.out}: exists and is not a folder")
+    study = None
+    if a.study:
+        from .analysis.study_section import load_study_folder
+
+        try:
+            study = load_study_folder(a.study)
+        except ValueError as e:
+            return _fail(str(e))
     report = build_report(load_scene(a.scene), method=a.method, compare=not a.no_compare, envelope=a.envelope)
+    report.study = study
     report.write(a.out)
     _warn(report.warnings, a.quiet)
     return 0
@@ -148,6 +161,7 @@ COMMANDS = {
     "import-urdf": _cmd_import_urdf,
     "export-urdf": _cmd_export_urdf,
     "report": _cmd_report,
+    "study": run_study_command,
     "gui": _cmd_gui,
 }
 

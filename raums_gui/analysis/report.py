@@ -59,6 +59,7 @@ class Report:
     warnings: list = field(default_factory=list)
     units: list = field(default_factory=list)  # (torque unit, speed unit) per joint
     created: str = ""
+    study: object = None  # a studies.output.StudyFolder shown as the study section, or None
 
     def html(self) -> str:
         return render_html(self)
@@ -523,6 +524,14 @@ def _conventions() -> str:
             '</section>')
 
 
+def _study_section(r: Report) -> str:
+    if r.study is None:
+        return ""
+    from .study_section import study_html
+
+    return study_html(r.study)
+
+
 def render_html(r: Report) -> str:
     """The self-contained HTML page of a report."""
     title = f"Engineering analysis — {r.scene_name}"
@@ -535,9 +544,10 @@ def render_html(r: Report) -> str:
     nav = "".join(f'<a href="#{a}">{b}</a>' for a, b in (
         ("sizing", "Drive sizing"), ("torque-speed", "Torque–speed"), ("terms", "Torque terms"),
         ("reactions", "Joint reactions"), ("energy", "Energy"), ("verification", "Verification"),
-        ("conventions", "Conventions")))
+        ("conventions", "Conventions"), *((("study", "Study"),) if r.study is not None else ())))
     body = (_summary_cards(r) + warn + _sizing_section(r) + _torque_speed_section(r) + _terms_section(r)
-            + _reactions_section(r) + _energy_section(r) + _verification_section(r) + _conventions())
+            + _reactions_section(r) + _energy_section(r) + _verification_section(r) + _study_section(r)
+            + _conventions())
     return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{escape(title)}</title>'
             f'<meta name="viewport" content="width=device-width, initial-scale=1"><style>{_CSS}</style></head><body>'
             f'<header><div class="wrap"><h1>{escape(title)}</h1><div class="sub">{sub}</div></div></header>'

@@ -1,0 +1,95 @@
+"""One variant of a study: the scene with the varied paths set, validated, solved, reduced to figures.
+
+:func:`evaluate` is a pure function of (scene document, variant values): the same numbers on any
+machine, thread, process or Dask worker. Per joint j it keeps (:data:`FIGURES`, SI units)
+``peak_tau`` max|τⱼ|, ``rms_tau`` sqrt(mean τⱼ²) over the samples, ``peak_qd`` max|q̇ⱼ|,
+``peak_qdd`` max|q̈ⱼ|, ``peak_power`` max|τⱼ q̇ⱼ|, with τ the drive force of ``raums solve`` (the
+scene's drives and loads included); then the least clearance (m, NaN when the scene has nothing
+to collide with) and whether anything touched. With a catalog it also keeps what the variant
+asks of each candidate drive (:func:`.catalog.pair_figures`, on τ without the scene's drive terms).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from ..dynamics import kernels
+from ..dynamics.rigid import DynamicsError, method_code, model_args
+from ..io import scene_from_dict
+from ..model.robot import compile_manipulator
+from ..model.validation import SceneError
+from ..problems import RunError, solve
+from ..problems.loads import compile_loads
+from .catalog import pair_figures
+from .spec import variant_document
+
+FIGURES = ("peak_tau", "rms_tau", "peak_qd", "peak_qdd", "peak_power")
+
+
+@dataclass
+class VariantResult:
+    """Figures of one variant; ``figures`` (len(FIGURES), n) is NaN when ``status`` is not ok."""
+
+    status: str
+    figures: Optional[np.ndarray] = None
+    min_distance: float = float("nan")
+    contact: Optional[int] = None
+    pairs: Optional[dict] = None  # catalog.pair_figures, when a catalog was given
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+
+@dataclass(frozen=True)
+class Job:
+    """What every variant of a study shares (sent once to each worker)."""
+
+    document: dict  # the scene file's JSON document
+    scene_file: Optional[str]  # for messages and mesh files
+    entries: tuple  # spec.Entry of each varied path
+    problem: str
+    method: str
+    pairs: Optional[dict] = None  # catalog.Catalog.pair_arrays(), or None
+
+
+def _free_drive_torque(scene, table, method: str) -> np.ndarray:
+    """(S, n) rigid-body force plus loads along the table's samples, without drive terms."""
+    model = compile_manipulator(scene.manipulator)
+    n = model.n
+    t = np.ascontiguousarray(table.column("t"))
+    q, qd, qdd = (np.ascontiguousarray(table.block(k, n)) for k in ("q", "qd", "qdd"))
+    out = np.empty_like(q)
+    zero = np.zeros(n)
+    kernels.batch_drive_torque(method_code(method), *model_args(model), t, q, qd, qdd,
+                               np.asarray(scene.gravity, dtype=float), *compile_loads(scene.loads, model).args(),
+                               zero, zero, zero, zero, out)
+    return out
+
+
+def evaluate(job: Job, values) -> VariantResult:
+    """Solve one variant; a variant that the scene validator refuses or whose run fails gets its
+    one-line error as ``status``."""
+    try:
+        scene = scene_from_dict(variant_document(job.document, job.entries, values), job.scene_file)
+        table = solve(scene, job.problem, method=job.method)
+    except (SceneError, RunError, DynamicsError) as e:
+        return VariantResult(status=(str(e).splitlines() or ["error"])[0])
+    n = scene.manipulator.n
+    tau, qd, qdd = (table.block(k, n) for k in ("tau", "qd", "qdd"))
+    figures = np.array([np.abs(tau).max(axis=0), np.sqrt(np.mean(tau * tau, axis=0)), np.abs(qd).max(axis=0),
+                        np.abs(qdd).max(axis=0), np.abs(tau * qd).max(axis=0)])
+    names = table.column_names
+    min_distance = float(np.nanmin(table.column("min_distance"))) if "min_distance" in names else float("nan")
+    contact = int(np.nanmax(table.column("contact")) >= 1) if "contact" in names else 0
+    pairs = None
+    if job.pairs is not None:
+        pairs = pair_figures(job.pairs, _free_drive_torque(scene, table, job.method), qd, qdd)
+    return VariantResult("ok", figures, min_distance, contact, pairs)
+
+
+def evaluate_batch(job: Job, batch) -> list[VariantResult]:
+    """:func:`evaluate` for each variant of ``batch`` (a list of value tuples), in order."""
+    return [evaluate(job, values) for values in batch]
