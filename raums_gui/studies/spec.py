@@ -27,7 +27,9 @@ METHODS = ("newton-euler", "lagrange-euler")
 SPEC_KEYS = ("format", "version", "problem", "method", "mode", "samples", "seed", "vary")
 KINDS = {"grid": ("values", "range"), "random": ("values", "uniform", "normal")}
 
-_TOKEN = re.compile(r"([A-Za-z_][A-Za-z0-9_-]*)|\[(\d+)\]")
+_NAME = r"[A-Za-z_][A-Za-z0-9_-]*"
+_PATH = re.compile(rf"{_NAME}(\[\d+\])*(\.{_NAME}(\[\d+\])*)*")
+_TOKEN = re.compile(rf"({_NAME})|\[(\d+)\]")
 
 
 class SpecError(ValueError):
@@ -96,18 +98,9 @@ def _draw(rng, e: Entry) -> float:
 
 def parse_path(path) -> tuple:
     """``"a.b[2].c"`` → ``("a", "b", 2, "c")``; None when the text is not such a path."""
-    if not isinstance(path, str) or not path:
+    if not isinstance(path, str) or not _PATH.fullmatch(path):
         return None
-    tokens, pos = [], 0
-    while pos < len(path):
-        if tokens and path[pos] == ".":
-            pos += 1
-        m = _TOKEN.match(path, pos)
-        if m is None or (m.group(1) and tokens and path[pos - 1] != "."):
-            return None
-        tokens.append(m.group(1) if m.group(1) else int(m.group(2)))
-        pos = m.end()
-    return tuple(tokens) if isinstance(tokens[0], str) else None
+    return tuple(m.group(1) or int(m.group(2)) for m in _TOKEN.finditer(path))
 
 
 def _is_number(v) -> bool:
