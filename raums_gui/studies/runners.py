@@ -97,7 +97,7 @@ def run_dask(job: Job, variants: list, address: str, on_progress=None, should_ca
     that dies. Its workers must be able to import raums_gui."""
     from distributed import Client, as_completed
 
-    with Client(address, timeout="20s") as client:
+    with Client(address, timeout="5s") as client:
         workers = max(1, len(client.scheduler_info().get("workers", {})))
         parts = batches(variants, workers)
         job_future = client.scatter(job, broadcast=True, hash=False)

@@ -105,3 +105,36 @@ def test_an_optional_key_the_scene_format_defines_may_be_varied(tmp_path, capsys
     out = tmp_path / "out"
     assert main(["study", PUMA, "--spec", str(path), "--out", str(out), "--workers", "1"]) == 0, capsys.readouterr().err
     assert (out / "variants.csv").read_text().splitlines()[0].split(",")[1] == "manipulator.links[1].drive.torque_limit"
+
+
+def test_the_progress_line_shows_done_total_rate_and_time_left():
+    import io
+
+    from raums_gui.studies.cli import Progress
+
+    buf = io.StringIO()
+    p = Progress(buf)
+    p(3, 12)
+    p(12, 12)
+    p.close()
+    lines = buf.getvalue().split("\r")
+    assert lines[1].startswith("3/12 variants ") and "/s" in lines[1] and "left" in lines[1]
+    assert lines[2].startswith("12/12 variants ") and "0:00 left" in lines[2] and buf.getvalue().endswith("\n")
+
+
+def test_a_study_can_be_cancelled_between_batches():
+    from raums_gui.problems import Cancelled
+    from raums_gui.studies import prepare, run_study
+
+    s = parse_spec(spec(vary=[{"path": "motion.duration", "range": [1.0, 2.0, 200]}]))
+    seen = []
+    with pytest.raises(Cancelled):
+        run_study(prepare(PUMA, s), workers=1, on_progress=lambda done, total: seen.append(done),
+                  should_cancel=lambda: bool(seen))
+    assert seen == [seen[0]] and seen[0] < 200
+
+
+def test_workers_must_be_at_least_one(tmp_path, capsys):
+    path = _write(tmp_path, spec())
+    assert main(["study", PUMA, "--spec", str(path), "--out", str(tmp_path / "out"), "--workers", "0"]) == 2
+    assert "--workers" in capsys.readouterr().err and not (tmp_path / "out").exists()

@@ -1,0 +1,117 @@
+"""Studies on a real Dask distributed cluster started on loopback: the same files as on this machine,
+and no variant lost when a worker dies during the study."""
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+
+import pytest
+
+from raums_gui.cli import main
+from raums_gui.studies import parse_catalog, parse_spec, prepare, run_study, write_study
+
+from test_selection import CATALOG
+from test_study import PLANAR
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+DASK = os.path.join(os.path.dirname(sys.executable), "dask")
+SPEC = {"format": "raums-study", "version": 1, "problem": "inverse-dynamics", "mode": "random", "samples": 24,
+        "seed": 11, "vary": [{"path": "manipulator.links[1].mass", "uniform": [0.5, 2.0]},
+                             {"path": "motion.duration", "uniform": [1.0, 2.0]},
+                             {"path": "manipulator.links[0].com[0]", "values": [-0.5, -0.45]}]}
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def cluster(request):
+    """(address, worker processes): a scheduler and two single-thread workers (no nanny, so a
+    worker's process id is the worker), shared by this module's tests (the last one kills a
+    worker), all stopped by process id at the end."""
+    if not os.path.exists(DASK):
+        pytest.skip("the dask command is not installed next to this Python")
+    env = dict(os.environ, PYTHONPATH=ROOT)
+    port = free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    procs = []
+
+    def stop():
+        for p in reversed(procs):
+            if p.poll() is None:
+                os.kill(p.pid, signal.SIGKILL)
+            p.wait()
+
+    request.addfinalizer(stop)
+    quiet = dict(env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    procs.append(subprocess.Popen([DASK, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"], **quiet))
+    workers = [subprocess.Popen([DASK, "worker", address, "--nthreads", "1", "--no-nanny", "--no-dashboard"], **quiet)
+               for _ in range(2)]
+    procs.extend(workers)
+    from distributed import Client
+
+    with Client(address, timeout="60s") as client:
+        client.wait_for_workers(2, timeout=120)
+    return address, workers
+
+
+def local_files(tmp_path, catalog=None):
+    result = run_study(prepare(PLANAR, parse_spec(SPEC), catalog=catalog), workers=1)
+    write_study(result, tmp_path / "local")
+    return result
+
+
+def same_files(a, b, names):
+    for name in names:
+        if name == "study.json":
+            da, db = (json.loads((d / name).read_text()) for d in (a, b))
+            for d in (da, db):
+                d.pop("wall_time_s")
+                d.pop("ran_on")
+            assert da == db
+        else:
+            assert (a / name).read_bytes() == (b / name).read_bytes(), name
+
+
+def test_the_cluster_writes_the_same_files_as_this_machine(tmp_path, cluster):
+    address, _ = cluster
+    local_files(tmp_path, parse_catalog(CATALOG))
+    (tmp_path / "spec.json").write_text(json.dumps(SPEC))
+    (tmp_path / "drives.json").write_text(json.dumps(CATALOG))
+    assert main(["study", PLANAR, "--spec", str(tmp_path / "spec.json"), "--out", str(tmp_path / "dask"),
+                 "--scheduler", address, "--catalog", str(tmp_path / "drives.json")]) == 0
+    same_files(tmp_path / "local", tmp_path / "dask", ["variants.csv", "selection.csv", "study.json"])
+    assert json.loads((tmp_path / "dask" / "study.json").read_text())["ran_on"] == address
+
+
+def test_no_scheduler_at_the_address_is_one_line(tmp_path, capsys):
+    (tmp_path / "spec.json").write_text(json.dumps(SPEC))
+    address = f"tcp://127.0.0.1:{free_port()}"
+    assert main(["study", PLANAR, "--spec", str(tmp_path / "spec.json"), "--out", str(tmp_path / "out"),
+                 "--scheduler", address]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(address) and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_worker_killed_during_a_study_loses_no_variant(tmp_path, cluster):
+    address, workers = cluster
+    local = local_files(tmp_path)
+    killed = []
+
+    def kill_one(done, total):
+        if not killed and done < total:
+            os.kill(workers[0].pid, signal.SIGKILL)
+            killed.append(done)
+
+    result = run_study(prepare(PLANAR, parse_spec(SPEC)), scheduler=address, on_progress=kill_one)
+    assert killed and workers[0].wait() == -signal.SIGKILL
+    assert len(result.results) == 24 and all(r.ok for r in result.results)
+    write_study(result, tmp_path / "dask")
+    same_files(tmp_path / "local", tmp_path / "dask", ["variants.csv", "study.json"])
+    assert local.variants == result.variants
