@@ -83,7 +83,7 @@ def evaluate(job: Job, values) -> VariantResult:
                         np.abs(qdd).max(axis=0), np.abs(tau * qd).max(axis=0)])
     names = table.column_names
     min_distance = float(np.nanmin(table.column("min_distance"))) if "min_distance" in names else float("nan")
-    contact = int(np.nanmax(table.column("contact")) >= 1) if "contact" in names else 0
+    contact = int(np.any(table.column("contact") == 1)) if "contact" in names else 0
     pairs = None
     if job.pairs is not None:
         pairs = pair_figures(job.pairs, _free_drive_torque(scene, table, job.method), qd, qdd)

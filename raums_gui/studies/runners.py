@@ -11,7 +11,9 @@ from __future__ import annotations
 import math
 import multiprocessing
 import os
+import threading
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, ThreadPoolExecutor, wait
+from functools import partial
 
 from ..problems import Cancelled
 from .engine import Job, evaluate_batch
@@ -35,6 +37,15 @@ def batches(variants: list, workers: int) -> list[list]:
 def _init_worker(job: Job) -> None:
     global _JOB
     _JOB = job
+
+
+def _process_context():
+    """``fork`` where it is safe — a POSIX process running one thread (the command line): the
+    workers start at once with the kernels already loaded; else ``spawn`` (the workers import
+    raums_gui afresh, and a script calling this needs the ``if __name__ == "__main__"`` guard)."""
+    if "fork" in multiprocessing.get_all_start_methods() and threading.active_count() == 1:
+        return multiprocessing.get_context("fork")
+    return multiprocessing.get_context("spawn")
 
 
 def _pool_batch(batch):
@@ -66,16 +77,14 @@ def run_local(job: Job, variants: list, workers=None, pool="process", on_progres
     workers = workers or default_workers()
     if workers == 1:
         return _collect_serial(job, variants, on_progress, should_cancel)
-    parts = batches(variants, workers)
     if pool == "thread":
-        executor = ThreadPoolExecutor(workers)
-        submit = lambda b: executor.submit(evaluate_batch, job, b)  # noqa: E731
+        executor, task = ThreadPoolExecutor(workers), partial(evaluate_batch, job)
     else:
-        executor = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
+        executor = ProcessPoolExecutor(workers, mp_context=_process_context(),
                                        initializer=_init_worker, initargs=(job,))
-        submit = lambda b: executor.submit(_pool_batch, b)  # noqa: E731
+        task = _pool_batch
     with executor:
-        futures = {submit(b): k for k, b in enumerate(parts)}
+        futures = {executor.submit(task, b): k for k, b in enumerate(batches(variants, workers))}
         return _collect(futures, len(variants), on_progress, should_cancel,
                         lambda: executor.shutdown(wait=False, cancel_futures=True))
 

@@ -16,10 +16,10 @@ import numpy as np
 from ..io import scene_from_dict
 from ..model.validation import SceneError
 from .apply import drive_mass_document
-from .catalog import Catalog, select, worst_case
+from .catalog import Catalog, JointChoice, select, worst_case
 from .engine import FIGURES, Job
 from .runners import run_dask, run_local
-from .spec import StudySpec, check_paths, read_json
+from .spec import SpecError, StudySpec, check_paths, read_json
 
 MAX_ROUNDS = 10  # re-selection with drive masses stops here if the choice keeps changing
 
@@ -83,6 +83,9 @@ def prepare(scene_file: str, spec: StudySpec, spec_file=None, catalog: Optional[
     """Load the scene (SceneError when it is bad) and check the spec's paths against it."""
     document = read_json(scene_file, lambda place, problem: SceneError(place, problem, scene_file))
     scene = scene_from_dict(document, scene_file)
+    needs = "motion" if spec.problem == "inverse-dynamics" else "simulation"
+    if getattr(scene, needs) is None:
+        raise SpecError(spec_file, "problem", f"{spec.problem} needs the scene's {needs}, and {scene_file} has none")
     check_paths(spec, document, scene_from_dict, spec_file, scene_file)
     return Study(spec, document, scene_file, scene, catalog)
 
@@ -95,10 +98,14 @@ def _run(study: Study, variants, document, scheduler, workers, pool, on_progress
 
 
 def _selection(study: Study, results) -> Optional[list]:
-    ok = [r.pairs for r in results if r.ok]
-    if study.catalog is None or not ok:
+    """The choice per joint (None without a catalog)."""
+    if study.catalog is None:
         return None
-    return select(study.catalog, worst_case(ok), study.scene.manipulator.n)
+    n = study.scene.manipulator.n
+    ok = [r.pairs for r in results if r.ok]
+    if not ok:
+        return [JointChoice(j + 1, reason="no variant ran ok: nothing to size the drives on") for j in range(n)]
+    return select(study.catalog, worst_case(ok), n)
 
 
 def run_study(study: Study, scheduler: Optional[str] = None, workers: Optional[int] = None, pool="process",
@@ -111,7 +118,7 @@ def run_study(study: Study, scheduler: Optional[str] = None, workers: Optional[i
     results = _run(study, variants, None, scheduler, workers, pool, on_progress, should_cancel)
     selection = _selection(study, results)
     out = StudyResult(study, variants, results, 0.0, scheduler or "local", selection)
-    if drive_masses and selection is not None:
+    if drive_masses and selection is not None and any(c.chosen for c in selection):
         out.rounds = [selection]
         out.converged = False
         while len(out.rounds) < MAX_ROUNDS:
@@ -119,8 +126,8 @@ def run_study(study: Study, scheduler: Optional[str] = None, workers: Optional[i
             results = _run(study, variants, document, scheduler, workers, pool, on_progress, should_cancel)
             new = _selection(study, results)
             out = replace(out, results=results, selection=new, rounds=out.rounds + [new])
-            if new is None or _names(new) == _names(selection):
-                out.converged = new is not None
+            if _names(new) == _names(selection):
+                out.converged = True
                 break
             selection = new
     out.wall_time_s = time.perf_counter() - start

@@ -12,7 +12,8 @@ from raums_gui.analysis import drive_sizing
 from raums_gui.cli import main
 from raums_gui.io import load_scene, save_scene
 from raums_gui.problems import solve
-from raums_gui.studies import apply_selection, parse_catalog, parse_spec, prepare, run_study, with_drive_masses
+from raums_gui.studies import (apply_selection, parse_catalog, parse_spec, prepare, run_study, with_drive_masses,
+                               write_study)
 
 from test_study import PLANAR, closed_form
 
@@ -165,3 +166,16 @@ def test_re_selection_with_drive_masses_settles_on_a_choice_that_holds(tmp_path)
     assert [(r["motor"], r["gear"]) for r in study] == [(c.motor, c.gear) for c in final]
     doc = json.loads((tmp_path / "out" / "study.json").read_text())
     assert doc["drive_masses"]["rounds"] == len(result.rounds) and doc["drive_masses"]["converged"] is True
+
+
+def test_with_no_ok_variant_every_joint_says_so(tmp_path):
+    bad = dict(SPEC, vary=[{"path": "manipulator.links[1].mass", "values": [-1.0, -2.0]}])
+    catalog = parse_catalog(CATALOG)
+    result = run_study(prepare(PLANAR, parse_spec(bad), catalog=catalog), workers=1, drive_masses=True)
+    assert result.ok_count == 0 and not result.rounds
+    assert [c.reason.startswith("no variant ran ok") for c in result.selection] == [True, True]
+    write_study(result, tmp_path)
+    with open(tmp_path / "selection.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [r["motor"] for r in rows] == ["", ""] and rows[0]["reason"].startswith("no variant ran ok")
+    assert json.loads((tmp_path / "study.json").read_text())["envelope"] == {}

@@ -138,3 +138,14 @@ def test_workers_must_be_at_least_one(tmp_path, capsys):
     path = _write(tmp_path, spec())
     assert main(["study", PUMA, "--spec", str(path), "--out", str(tmp_path / "out"), "--workers", "0"]) == 2
     assert "--workers" in capsys.readouterr().err and not (tmp_path / "out").exists()
+
+
+def test_a_problem_the_scene_cannot_pose_is_a_bad_spec(tmp_path, capsys):
+    doc = json.load(open(PUMA))
+    del doc["simulation"]
+    scene = tmp_path / "no_sim.json"
+    scene.write_text(json.dumps(doc))
+    path = _write(tmp_path, spec(problem="forward-dynamics"))
+    assert main(["study", str(scene), "--spec", str(path), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"{path}: problem: forward-dynamics needs the scene's simulation") and not (tmp_path / "out").exists()
