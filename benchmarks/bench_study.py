@@ -5,8 +5,8 @@ and a paper estimate for a large cluster. Prints figures; nothing here is a pass
    arm mass × duration, 10 values each), run in-process (1 worker), on a local pool of threads and
    of processes (2 workers), against a loop in one process that calls Pinocchio's ``rnea`` per
    sample for the same variants (rigid body only: no validation, no drives, no contacts).
-2. The per-variant overhead: scene edit, parse and validation, the solve (model compile, second
-   validation, kernel, contact sweep) and the contact part alone.
+2. The per-variant overhead: scene edit, parse, the solve (validation, model compile, kernel,
+   energies, contact sweep), of which the validation and the contacts alone.
 3. The same study on a Dask LocalCluster of 1 and 2 single-thread worker processes: speed-up and
    per-task overhead; then the estimate for 1,000,000 variants on 100 workers.
 
@@ -71,12 +71,15 @@ def overhead(study, count=40) -> dict:
     from raums_gui.problems import solve
     from raums_gui.studies.spec import variant_document
 
-    parts = {"scene edit": 0.0, "parse + validate": 0.0, "solve with contacts": 0.0, "solve without contacts": 0.0}
+    from raums_gui.model.validation import validate_scene
+
+    parts = {"scene edit": 0.0, "parse": 0.0, "validate": 0.0, "solve with contacts": 0.0, "solve without contacts": 0.0}
     for values in study.spec.variants()[:count]:
         t, doc = timed(lambda: variant_document(study.document, study.spec.entries, values))
         parts["scene edit"] += t
-        t, scene = timed(lambda: scene_from_dict(doc, study.scene_file))
-        parts["parse + validate"] += t
+        t, scene = timed(lambda: scene_from_dict(doc, study.scene_file, validate=False))
+        parts["parse"] += t
+        parts["validate"] += timed(lambda: validate_scene(scene))[0]
         parts["solve with contacts"] += timed(lambda: solve(scene, "inverse-dynamics", method="newton-euler"))[0]
         parts["solve without contacts"] += timed(
             lambda: solve(scene, "inverse-dynamics", method="newton-euler", check_contacts=False))[0]

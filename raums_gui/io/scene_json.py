@@ -342,8 +342,10 @@ def _scene_v1(doc: dict) -> Scene:
 LOADERS: dict[int, Callable[[dict], Scene]] = {1: _scene_v1}
 
 
-def scene_from_dict(doc: Any, file: str | None = None) -> Scene:
-    """Build and validate a scene from a parsed JSON document; errors name ``file``."""
+def scene_from_dict(doc: Any, file: str | None = None, validate: bool = True) -> Scene:
+    """Build and validate a scene from a parsed JSON document; errors name ``file``. With
+    ``validate`` false the values are read but not validated (for a caller that validates next,
+    as the problems' runners do)."""
     try:
         if not isinstance(doc, dict):
             raise SceneError("(top level)", f"expected a JSON object, got {_kind(doc)}")
@@ -357,7 +359,8 @@ def scene_from_dict(doc: Any, file: str | None = None) -> Scene:
             raise SceneError("version", f"version {version} is not supported (this program reads {', '.join(map(str, LOADERS))})")
         scene = LOADERS[version](doc)
         scene.source_path = file  # mesh files are found next to it
-        raise_on_errors(validate_scene(scene))
+        if validate:
+            raise_on_errors(validate_scene(scene))
     except SceneError as e:
         raise e.with_file(file) if file else e
     return scene

@@ -72,8 +72,8 @@ def _free_drive_torque(scene, table, method: str) -> np.ndarray:
 def evaluate(job: Job, values) -> VariantResult:
     """Solve one variant; a variant that the scene validator refuses or whose run fails gets its
     one-line error as ``status``."""
-    try:
-        scene = scene_from_dict(variant_document(job.document, job.entries, values), job.scene_file)
+    try:  # solve validates the scene (parsing it validates nothing, not to do it twice)
+        scene = scene_from_dict(variant_document(job.document, job.entries, values), job.scene_file, validate=False)
         table = solve(scene, job.problem, method=job.method)
     except (SceneError, RunError, DynamicsError) as e:
         return VariantResult(status=(str(e).splitlines() or ["error"])[0])
