@@ -252,8 +252,8 @@ def variant_document(doc: dict, entries, values) -> dict:
 
 def check_paths(spec: StudySpec, doc: dict, scene_from_dict, file=None, scene_file=None) -> None:
     """Raise :class:`SpecError` for an entry whose path is not a number of the scene document
-    ``doc``, nor an optional key of the scene format (one that the scene parser
-    ``scene_from_dict`` does not call unknown once it is set)."""
+    ``doc``, nor an optional number of the scene format (one that the scene parser
+    ``scene_from_dict`` neither calls unknown nor expects to be something else once it is set)."""
     from ..model.validation import SceneError
 
     for k, e in enumerate(spec.entries):
@@ -269,5 +269,5 @@ def check_paths(spec: StudySpec, doc: dict, scene_from_dict, file=None, scene_fi
         try:
             scene_from_dict(variant_document(doc, [e], [0.0]), scene_file)
         except SceneError as err:
-            if err.problem.startswith("unknown key"):
+            if err.problem.startswith("unknown key") or (err.place == e.path and err.problem.startswith("expected")):
                 raise SpecError(file, where, f"not in the scene ({err.place}: {err.problem})") from None

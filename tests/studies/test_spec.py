@@ -73,6 +73,8 @@ BAD = [
      "vary[1] (manipulator.links[0].masss)", "not in the scene"),
     (spec(vary=[{"path": "manipulator.links[0].name", "values": [1.0]}]), "vary[0] (manipulator.links[0].name)", "no number"),
     (spec(vary=[{"path": "manipulator.links[0].com[3]", "values": [1.0]}]), "vary[0] (manipulator.links[0].com[3])", "not in the scene"),
+    (spec(vary=[{"path": "manipulator.links[0].joint.origin", "values": [1.0]}]), "vary[0] (manipulator.links[0].joint.origin)",
+     "not in the scene"),
     (spec(vary=[{"path": "motion.duration", "range": [1.0, 3.0, 0]}]), "vary[0] (motion.duration).range", "count"),
     (spec(mode="sobol"), "mode", "unknown mode"),
     (spec(vary=[{"path": "motion.duration", "uniform": [1.0, 2.0]}]), "vary[0] (motion.duration)", "not allowed in grid mode"),
