@@ -10,7 +10,7 @@ and a paper estimate for a large cluster. Prints figures; nothing here is a pass
 3. The same study on a Dask LocalCluster of 1 and 2 single-thread worker processes: speed-up and
    per-task overhead; then the estimate for 1,000,000 variants on 100 workers.
 
-Run:  .venv/bin/python benchmarks/bench_study.py [VARIANTS]   (needs ``pip install pin`` for 1.)
+Run:  .venv/bin/python benchmarks/bench_study.py [VARIANTS] [local] [dask]   (``pip install pin`` for 1.)
 """
 from __future__ import annotations
 
@@ -86,9 +86,14 @@ def overhead(study, count=40) -> dict:
     return {k: v / count for k, v in parts.items()}
 
 
+def _noop(x):
+    return x
+
+
 def dask_runs(study, workers: int):
-    """(seconds, tasks) of the study on a LocalCluster of ``workers`` single-thread processes."""
-    from distributed import LocalCluster
+    """(study seconds, tasks, seconds a trivial task) on a LocalCluster of ``workers``
+    single-thread processes."""
+    from distributed import Client, LocalCluster
 
     from raums_gui.studies import run_study
     from raums_gui.studies.runners import batches
@@ -96,16 +101,17 @@ def dask_runs(study, workers: int):
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
         run_study(study, scheduler=cluster.scheduler_address)  # workers load the kernels once
         t, _ = timed(lambda: run_study(study, scheduler=cluster.scheduler_address))
-    return t, len(batches(study.spec.variants(), workers))
+        with Client(cluster.scheduler_address) as client:
+            client.gather(client.map(_noop, range(20)))
+            t_noop, _ = timed(lambda: client.gather(client.map(_noop, range(500), pure=False)))
+    return t, len(batches(study.spec.variants(), workers)), t_noop / 500 * workers
 
 
-def main(variants=1000):
-    from raums_gui.studies import parse_spec, prepare, run_study
-
-    study = prepare(PUMA, parse_spec(spec_doc(variants)))
+def bench_local(study) -> float:
+    """Seconds a variant in-process (the local pools and the Pinocchio loop printed beside it)."""
     total = study.spec.total
-    print(f"PUMA 560 grid study, {total} variants of {len(study.spec.variants()[0])} paths, 201 samples each")
-    run_study(prepare(PUMA, parse_spec(spec_doc(8))), workers=1)  # kernels loaded
+    from raums_gui.studies import run_study
+
     local = {}
     for label, kw in (("in-process, 1 worker", dict(workers=1)), ("2 threads", dict(workers=2, pool="thread")),
                       ("2 processes (default)", dict(workers=2, pool="process"))):
@@ -120,23 +126,37 @@ def main(variants=1000):
     parts = overhead(study)
     print("per-variant parts (ms): " + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in parts.items()))
     serial = local["in-process, 1 worker"] / total
-    print(f"  whole variant in-process {serial * 1e3:.2f} ms; contacts {1e3 * (parts['solve with contacts'] - parts['solve without contacts']):.2f} ms of it")
-    dask, overheads = {}, {}
+    contacts = parts["solve with contacts"] - parts["solve without contacts"]
+    print(f"  whole variant in-process {serial * 1e3:.2f} ms; contacts {contacts * 1e3:.2f} ms of it")
+    return serial
+
+
+def bench_dask(study, serial=None) -> None:
+    total = study.spec.total
+    dask, overhead_task = {}, {}
     for w in (1, 2):
-        t, tasks = dask_runs(study, w)
+        t, tasks, overhead_task[w] = dask_runs(study, w)
         dask[w] = t
-        per_task = overheads[w] = (t * w - serial * total) / tasks
         print(f"  Dask LocalCluster {w} worker{'s' if w > 1 else ' '} {t:7.2f} s   {total / t:7.1f} variants/s   "
-              f"{tasks} tasks, overhead {per_task * 1e3:.1f} ms/task")
+              f"{tasks} tasks; a trivial task costs {overhead_task[w] * 1e3:.2f} ms of a worker's time")
     print(f"  Dask speed-up 1 -> 2 workers: {dask[1] / dask[2]:.2f}")
-    big, nodes = 1_000_000, 100
-    tasks = big / 64  # MAX_BATCH variants a task
-    per_task = max(overheads[2], 0.0)
-    est = (big * serial + tasks * per_task) / nodes
-    print(f"estimate: {big:,} variants on {nodes} workers ≈ {est / 60:.1f} min "
-          f"({serial * 1e3:.1f} ms a variant, {tasks:,.0f} tasks of 64, {per_task * 1e3:.0f} ms overhead a task, "
-          f"perfect scaling assumed; the scheduler handles ~thousands of tasks/s, so not its limit)")
+    big, nodes, batch = 1_000_000, 100, 64
+    per_variant = min(serial or np.inf, dask[1] / total)
+    est = (big * per_variant + big / batch * overhead_task[2]) / nodes
+    print(f"estimate: {big:,} variants on {nodes} workers ≈ {est / 60:.1f} min ({per_variant * 1e3:.1f} ms a variant, "
+          f"{big // batch:,} tasks of {batch}, {overhead_task[2] * 1e3:.2f} ms overhead a task; perfect scaling assumed)")
+
+
+def main(variants=1000, parts=("local", "dask")):
+    from raums_gui.studies import parse_spec, prepare, run_study
+
+    study = prepare(PUMA, parse_spec(spec_doc(variants)))
+    print(f"PUMA 560 grid study, {study.spec.total} variants of {len(study.spec.entries)} paths, 201 samples each")
+    run_study(prepare(PUMA, parse_spec(spec_doc(8))), workers=1)  # kernels loaded
+    serial = bench_local(study) if "local" in parts else None
+    if "dask" in parts:
+        bench_dask(study, serial)
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 1000)
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 1000, tuple(sys.argv[2:]) or ("local", "dask"))
