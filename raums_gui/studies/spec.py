@@ -250,10 +250,11 @@ def variant_document(doc: dict, entries, values) -> dict:
     return out
 
 
-def check_paths(spec: StudySpec, doc: dict, scene_from_dict, file=None, scene_file=None) -> None:
+def check_paths(spec: StudySpec, doc: dict, file=None, scene_file=None) -> None:
     """Raise :class:`SpecError` for an entry whose path is not a number of the scene document
-    ``doc``, nor an optional number of the scene format (one that the scene parser
-    ``scene_from_dict`` neither calls unknown nor expects to be something else once it is set)."""
+    ``doc`` (of the scene file ``scene_file``), nor an optional number of the scene format (one
+    that the scene parser neither calls unknown nor expects to be something else once it is set)."""
+    from ..io import scene_from_dict
     from ..model.validation import SceneError
 
     for k, e in enumerate(spec.entries):

@@ -86,7 +86,7 @@ def prepare(scene_file: str, spec: StudySpec, spec_file=None, catalog: Optional[
     needs = "motion" if spec.problem == "inverse-dynamics" else "simulation"
     if getattr(scene, needs) is None:
         raise SpecError(spec_file, "problem", f"{spec.problem} needs the scene's {needs}, and {scene_file} has none")
-    check_paths(spec, document, scene_from_dict, spec_file, scene_file)
+    check_paths(spec, document, spec_file, scene_file)
     return Study(spec, document, scene_file, scene, catalog)
 
 

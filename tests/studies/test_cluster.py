@@ -99,6 +99,17 @@ def test_no_scheduler_at_the_address_is_one_line(tmp_path, capsys):
     assert not (tmp_path / "out").exists()
 
 
+def test_a_study_on_the_cluster_can_be_cancelled(cluster):
+    from raums_gui.problems import Cancelled
+
+    address, _ = cluster
+    seen = []
+    with pytest.raises(Cancelled):
+        run_study(prepare(PLANAR, parse_spec(SPEC)), scheduler=address,
+                  on_progress=lambda done, total: seen.append(done), should_cancel=lambda: bool(seen))
+    assert len(seen) == 1 and seen[0] < 24
+
+
 def test_a_worker_killed_during_a_study_loses_no_variant(tmp_path, cluster):
     address, workers = cluster
     local = local_files(tmp_path)
