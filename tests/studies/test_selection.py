@@ -3,7 +3,6 @@ re-selection with the drives' masses on their links."""
 import csv
 import itertools
 import json
-import os
 
 import numpy as np
 import pytest
