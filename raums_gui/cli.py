@@ -1,7 +1,7 @@
 """The ``raums`` command line: thin, calling the same functions as the GUI.
 
 Any bad input ends with exit status 2 and one line on stderr naming the file, the place in it
-and the problem; nothing is written then.
+and the problem; nothing is written then. No command writes over one of its own inputs.
 """
 from __future__ import annotations
 
@@ -58,6 +58,21 @@ def _fail(message: str) -> int:
     return EXIT_BAD_INPUT
 
 
+def _same_file(a, b) -> bool:
+    """Whether paths ``a`` and ``b`` name one file (same inode, or the same resolved path)."""
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return os.path.realpath(a) == os.path.realpath(b)
+
+
+def _refuse_overwriting(out, source):
+    """A one-line failure when writing ``out`` would replace the input ``source``, else None."""
+    if _same_file(out, source):
+        return _fail(f"{out}: is the input file {source}: choose another output (the input is never overwritten)")
+    return None
+
+
 def _warn(lines, quiet=False):
     if not quiet:
         for line in lines:
@@ -72,11 +87,22 @@ def _cmd_solve(a) -> int:
     ext = os.path.splitext(a.out)[1].lower()
     if ext not in FORMATS:
         return _fail(f"{a.out}: unknown table format {ext or '(none)'!r}: use one of {', '.join(FORMATS)}")
+    if (refused := _refuse_overwriting(a.out, a.scene)) is not None:
+        return refused
     scene = load_scene(a.scene)
     table = solve(scene, a.problem, method=a.method)
     table.write(a.out)
-    _warn(table.warnings, a.quiet)
+    _warn(table.warnings + _energy_warnings(scene, table, a.problem), a.quiet)
     return 0
+
+
+def _energy_warnings(scene, table, problem) -> list:
+    """The energy-balance warning of a forward run (as the report gives it)."""
+    if problem != "forward-dynamics" or table.n_rows < 2:
+        return []
+    from .analysis.energy import energy_balance
+
+    return energy_balance(table, scene).warnings(scene.simulation.integrator, float(scene.simulation.dt))
 
 
 def _cmd_check(a) -> int:
@@ -105,6 +131,8 @@ def _cmd_import_urdf(a) -> int:
 
     from .problems.contacts import allow_pairs_touching_at_zero
 
+    if (refused := _refuse_overwriting(a.out, a.urdf)) is not None:
+        return refused
     scene, warnings = import_urdf_with_report(a.urdf, tip=a.tip, package_dirs=tuple(a.package_dir))
     warnings = warnings + allow_pairs_touching_at_zero(scene)
     rebase_mesh_paths(scene, a.out)
@@ -117,16 +145,21 @@ def _cmd_export_urdf(a) -> int:
     from .io import load_scene
     from .io.urdf import export_urdf
 
+    if (refused := _refuse_overwriting(a.out, a.scene)) is not None:
+        return refused
     _warn(f"{a.out}: {w}" for w in export_urdf(load_scene(a.scene), a.out))
     return 0
 
 
 def _cmd_report(a) -> int:
-    from .analysis.report import build_report
+    from .analysis.report import REPORT_FILES, build_report
     from .io import load_scene
 
     if os.path.exists(a.out) and not os.path.isdir(a.out):
         return _fail(f"{a.out}: exists and is not a folder")
+    for name in REPORT_FILES:
+        if (refused := _refuse_overwriting(os.path.join(a.out, name), a.scene)) is not None:
+            return refused
     report = build_report(load_scene(a.scene), method=a.method, compare=not a.no_compare, envelope=a.envelope)
     report.write(a.out)
     _warn(report.warnings, a.quiet)

@@ -32,6 +32,10 @@ TERM_COLORS = {"inertial": "#1f77b4", "coupling": "#ff7f0e", "gravity": "#2ca02c
                "loads": "#9467bd", "rotor": "#17becf"}
 
 
+#: the files a report writes into its folder
+REPORT_FILES = ("results.csv", "drive_sizing.csv", "simulation.csv", "report.html")
+
+
 @dataclass
 class Report:
     """Everything the report shows (GUI views can show the same objects)."""
@@ -66,20 +70,15 @@ class Report:
     def write(self, out_dir) -> list[str]:
         """Write the report's files into ``out_dir`` (created if missing); returns their paths."""
         os.makedirs(out_dir, exist_ok=True)
-        paths = []
-        p = os.path.join(out_dir, "results.csv")
-        self.results.write_csv(p)
-        paths.append(p)
-        p = os.path.join(out_dir, "drive_sizing.csv")
-        self.sizing.write_csv(p)
-        paths.append(p)
+        results, sizing, simulation, html = (os.path.join(out_dir, name) for name in REPORT_FILES)
+        paths = [results, sizing]
+        self.results.write_csv(results)
+        self.sizing.write_csv(sizing)
         if self.simulation is not None and self.simulation is not self.results:
-            p = os.path.join(out_dir, "simulation.csv")
-            self.simulation.write_csv(p)
-            paths.append(p)
-        p = os.path.join(out_dir, "report.html")
-        atomic_write_text(p, self.html())
-        paths.append(p)
+            self.simulation.write_csv(simulation)
+            paths.append(simulation)
+        atomic_write_text(html, self.html())
+        paths.append(html)
         return paths
 
 

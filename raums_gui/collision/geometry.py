@@ -210,7 +210,9 @@ def load_mesh(path: str, scale=(1.0, 1.0, 1.0), place: str = "", file: Optional[
 
 
 def _ssv_volume(seg_len: float, r: float) -> float:
-    return math.pi * r * r * seg_len + 4.0 / 3.0 * math.pi * r**3
+    """Volume (m³) of a capsule of segment length ``seg_len`` and radius ``r`` (m); inf, not an
+    OverflowError, for sizes whose volume exceeds a float."""
+    return math.pi * r * r * (seg_len + 4.0 / 3.0 * r)
 
 
 def bounding_ssv(points: np.ndarray):

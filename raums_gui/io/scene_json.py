@@ -1,8 +1,9 @@
 """Scene files: JSON, ``"format": "raums-scene"``, one loader per version; atomic saves.
 
 Unknown keys are rejected with a message naming them (a typo such as ``"Ixx"`` would otherwise
-silently give a zero inertia). Keys whose name starts with ``"x-"`` are extension keys: accepted
-anywhere and ignored, so other tools can annotate scenes.
+silently give a zero inertia); so are missing physical keys (the four DH parameters, ``mass``,
+``com`` and ``inertia`` with its principal moments unless the mass is 0) and a key given twice. Keys whose name starts with
+``"x-"`` are extension keys: accepted anywhere and ignored, so other tools can annotate scenes.
 """
 from __future__ import annotations
 
@@ -31,6 +32,7 @@ from ..model.components import (
 )
 from ..model.validation import SceneError, raise_on_errors, validate_scene
 from .atomic import atomic_write_text
+from .reading import read_input
 
 FORMAT = "raums-scene"
 CURRENT_VERSION = 1
@@ -47,6 +49,9 @@ class _Reader:
             raise SceneError(place or "(top level)", f"expected an object, got {_kind(obj)}")
         self.obj = obj
         self.place = place
+        duplicate = getattr(obj, "duplicate", None)
+        if duplicate is not None:
+            raise SceneError(self._at(duplicate), f"the key {duplicate!r} is given twice")
         unknown = [k for k in obj if k not in allowed and not str(k).startswith("x-")]
         if unknown:
             raise SceneError(
@@ -79,10 +84,7 @@ class _Reader:
             if required:
                 raise SceneError(self._at(key), "missing (a string is required)")
             return default
-        v = self.obj[key]
-        if not isinstance(v, str):
-            raise SceneError(self._at(key), f"expected a string, got {_kind(v)}")
-        return v
+        return _text(self.obj[key], self._at(key))
 
     def vector(self, key, length=3, default=None, required=False):
         if key not in self.obj:
@@ -129,10 +131,23 @@ def _kind(v) -> str:
     return {dict: "an object", list: "a list", str: "a string", bool: "true/false"}.get(type(v), type(v).__name__)
 
 
+def _text(v, place) -> str:
+    if not isinstance(v, str):
+        raise SceneError(place, f"expected a string, got {_kind(v)}")
+    try:
+        v.encode("utf-8")
+    except UnicodeEncodeError as e:
+        raise SceneError(place, f"not valid Unicode: a lone surrogate {v[e.start]!a} at character {e.start + 1}") from None
+    return v
+
+
 def _number(v, place) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise SceneError(place, f"expected a number, got {_kind(v)} {v!r}" if not isinstance(v, (dict, list)) else f"expected a number, got {_kind(v)}")
-    v = float(v)
+        raise SceneError(place, f"expected a number, got {_kind(v)} {v!a}" if not isinstance(v, (dict, list)) else f"expected a number, got {_kind(v)}")
+    try:
+        v = float(v)
+    except OverflowError:
+        raise SceneError(place, f"the number has {len(str(abs(v)))} digits: too large for a float") from None
     if not math.isfinite(v):
         raise SceneError(place, f"must be finite, got {v}")
     return v
@@ -179,7 +194,7 @@ def _link(obj, place) -> Link:
     r = _Reader(obj, place, LINK_KEYS)
     jr = r.child("joint", JOINT_KEYS, required=True)
     dh_r = jr.child("dh", ("a", "alpha", "d", "theta"))
-    dh = None if dh_r is None else DH(*(dh_r.number(k, 0.0) for k in ("a", "alpha", "d", "theta")))
+    dh = None if dh_r is None else DH(*(dh_r.number(k, required=True) for k in ("a", "alpha", "d", "theta")))
     lim_r = jr.child("limits", ("lower", "upper", "velocity", "effort"))
     limits = Limits() if lim_r is None else Limits(*(lim_r.optional_number(k) for k in ("lower", "upper", "velocity", "effort")))
     origin_r = jr.child("origin", POSE_KEYS)
@@ -192,8 +207,14 @@ def _link(obj, place) -> Link:
         axis=tuple(jr.vector("axis")) if jr.has("axis") else None,
         limits=limits,
     )
+    mass = r.number("mass", required=True)
+    if mass != 0:  # only a massless link may leave its centre of mass and inertia out
+        for key in ("com", "inertia"):
+            if not r.has(key):
+                raise SceneError(r._at(key), f"missing (required when the mass is not 0; a massless link writes \"mass\": 0)")
     ir = r.child("inertia", INERTIA_KEYS)
-    inertia = Inertia() if ir is None else Inertia(*(ir.number(k, 0.0) for k in INERTIA_KEYS))
+    # principal moments required; products of inertia default to 0 (principal axes)
+    inertia = Inertia() if ir is None else Inertia(*(ir.number(k, 0.0, required=k in INERTIA_KEYS[:3]) for k in INERTIA_KEYS))
     dr = r.child("drive", DRIVE_KEYS)
     drive = Drive()
     if dr is not None:
@@ -208,7 +229,7 @@ def _link(obj, place) -> Link:
     return Link(
         name=r.string("name", required=True),
         joint=joint,
-        mass=r.number("mass", 0.0),
+        mass=mass,
         com=tuple(r.vector("com", default=[0.0, 0.0, 0.0])),
         inertia=inertia,
         shapes=[_shape(s, f"{place}.shapes[{k}]") for k, s in enumerate(r.list("shapes"))],
@@ -285,8 +306,8 @@ def _name_pairs(items: list, place: str) -> list:
     pairs = []
     for k, item in enumerate(items):
         if not (isinstance(item, list) and len(item) == 2 and all(isinstance(x, str) for x in item)):
-            raise SceneError(f"{place}[{k}]", f"expected a pair of names [\"a\", \"b\"], got {item!r}")
-        pairs.append((item[0], item[1]))
+            raise SceneError(f"{place}[{k}]", f"expected a pair of names [\"a\", \"b\"], got {item!a}")
+        pairs.append(tuple(_text(x, f"{place}[{k}][{side}]") for side, x in enumerate(item)))
     return pairs
 
 
@@ -363,21 +384,46 @@ def scene_from_dict(doc: Any, file: str | None = None) -> Scene:
     return scene
 
 
+class _Object(dict):
+    """A JSON object that remembers the first key it was given twice (``duplicate``)."""
+
+    duplicate = None
+
+
+def _object(pairs) -> _Object:
+    obj = _Object()
+    for key, value in pairs:
+        if key in obj and obj.duplicate is None:
+            obj.duplicate = key
+        obj[key] = value
+    return obj
+
+
+def _integer(text: str):
+    """A JSON integer; one too long for Python's int conversion becomes inf (refused as not finite)."""
+    return int(text) if len(text) <= 1000 else math.copysign(math.inf, -1.0 if text.startswith("-") else 1.0)
+
+
+def parse_json(text: str, file: str | None = None):
+    """The JSON document in ``text``; a :class:`SceneError` naming ``file`` and the place for
+    malformed or too deeply nested text. Objects remember a key given twice (refused when read)."""
+    try:
+        return json.loads(text, object_pairs_hook=_object, parse_int=_integer)
+    except json.JSONDecodeError as e:
+        raise SceneError(f"line {e.lineno}, column {e.colno}", f"not valid JSON: {e.msg}", file) from None
+    except RecursionError:
+        raise SceneError("", "not a scene: lists or objects nested too deeply", file) from None
+
+
 def load_scene(path) -> Scene:
-    """Read a scene file. Raises :class:`SceneError` naming the file, the place and the problem."""
+    """Read a scene file (a regular file, see :func:`~raums_gui.io.reading.read_input`).
+    Raises :class:`SceneError` naming the file, the place and the problem."""
     path = os.fspath(path)
     try:
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-    except OSError as e:
-        raise SceneError("", f"cannot read the file: {e.strerror or e}", path) from None
+        text = read_input(path).decode("utf-8")
     except UnicodeDecodeError:
         raise SceneError("", "not a UTF-8 text file", path) from None
-    try:
-        doc = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise SceneError(f"line {e.lineno}, column {e.colno}", f"not valid JSON: {e.msg}", path) from None
-    return scene_from_dict(doc, path)
+    return scene_from_dict(parse_json(text, path), path)
 
 
 # --------------------------------------------------------------------------- writing

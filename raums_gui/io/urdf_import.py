@@ -21,7 +21,10 @@ What is read, and how
 - When the tip lies past the last movable joint (fixed joints), ``manipulator.tool`` is the
   last scene link frame -> tip link frame.
 - ``<inertial>``: ``origin`` xyz is the centre of mass, its rpy rotates the tensor into the link
-  frame (I_link = R I R^T). ``<limit>`` lower/upper/velocity/effort go to ``Joint.limits``;
+  frame (I_link = R I R^T). A link without one is massless, with a warning when it moves with a
+  joint. Positive semi-definiteness is checked on the merged bodies: an indefinite tensor on a
+  link merged into a body that stays semi-definite (a fixed dummy of a few milligrams), or into
+  the base, is a warning. ``<limit>`` lower/upper/velocity/effort go to ``Joint.limits``;
   effort and velocity also to ``Drive.torque_limit`` / ``velocity_limit``; ``<dynamics>``
   damping / friction to ``Drive.viscous_friction`` / ``coulomb_friction``. A non-positive effort
   or velocity (URDF files write 0 for "unspecified") and bounds of magnitude >= 1e15 read as
@@ -81,6 +84,8 @@ from ..model.components import (
 from ..model.validation import Finding, SceneError, validate_scene
 from ..spatial import matrix_to_rpy
 from .meshes import rebased_mesh_files
+from .urdf_inertial import check_merged, indefinite, merge_inertial
+from .reading import read_input
 
 MOVABLE = ("revolute", "continuous", "prismatic")
 JOINT_KINDS = ("revolute", "continuous", "prismatic", "fixed", "floating", "planar")
@@ -155,6 +160,8 @@ class _ULink:
     name: str
     line: int
     mass: float = 0.0
+    has_inertial: bool = False
+    indefinite: Optional[list] = None  # the eigenvalues (kg·m²) of a tensor that is not semi-definite
     inertial_T: np.ndarray = field(default_factory=lambda: np.eye(4))  # link -> inertial frame
     inertia: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))  # in the inertial frame
     collisions: list = field(default_factory=list)  # [_Geom]
@@ -361,14 +368,8 @@ def _link(ctx: _Context, el) -> _ULink:
             raise ctx.error(f"{ip}.inertia", "missing <inertia ixx=... iyy=... izz=... ixy=... ixz=... iyz=...>", ie.line)
         v = {k: ctx.number(te, k, f"{ip}.inertia.{k}") for k in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")}
         I = Inertia(**v).matrix()
-        scale = max(1.0, float(np.abs(I).max()))
-        eig = np.linalg.eigvalsh(I)
-        if eig[0] < -1e-12 * scale:
-            raise ctx.error(
-                f"{ip}.inertia",
-                f"the inertia tensor is not positive semi-definite (eigenvalues {np.round(eig, 12).tolist()})",
-                te.line,
-            )
+        ul.indefinite = indefinite(I)
+        ul.has_inertial = True
         ul.mass = m
         ul.inertial_T = pose.matrix()
         ul.inertia = I
@@ -465,45 +466,9 @@ def _moved_shape(s: Shape, T: np.ndarray, exact: bool) -> Shape:
     return Shape(s.type, size=s.size, radius=s.radius, length=s.length, file=s.file, scale=s.scale, origin=origin)
 
 
-def _merge_inertial(parts):
-    """Mass, centre of mass and inertia (about it) in a body frame B of URDF links given as
-    [(B_T_L, _ULink)], by the parallel-axis theorem."""
-    items = []
-    for T, ul in parts:
-        if ul.mass == 0 and not np.any(ul.inertia):
-            continue
-        R = T[:3, :3] @ ul.inertial_T[:3, :3]
-        c = T[:3, :3] @ ul.inertial_T[:3, 3] + T[:3, 3]
-        items.append((ul.mass, c, R @ ul.inertia @ R.T))
-    if not items:
-        return 0.0, np.zeros(3), np.zeros((3, 3))
-    M = float(sum(m for m, _, _ in items))
-    massive = [it for it in items if it[0] > 0]
-    if len(massive) == 1:
-        C = massive[0][1]
-    elif M > 0:
-        C = sum(m * c for m, c, _ in items) / M
-    else:
-        C = np.zeros(3)
-    I = np.zeros((3, 3))
-    for m, c, Ic in items:
-        I = I + Ic
-        if m > 0 and (len(massive) > 1):
-            d = c - C
-            I = I + m * (float(d @ d) * np.eye(3) - np.outer(d, d))
-    if len(items) > 1:
-        I = 0.5 * (I + I.T)
-    return M, np.array(C, dtype=float), I
-
-
 def _read(path) -> tuple[str, _Node]:
     file = os.fspath(path)
-    try:
-        with open(file, "rb") as f:
-            data = f.read()
-    except OSError as e:
-        raise SceneError("", f"cannot read the file: {e.strerror or e}", file) from None
-    root = _parse_xml(data, file)
+    root = _parse_xml(read_input(file), file)
     return file, root
 
 
@@ -541,12 +506,11 @@ def _read_tree(path, package_dirs) -> _Tree:
         raise ctx.error(f"line {root.line}", f"the top element is <{root.tag}>, expected <robot>")
     tags = set()
 
-    def walk(n):
+    stack = [root]  # a loop, not recursion: nesting depth is the file's to choose
+    while stack:
+        n = stack.pop()
         tags.add(n.tag)
-        for c in n.children:
-            walk(c)
-
-    walk(root)
+        stack.extend(n.children)
     xacro = sorted(t for t in tags if t.startswith("xacro:"))
     if xacro:
         raise ctx.error(
@@ -640,6 +604,12 @@ def urdf_chain_ends(path, package_dirs=()) -> list:
     return leaves + [e for e in ends if not e.leaf]
 
 
+def _some(names: list, shown: int = 10) -> str:
+    """The first ``shown`` names, then how many more (a message stays one readable line)."""
+    more = f" … and {len(names) - shown:,} more" if len(names) > shown else ""
+    return ", ".join(names[:shown]) + more
+
+
 def import_urdf_with_report(path, tip=None, package_dirs=()):
     """Import a URDF (see the module docstring). Returns ``(scene, warnings)``, the warnings a
     list of :class:`~raums_gui.model.validation.Finding` (``str(w)`` reads "place: problem")."""
@@ -653,11 +623,11 @@ def import_urdf_with_report(path, tip=None, package_dirs=()):
             raise ctx.error("robot", f"the URDF has no movable joint (root link '{root_name}')")
         if len(leaves) > 1:
             raise ctx.error(
-                "tip", f"the URDF has {len(leaves)} leaf links: {', '.join(leaves)}; choose the chain's end with tip=LINK (--tip LINK)"
+                "tip", f"the URDF has {len(leaves)} leaf links: {_some(leaves)}; choose the chain's end with tip=LINK (--tip LINK)"
             )
         tip = leaves[0]
     elif tip not in links:
-        raise ctx.error(f"link '{tip}'", f"no such link in the URDF (tip); its links are: {', '.join(order)}")
+        raise ctx.error(f"link '{tip}'", f"no such link in the URDF (tip); its links are: {_some(order)}")
 
     chain = path_to(tip)
     for j in chain:
@@ -716,7 +686,8 @@ def import_urdf_with_report(path, tip=None, package_dirs=()):
             axis=tuple(float(v) for v in j.axis),
             limits=Limits(lower=j.lower, upper=j.upper, velocity=j.velocity, effort=j.effort),
         )
-        mass, com, I = _merge_inertial([(T_, ul) for T_, _, ul in parts.get(k, [])])
+        mass, com, I = merge_inertial([(T_, ul) for T_, _, ul in parts.get(k, [])])
+        check_merged(ctx, f"link '{j.child}'", [ul for _, _, ul in parts.get(k, [])], I)
         shapes, visuals = shapes_of(parts.get(k, []))
         link = Link(
             name=j.child,
@@ -741,6 +712,7 @@ def import_urdf_with_report(path, tip=None, package_dirs=()):
     # ------------------------------------------------------------------ the base group
     environment = []
     used = set(l.name for l in scene_links)
+    check_merged(ctx, "the base", [ul for _, _, ul in parts.get(-1, [])], np.zeros((3, 3)))  # no dynamics there
     for T, exact, ul in parts.get(-1, []):
         geoms = ul.collisions or ul.visuals
         for n, g in enumerate(geoms):

@@ -2,6 +2,10 @@
 
 Places are written as in the scene file, e.g. ``manipulator.links[2].inertia.ixx``. The same
 checks serve the file loader, the command line and the GUI's property editor.
+
+Bounds keep every computation finite and every run bounded: sizes, positions and joint values
+within ±:data:`MAX_LENGTH` (m or rad), every other number within ±:data:`MAX_VALUE` (SI units),
+and at most :data:`MAX_SAMPLES` samples in a motion or a simulation.
 """
 from __future__ import annotations
 
@@ -26,6 +30,18 @@ from .components import (
     Scene,
     Shape,
 )
+
+
+MAX_LENGTH = 1e6  # m (and rad, for joint values and angles): beyond it FCL's narrow phase may not return
+MAX_VALUE = 1e12  # any other number (kg, kg·m², N, N·m, s, m/s², gains): products stay far from overflow
+MAX_SAMPLES = 1_000_000  # samples of one motion or simulation (a run at the limit holds about 1.3 GB)
+
+
+def sample_count(duration: float, dt: float) -> float:
+    """Samples of a grid from 0 to ``duration`` (s) at step ``dt`` (s), both ends included (a
+    float: it may be astronomically large)."""
+    steps = duration / dt
+    return steps + 1.0 if steps > 2.0**52 else math.floor(steps + 1e-9) + 1.0
 
 
 class SceneError(ValueError):
@@ -67,12 +83,17 @@ class _Collector:
     def warning(self, place, problem):
         self.findings.append(Finding("warning", place, problem))
 
-    def finite(self, place, value, *, positive=False, nonnegative=False) -> bool:
+    def finite(self, place, value, *, positive=False, nonnegative=False, bound=MAX_VALUE) -> bool:
+        """A finite number within ±``bound`` (and positive or non-negative when asked)."""
         if value is None or isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-            self.error(place, f"expected a number, got {value!r}")
+            self.error(place, f"expected a number, got {value!a}")
             return False
         if not math.isfinite(value):
             self.error(place, f"must be finite, got {value}")
+            return False
+        if abs(value) > bound:
+            what = "sizes, positions and joint values" if bound == MAX_LENGTH else "numbers"
+            self.error(place, f"{value:g} is beyond the bound of ±{bound:g} for {what}")
             return False
         if positive and not value > 0:
             self.error(place, f"must be positive, got {value}")
@@ -82,11 +103,20 @@ class _Collector:
             return False
         return True
 
-    def vector(self, place, value, length=3) -> bool:
+    def vector(self, place, value, length=3, bound=MAX_VALUE) -> bool:
         if value is None or len(value) != length:
-            self.error(place, f"expected {length} numbers, got {value!r}")
+            self.error(place, f"expected {length} numbers, got {value!a}")
             return False
-        return all(self.finite(f"{place}[{k}]", v) for k, v in enumerate(value))
+        return all(self.finite(f"{place}[{k}]", v, bound=bound) for k, v in enumerate(value))
+
+    def samples(self, place, duration, dt, factor=1) -> None:
+        """Refuse a grid of ``factor`` × the samples from 0 to ``duration`` at ``dt`` beyond
+        :data:`MAX_SAMPLES` (only when both are positive numbers; other checks name them)."""
+        if _num(duration) and _num(dt) and duration > 0 and dt > 0:
+            count = factor * sample_count(duration, dt)
+            if count > MAX_SAMPLES:
+                self.error(place, f"a step of {dt:g} s over {duration:g} s asks for {count:.4g} samples; "
+                                  f"the limit is {MAX_SAMPLES:,} (raise the step or shorten the duration)")
 
     def choice(self, place, value, allowed) -> bool:
         if value not in allowed:
@@ -103,12 +133,13 @@ def check_shape(c: _Collector, place: str, shape: Shape, base_dir: Optional[str]
             c.error(f"{place}.size", f"a box needs size [lx, ly, lz], got {shape.size!r}")
         else:
             for k, v in enumerate(shape.size):
-                c.finite(f"{place}.size[{k}]", v, positive=True)
+                c.finite(f"{place}.size[{k}]", v, positive=True, bound=MAX_LENGTH)
     elif shape.type == "sphere":
-        c.finite(f"{place}.radius", shape.radius, positive=True)
+        c.finite(f"{place}.radius", shape.radius, positive=True, bound=MAX_LENGTH)
     elif shape.type in ("cylinder", "capsule"):
-        c.finite(f"{place}.radius", shape.radius, positive=True)
-        c.finite(f"{place}.length", shape.length, nonnegative=shape.type == "capsule", positive=shape.type == "cylinder")
+        c.finite(f"{place}.radius", shape.radius, positive=True, bound=MAX_LENGTH)
+        c.finite(f"{place}.length", shape.length, nonnegative=shape.type == "capsule", positive=shape.type == "cylinder",
+                 bound=MAX_LENGTH)
     elif shape.type == "mesh":
         if not shape.file:
             c.error(f"{place}.file", "a mesh needs a file")
@@ -116,7 +147,7 @@ def check_shape(c: _Collector, place: str, shape: Shape, base_dir: Optional[str]
             path = os.path.join(base_dir, shape.file)
             if not os.path.isfile(path):
                 c.error(f"{place}.file", f"mesh file not found: {os.path.normpath(path)}")
-        if c.vector(f"{place}.scale", shape.scale):
+        if c.vector(f"{place}.scale", shape.scale, bound=MAX_LENGTH):
             for k, v in enumerate(shape.scale):
                 if v == 0:
                     c.error(f"{place}.scale[{k}]", "must not be zero")
@@ -124,8 +155,8 @@ def check_shape(c: _Collector, place: str, shape: Shape, base_dir: Optional[str]
 
 
 def _check_pose(c: _Collector, place: str, pose) -> None:
-    c.vector(f"{place}.xyz", pose.xyz)
-    c.vector(f"{place}.rpy", pose.rpy)
+    c.vector(f"{place}.xyz", pose.xyz, bound=MAX_LENGTH)
+    c.vector(f"{place}.rpy", pose.rpy, bound=MAX_LENGTH)
 
 
 def check_inertia(c: _Collector, place: str, link: Link) -> None:
@@ -162,7 +193,7 @@ def check_link(c: _Collector, place: str, link: Link, base_dir: Optional[str] = 
     c.choice(f"{place}.joint.type", j.type, JOINT_TYPES)
     if j.dh is not None:
         for k in ("a", "alpha", "d", "theta"):
-            c.finite(f"{place}.joint.dh.{k}", getattr(j.dh, k))
+            c.finite(f"{place}.joint.dh.{k}", getattr(j.dh, k), bound=MAX_LENGTH)
         if j.origin is not None or j.axis is not None:
             c.error(f"{place}.joint", "give either 'dh' or 'origin'/'axis', not both")
     else:
@@ -176,11 +207,12 @@ def check_link(c: _Collector, place: str, link: Link, base_dir: Optional[str] = 
     for k in ("lower", "upper", "velocity", "effort"):
         v = getattr(lim, k)
         if v is not None:
-            c.finite(f"{place}.joint.limits.{k}", v, positive=k in ("velocity", "effort"))
+            c.finite(f"{place}.joint.limits.{k}", v, positive=k in ("velocity", "effort"),
+                     bound=MAX_LENGTH if k in ("lower", "upper") else MAX_VALUE)
     if lim.lower is not None and lim.upper is not None and _num(lim.lower) and _num(lim.upper) and lim.lower > lim.upper:
         c.error(f"{place}.joint.limits", f"lower ({lim.lower}) is above upper ({lim.upper})")
     c.finite(f"{place}.mass", link.mass, nonnegative=True)
-    c.vector(f"{place}.com", link.com)
+    c.vector(f"{place}.com", link.com, bound=MAX_LENGTH)
     check_inertia(c, f"{place}.inertia", link)
     for k, s in enumerate(link.shapes):
         check_shape(c, f"{place}.shapes[{k}]", s, base_dir)
@@ -215,11 +247,13 @@ def _num(v) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
 
-def _check_q_vector(c: _Collector, place: str, value, n: int) -> None:
+def _check_q_vector(c: _Collector, place: str, value, n: int, bound=MAX_LENGTH) -> None:
+    """``n`` joint values (rad or m; other per-joint numbers such as torques or gains pass
+    ``bound``)."""
     if value is None:
         c.error(place, f"missing: expected {n} joint values")
-    elif c.vector(place, value, n):
-        pass
+    else:
+        c.vector(place, value, n, bound)
 
 
 def check_motion(c: _Collector, place: str, motion, n: int) -> None:
@@ -232,6 +266,7 @@ def check_motion(c: _Collector, place: str, motion, n: int) -> None:
         _check_q_vector(c, f"{place}.goal", motion.goal, n)
         if _num(motion.duration) and _num(motion.dt) and motion.dt > motion.duration > 0:
             c.error(f"{place}.dt", f"the step ({motion.dt} s) is longer than the duration ({motion.duration} s)")
+        c.samples(f"{place}.dt", motion.duration, motion.dt)
     elif motion.type == "via-points":
         c.finite(f"{place}.dt", motion.dt, positive=True)
         pts = motion.points or []
@@ -244,11 +279,13 @@ def check_motion(c: _Collector, place: str, motion, n: int) -> None:
                     c.error(f"{place}.points[{k}].t", f"times must increase ({t} after {last})")
                 last = t
             _check_q_vector(c, f"{place}.points[{k}].q", q, n)
+        if len(pts) >= 2 and _num(pts[0][0]) and _num(last):
+            c.samples(f"{place}.dt", last - pts[0][0], motion.dt)
     elif motion.type == "table":
         _check_table(c, place, motion.t, motion.q, "q", n)
 
 
-def _check_table(c: _Collector, place: str, t, rows, key: str, n: int) -> None:
+def _check_table(c: _Collector, place: str, t, rows, key: str, n: int, bound=MAX_LENGTH) -> None:
     if not t or len(t) < 2:
         c.error(f"{place}.t", f"needs at least 2 times, got {0 if not t else len(t)}")
         return
@@ -263,7 +300,7 @@ def _check_table(c: _Collector, place: str, t, rows, key: str, n: int) -> None:
         c.error(f"{place}.{key}", f"expected {len(t)} rows (one per time), got {0 if rows is None else len(rows)}")
         return
     for k, row in enumerate(rows):
-        _check_q_vector(c, f"{place}.{key}[{k}]", row, n)
+        _check_q_vector(c, f"{place}.{key}[{k}]", row, n, bound)
 
 
 def check_simulation(c: _Collector, place: str, sim, n: int) -> None:
@@ -271,6 +308,8 @@ def check_simulation(c: _Collector, place: str, sim, n: int) -> None:
     c.finite(f"{place}.dt", sim.dt, positive=True)
     c.choice(f"{place}.integrator", sim.integrator, INTEGRATORS)
     c.choice(f"{place}.on_contact", sim.on_contact, ON_CONTACT)
+    # from-motion torques are sampled at half steps: twice the samples
+    c.samples(f"{place}.dt", sim.duration, sim.dt, 2 if sim.torques.type == "from-motion" else 1)
     if sim.initial_q is not None:
         _check_q_vector(c, f"{place}.initial.q", sim.initial_q, n)
     if sim.initial_qd is not None:
@@ -280,12 +319,12 @@ def check_simulation(c: _Collector, place: str, sim, n: int) -> None:
     if not c.choice(f"{tp}.type", tq.type, TORQUE_TYPES):
         return
     if tq.type == "constant":
-        _check_q_vector(c, f"{tp}.tau", tq.tau, n)
+        _check_q_vector(c, f"{tp}.tau", tq.tau, n, MAX_VALUE)
     elif tq.type == "table":
-        _check_table(c, tp, tq.t, tq.tau, "tau", n)
+        _check_table(c, tp, tq.t, tq.tau, "tau", n, MAX_VALUE)
     elif tq.type == "pd":
         for k in ("kp", "kd", "target"):
-            _check_q_vector(c, f"{tp}.{k}", getattr(tq, k), n)
+            _check_q_vector(c, f"{tp}.{k}", getattr(tq, k), n, MAX_LENGTH if k == "target" else MAX_VALUE)
         for k in ("kp", "kd"):
             v = getattr(tq, k)
             if v is not None and len(v) == n and all(_num(x) for x in v) and any(x < 0 for x in v):
@@ -338,7 +377,7 @@ def validate_scene(scene: Scene) -> list[Finding]:
         if load.link not in seen:
             c.error(f"{place}.link", f"no link named {load.link!r} (links: {', '.join(seen) or 'none'})")
         c.vector(f"{place}.vector", load.vector)
-        c.vector(f"{place}.point", load.point)
+        c.vector(f"{place}.point", load.point, bound=MAX_LENGTH)
         for key in ("start", "end"):
             if getattr(load, key) is not None:
                 c.finite(f"{place}.{key}", getattr(load, key))

@@ -11,12 +11,16 @@ The table grows in place as a run streams its samples in (``append``); readers s
 from __future__ import annotations
 
 import os
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..model.robot import REVOLUTE, RobotModel
 from ..io.atomic import atomic_path
+
+#: the columns every run fills: a non-finite value there is an overflow, not a result
+_FILLED = re.compile(r"t|(q|qd|qdd|tau)\d+|kinetic_energy|potential_energy|total_energy")
 
 REST, ACCELERATING, DECELERATING, UNIFORM, AT_LIMIT, BLOCKED = range(6)
 MOTION_LABELS = ("rest", "accelerating", "decelerating", "uniform", "at-limit", "blocked")
@@ -160,6 +164,16 @@ class ResultTable:
             else:
                 self.data[start:end, self._index[name]] = values
         self.n_rows = end
+
+    def first_non_finite(self):
+        """(row, column name) of the first NaN or infinite value in the columns every run fills
+        (t, q, q̇, q̈, τ, the energies), row-major; None when all are finite."""
+        cols = [k for k, c in enumerate(self.columns) if _FILLED.fullmatch(c.name)]
+        bad = ~np.isfinite(self.data[: self.n_rows, cols])
+        if not bad.any():
+            return None
+        row, k = np.argwhere(bad)[0]
+        return int(row), self.columns[cols[k]].name
 
     def truncate(self, rows: int) -> None:
         self.n_rows = min(self.n_rows, rows)

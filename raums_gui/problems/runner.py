@@ -110,6 +110,20 @@ def _capacity(rows: int) -> int:
     return min(rows, 100_000)
 
 
+def _finish(scene: Scene, table: ResultTable, status: str) -> ResultTable:
+    """Mark ``table`` finished with ``status``; a table with a non-finite value is refused (a
+    :class:`RunError` naming the first sample and column), never returned as a result."""
+    bad = table.first_non_finite()
+    if bad is not None:
+        row, name = bad
+        table.status = "failed"
+        raise RunError(f"{scene.source_path or scene.name}: the result is not finite from sample {row + 1} "
+                       f"(t = {table.data[row, 0]:.6g} s), column {name}: the scene's numbers overflow the "
+                       "computation", table)
+    table.status = status
+    return table
+
+
 def _limit_mask(model: RobotModel, q) -> np.ndarray:
     tol = 1e-12
     return (q > model.q_upper + tol) | (q < model.q_lower - tol)
@@ -161,8 +175,7 @@ def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
         start = stop
         stream.done_chunk(stop - sl.start, final=start >= len(t))
     _contact_warnings(monitor, table)
-    table.status = "complete"
-    return table
+    return _finish(scene, table, "complete")
 
 
 def _torque_source(scene: Scene, model: RobotModel, method: str):
@@ -251,26 +264,33 @@ def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
             })
         if status != kernels.SIM_OK:
             table.status = "failed"
-            t_fail = (done + rows) * dt
-            if status == kernels.SIM_SINGULAR:
-                raise RunError(f"{scene.source_path or scene.name}: at t = {t_fail:.6g} s " + singular_message(model, q), table)
-            raise RunError(
-                f"{scene.source_path or scene.name}: the simulation diverged at t = {t_fail:.6g} s "
-                f"(|q| or |q̇| above {kernels.BLOW_UP:g}): reduce simulation.dt or use the rk4 integrator", table)
+            raise RunError(_failure(scene, model, status, (done + rows) * dt, q, qd), table)
         done += rows
         contact_row = monitor.update() if monitor is not None else None
         if contact_row is not None and sim.on_contact == "stop":
             table.truncate(contact_row + 1)
             monitor.block_contact_row(contact_row)
-            table.status = "stopped on contact"
             stream.done_chunk(rows, final=True)
             _contact_warnings(monitor, table)
             table.warnings.append(f"the simulation stopped on contact at t = {table.column('t')[-1]:.6g} s")
-            return table
+            return _finish(scene, table, "stopped on contact")
         stream.done_chunk(rows, final=done >= total)
     _contact_warnings(monitor, table)
-    table.status = "complete"
-    return table
+    return _finish(scene, table, "complete")
+
+
+def _failure(scene: Scene, model: RobotModel, status: int, t_fail: float, q, qd) -> str:
+    """The message of a forward run the kernel stopped at ``t_fail`` (s): a singular mass matrix,
+    numbers that overflowed, or a divergence (with advice that fits the integrator)."""
+    where = f"{scene.source_path or scene.name}: at t = {t_fail:.6g} s"
+    if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
+        return (f"{where} the state became infinite or undefined: the scene's numbers (torques, gravity, loads) "
+                "overflow the computation")
+    if status == kernels.SIM_SINGULAR:
+        return f"{where} " + singular_message(model, q)
+    advice = ("reduce simulation.dt" if scene.simulation.integrator == "rk4"
+              else "reduce simulation.dt or use the rk4 integrator")
+    return f"{where} the simulation diverged (|q| or |q̇| above {kernels.BLOW_UP:g}): {advice}"
 
 
 RUNNERS: dict[str, Callable] = {

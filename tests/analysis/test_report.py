@@ -92,7 +92,8 @@ def test_cli_report_writes_the_files(tmp_path, scene_file):
 def test_cli_report_bad_input_exit_2_one_line_nothing_written(tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text('{"format": "raums-scene", "version": 1, "manipulator": {"links": [{"name": "l", "mass": -1, '
-                   '"joint": {"type": "revolute", "dh": {}}}]}}')
+                   '"com": [0, 0, 0], "inertia": {"ixx": 1, "iyy": 1, "izz": 1, "ixy": 0, "ixz": 0, "iyz": 0}, '
+                   '"joint": {"type": "revolute", "dh": {"a": 0, "alpha": 0, "d": 0, "theta": 0}}}]}}')
     out = tmp_path / "rep"
     r = raums("report", bad, "--out", out)
     assert r.returncode == 2 and "Traceback" not in r.stderr

@@ -161,7 +161,8 @@ def test_start_without_the_bundled_scene_is_a_new_scene(make_window, monkeypatch
 def test_bad_scene_is_reported_not_a_crash(make_window, tmp_path, fake_dialogs):
     bad = tmp_path / "bad.json"
     bad.write_text('{"format": "raums-scene", "version": 1, "manipulator": {"links": [{"name": "a", '
-                   '"joint": {"type": "revolute", "dh": {}}, "mass": 1, "inertia": {"ixx": -1}}]}}')
+                   '"joint": {"type": "revolute", "dh": {"a": 0, "alpha": 0, "d": 0, "theta": 0}}, "mass": 1, "com": [0, 0, 0], '
+                   '"inertia": {"ixx": -1, "iyy": 1, "izz": 1, "ixy": 0, "ixz": 0, "iyz": 0}}]}}')
     w = make_window(bad)
     assert len(fake_dialogs.errors) == 1
     title, text = fake_dialogs.errors[0]

@@ -4,7 +4,9 @@ Every :data:`INTERVAL_MS` (one minute) a dirty document is written to a recovery
 per-user folder (``<GenericDataLocation>/raums-gui/recovery``, or ``$RAUMS_GUI_DATA_DIR/recovery``),
 named after the scene's path (``puma560-<hash of the path>.json``; ``untitled.json`` for a scene
 without a file). The recovery file is an ordinary scene document with an ``"x-recovery"`` key
-(the original path, the time written). A clean save or close removes it.
+(the original path, the time written). A clean save or close removes it. A recovery file is
+never removed unasked: one older than its scene file (touched, checked out or synced since) is
+still offered, saying that the file changed on disk.
 
 A recovery file belongs to the running process that writes it: it holds a :class:`QLockFile`
 beside it (``….json.lock``). A lock left by a crashed process is stale, so on the next start
@@ -62,11 +64,16 @@ class RecoveryInfo:
     original: Optional[str]
     source_path: Optional[str]
     written: float
+    changed_on_disk: bool = False  # the scene file was modified after the recovery was written
 
     def describe(self) -> str:
         when = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(self.written))
         what = os.path.basename(self.original) if self.original else "an untitled scene"
-        return f"Unsaved changes to {what} were kept from {when}."
+        text = f"Unsaved changes to {what} were kept from {when}."
+        if self.changed_on_disk:
+            text += (f" {what} changed on disk since then: recovering replaces that version in the editor "
+                     "(the file itself stays as it is until you save).")
+        return text
 
 
 def _lock_for(path: Path) -> QLockFile:
@@ -237,8 +244,8 @@ class Autosave(QObject):
 
     # ------------------------------------------------------------------ recovery
     def find(self, scene_path: Optional[str]) -> Optional[RecoveryInfo]:
-        """A recovery file left for ``scene_path`` by an instance that is gone, newer than the
-        scene file (None: nothing to recover). Older recovery files are removed."""
+        """The newest recovery file left for ``scene_path`` by an instance that is gone (None:
+        nothing to recover); ``changed_on_disk`` when the scene file is newer than it."""
         folder = self.folder
         if not folder.is_dir():
             return None
@@ -253,9 +260,8 @@ class Autosave(QObject):
             except (OSError, ValueError):
                 remove_recovery(file)
                 continue
-            if scene_path and os.path.exists(scene_path) and os.path.getmtime(file) <= os.path.getmtime(scene_path):
-                remove_recovery(file)  # the file was saved after this recovery was written
-                continue
+            info.changed_on_disk = bool(scene_path and os.path.exists(scene_path)
+                                        and os.path.getmtime(file) <= os.path.getmtime(scene_path))
             if best is None or info.written > best.written:
                 best = info
         return best

@@ -228,16 +228,19 @@ def test_check_recovery_can_be_called_again(make_window, scene_file, tmp_path, f
     assert w2.document.scene.name == "Recovered"
 
 
-def test_recovery_older_than_the_file_is_not_offered(make_window, scene_file, tmp_path, fake_dialogs):
+def test_recovery_older_than_the_file_is_offered_never_deleted_unasked(make_window, scene_file, tmp_path, fake_dialogs):
     w1 = make_window(scene_file)
     edit_mass(w1, 6.5)
     w1.autosave.write_now()
     w1.autosave.abandon()
+    kept = recovery_files(tmp_path)
     later = time.time() + 10
-    os.utime(scene_file, (later, later))  # saved (by someone) after the recovery was written
-    w2 = make_window(scene_file)
-    assert fake_dialogs.asked("ask_recover") == 0
-    assert recovery_files(tmp_path) == []
+    os.utime(scene_file, (later, later))  # touched (a checkout, a sync client) after the recovery was written
+    fake_dialogs.recover_answer = False
+    make_window(scene_file)
+    asked = [c[1] for c in fake_dialogs.calls if c[0] == "ask_recover"]
+    assert len(asked) == 1 and asked[0].changed_on_disk and "changed on disk" in asked[0].describe()
+    assert kept and recovery_files(tmp_path) == []  # removed only once the user declined it
 
 
 def test_recovery_of_a_running_instance_is_not_offered(make_window, scene_file, tmp_path, fake_dialogs):
