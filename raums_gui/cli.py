@@ -127,14 +127,17 @@ def _cmd_check(a) -> int:
 
 def _cmd_import_urdf(a) -> int:
     from .io import save_scene
-    from .io.urdf import import_urdf_with_report, rebase_mesh_paths
-
+    from .io.urdf import import_urdf_with_report, in_urdf_terms, rebase_mesh_paths
+    from .model.validation import SceneError
     from .problems.contacts import allow_pairs_touching_at_zero
 
     if (refused := _refuse_overwriting(a.out, a.urdf)) is not None:
         return refused
     scene, warnings = import_urdf_with_report(a.urdf, tip=a.tip, package_dirs=tuple(a.package_dir))
-    warnings = warnings + allow_pairs_touching_at_zero(scene)
+    try:
+        warnings = warnings + allow_pairs_touching_at_zero(scene)  # reads the meshes
+    except SceneError as e:
+        raise in_urdf_terms(scene, e, a.urdf) from None
     rebase_mesh_paths(scene, a.out)
     save_scene(scene, a.out)
     _warn(f"{a.urdf}: {w}" for w in warnings)

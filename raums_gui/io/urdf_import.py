@@ -667,10 +667,13 @@ def import_urdf_with_report(path, tip=None, package_dirs=()):
         k, T, exact = owner[name]
         parts.setdefault(k, []).append((T, exact, links[name]))
 
-    def shapes_of(part_list):
+    places = {}  # scene place of a collision shape -> the URDF element it came from
+
+    def shapes_of(part_list, place):
         shapes, visuals = [], []
         for T, exact, ul in part_list:
             geoms = ul.collisions or ul.visuals
+            places.update((f"{place}.shapes[{len(shapes) + i}]", g.place) for i, g in enumerate(geoms))
             shapes += [_moved_shape(g.shape, T, exact) for g in geoms]
             visuals += [_moved_shape(g.shape, T, exact) for g in ul.visuals]
         return shapes, visuals
@@ -688,7 +691,7 @@ def import_urdf_with_report(path, tip=None, package_dirs=()):
         )
         mass, com, I = merge_inertial([(T_, ul) for T_, _, ul in parts.get(k, [])])
         check_merged(ctx, f"link '{j.child}'", [ul for _, _, ul in parts.get(k, [])], I)
-        shapes, visuals = shapes_of(parts.get(k, []))
+        shapes, visuals = shapes_of(parts.get(k, []), f"manipulator.links[{k}]")
         link = Link(
             name=j.child,
             joint=joint,
@@ -721,6 +724,7 @@ def import_urdf_with_report(path, tip=None, package_dirs=()):
                 name += "_"
             used.add(name)
             pose = Pose() if exact else _pose_of(T)
+            places[f"environment[{len(environment)}].shape"] = g.place
             environment.append(EnvironmentObject(name=name, shape=_moved_shape(g.shape, np.eye(4), True), pose=pose))
 
     robot_name = root.get("name") or os.path.splitext(os.path.basename(file))[0]
@@ -740,7 +744,19 @@ def import_urdf_with_report(path, tip=None, package_dirs=()):
     scene.scene_warnings = list(ctx.warnings)
     scene.urdf_path = os.path.abspath(file)
     scene.base_objects = [o.name for o in environment]
+    scene.urdf_places = places
     return scene, list(ctx.warnings)
+
+
+def in_urdf_terms(scene: Scene, error: SceneError, file=None) -> SceneError:
+    """``error`` about a shape of a scene imported from a URDF, placed at the URDF element that
+    shape came from (the user never wrote the scene's place) in ``file`` (default: the URDF's
+    absolute path); other errors as they are."""
+    places = getattr(scene, "urdf_places", {})
+    for place, urdf_place in places.items():
+        if error.place == place or error.place.startswith(place + "."):
+            return SceneError(urdf_place + error.place[len(place):], error.problem, file or scene.urdf_path)
+    return error
 
 
 def import_urdf(path, tip=None, package_dirs=()) -> Scene:
