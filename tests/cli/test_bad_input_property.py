@@ -4,7 +4,7 @@ finite result (exit 0) or exit 2 with one line naming the file, writing nothing 
 input as it was.
 
 The command's ``main()`` runs in-process here (the real processes are in test_bad_input.py).
-Profiles: ``ci`` (default: fixed seed, 60 examples) and ``release`` (fixed seed, 2,000
+Profiles: ``ci`` (default: fixed seed, 100 examples) and ``release`` (fixed seed, 2,000
 examples; ``HYPOTHESIS_PROFILE=release``, see docs/limits.md).
 """
 import contextlib
@@ -16,13 +16,13 @@ import os
 import tempfile
 from pathlib import Path
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
 from bad_input import SCENES
 from raums_gui.cli import main
 
-settings.register_profile("ci", max_examples=60, derandomize=True, deadline=None, database=None,
+settings.register_profile("ci", max_examples=100, derandomize=True, deadline=None, database=None,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.register_profile("release", max_examples=2000, derandomize=True, deadline=None, database=None,
                           suppress_health_check=[HealthCheck.too_slow])
@@ -63,7 +63,8 @@ def mutated_scene(draw):
         if draw(st.booleans()):
             del parent[path[-1]]
         else:
-            parent[path[-1]] = draw(st.sampled_from(ODD) | st.floats(allow_nan=True, allow_infinity=True))
+            parent[path[-1]] = draw(st.sampled_from(ODD) | st.floats(allow_nan=True, allow_infinity=True)
+                                    | st.floats(-10.0, 10.0))  # plausible numbers too: results must be finite
     return name, doc
 
 
@@ -93,6 +94,7 @@ def test_mutated_scene_gets_a_clear_answer(case, command):
         args = ["check", scene] if command == "check" else ["solve", scene, "--problem", command, "--out", out,
                                                               "--quiet"]
         code, err = _run(args)
+        event(f"{command}: exit {code}")  # --hypothesis-show-statistics shows the mix
         assert scene.read_bytes() == before
         assert code in (0, 2), err
         if code == 2:
