@@ -2,8 +2,9 @@
 
 Unknown keys are rejected with a message naming them (a typo such as ``"Ixx"`` would otherwise
 silently give a zero inertia); so are missing physical keys (the four DH parameters, ``mass``,
-``com`` and ``inertia`` with its principal moments unless the mass is 0) and a key given twice. Keys whose name starts with
-``"x-"`` are extension keys: accepted anywhere and ignored, so other tools can annotate scenes.
+``com`` and ``inertia`` with its principal moments unless the mass is 0) and a key given twice.
+Keys whose name starts with ``"x-"`` are extension keys: accepted anywhere and ignored, so other
+tools can annotate scenes.
 """
 from __future__ import annotations
 
@@ -211,7 +212,7 @@ def _link(obj, place) -> Link:
     if mass != 0:  # only a massless link may leave its centre of mass and inertia out
         for key in ("com", "inertia"):
             if not r.has(key):
-                raise SceneError(r._at(key), f"missing (required when the mass is not 0; a massless link writes \"mass\": 0)")
+                raise SceneError(r._at(key), 'missing (required when the mass is not 0; a massless link writes "mass": 0)')
     ir = r.child("inertia", INERTIA_KEYS)
     # principal moments required; products of inertia default to 0 (principal axes)
     inertia = Inertia() if ir is None else Inertia(*(ir.number(k, 0.0, required=k in INERTIA_KEYS[:3]) for k in INERTIA_KEYS))

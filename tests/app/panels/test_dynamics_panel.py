@@ -227,7 +227,7 @@ def test_table_and_plot_fill_while_the_event_loop_stays_free(qtbot, problem):
 
 
 def test_long_run_is_cancelled_within_a_second(qtbot):
-    scene = six_link_scene(sim_duration=200.0, sim_dt=1e-4)  # 2,000,001 samples: ~100 s of work
+    scene = six_link_scene(sim_duration=99.0, sim_dt=1e-4)  # 990,001 samples (the limit is 1,000,000): ~50 s of work
     r = Rig(qtbot, scene)
     r.select("forward-dynamics")
     timer, gaps = _gap_recorder()
