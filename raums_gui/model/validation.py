@@ -115,7 +115,8 @@ class _Collector:
         if _num(duration) and _num(dt) and duration > 0 and dt > 0:
             count = factor * sample_count(duration, dt)
             if count > MAX_SAMPLES:
-                self.error(place, f"a step of {dt:g} s over {duration:g} s asks for {count:.4g} samples; "
+                asked = f"{count:,.0f}" if count < 1e15 else f"{count:.4g}"
+                self.error(place, f"a step of {dt:g} s over {duration:g} s asks for {asked} samples; "
                                   f"the limit is {MAX_SAMPLES:,} (raise the step or shorten the duration)")
 
     def choice(self, place, value, allowed) -> bool:

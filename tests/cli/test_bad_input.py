@@ -70,7 +70,7 @@ def test_huge_position_is_refused(tmp_path):
 
 @pytest.mark.parametrize("key,value,place,needle", [
     ("dt", 1e-300, "motion.dt", "2e+300 samples; the limit is 1,000,000"),
-    ("duration", 1e6, "motion.dt", "1e+08 samples; the limit is 1,000,000"),
+    ("duration", 1e6, "motion.dt", "100,000,001 samples; the limit is 1,000,000"),
     ("duration", 1e300, "motion.duration", "beyond the bound of ±1e+12"),
 ])
 def test_motion_sample_count_is_limited(tmp_path, key, value, place, needle):

@@ -149,7 +149,7 @@ def test_cancel_and_chunks():
     from raums_gui.problems import Cancelled
 
     arm = planar_2r()
-    sim = Simulation(duration=100.0, dt=1e-4, torques=TorqueInput(type="zero"))
+    sim = Simulation(duration=99.0, dt=1e-4, torques=TorqueInput(type="zero"))  # 990,001 samples: under the limit
     seen = []
     with pytest.raises(Cancelled) as info:
         solve(scene_of(arm, simulation=sim), "forward-dynamics",
@@ -157,4 +157,4 @@ def test_cancel_and_chunks():
               should_cancel=lambda: len(seen) >= 3)
     assert info.value.table.status == "cancelled"
     rows = [r for r, _ in seen]
-    assert rows == sorted(rows) and 0 < rows[-1] < 1_000_001
+    assert rows == sorted(rows) and 0 < rows[-1] < 990_001
