@@ -168,12 +168,13 @@ class ResultTable:
     def first_non_finite(self):
         """(row, column name) of the first NaN or infinite value in the columns every run fills
         (t, q, q̇, q̈, τ, the energies), row-major; None when all are finite."""
-        cols = [k for k, c in enumerate(self.columns) if _FILLED.fullmatch(c.name)]
-        bad = ~np.isfinite(self.data[: self.n_rows, cols])
-        if not bad.any():
-            return None
-        row, k = np.argwhere(bad)[0]
-        return int(row), self.columns[cols[k]].name
+        first = None  # (row, column index), one column view at a time: no copy of the table
+        for k, c in enumerate(self.columns):
+            if _FILLED.fullmatch(c.name):
+                bad = ~np.isfinite(self.data[: self.n_rows, k])
+                if bad.any() and (first is None or int(bad.argmax()) < first[0]):
+                    first = (int(bad.argmax()), k)
+        return None if first is None else (first[0], self.columns[first[1]].name)
 
     def truncate(self, rows: int) -> None:
         self.n_rows = min(self.n_rows, rows)
