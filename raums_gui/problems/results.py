@@ -11,12 +11,16 @@ The table grows in place as a run streams its samples in (``append``); readers s
 from __future__ import annotations
 
 import os
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..model.robot import REVOLUTE, RobotModel
 from ..io.atomic import atomic_path
+
+#: the columns every run fills: a non-finite value there is an overflow, not a result
+_FILLED = re.compile(r"t|(q|qd|qdd|tau)\d+|kinetic_energy|potential_energy|total_energy")
 
 REST, ACCELERATING, DECELERATING, UNIFORM, AT_LIMIT, BLOCKED = range(6)
 MOTION_LABELS = ("rest", "accelerating", "decelerating", "uniform", "at-limit", "blocked")
@@ -160,6 +164,17 @@ class ResultTable:
             else:
                 self.data[start:end, self._index[name]] = values
         self.n_rows = end
+
+    def first_non_finite(self):
+        """(row, column name) of the first NaN or infinite value in the columns every run fills
+        (t, q, q̇, q̈, τ, the energies), row-major; None when all are finite."""
+        first = None  # (row, column index), one column view at a time: no copy of the table
+        for k, c in enumerate(self.columns):
+            if _FILLED.fullmatch(c.name):
+                bad = ~np.isfinite(self.data[: self.n_rows, k])
+                if bad.any() and (first is None or int(bad.argmax()) < first[0]):
+                    first = (int(bad.argmax()), k)
+        return None if first is None else (first[0], self.columns[first[1]].name)
 
     def truncate(self, rows: int) -> None:
         self.n_rows = min(self.n_rows, rows)
