@@ -16,12 +16,12 @@ from typing import Optional
 import numpy as np
 
 from ..dynamics import kernels
-from ..dynamics.rigid import DynamicsError, method_code, model_args
+from ..dynamics.rigid import DynamicsError, method_code, model_arrays, no_drives
 from ..io import scene_from_dict
 from ..model.robot import compile_manipulator
 from ..model.validation import SceneError
 from ..problems import RunError, solve
-from ..problems.loads import compile_loads
+from ..model.loads import compile_loads
 from .catalog import pair_figures
 from .spec import variant_document
 
@@ -62,10 +62,8 @@ def _free_drive_torque(scene, table, method: str) -> np.ndarray:
     t = np.ascontiguousarray(table.column("t"))
     q, qd, qdd = (np.ascontiguousarray(table.block(k, n)) for k in ("q", "qd", "qdd"))
     out = np.empty_like(q)
-    zero = np.zeros(n)
-    kernels.batch_drive_torque(method_code(method), *model_args(model), t, q, qd, qdd,
-                               np.asarray(scene.gravity, dtype=float), *compile_loads(scene.loads, model).args(),
-                               zero, zero, zero, zero, out)
+    kernels.batch_drive_torque(method_code(method), model_arrays(model), t, q, qd, qdd,
+                               np.asarray(scene.gravity, dtype=float), compile_loads(scene.loads, model), no_drives(n), out)
     return out
 
 
