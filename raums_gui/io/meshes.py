@@ -28,6 +28,7 @@ _lock = threading.Lock()
 _raw: "OrderedDict[tuple, object]" = OrderedDict()  # file key -> Trimesh as read
 _display: "OrderedDict[tuple, tuple]" = OrderedDict()  # (file key, scale, max_faces) -> (V, F)
 _reading: dict = {}  # file key -> Event set when the first reader is done
+_making_display = threading.Lock()  # held while a display mesh is made (see display_mesh)
 
 
 class MeshError(ValueError):
@@ -160,15 +161,25 @@ def display_mesh(path, scale=(1.0, 1.0, 1.0), max_faces: int = DISPLAY_MAX_FACES
     """``(vertices, faces)`` of the mesh at ``path`` for drawing: float32 (V,3) in the file's
     units times ``scale``, int32 (F,3), both read-only, at most about ``max_faces`` triangles
     (above that: vertices merged, then quadric decimation). Cached. Raises :class:`MeshError`."""
-    import trimesh
-
     key, raw = _raw_mesh(os.fspath(path))
     s = _scale(scale)
     dkey = (key, tuple(s), int(max_faces))
-    with _lock:
-        hit = _display.get(dkey)
-    if hit is not None:
-        return hit
+    # one display mesh made at a time: threads asking at once share the first one's result, and
+    # the decimation (fast-simplification) is not safe to run in two threads at once
+    with _making_display:
+        with _lock:
+            hit = _display.get(dkey)
+        if hit is not None:
+            return hit
+        V, F = _display_arrays(raw, s, max_faces)
+        _remember(_display, dkey, (V, F))
+    return V, F
+
+
+def _display_arrays(raw, s, max_faces: int) -> tuple:
+    """(V float32, F int32), read-only, of the raw mesh scaled by ``s``, decimated above ``max_faces``."""
+    import trimesh
+
     mesh = trimesh.Trimesh(np.asarray(raw.vertices) * s, np.asarray(raw.faces), process=False)
     if np.prod(s) < 0:
         mesh.invert()
@@ -182,7 +193,6 @@ def display_mesh(path, scale=(1.0, 1.0, 1.0), max_faces: int = DISPLAY_MAX_FACES
     F = np.ascontiguousarray(mesh.faces, dtype=np.int32)
     V.setflags(write=False)
     F.setflags(write=False)
-    _remember(_display, dkey, (V, F))
     return V, F
 
 

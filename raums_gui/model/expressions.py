@@ -6,9 +6,12 @@ One syntax for every field:
   constants ``pi`` (or ``π``), ``e``, ``inf`` and the functions ``sqrt sin cos tan radians
   degrees``: ``1.5``, ``-1.5e-3``, ``pi/2``, ``2*pi``, ``0.3**2/12``;
 - a trailing ``deg`` (or ``°``) gives the number in degrees: ``30deg`` is read as radians;
+- a decimal comma is read as a decimal point: ``0,5`` is 0.5 in a number field;
 - a vector is numbers separated by ``,``, ``;`` or spaces, optionally in brackets:
   ``[0, pi/2; -1]``, ``1 2 3``. A space separates two numbers only between two operands, as in
-  MATLAB: ``1 - 2`` is one number (-1), ``1 -2`` is two.
+  MATLAB: ``1 - 2`` is one number (-1), ``1 -2`` is two. When a vector's text has a ``;``, the
+  entries are separated by ``;`` and spaces only and a comma between digits is a decimal comma:
+  ``0,5; 1,5`` is [0.5, 1.5] (``0,5, 1,5`` would be four numbers).
 
 Nothing is ever passed to ``eval``: the expression is parsed with :mod:`ast` and only the
 operations above are evaluated.
@@ -27,6 +30,7 @@ _NAMES = {"pi": math.pi, "e": math.e, "inf": math.inf}
 _FUNCS = {"sqrt": math.sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan, "radians": math.radians,
           "degrees": math.degrees}
 _DEGREE_MARKS = ("deg", "°")
+_DECIMAL_COMMA = re.compile(r"(?<=\d),(?=\d)")
 
 # the tokens of a vector's text: numbers, names, the degree sign, operators, parentheses, separators
 _TOKEN = re.compile(r"\s+|(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|[A-Za-z_]\w*|°|\*\*|[-+*/()]|[,;]|.")
@@ -53,7 +57,7 @@ def parse_number(text: str, scale: float = 1.0) -> float:
     """The number ``text`` stands for (module docstring), times ``scale`` unless ``text`` ends in
     ``deg``: a field that shows an angle in degrees passes ``scale = pi/180`` and gets radians
     either way. ValueError (with the text in the message) when it is not one number."""
-    t = text.strip().replace("π", "pi")
+    t = _DECIMAL_COMMA.sub(".", text.strip().replace("π", "pi"))
     for mark in _DEGREE_MARKS:
         if t.endswith(mark) and t != mark:
             t, scale = t[: -len(mark)].rstrip(), math.pi / 180.0
@@ -88,6 +92,8 @@ def split_vector(text: str) -> list[str]:
     t = text.strip()
     if t[:1] in "[(" and t[-1:] in "])" and t[:1] + t[-1:] in ("[]", "()"):
         t = t[1:-1]
+    if ";" in t:
+        t = _DECIMAL_COMMA.sub(".", t)
     tokens = _TOKEN.findall(t)
     items, current, depth = [], [], 0
     for k, token in enumerate(tokens):

@@ -22,11 +22,20 @@ def test_a_field_in_degrees_scales_plain_numbers_but_not_marked_ones():
     assert parse_vector("90, 1.5deg", deg) == pytest.approx([math.pi / 2, math.radians(1.5)])
 
 
-@pytest.mark.parametrize("text", ["", "a", "1,5", "1/0", "nan", "inf-inf", "__import__('os')", "deg", "2**(1,2)",
+@pytest.mark.parametrize("text", ["", "a", "1,,5", "1/0", "nan", "inf-inf", "__import__('os')", "deg", "2**(1, 2)",
                                   "abs(-1)", "True"])
 def test_parse_number_refuses(text):
     with pytest.raises(ValueError, match="expected a number"):
         parse_number(text)
+
+
+def test_a_decimal_comma_is_a_decimal_point():
+    assert parse_number("0,5") == 0.5
+    assert parse_number("-1,25e-3") == -1.25e-3
+    assert parse_vector("0,5; 1,5") == [0.5, 1.5]  # with ';' the comma between digits is decimal
+    assert parse_vector("0,5; 1,5 2") == [0.5, 1.5, 2.0]
+    assert parse_vector("0,5, 1,5") == [0.0, 5.0, 1.0, 5.0]  # without ';' every comma separates
+    assert parse_vector("1, 2; 3") == [1.0, 2.0, 3.0]  # a comma before a space is no decimal comma
 
 
 def test_parse_vector():

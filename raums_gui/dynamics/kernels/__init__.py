@@ -9,8 +9,8 @@ along the local z axis of its joint frame (the shared joint and frame kernels ar
 - :mod:`.batch`: the entry points over batches of samples;
 - :mod:`.simulate`: forward simulation.
 
-numba keys each cached kernel on its own file only: after editing one of these modules, delete
-the ``__pycache__`` ``*.nbi``/``*.nbc`` files of the package so the kernels that call it recompile.
+numba keys each cached kernel on its own file only; :mod:`raums_gui.kernel_cache` keys the cache
+folder on all kernel sources, so editing one of these modules recompiles the kernels that call it.
 """
 from .batch import batch_drive_torque, batch_energy, batch_forward, batch_mass, batch_tau, cholesky_solve
 from .lagrange_euler import le_mass, le_tau
