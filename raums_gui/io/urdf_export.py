@@ -120,6 +120,117 @@ class _Writer:
             self.add(indent, f"</{kind}>")
 
 
+def _export_frames(model) -> tuple[list, list]:
+    """Per link, body_T_F (F the exported URDF link frame) and whether F is the scene link frame."""
+    E, same = [], []
+    for i in range(model.n):
+        B = model.body_T_link[i]
+        keeps = _motion_keeps_frame(B, model.joint_type[i])
+        E.append(B if keeps else np.eye(4))
+        same.append(keeps)
+    return E, same
+
+
+def _joint_origin_axis(m: Manipulator, model, E: list, same: list, i: int) -> tuple[str, np.ndarray]:
+    """Joint ``i``'s ``<origin>`` (previous exported frame -> joint frame) and unit axis in its frame F."""
+    j = m.links[i].joint
+    urdf_style = j.dh is None
+    prev_same = (i == 0 and m.base.is_identity()) or (i > 0 and same[i - 1])
+    if urdf_style and same[i] and prev_same and j.origin is not None:
+        origin = _origin_xml(pose=j.origin)
+    else:
+        E_prev_inv = np.eye(4) if i == 0 else inverse(E[i - 1])
+        origin = _origin_xml(E_prev_inv @ model.parent_T_joint[i] @ E[i])
+    if urdf_style and same[i]:
+        a = np.asarray(j.axis if j.axis is not None else (0.0, 0.0, 1.0), dtype=float)
+        axis = a / np.linalg.norm(a)
+    else:
+        axis = E[i][:3, :3].T @ np.array([0.0, 0.0, 1.0])
+    return origin, axis
+
+
+def _write_link(w: _Writer, link, G: np.ndarray) -> None:
+    """The ``<link>`` of a scene link: inertial data and shapes in the exported frame F (``G`` = F_T_link)."""
+    w.add(1, f"<link name={quoteattr(link.name)}>")
+    w.add(2, "<inertial>")
+    if _is_identity(G):
+        w.add(3, _origin_xml(pose=Pose(tuple(link.com), (0.0, 0.0, 0.0))))
+    else:
+        T_in = G.copy()
+        T_in[:3, 3] = G[:3, :3] @ np.asarray(link.com, dtype=float) + G[:3, 3]
+        w.add(3, _origin_xml(T_in))
+    w.add(3, f'<mass value="{_f(link.mass)}"/>')
+    I = link.inertia
+    w.add(3, f'<inertia ixx="{_f(I.ixx)}" ixy="{_f(I.ixy)}" ixz="{_f(I.ixz)}" '
+             f'iyy="{_f(I.iyy)}" iyz="{_f(I.iyz)}" izz="{_f(I.izz)}"/>')
+    w.add(2, "</inertial>")
+    visuals = getattr(link, "visual_shapes", None)
+    for kind, shapes in (("visual", link.shapes if visuals is None else visuals), ("collision", link.shapes)):
+        for s in shapes:
+            w.geometry(2, kind, s, None if _is_identity(G) else G @ s.origin.matrix())
+    w.add(1, "</link>")
+
+
+def _write_dynamics(w: _Writer, i: int, d: Drive, warnings: list) -> None:
+    """The ``<dynamics>`` of link ``i``'s drive ``d``; warnings for what URDF cannot hold."""
+    c_pos, c_neg = d.coulomb_pair
+    friction = 0.5 * (c_pos + c_neg)  # exactly c when both are c
+    if c_pos != c_neg:
+        warnings.append(Finding("warning", f"manipulator.links[{i}].drive.coulomb_friction",
+                                f"asymmetric Coulomb friction [{c_pos:g}, {c_neg:g}] written as its mean "
+                                f"{friction:g} (URDF has one friction value)"))
+    if d.viscous_friction or friction:
+        w.add(2, f'<dynamics damping="{_f(d.viscous_friction)}" friction="{_f(friction)}"/>')
+    default = Drive()
+    lost = [k for k in ("gear_ratio", "rotor_inertia") if getattr(d, k) != getattr(default, k)]
+    if lost:
+        warnings.append(Finding("warning", f"manipulator.links[{i}].drive",
+                                f"{' and '.join(lost)} not exported (URDF has no element for them)"))
+
+
+def _write_joint(w: _Writer, i: int, link, joint_type, parent: str, origin: str, axis, warnings: list) -> None:
+    """The ``<joint>`` from link ``parent`` to scene link ``i`` (``joint_type`` its compiled type)."""
+    lim = link.joint.limits
+    if joint_type == REVOLUTE and lim.lower is None and lim.upper is None:
+        jtype = "continuous"
+    else:
+        jtype = "revolute" if joint_type == REVOLUTE else "prismatic"
+    w.add(1, f"<joint name={quoteattr(link.name + '_joint')} type=\"{jtype}\">")
+    w.add(2, f"<parent link={quoteattr(parent)}/>")
+    w.add(2, f"<child link={quoteattr(link.name)}/>")
+    w.add(2, origin)
+    w.add(2, f'<axis xyz="{_vec(axis)}"/>')
+    effort = lim.effort if lim.effort is not None else link.drive.torque_limit
+    velocity = lim.velocity if lim.velocity is not None else link.drive.velocity_limit
+    attrs = ""
+    if jtype != "continuous":
+        if (lim.lower is None) != (lim.upper is None) and jtype == "revolute":
+            warnings.append(Finding("warning", f"manipulator.links[{i}].joint.limits",
+                                    f"one-sided limits: the missing bound is written as +-{BIG:g} (read back as none)"))
+        lower = -BIG if lim.lower is None else lim.lower
+        upper = BIG if lim.upper is None else lim.upper
+        attrs = f'lower="{_f(lower)}" upper="{_f(upper)}" '
+    w.add(2, f'<limit {attrs}effort="{_f(effort or 0.0)}" velocity="{_f(velocity or 0.0)}"/>')
+    _write_dynamics(w, i, link.drive, warnings)
+    w.add(1, "</joint>")
+
+
+def _write_tool(w: _Writer, m: Manipulator, model, E: list, same: list, parent: str, unique) -> None:
+    """A fixed joint from link ``parent`` to a link ``tool`` unless the tool point is the last
+    exported link frame; ``unique(base)`` names the link."""
+    n = model.n
+    F_T_tool = None if (not n or same[n - 1]) else inverse(E[n - 1]) @ model.body_T_tool
+    if n and (not m.tool.is_identity() if F_T_tool is None else not _is_identity(F_T_tool)):
+        tool = unique("tool")
+        origin = _origin_xml(pose=m.tool) if F_T_tool is None else _origin_xml(F_T_tool)
+        w.add(1, f"<link name={quoteattr(tool)}/>")
+        w.add(1, f"<joint name={quoteattr(tool + '_joint')} type=\"fixed\">")
+        w.add(2, f"<parent link={quoteattr(parent)}/>")
+        w.add(2, f"<child link={quoteattr(tool)}/>")
+        w.add(2, origin)
+        w.add(1, "</joint>")
+
+
 def urdf_text(scene, out_path=None):
     """The URDF text of ``scene``'s manipulator and the warnings, ``(text, warnings)``; mesh
     paths relative to the folder of ``out_path`` (the current folder when None)."""
@@ -128,7 +239,6 @@ def urdf_text(scene, out_path=None):
     raise_on_errors(validate_scene(scene), scene.source_path)
     m = scene.manipulator
     model = compile_manipulator(m)
-    n = model.n
     warnings: list[Finding] = []
     out_dir = os.path.dirname(os.path.abspath(os.fspath(out_path))) if out_path is not None else os.getcwd()
     scene_dir = os.path.dirname(os.path.abspath(scene.source_path)) if scene.source_path else os.getcwd()
@@ -150,104 +260,15 @@ def urdf_text(scene, out_path=None):
     w.add(0, f"<robot name={quoteattr(m.name)}>")
     w.add(1, f"<link name={quoteattr(root)}/>")
 
-    # E[i]: body_T_F (F the exported URDF link frame); same_as_link[i]: F == scene link frame
-    E, same = [], []
-    for i in range(n):
-        B = model.body_T_link[i]
-        if _motion_keeps_frame(B, model.joint_type[i]):
-            E.append(B)
-            same.append(True)
-        else:
-            E.append(np.eye(4))
-            same.append(False)
-
+    E, same = _export_frames(model)
     parent = root
     for i, link in enumerate(m.links):
-        B = model.body_T_link[i]
-        G = np.eye(4) if same[i] else inverse(E[i]) @ B  # F_T_L
-        j = link.joint
-        urdf_style = j.dh is None
-        prev_same = (i == 0 and m.base.is_identity()) or (i > 0 and same[i - 1])
-        if urdf_style and same[i] and prev_same and j.origin is not None:
-            origin = _origin_xml(pose=j.origin)
-        else:
-            E_prev_inv = np.eye(4) if i == 0 else inverse(E[i - 1])
-            origin = _origin_xml(E_prev_inv @ model.parent_T_joint[i] @ E[i])
-        if urdf_style and same[i]:
-            a = np.asarray(j.axis if j.axis is not None else (0.0, 0.0, 1.0), dtype=float)
-            axis = a / np.linalg.norm(a)
-        else:
-            axis = E[i][:3, :3].T @ np.array([0.0, 0.0, 1.0])
-
-        # the link
-        w.add(1, f"<link name={quoteattr(link.name)}>")
-        w.add(2, "<inertial>")
-        if _is_identity(G):
-            w.add(3, _origin_xml(pose=Pose(tuple(link.com), (0.0, 0.0, 0.0))))
-        else:
-            T_in = G.copy()
-            T_in[:3, 3] = G[:3, :3] @ np.asarray(link.com, dtype=float) + G[:3, 3]
-            w.add(3, _origin_xml(T_in))
-        w.add(3, f'<mass value="{_f(link.mass)}"/>')
-        I = link.inertia
-        w.add(3, f'<inertia ixx="{_f(I.ixx)}" ixy="{_f(I.ixy)}" ixz="{_f(I.ixz)}" '
-                 f'iyy="{_f(I.iyy)}" iyz="{_f(I.iyz)}" izz="{_f(I.izz)}"/>')
-        w.add(2, "</inertial>")
-        visuals = getattr(link, "visual_shapes", None)
-        for kind, shapes in (("visual", link.shapes if visuals is None else visuals), ("collision", link.shapes)):
-            for s in shapes:
-                w.geometry(2, kind, s, None if _is_identity(G) else G @ s.origin.matrix())
-        w.add(1, "</link>")
-
-        # the joint
-        lim = j.limits
-        if model.joint_type[i] == REVOLUTE and lim.lower is None and lim.upper is None:
-            jtype = "continuous"
-        else:
-            jtype = "revolute" if model.joint_type[i] == REVOLUTE else "prismatic"
-        w.add(1, f"<joint name={quoteattr(link.name + '_joint')} type=\"{jtype}\">")
-        w.add(2, f"<parent link={quoteattr(parent)}/>")
-        w.add(2, f"<child link={quoteattr(link.name)}/>")
-        w.add(2, origin)
-        w.add(2, f'<axis xyz="{_vec(axis)}"/>')
-        effort = lim.effort if lim.effort is not None else link.drive.torque_limit
-        velocity = lim.velocity if lim.velocity is not None else link.drive.velocity_limit
-        attrs = ""
-        if jtype != "continuous":
-            if (lim.lower is None) != (lim.upper is None) and jtype == "revolute":
-                warnings.append(Finding("warning", f"manipulator.links[{i}].joint.limits",
-                                        f"one-sided limits: the missing bound is written as +-{BIG:g} (read back as none)"))
-            lower = -BIG if lim.lower is None else lim.lower
-            upper = BIG if lim.upper is None else lim.upper
-            attrs = f'lower="{_f(lower)}" upper="{_f(upper)}" '
-        w.add(2, f'<limit {attrs}effort="{_f(effort or 0.0)}" velocity="{_f(velocity or 0.0)}"/>')
-        d = link.drive
-        c_pos, c_neg = d.coulomb_pair
-        friction = 0.5 * (c_pos + c_neg)  # exactly c when both are c
-        if c_pos != c_neg:
-            warnings.append(Finding("warning", f"manipulator.links[{i}].drive.coulomb_friction",
-                                    f"asymmetric Coulomb friction [{c_pos:g}, {c_neg:g}] written as its mean "
-                                    f"{friction:g} (URDF has one friction value)"))
-        if d.viscous_friction or friction:
-            w.add(2, f'<dynamics damping="{_f(d.viscous_friction)}" friction="{_f(friction)}"/>')
-        default = Drive()
-        lost = [k for k in ("gear_ratio", "rotor_inertia") if getattr(d, k) != getattr(default, k)]
-        if lost:
-            warnings.append(Finding("warning", f"manipulator.links[{i}].drive",
-                                    f"{' and '.join(lost)} not exported (URDF has no element for them)"))
-        w.add(1, "</joint>")
+        G = np.eye(4) if same[i] else inverse(E[i]) @ model.body_T_link[i]  # F_T_link
+        origin, axis = _joint_origin_axis(m, model, E, same, i)
+        _write_link(w, link, G)
+        _write_joint(w, i, link, model.joint_type[i], parent, origin, axis, warnings)
         parent = link.name
-
-    F_T_tool = None if (not n or same[n - 1]) else inverse(E[n - 1]) @ model.body_T_tool
-    if n and (not m.tool.is_identity() if F_T_tool is None else not _is_identity(F_T_tool)):
-        tool = unique("tool")
-        origin = _origin_xml(pose=m.tool) if F_T_tool is None else _origin_xml(F_T_tool)
-        w.add(1, f"<link name={quoteattr(tool)}/>")
-        w.add(1, f"<joint name={quoteattr(tool + '_joint')} type=\"fixed\">")
-        w.add(2, f"<parent link={quoteattr(parent)}/>")
-        w.add(2, f"<child link={quoteattr(tool)}/>")
-        w.add(2, origin)
-        w.add(1, "</joint>")
+    _write_tool(w, m, model, E, same, parent, unique)
     w.add(0, "</robot>")
     if scene.environment:
         warnings.append(Finding("warning", "environment",

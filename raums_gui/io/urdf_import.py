@@ -69,22 +69,11 @@ from typing import Optional
 
 import numpy as np
 
-from ..model.components import (
-    Drive,
-    EnvironmentObject,
-    Inertia,
-    Joint,
-    Limits,
-    Link,
-    Manipulator,
-    Pose,
-    Scene,
-    Shape,
-)
+from ..model.components import Inertia, Manipulator, Pose, Scene, Shape
 from ..model.validation import Finding, SceneError, validate_scene
-from ..spatial import matrix_to_rpy
 from .meshes import rebased_mesh_files
-from .urdf_inertial import check_merged, indefinite, merge_inertial
+from .urdf_inertial import indefinite
+from .urdf_merge import base_objects, link_owners, pose_of, scene_link
 from .reading import read_input
 
 MOVABLE = ("revolute", "continuous", "prismatic")
@@ -452,20 +441,6 @@ def _joint(ctx: _Context, el) -> _UJoint:
 # --------------------------------------------------------------------------- building
 
 
-def _pose_of(T: np.ndarray) -> Pose:
-    # (+ 0.0 turns -0.0 into 0.0)
-    return Pose(tuple(float(v) + 0.0 for v in T[:3, 3]), tuple(float(v) + 0.0 for v in matrix_to_rpy(T[:3, :3])))
-
-
-def _moved_shape(s: Shape, T: np.ndarray, exact: bool) -> Shape:
-    """The shape ``s`` (placed in a link frame L) placed in frame B, with ``T`` = B_T_L."""
-    if exact:
-        origin = Pose(tuple(s.origin.xyz), tuple(s.origin.rpy))
-    else:
-        origin = _pose_of(T @ s.origin.matrix())
-    return Shape(s.type, size=s.size, radius=s.radius, length=s.length, file=s.file, scale=s.scale, origin=origin)
-
-
 def _read(path) -> tuple[str, _Node]:
     file = os.fspath(path)
     root = _parse_xml(read_input(file), file)
@@ -610,124 +585,68 @@ def _some(names: list, shown: int = 10) -> str:
     return ", ".join(names[:shown]) + more
 
 
-def import_urdf_with_report(path, tip=None, package_dirs=()):
-    """Import a URDF (see the module docstring). Returns ``(scene, warnings)``, the warnings a
-    list of :class:`~raums_gui.model.validation.Finding` (``str(w)`` reads "place: problem")."""
-    tree = _read_tree(path, package_dirs)
-    ctx, file, root, links, children, order, root_name = (
-        tree.ctx, tree.file, tree.root, tree.links, tree.children, tree.order, tree.root_name)
-    path_to = tree.path_to
+def _chosen_tip(tree: _Tree, tip) -> str:
+    """The chain's end link: ``tip`` checked, or the one leaf link with a movable joint above it."""
+    ctx, order = tree.ctx, tree.order
     if tip is None:
-        leaves = [n for n in order if not children[n] and any(j.type != "fixed" for j in path_to(n))]
+        leaves = [n for n in order if not tree.children[n] and any(j.type != "fixed" for j in tree.path_to(n))]
         if not leaves:
-            raise ctx.error("robot", f"the URDF has no movable joint (root link '{root_name}')")
+            raise ctx.error("robot", f"the URDF has no movable joint (root link '{tree.root_name}')")
         if len(leaves) > 1:
             raise ctx.error(
                 "tip", f"the URDF has {len(leaves)} leaf links: {_some(leaves)}; choose the chain's end with tip=LINK (--tip LINK)"
             )
-        tip = leaves[0]
-    elif tip not in links:
+        return leaves[0]
+    if tip not in tree.links:
         raise ctx.error(f"link '{tip}'", f"no such link in the URDF (tip); its links are: {_some(order)}")
+    return tip
 
-    chain = path_to(tip)
-    for j in chain:
+
+def _body_joints(tree: _Tree, tip: str) -> list:
+    """The movable joints from the root to ``tip`` (one scene link each); errors for an unsupported chain."""
+    for j in tree.path_to(tip):
         if j.type in ("floating", "planar"):
-            raise ctx.error(
+            raise tree.ctx.error(
                 f"joint '{j.name}'",
-                f"a {j.type} joint on the chain from '{root_name}' to '{tip}' is not supported (only revolute, "
+                f"a {j.type} joint on the chain from '{tree.root_name}' to '{tip}' is not supported (only revolute, "
                 "continuous, prismatic and fixed); make it fixed or choose another tip",
                 j.line,
             )
     body_joints = tree.movable_joints(tip)
     if not body_joints:
-        raise ctx.error(f"link '{tip}'", f"there is no movable joint between the root link '{root_name}' and it")
-    body_index = {j.name: k for k, j in enumerate(body_joints)}
-    chain_names = {j.name for j in chain}
+        raise tree.ctx.error(f"link '{tip}'", f"there is no movable joint between the root link '{tree.root_name}' and it")
+    return body_joints
 
-    # owner of every URDF link: (body index or -1 for the base group, owner_T_link, exact)
-    owner: dict[str, tuple] = {root_name: (-1, np.eye(4), True)}
-    for name in order:
-        k, T, exact = owner[name]
-        for j in children[name]:
-            if j.name in body_index:
-                owner[j.child] = (body_index[j.name], np.eye(4), True)
-                continue
-            if j.type != "fixed":
-                why = (f"mimics joint '{j.mimic}' (the mimic relation is not modelled)" if j.mimic
-                       else f"is off the chain {root_name} -> {tip}")
-                into = f"link '{body_joints[k].child}'" if k >= 0 else f"the base (root link '{root_name}')"
-                ctx.warn(f"joint '{j.name}'", f"this {j.type} joint {why}: locked at 0 and merged into {into}")
-                if (j.lower is not None and j.lower > 0) or (j.upper is not None and j.upper < 0):
-                    ctx.warn(f"joint '{j.name}'", f"locked at 0, outside its limits [{j.lower}, {j.upper}]")
-            owner[j.child] = (k, T @ j.T, exact and j.origin.is_identity())
 
-    # ------------------------------------------------------------------ scene links
-    parts: dict[int, list] = {}
-    for name in order:
+def _validated(ctx: _Context, scene: Scene) -> None:
+    """Raise on the scene's validation errors; add its warnings to ``ctx.warnings``."""
+    findings = validate_scene(scene)
+    for f in findings:
+        if f.severity == "error":
+            raise SceneError(f"scene {f.place}", f"{f.problem} (after merging the URDF links)", ctx.file)
+    ctx.warnings += [f for f in findings if f.severity == "warning"]
+
+
+def import_urdf_with_report(path, tip=None, package_dirs=()):
+    """Import a URDF (see the module docstring). Returns ``(scene, warnings)``, the warnings a
+    list of :class:`~raums_gui.model.validation.Finding` (``str(w)`` reads "place: problem")."""
+    tree = _read_tree(path, package_dirs)
+    ctx = tree.ctx
+    tip = _chosen_tip(tree, tip)
+    body_joints = _body_joints(tree, tip)
+    owner = link_owners(tree, tip, body_joints)
+    parts: dict[int, list] = {}  # body index (-1: the base group) -> its (owner_T_link, exact, _ULink)
+    for name in tree.order:
         k, T, exact = owner[name]
-        parts.setdefault(k, []).append((T, exact, links[name]))
+        parts.setdefault(k, []).append((T, exact, tree.links[name]))
 
     places = {}  # scene place of a collision shape -> the URDF element it came from
+    scene_links = [scene_link(ctx, k, j, owner, parts.get(k, []), places) for k, j in enumerate(body_joints)]
+    _, T_tip, exact_tip = owner[tip]
+    tool = Pose() if exact_tip else pose_of(T_tip)
+    environment = base_objects(ctx, parts.get(-1, []), set(l.name for l in scene_links), places)
 
-    def shapes_of(part_list, place):
-        shapes, visuals = [], []
-        for T, exact, ul in part_list:
-            geoms = ul.collisions or ul.visuals
-            places.update((f"{place}.shapes[{len(shapes) + i}]", g.place) for i, g in enumerate(geoms))
-            shapes += [_moved_shape(g.shape, T, exact) for g in geoms]
-            visuals += [_moved_shape(g.shape, T, exact) for g in ul.visuals]
-        return shapes, visuals
-
-    scene_links = []
-    for k, j in enumerate(body_joints):
-        pk, T, exact = owner[j.parent]
-        origin = Pose(tuple(j.origin.xyz), tuple(j.origin.rpy)) if exact else _pose_of(T @ j.T)
-        joint = Joint(
-            type="prismatic" if j.type == "prismatic" else "revolute",
-            dh=None,
-            origin=origin,
-            axis=tuple(float(v) for v in j.axis),
-            limits=Limits(lower=j.lower, upper=j.upper, velocity=j.velocity, effort=j.effort),
-        )
-        mass, com, I = merge_inertial([(T_, ul) for T_, _, ul in parts.get(k, [])])
-        check_merged(ctx, f"link '{j.child}'", [ul for _, _, ul in parts.get(k, [])], I)
-        shapes, visuals = shapes_of(parts.get(k, []), f"manipulator.links[{k}]")
-        link = Link(
-            name=j.child,
-            joint=joint,
-            mass=mass,
-            com=tuple(float(v) for v in com),
-            inertia=Inertia.from_matrix(I),
-            shapes=shapes,
-            drive=Drive(
-                viscous_friction=j.damping,
-                coulomb_friction=j.friction,
-                torque_limit=j.effort,
-                velocity_limit=j.velocity,
-            ),
-        )
-        link.visual_shapes = visuals
-        scene_links.append(link)
-
-    k_tip, T_tip, exact_tip = owner[tip]
-    tool = Pose() if exact_tip else _pose_of(T_tip)
-
-    # ------------------------------------------------------------------ the base group
-    environment = []
-    used = set(l.name for l in scene_links)
-    check_merged(ctx, "the base", [ul for _, _, ul in parts.get(-1, [])], np.zeros((3, 3)))  # no dynamics there
-    for T, exact, ul in parts.get(-1, []):
-        geoms = ul.collisions or ul.visuals
-        for n, g in enumerate(geoms):
-            name = ul.name if len(geoms) == 1 else f"{ul.name}_{n + 1}"
-            while name in used:
-                name += "_"
-            used.add(name)
-            pose = Pose() if exact else _pose_of(T)
-            places[f"environment[{len(environment)}].shape"] = g.place
-            environment.append(EnvironmentObject(name=name, shape=_moved_shape(g.shape, np.eye(4), True), pose=pose))
-
-    robot_name = root.get("name") or os.path.splitext(os.path.basename(file))[0]
+    robot_name = tree.root.get("name") or os.path.splitext(os.path.basename(tree.file))[0]
     scene = Scene(
         name=robot_name,
         manipulator=Manipulator(name=robot_name, base=Pose(), links=scene_links, tool=tool,
@@ -735,14 +654,10 @@ def import_urdf_with_report(path, tip=None, package_dirs=()):
                                 allowed_collisions=[(scene_links[0].name, o.name) for o in environment] if scene_links else []),
         environment=environment,
     )
-    findings = validate_scene(scene)
-    for f in findings:
-        if f.severity == "error":
-            raise SceneError(f"scene {f.place}", f"{f.problem} (after merging the URDF links)", file)
-    ctx.warnings += [f for f in findings if f.severity == "warning"]
+    _validated(ctx, scene)
     scene.source_path = None
     scene.scene_warnings = list(ctx.warnings)
-    scene.urdf_path = os.path.abspath(file)
+    scene.urdf_path = os.path.abspath(tree.file)
     scene.base_objects = [o.name for o in environment]
     scene.urdf_places = places
     return scene, list(ctx.warnings)
