@@ -194,6 +194,7 @@ class MainWindow(QMainWindow):
         settings().setValue("view/degrees", self.actionDegrees.isChecked())
         save_window(self, STATE_VERSION)  # and the settings written out
         self.autosave.stop()
+        self.hide()  # the window goes at once; a job still inside a step ends before the process
         threads.shutdown()  # every job off the GUI thread is cancelled and waited for
         event.accept()
 

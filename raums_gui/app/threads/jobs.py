@@ -187,12 +187,15 @@ class Job(QObject):
         """A thread runs, or a start waits for it."""
         return self._thread is not None or self._pending is not None
 
-    def wait(self, timeout_ms: int = 30000) -> bool:
-        """Block until the thread has ended (its signals are still delivered later)."""
+    def wait(self, timeout_ms: Optional[int] = None) -> bool:
+        """Block until the thread has ended, or for at most ``timeout_ms`` (its signals are still
+        delivered later). True when it has ended."""
         thread = self._thread
-        return True if thread is None else thread.wait(timeout_ms)
+        if thread is None:
+            return True
+        return thread.wait() if timeout_ms is None else thread.wait(timeout_ms)
 
-    def shutdown(self, timeout_ms: int = 10000) -> bool:
+    def shutdown(self, timeout_ms: Optional[int] = None) -> bool:
         """:meth:`stop`, then :meth:`wait`."""
         self.stop()
         return self.wait(timeout_ms)

@@ -54,9 +54,11 @@ def job_ended(job) -> None:
         sys.setswitchinterval(_SAVED_INTERVAL.pop())
 
 
-def shutdown(timeout_ms: int = 10000) -> bool:
-    """Stop every job and service, then wait (up to ``timeout_ms`` each) for their threads.
-    True when all have ended."""
+def shutdown(timeout_ms=None) -> bool:
+    """Stop every job and service, then wait for their threads: until they have ended, or up to
+    ``timeout_ms`` each. True when all have ended. Without a limit by default: a job can only be
+    slow to stop inside one uninterruptible step (a kernel compiled at its first call, on a new
+    machine), and a QThread destroyed while it runs aborts the process."""
     entries = list(_RUNNING) + list(_SERVICES)
     for e in entries:
         e.stop()

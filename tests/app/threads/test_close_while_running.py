@@ -102,7 +102,7 @@ sys.exit(status)
 def _long_scene(tmp_path, kind):
     s = load_scene(SCENES / "puma560.json")
     if kind == "solve":
-        s.simulation.duration, s.simulation.dt = 2000.0, 1e-4  # 20,000,001 samples
+        s.simulation.duration, s.simulation.dt = 400.0, 1e-4  # 4,000,001 samples (the limit is 5,000,000)
     elif kind == "cross-check":
         s.motion.duration, s.motion.dt = 100.0, 1e-3  # the cross-check takes 100,000 samples
     elif kind == "round-trip":
