@@ -13,17 +13,10 @@ main window calls it when it closes, and the application's ``aboutToQuit`` once 
 """
 from __future__ import annotations
 
-import sys
 import weakref
-
-RUN_SWITCH_INTERVAL = 0.0005
-"""While a job runs, the interpreter hands its lock over every RUN_SWITCH_INTERVAL s (default
-5 ms): the GUI thread enters Python hundreds of times a repaint (model data, paint hooks), and
-each entry may wait for a worker's Python parts (between the nogil kernels) to let go."""
 
 _RUNNING: set = set()  # jobs whose thread runs
 _SERVICES: "weakref.WeakSet" = weakref.WeakSet()
-_SAVED_INTERVAL: list = []  # the interpreter's switch interval while jobs run
 _HOOKED: set = set()  # ids of the applications whose aboutToQuit calls shutdown()
 
 
@@ -40,9 +33,6 @@ def register(service) -> None:
 
 def job_started(job) -> None:
     """Called by a job as its thread starts."""
-    if not _RUNNING:
-        _SAVED_INTERVAL.append(sys.getswitchinterval())
-        sys.setswitchinterval(min(RUN_SWITCH_INTERVAL, _SAVED_INTERVAL[-1]))
     _RUNNING.add(job)
     _hook_quit()
 
@@ -50,8 +40,6 @@ def job_started(job) -> None:
 def job_ended(job) -> None:
     """Called by a job once its thread has ended."""
     _RUNNING.discard(job)
-    if not _RUNNING and _SAVED_INTERVAL:
-        sys.setswitchinterval(_SAVED_INTERVAL.pop())
 
 
 def shutdown(timeout_ms=None) -> bool:
