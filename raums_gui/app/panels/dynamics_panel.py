@@ -375,13 +375,10 @@ class DynamicsPanel(QWidget, FieldForm):
             self.status.setText("Cancelling…")
             self._worker.cancel()
 
-    def shutdown(self, timeout_ms: int = 5000) -> None:
-        """Cancel a run and wait for its thread (before the window closes)."""
+    def shutdown(self) -> None:
+        """Cancel a run and wait for its thread to end."""
         if self._worker is not None:
-            self._worker.shutdown(timeout_ms)
-
-    def wait(self, timeout_ms: int = 30000) -> bool:
-        return True if self._worker is None else self._worker.wait(timeout_ms)
+            self._worker.shutdown()
 
     # ---------------------------------------------------------------- live views
     # Results arrive up to 30 times a second. The views are refreshed from one scheduler tick

@@ -63,8 +63,9 @@ class MeshLoader(QObject):
             self._stopped_pool, self._pool = self._pool, None
             self._pending.clear()
 
-    def wait(self, timeout_ms: int = 10000) -> bool:
-        """Block until the read going (one file: not cut short, so ``timeout_ms`` is not used) has ended."""
+    def wait(self, timeout_ms=None) -> bool:
+        """Block until the read going has ended (one file, not cut short: ``timeout_ms``, the
+        registry's common argument, is not used)."""
         if self._stopped_pool is not None:
             self._stopped_pool.shutdown(wait=True)
             self._stopped_pool = None
