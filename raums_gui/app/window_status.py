@@ -96,7 +96,7 @@ class ProblemsIndicator(QToolButton):
 
 class RunStatus(QObject):
     """The status bar's lines about the dynamics panel's runs; the first result of a run enables
-    ``export_action``."""
+    ``export_action``, results cleared (a different scene) disable it."""
 
     def __init__(self, panel, status_bar: QStatusBar, export_action):
         super().__init__(status_bar)
@@ -106,6 +106,11 @@ class RunStatus(QObject):
         panel.runStarted.connect(lambda: status_bar.showMessage("Running…"))
         panel.runFailed.connect(self.on_failed)
         panel.runFinished.connect(self.on_finished)
+        panel.resultsCleared.connect(self.on_cleared)
+
+    def on_cleared(self) -> None:
+        self.failed = None
+        self.export_action.setEnabled(False)
 
     def on_failed(self, message: str = "") -> None:
         self.failed = message.strip().splitlines()[0] if message.strip() else "the run failed"

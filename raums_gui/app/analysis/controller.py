@@ -9,7 +9,10 @@ the run it is about, and does what the "Analysis" menu's actions ask (the menu i
   latest forward run until there is one);
 - energy and integrators follow the latest **forward-dynamics** run;
 - inner workings follow the run the results table shows, at the playback's sample;
-- the run history lists every run (and compares two).
+- the run history lists every run (and compares two), with the scene it ran on.
+
+A different scene (``document.sceneReset``: New, Open, Import URDF) empties the views: they follow
+only the runs made since (the history keeps the earlier ones).
 
 The views compute off the GUI thread in :class:`~raums_gui.app.threads.Job` objects; the
 integrator comparison and the round trip can be cancelled (their views' Cancel buttons); closing the window cancels every job and waits
@@ -77,6 +80,7 @@ class AnalysisController(QObject):
         self.inner = InnerWorkingsView()
         self.runs = RunHistoryView(self.history)
         self.docks: dict = {}
+        self.first_run = 1  # the number of the open scene's first run: the views follow no earlier one
         self.report_paths: list = []
         self.report_error: Optional[str] = None
         self.report_runner = Job("report", self)
@@ -91,6 +95,7 @@ class AnalysisController(QObject):
         playback = getattr(panel, "playback", None)
         if playback is not None:
             playback.frameChanged.connect(self.on_frame)
+        document.sceneReset.connect(self.on_scene_reset)
 
     # ---------------------------------------------------------------- window parts
     def make_docks(self, make_dock) -> list:
@@ -115,17 +120,24 @@ class AnalysisController(QObject):
         self.history.add(table, scene, getattr(self.panel, "last_run_seconds", None))
         self.route()
 
+    def on_scene_reset(self) -> None:
+        """A different scene was loaded: the views show none of the earlier runs (their jobs are
+        dropped); the history keeps them."""
+        self.first_run = self.history.next_number
+        self.route()
+        self.inner.set_record(None)
+
     def route(self) -> None:
         """Give every view the run it follows (see the module docstring)."""
-        h = self.history
-        sized = h.latest("inverse-dynamics") or h.latest("forward-dynamics")
+        h, since = self.history, self.first_run
+        sized = h.latest("inverse-dynamics", since) or h.latest("forward-dynamics", since)
         for view in (self.terms, self.reactions, self.drives):
             if view.record is not sized:
                 view.set_record(sized)
-        forward = h.latest("forward-dynamics")
+        forward = h.latest("forward-dynamics", since)
         if self.energy.record is not forward:
             self.energy.set_record(forward)
-        latest = h.latest()
+        latest = h.latest(since=since)
         if latest is not None and self.inner.record is not latest:
             playback = getattr(self.panel, "playback", None)
             row = playback.row if playback is not None and getattr(playback, "_table", None) is latest.table else None

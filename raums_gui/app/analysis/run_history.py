@@ -112,9 +112,15 @@ class RunHistory(QObject):
         self.changed.emit()
         return rec
 
-    def latest(self, problem: Optional[str] = None) -> Optional[RunRecord]:
+    @property
+    def next_number(self) -> int:
+        """The number the next run will get."""
+        return self._next
+
+    def latest(self, problem: Optional[str] = None, since: int = 0) -> Optional[RunRecord]:
+        """The newest run with rows (of ``problem``; numbered ``since`` or later), or None."""
         for r in reversed(self.records):
-            if r.rows > 0 and (problem is None or r.problem == problem):
+            if r.rows > 0 and r.number >= since and (problem is None or r.problem == problem):
                 return r
         return None
 
@@ -154,7 +160,7 @@ class RunHistoryView(QWidget):
         ll.addWidget(caption("Runs of this session — pick two to compare (Ctrl+click)"))
         self.list = QTreeWidget()
         self.list.setObjectName("runHistory")
-        self.list.setHeaderLabels(["#", "Problem", "Method", "Finished", "Rows", "Status"])
+        self.list.setHeaderLabels(["#", "Problem", "Method", "Finished", "Rows", "Status", self.tr("Scene")])
         self.list.setRootIsDecorated(False)
         self.list.setAlternatingRowColors(True)
         self.list.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
@@ -222,7 +228,7 @@ class RunHistoryView(QWidget):
             for r in reversed(recs):
                 it = QTreeWidgetItem([str(r.number), PROBLEM_TINY.get(r.problem, r.problem),
                                       _abbreviation(r.method), r.finished.strftime("%H:%M:%S"),
-                                      str(r.rows), r.status])
+                                      str(r.rows), r.status, r.scene_name])
                 it.setData(0, Qt.ItemDataRole.UserRole, r.number)
                 it.setToolTip(1, f"{r.scene_name}\n{r.integrator + ', dt = ' + format(r.dt, 'g') + ' s' if r.integrator else ''}")
                 for c in (0, 4):

@@ -67,6 +67,7 @@ class DynamicsPanel(QWidget, FieldForm):
     runFailed = Signal(str)
     runCancelled = Signal(object)
     statusMessage = Signal(str)  # what a refused input edit (or a new warning) says
+    resultsCleared = Signal()  # a different scene was loaded: no results are shown any more
     refused = Signal(str)  # the message of a refused input edit
 
     def __init__(self, document, parent=None):
@@ -297,10 +298,29 @@ class DynamicsPanel(QWidget, FieldForm):
         self.sim_box.setTitle("Simulation (input of forward dynamics)" + ("" if inverse else "  ◀"))
 
     def _on_scene_reset(self):
+        self.clear_results()
         self.refresh()
-        if self.plot is not None and not self.is_running():
+        self._prepare_views()
+
+    def clear_results(self) -> None:
+        """Show no results (a different scene was loaded): a run still going is cancelled and its
+        outcome dropped; the table, the plot, the playback, the status line and the progress
+        start empty. ``resultsCleared`` follows."""
+        if self._worker is not None:
+            self._worker.forget()
+        self._live_timer.stop()
+        self.last_table = self.last_scene = self.last_error = self.last_run_seconds = None
+        self._shown_table = None
+        if self.table_view is not None:
+            self.table_view.model().set_table(None)
+        if self.plot is not None:
             self.plot.set_table(None)
-            self._prepare_views()
+        self.playback.set_table(None)
+        self.status.setText("")
+        self.status.setToolTip("")
+        self.progress.setValue(0)
+        self._end_buttons()
+        self.resultsCleared.emit()
 
     def _on_changed(self, _component):
         self.refresh()
