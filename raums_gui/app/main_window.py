@@ -195,7 +195,7 @@ class MainWindow(QMainWindow):
         save_window(self, STATE_VERSION)  # and the settings written out
         self.autosave.stop()
         self.hide()  # the window goes at once; a job still inside a step ends before the process
-        threads.shutdown()  # every job off the GUI thread is cancelled and waited for
+        threads.shutdown(drop_outcomes=True)  # every job off the GUI thread cancelled (its outcome dropped), waited for
         event.accept()
 
 

@@ -42,15 +42,23 @@ def job_ended(job) -> None:
     _RUNNING.discard(job)
 
 
-def shutdown(timeout_ms=None) -> bool:
+def shutdown(timeout_ms=None, drop_outcomes: bool = False) -> bool:
     """Stop every job and service, then wait for their threads: until they have ended, or up to
     ``timeout_ms`` each. True when all have ended. Without a limit by default: a job can only be
     slow to stop inside one uninterruptible step (a kernel compiled at its first call, on a new
-    machine), and a QThread destroyed while it runs aborts the process."""
-    entries = list(_RUNNING) + list(_SERVICES)
-    for e in entries:
+    machine), and a QThread destroyed while it runs aborts the process. ``drop_outcomes``: the
+    jobs' outcomes are dropped too (no signal follows), for a window that is going — an outcome
+    applied then would only start more work (analysis of a cancelled run) that the exit waits for."""
+    jobs = list(_RUNNING)
+    for j in jobs:
+        if drop_outcomes:
+            j.forget()
+        else:
+            j.stop()
+    services = list(_SERVICES)
+    for e in services:
         e.stop()
-    return all([e.wait(timeout_ms) for e in entries])
+    return all([e.wait(timeout_ms) for e in jobs + services])
 
 
 def _hook_quit() -> None:

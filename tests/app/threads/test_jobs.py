@@ -105,3 +105,19 @@ def test_shutdown_stops_every_job_and_service_and_waits(qtbot):
             with qtbot.waitSignal(job.cancelled, timeout=WAIT_MS):
                 pass
     qtbot.waitUntil(lambda: not set(jobs) & set(threads.running()), timeout=WAIT_MS)
+
+
+def test_shutdown_dropping_outcomes_stops_the_jobs_and_reports_nothing(qtbot):
+    jobs = [Job(f"dropped{k}") for k in range(2)]
+    entered = [threading.Event() for _ in jobs]
+    polls: list = []
+    outcomes: list = []
+    for job, e in zip(jobs, entered):
+        for signal in (job.finished, job.cancelled, job.failed):
+            signal.connect(outcomes.append)
+        job.start(polling_compute(e, polls))
+    assert all(e.wait(WAIT_MS / 1000) for e in entered)
+    assert threads.shutdown(WAIT_MS, drop_outcomes=True)
+    assert all(job._thread.isFinished() for job in jobs) and polls == ["seen"] * 2
+    qtbot.waitUntil(lambda: not set(jobs) & set(threads.running()), timeout=WAIT_MS)  # their ends were delivered
+    assert outcomes == [] and all(job.state == "idle" for job in jobs)
