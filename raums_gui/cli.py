@@ -27,11 +27,12 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("scene", nargs="?", help="a scene (.json) to open, or a URDF (.urdf) to import")
     s = sub.add_parser("solve", help="solve a problem on a scene and write the result table")
     s.add_argument("scene")
-    s.add_argument("--problem", required=True, choices=["inverse-dynamics", "forward-dynamics"],
+    s.add_argument("--problem", choices=["inverse-dynamics", "forward-dynamics"],
                    help="inverse-dynamics (RAUMS 'direct problem': forces from motion) or "
-                        "forward-dynamics (RAUMS 'inverse problem': motion from forces)")
+                        "forward-dynamics (RAUMS 'inverse problem': motion from forces); "
+                        "default: the scene's 'problem'")
     s.add_argument("--out", required=True, help="result table (.csv, .tsv, .xlsx)")
-    s.add_argument("--method", default="lagrange-euler", choices=["lagrange-euler", "newton-euler"])
+    s.add_argument("--method", choices=["lagrange-euler", "newton-euler"], help="default: the scene's 'method'")
     s.add_argument("--quiet", action="store_true", help="no warnings on stderr")
     c = sub.add_parser("check", help="validate a scene and report collisions along its motion")
     c.add_argument("scene")
@@ -94,9 +95,10 @@ def _cmd_solve(a) -> int:
     if (refused := _refuse_overwriting(a.out, a.scene)) is not None:
         return refused
     scene = load_scene(a.scene)
-    table = solve(scene, a.problem, method=a.method)
+    problem = a.problem or scene.problem
+    table = solve(scene, problem, method=a.method or scene.method)
     table.write(a.out)
-    _warn(table.warnings + _energy_warnings(scene, table, a.problem), a.quiet)
+    _warn(table.warnings + _energy_warnings(scene, table, problem), a.quiet)
     return 0
 
 

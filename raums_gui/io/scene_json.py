@@ -296,7 +296,8 @@ def _simulation(r: _Reader) -> Simulation:
     )
 
 
-SCENE_KEYS = ("format", "version", "name", "gravity", "manipulator", "environment", "loads", "motion", "simulation")
+SCENE_KEYS = ("format", "version", "name", "gravity", "manipulator", "environment", "loads", "motion", "simulation",
+              "problem", "method")
 MANIPULATOR_KEYS = ("name", "base", "dh_convention", "links", "tool", "allowed_collisions")
 LOAD_KEYS = ("name", "type", "link", "vector", "point", "frame", "start", "end")
 MOTION_KEYS = ("type", "duration", "dt", "start", "goal", "points", "t", "q")
@@ -358,6 +359,8 @@ def _scene_v1(doc: dict) -> Scene:
         loads=loads,
         motion=None if mo is None else _motion(mo),
         simulation=None if si is None else _simulation(si),
+        problem=r.string("problem", Scene.problem),
+        method=r.string("method", Scene.method),
     )
 
 
@@ -586,6 +589,9 @@ def scene_to_dict(scene: Scene) -> dict:
         doc["motion"] = _motion_dict(scene.motion)
     if scene.simulation is not None:
         doc["simulation"] = _simulation_dict(scene.simulation)
+    for key in ("problem", "method"):  # written when not the default
+        if getattr(scene, key) != getattr(Scene, key):
+            doc[key] = getattr(scene, key)
     return doc
 
 

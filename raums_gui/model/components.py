@@ -267,6 +267,8 @@ class TorqueInput:
 
 
 INTEGRATORS = ("euler", "semi-implicit-euler", "rk4")
+PROBLEM_NAMES = ("inverse-dynamics", "forward-dynamics")  # the problems a scene can choose (``problem``)
+METHOD_NAMES = ("lagrange-euler", "newton-euler")  # the methods of the dynamics (``method``)
 ON_CONTACT = ("stop", "continue")
 
 
@@ -294,6 +296,8 @@ class Scene:
     loads: list = field(default_factory=list)
     motion: Optional[Motion] = None
     simulation: Optional[Simulation] = None
+    problem: str = "inverse-dynamics"  # the problem chosen to run (the GUI's, `raums solve` without --problem)
+    method: str = "lagrange-euler"  # the method chosen for it
     source_path: Optional[str] = field(default=None, compare=False)
 
     def copy(self) -> "Scene":

@@ -22,8 +22,10 @@ from .components import (
     JOINT_TYPES,
     LOAD_FRAMES,
     LOAD_TYPES,
+    METHOD_NAMES,
     MOTION_TYPES,
     ON_CONTACT,
+    PROBLEM_NAMES,
     SHAPE_TYPES,
     TORQUE_TYPES,
     Link,
@@ -384,6 +386,8 @@ def validate_scene(scene: Scene) -> list[Finding]:
                 c.finite(f"{place}.{key}", getattr(load, key))
         if _num(load.start) and _num(load.end) and load.start > load.end:
             c.error(f"{place}.end", f"ends ({load.end} s) before it starts ({load.start} s)")
+    c.choice("problem", scene.problem, PROBLEM_NAMES)
+    c.choice("method", scene.method, METHOD_NAMES)
     n = m.n
     if scene.motion is not None:
         check_motion(c, "motion", scene.motion, n)

@@ -47,7 +47,7 @@ watch = HideWatch()
 def start():
     w = window()
     w.installEventFilter(watch)
-    w.dynamics_panel.set_problem("forward-dynamics")
+    assert w.dynamics_panel.problemSelector.currentData() == "forward-dynamics"  # the scene's choice
     w.dynamics_panel.runFinished.connect(lambda table: log.append("run finished"))
     w.actionRun.trigger()  # F5
     timer.start()
@@ -89,6 +89,7 @@ sys.exit(status)
 def test_quit_during_a_long_simulation_hides_at_once_and_exits_cleanly(tmp_path):
     s = load_scene(SCENES / "puma560.json")
     s.simulation.duration, s.simulation.dt = 600.0, 5e-4  # the user's: 1,200,001 samples
+    s.problem = "forward-dynamics"  # chosen in the file: the window closes with nothing to save
     scene = tmp_path / "puma_long.json"
     save_scene(s, scene)
     driver = tmp_path / "driver.py"

@@ -42,7 +42,7 @@ from PySide6.QtWidgets import (
 
 from ...dynamics import METHOD_LABELS
 from ...model.components import INTEGRATORS, MOTION_TYPES, ON_CONTACT, TORQUE_TYPES
-from ...model.edits import POINT_TO_POINT, InputBinding
+from ...model.edits import POINT_TO_POINT, AttrChange, InputBinding
 from ..widgets.fields import CheckEdit, ChoiceEdit, FieldForm, FieldRow, NumberEdit, VectorEdit, add_row
 from ..widgets.playback import PlaybackBar
 from ..threads.solve_worker import SolveWorker
@@ -94,6 +94,7 @@ class DynamicsPanel(QWidget, FieldForm):
         self._live_timer.setInterval(LIVE_TICK_MS)
         self._live_timer.timeout.connect(self._live_tick)
         self._rows: list[FieldRow] = []
+        self._showing_choice = False
 
         outer = QVBoxLayout(self)
         outer.setContentsMargins(4, 4, 4, 4)
@@ -144,13 +145,36 @@ class DynamicsPanel(QWidget, FieldForm):
             "Inverse dynamics (the direct problem of RAUMS): the drive forces τ(t) of the motion.\n"
             "Forward dynamics (the inverse problem of RAUMS): the motion q(t) under the drive torques.")
         self.problemSelector.currentIndexChanged.connect(self._on_problem_changed)
+        self.problemSelector.currentIndexChanged.connect(lambda _i: self._choose("problem", self._problem()))
         form.addRow("Problem", self.problemSelector)
         self.methodSelector = QComboBox()
         self.methodSelector.setObjectName("methodSelector")
         for method, (title, _abbreviation) in METHOD_LABELS.items():
             self.methodSelector.addItem(title, method)
+        self.methodSelector.currentIndexChanged.connect(lambda _i: self._choose("method", self._method()))
         form.addRow("Method", self.methodSelector)
         return box
+
+    def _choose(self, attr: str, value: str) -> None:
+        """The problem or method picked in its selector saved in the scene (``scene.problem`` /
+        ``scene.method``): an undoable edit that marks the scene changed."""
+        scene = self.document.scene
+        if self._showing_choice or getattr(scene, attr) == value:
+            return
+        text = self.tr("Choose the problem") if attr == "problem" else self.tr("Choose the method")
+        self.document.apply_edit([AttrChange(scene, attr, value)], text, component=scene)
+
+    def _show_choice(self) -> None:
+        """The scene's problem and method in the selectors (no edit)."""
+        scene = self.document.scene
+        self._showing_choice = True
+        try:
+            for combo, value in ((self.problemSelector, scene.problem), (self.methodSelector, scene.method)):
+                i = combo.findData(value)
+                if i >= 0:
+                    combo.setCurrentIndex(i)
+        finally:
+            self._showing_choice = False
 
     def _build_motion_box(self) -> QGroupBox:
         self.motion_box = QGroupBox("Motion (input of inverse dynamics)")
@@ -326,7 +350,8 @@ class DynamicsPanel(QWidget, FieldForm):
         self.refresh()
 
     def refresh(self) -> None:
-        """Show the document's motion and simulation in the fields."""
+        """Show the document's problem, method, motion and simulation in the fields."""
+        self._show_choice()
         for row in self._rows:
             row.load()
         m = self.document.scene.motion

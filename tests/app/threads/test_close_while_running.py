@@ -101,6 +101,8 @@ sys.exit(status)
 
 def _long_scene(tmp_path, kind):
     s = load_scene(SCENES / "puma560.json")
+    # the problem the case selects, chosen in the file (so selecting it is no edit to save on close)
+    s.problem = "forward-dynamics" if kind in ("solve", "compare") else "inverse-dynamics"
     if kind == "solve":
         s.simulation.duration, s.simulation.dt = 400.0, 1e-4  # 4,000,001 samples (the limit is 5,000,000)
     elif kind == "cross-check":
