@@ -83,6 +83,9 @@ class FakeDialogs:
         self.calls.append(("choose_report_folder", suggested))
         return self.report_folder
 
+    def open_document(self, parent, path):
+        self.calls.append(("open_document", path))
+
     def import_urdf(self, parent, path=""):
         self.calls.append(("import_urdf", path))
         return self.urdf_import
@@ -117,7 +120,7 @@ def fake_dialogs(monkeypatch):
 
     fake = FakeDialogs()
     for name in ("open_scene", "save_scene", "open_mesh", "export_results", "export_plot", "choose_report_folder",
-                 "ask_save_changes", "ask_recover", "error", "info", "import_urdf", "save_urdf"):
+                 "ask_save_changes", "ask_recover", "error", "info", "import_urdf", "save_urdf", "open_document"):
         monkeypatch.setattr(module.dialogs, name, getattr(fake, name))
     return fake
 

@@ -19,10 +19,12 @@ integrator comparison and the round trip can be cancelled (their views' Cancel b
 for it (:func:`raums_gui.app.threads.shutdown`). Every analysis plot exports itself as PNG or SVG ("Export…").
 
 Each view is a dock widget, tabbed with the Results Plot under the 3D view. "Write Report…"
-(``actionWriteReport``, also the drive view's "Report…") asks for a folder
-(:meth:`raums_gui.app.dialogs.service.Dialogs.choose_report_folder`) and writes the HTML + CSV report of
-the open scene with :func:`raums_gui.analysis.build_report` — what ``raums report`` writes — in
-a worker thread.
+(``actionWriteReport``, also the drive view's "Report…") asks for a folder, proposing
+``<scene>_report`` next to the scene's file
+(:meth:`raums_gui.app.dialogs.service.Dialogs.choose_report_folder`; a new folder is created),
+writes the HTML + CSV report of the open scene with :func:`raums_gui.analysis.build_report` —
+what ``raums report`` writes — as a job, its stage shown as it goes, and opens report.html
+when done (:meth:`~raums_gui.app.dialogs.service.Dialogs.open_document`).
 """
 from __future__ import annotations
 
@@ -30,7 +32,7 @@ import os
 from html import escape
 from typing import Optional
 
-from PySide6.QtCore import QObject, QUrl, Signal
+from PySide6.QtCore import QObject, QTimer, QUrl, Signal
 
 from ...dynamics import DEFAULT_METHOD
 from ..dialogs.service import dialogs
@@ -53,10 +55,17 @@ VIEWS = (
 )
 
 
-def _report_job(scene, folder, method, envelope, should_cancel):
+REPORT_TICK_MS = 200  # how often the report's stage is shown while it is written
+
+
+def _report_job(scene, folder, method, envelope, token):
+    """The report of ``scene`` written into ``folder``: (paths, warnings). The stage under way is
+    left in ``token.text``."""
     from ...analysis import build_report
 
-    report = build_report(scene, method=method, envelope=envelope, should_cancel=should_cancel)
+    report = build_report(scene, method=method, envelope=envelope, should_cancel=token.should_cancel,
+                          on_progress=lambda stage: token.on_progress(0.0, stage))
+    token.on_progress(0.0, "writing the files")
     paths = report.write(folder)
     return paths, list(report.warnings)
 
@@ -87,6 +96,10 @@ class AnalysisController(QObject):
         self.report_runner.finished.connect(self._on_report)
         self.report_runner.failed.connect(self._on_report_failed)
         self.report_runner.cancelled.connect(self._on_report_cancelled)
+        self.report_folder: Optional[str] = None
+        self._report_timer = QTimer(self)
+        self._report_timer.setInterval(REPORT_TICK_MS)
+        self._report_timer.timeout.connect(self._show_report_stage)
         self.drives.reportRequested.connect(lambda: self.write_report())
 
         finished = getattr(panel, "runFinished", None)
@@ -180,9 +193,7 @@ class AnalysisController(QObject):
             return False
         doc = self.document
         if folder is None:
-            base = os.path.dirname(doc.path) if doc.path else os.path.expanduser("~")
-            stem = os.path.splitext(os.path.basename(doc.path))[0] if doc.path else "scene"
-            folder = dialogs.choose_report_folder(self.window, os.path.join(base, f"{stem}_report"))
+            folder = dialogs.choose_report_folder(self.window, self.proposed_report_folder())
             if not folder:
                 return False
         folder = os.fspath(folder)
@@ -199,13 +210,34 @@ class AnalysisController(QObject):
             dialogs.error(self.window, "Cannot write the report",
                           "The report needs a motion (inverse dynamics) or a simulation (forward dynamics).")
             return False
-        self.report_paths, self.report_error = [], None
-        self.drives.set_report_status(f"Writing the report into {escape(folder)}…", "info")
-        self._message(f"Writing the report into {folder}…", 0)
+        try:
+            os.makedirs(folder, exist_ok=True)  # a new folder is made now: a refusal shows before the work
+        except OSError as e:
+            dialogs.error(self.window, "Cannot write the report", f"{folder}: {e.strerror or e}")
+            return False
+        self.report_paths, self.report_error, self.report_folder = [], None, folder
         self._report_enabled(False)
         method, envelope = self._method(), self.drives.envelope
-        self.report_runner.start(lambda token: _report_job(scene, folder, method, envelope, token.should_cancel))
+        self.report_runner.start(lambda token: _report_job(scene, folder, method, envelope, token))
+        self._show_report_stage()
+        self._report_timer.start()
         return True
+
+    def proposed_report_folder(self) -> str:
+        """Where Write Report… proposes the report: ``<scene>_report`` next to the scene's file
+        (a new scene: in the home folder)."""
+        doc = self.document
+        base = os.path.dirname(doc.path) if doc.path else os.path.expanduser("~")
+        stem = os.path.splitext(os.path.basename(doc.path))[0] if doc.path else "scene"
+        return os.path.join(base, f"{stem}_report")
+
+    def _show_report_stage(self) -> None:
+        """The report's progress: the stage under way, in the drive view and the status bar."""
+        token = self.report_runner.token
+        stage = token.text if token is not None and token.text else self.tr("starting")
+        text = self.tr("Writing the report into %1: %2…").replace("%1", self.report_folder or "").replace("%2", stage)
+        self.drives.set_report_status(escape(text), "info")
+        self._message(text, 0)
 
     def report_busy(self) -> bool:
         return self.report_runner.is_busy()
@@ -216,6 +248,7 @@ class AnalysisController(QObject):
         self.drives.report_button.setEnabled(enabled)
 
     def _report_done(self):
+        self._report_timer.stop()
         self._report_enabled(True)
 
     def _on_report(self, result):
@@ -229,6 +262,8 @@ class AnalysisController(QObject):
                 + (f" — {len(warnings)} warning{'s' if len(warnings) != 1 else ''} in it" if warnings else ""))
         self.drives.set_report_status(text, "ok")
         self._message(f"Report written: {html}", 10000)
+        if html:
+            dialogs.open_document(self.window, html)
         self.reportWritten.emit(paths)
 
     def _on_report_cancelled(self, _partial=None):

@@ -8,7 +8,9 @@ from __future__ import annotations
 import os
 from typing import Optional
 
-from PySide6.QtWidgets import QFileDialog, QMessageBox
+from PySide6.QtCore import QCoreApplication, QUrl
+from PySide6.QtGui import QDesktopServices
+from PySide6.QtWidgets import QDialog, QFileDialog, QMessageBox
 
 SCENE_FILTER = "RAUMS scenes (*.json);;All files (*)"
 URDF_SAVE_FILTER = "URDF robot descriptions (*.urdf);;All files (*)"
@@ -57,9 +59,25 @@ class Dialogs:
         return path or None
 
     def choose_report_folder(self, parent, suggested: str = "") -> Optional[str]:
-        """A folder for the engineering report (report.html and its CSV tables)."""
-        path = QFileDialog.getExistingDirectory(parent, "Write the report into the folder", suggested)
-        return path or None
+        """A folder for the engineering report (report.html and its CSV tables): a save-style
+        dialog in the folder of ``suggested`` with its name proposed, so a folder that does not
+        exist yet can be chosen (the caller creates it)."""
+        tr = QCoreApplication.translate
+        dialog = QFileDialog(parent, tr("Dialogs", "Write the report into the folder"), os.path.dirname(suggested))
+        dialog.setObjectName("reportFolderDialog")
+        dialog.setAcceptMode(QFileDialog.AcceptMode.AcceptSave)
+        dialog.setFileMode(QFileDialog.FileMode.AnyFile)
+        dialog.setOption(QFileDialog.Option.DontConfirmOverwrite)  # an existing folder is written into
+        dialog.setLabelText(QFileDialog.DialogLabel.FileName, tr("Dialogs", "Report folder:"))
+        dialog.setLabelText(QFileDialog.DialogLabel.Accept, tr("Dialogs", "Write Report"))
+        dialog.selectFile(os.path.basename(suggested))
+        chosen = dialog.selectedFiles() if dialog.exec() == QDialog.DialogCode.Accepted else []
+        dialog.deleteLater()
+        return chosen[0] if chosen else None
+
+    def open_document(self, parent, path: str) -> None:
+        """Show the file ``path`` in the desktop's application for it (a report in the browser)."""
+        QDesktopServices.openUrl(QUrl.fromLocalFile(os.fspath(path)))
 
     def ask_save_changes(self, parent, name: str) -> str:
         """"save", "discard" or "cancel"."""
