@@ -71,14 +71,19 @@ def samples(model: RobotModel, t, q, qd, qdd):
 CHUNK = 2048  # samples a per-sample analysis computes between two polls of should_cancel
 
 
-def chunks(count: int, should_cancel=None, size: int = CHUNK):
+def chunks(count: int, should_cancel=None, size: int = CHUNK, on_progress=None):
     """Ranges ``(a, b)`` covering ``range(count)`` in order, ``size`` samples each; before each,
     ``should_cancel()`` (when given) is polled, and :class:`~raums_gui.problems.runner.Cancelled`
-    (with no table) raised when it says so."""
+    (with no table) raised when it says so, and ``on_progress(fraction)`` (when given) is told the
+    share of the samples done (0 before the first range, 1 after the last)."""
     for a in range(0, count, size):
         if should_cancel is not None and should_cancel():
             raise Cancelled(None)
+        if on_progress is not None:
+            on_progress(a / count)
         yield a, min(a + size, count)
+    if on_progress is not None:
+        on_progress(1.0)
 
 
 def table_arrays(table, n: int):

@@ -95,18 +95,20 @@ class JointReactions:
         return out
 
 
-def joint_reactions(source, t, q, qd, qdd, gravity=None, loads=None, should_cancel=None) -> JointReactions:
+def joint_reactions(source, t, q, qd, qdd, gravity=None, loads=None, should_cancel=None,
+                    on_progress=None) -> JointReactions:
     """Joint reactions along samples. ``source``: Scene (gravity and loads default to the
     scene's), Manipulator or RobotModel; ``t`` (S,) s (the loads' time windows), ``q, qd, qdd``
     (S, n) SI; ``gravity`` world, m/s²; ``loads`` a list of Load or LoadArrays.
-    ``should_cancel()`` is polled between chunks of samples (:func:`~raums_gui.analysis._common.chunks`)."""
+    ``should_cancel()`` is polled between chunks of samples and ``on_progress(fraction)`` told the
+    share done (:func:`~raums_gui.analysis._common.chunks`)."""
     src = resolve(source, gravity, loads)
     model = src.model
     t, q, qd, qdd = samples(model, t, q, qd, qdd)
     S, n = q.shape
     out = [np.empty((S, n, 3)) for _ in range(4)]
     arrays = model_arrays(model)
-    for a, b in chunks(S, should_cancel):
+    for a, b in chunks(S, should_cancel, on_progress=on_progress):
         batch_reactions(arrays, t[a:b], q[a:b], qd[a:b], qdd[a:b], src.gravity, src.loads, *(o[a:b] for o in out))
     return JointReactions(t=t, force_joint=out[0], moment_joint=out[1], force_world=out[2], moment_world=out[3],
                           joint_type=np.asarray(model.joint_type))

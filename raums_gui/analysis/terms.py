@@ -39,14 +39,15 @@ TERM_LABELS = {
 
 
 def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagrange-euler",
-                 should_cancel=None) -> dict:
+                 should_cancel=None, on_progress=None) -> dict:
     """The six torque terms along samples, ``{name: (S, n) array}`` in :data:`TERM_NAMES` order.
 
     ``source`` is a Scene (gravity and loads default to the scene's), a Manipulator or a
     RobotModel; ``t`` (S,) s (used for the loads' time windows; None = all at t = 0), ``q``,
     ``qd``, ``qdd`` (S, n) or (n,) in rad, rad/s, rad/s² (m, m/s, m/s² for prismatic joints);
     ``gravity`` world frame, m/s²; ``loads`` a list of Load or LoadArrays. ``should_cancel()``
-    is polled between chunks of samples (:func:`~raums_gui.analysis._common.chunks`)."""
+    is polled between chunks of samples and ``on_progress(fraction)`` told the share done
+    (:func:`~raums_gui.analysis._common.chunks`)."""
     src = resolve(source, gravity, loads)
     model = src.model
     t, q, qd, qdd = samples(model, t, q, qd, qdd)
@@ -58,7 +59,7 @@ def torque_terms(source, t, q, qd, qdd, gravity=None, loads=None, method="lagran
     coupling = np.empty_like(q)
     grav = np.empty_like(q)
     Q = np.empty_like(q)
-    for a, b in chunks(len(q), should_cancel):
+    for a, b in chunks(len(q), should_cancel, on_progress=on_progress):
         kernels.batch_tau(code, arrays, q[a:b], zero[a:b], qdd[a:b], g0, inertial[a:b])
         kernels.batch_tau(code, arrays, q[a:b], qd[a:b], zero[a:b], g0, coupling[a:b])
         kernels.batch_tau(code, arrays, q[a:b], zero[a:b], zero[a:b], src.gravity, grav[a:b])

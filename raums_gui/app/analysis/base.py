@@ -13,7 +13,7 @@ from PySide6.QtCore import QRectF, QSize, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QColor, QFont, QFontDatabase, QPainter, QPen
 from PySide6.QtWidgets import (
     QAbstractItemView, QButtonGroup, QComboBox, QFrame, QGroupBox, QHBoxLayout, QHeaderView, QLabel, QLayout, QMenu,
-    QPushButton, QSizePolicy, QSplitter, QStackedLayout, QStyle, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
+    QProgressBar, QPushButton, QSizePolicy, QSplitter, QStackedLayout, QStyle, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
     QToolButton, QVBoxLayout, QWidget,
 )
 
@@ -197,25 +197,50 @@ VIEW_SIZE_HINT = QSize(760, 330)  # what a view asks of the dock area (its minim
 
 
 class Page(QWidget):
-    """A view's body with a placeholder page ("run a problem first", an error) in front of it
-    until :meth:`show_content`."""
+    """A view's body with a placeholder page ("run a problem first", an error, or "computing…"
+    with a progress bar) in front of it until :meth:`show_content`."""
 
     def __init__(self, placeholder: str, parent=None):
         super().__init__(parent)
         self._stack = QStackedLayout(self)
+        front = QWidget()
+        lay = vbox(front, margins=(16, 16, 16, 16))
+        lay.addStretch(1)
         self.placeholder = QLabel(placeholder)
         self.placeholder.setObjectName("analysisPlaceholder")
         self.placeholder.setAlignment(Qt.AlignmentFlag.AlignCenter)
         self.placeholder.setWordWrap(True)
-        self.placeholder.setStyleSheet(f"QLabel {{ color: {MUTED}; padding: 16px; }}")
-        self._stack.addWidget(self.placeholder)
+        self.placeholder.setStyleSheet(f"QLabel {{ color: {MUTED}; }}")
+        lay.addWidget(self.placeholder)
+        self.progress = QProgressBar()
+        self.progress.setObjectName("analysisProgress")
+        self.progress.setMaximumWidth(360)
+        self.progress.setVisible(False)
+        lay.addWidget(self.progress, 0, Qt.AlignmentFlag.AlignHCenter)
+        lay.addStretch(1)
+        self._stack.addWidget(front)
         self.content = QWidget()
         self._stack.addWidget(self.content)
 
     def show_placeholder(self, text: Optional[str] = None) -> None:
         if text is not None:
             self.placeholder.setText(text)
+        self.progress.setVisible(False)
         self._stack.setCurrentIndex(0)
+
+    def show_progress(self, text: str, fraction: Optional[float]) -> None:
+        """``text`` over a progress bar at ``fraction`` (0..1; None: busy, the share unknown)."""
+        self.placeholder.setText(text)
+        if fraction is None:
+            self.progress.setRange(0, 0)
+        else:
+            self.progress.setRange(0, 1000)
+            self.progress.setValue(int(round(1000 * min(max(fraction, 0.0), 1.0))))
+        self.progress.setVisible(True)
+        self._stack.setCurrentIndex(0)
+
+    def progress_shown(self) -> bool:
+        return self._stack.currentIndex() == 0 and not self.progress.isHidden()
 
     def show_content(self) -> None:
         self._stack.setCurrentIndex(1)
@@ -520,15 +545,19 @@ def joint_items(combo: QComboBox, names, extra=()) -> None:
     combo.blockSignals(False)
 
 
+PROGRESS_TICK_MS = 100  # how often a view shows its job's progress
+
+
 class RunView(QWidget):
     """The base of the views of one run: ``set_record`` snapshots what the computation needs
-    (:meth:`_job_args`: a function and its plain arguments, ``should_cancel=`` too when
-    :attr:`polls_cancel`) and runs it off the GUI thread
+    (:meth:`_job_args`: a function and its plain arguments, ``should_cancel=`` and
+    ``on_progress=`` too when :attr:`polls_cancel`) and runs it off the GUI thread
     (``runner``, a :class:`~raums_gui.app.threads.Job`); :meth:`_apply` shows its result on the
-    GUI thread. ``result`` is the last result applied."""
+    GUI thread. ``result`` is the last result applied. While the job works the view says
+    "Computing…" over a progress bar (the share done when the job reports it, else busy)."""
 
     placeholder_text = "Run a problem (F5) to see this analysis."
-    polls_cancel = False  # the job function takes should_cancel= (and polls it)
+    polls_cancel = False  # the job function takes should_cancel= and on_progress= (and uses them)
     computed = Signal()
 
     def __init__(self, name: str, parent=None):
@@ -545,6 +574,9 @@ class RunView(QWidget):
         outer.addWidget(self.page, 1)
         self.body = vbox(self.page.content, margins=(0, 0, 0, 0), spacing=4)
         self.header = header_label(f"{name}Header")
+        self._progress_tick = QTimer(self)
+        self._progress_tick.setInterval(PROGRESS_TICK_MS)
+        self._progress_tick.timeout.connect(self._show_progress)
 
     def sizeHint(self):
         return VIEW_SIZE_HINT
@@ -555,6 +587,7 @@ class RunView(QWidget):
         if record is None or record.rows == 0 or record.scene is None:
             self.result = None
             self.runner.forget()
+            self._progress_tick.stop()
             self.page.show_placeholder(self.placeholder_text)
             return
         self.header.setText(record.describe() + f" <span style='color:{MUTED}'>— computing…</span>")
@@ -563,9 +596,20 @@ class RunView(QWidget):
     def _submit(self):
         fn, *args = self._job_args()
         if self.polls_cancel:
-            self.runner.start(lambda token: fn(*args, should_cancel=token.should_cancel))
+            self.runner.submit_cancellable(fn, *args)
         else:
             self.runner.submit(fn, *args)
+        self._show_progress()
+        self._progress_tick.start()
+
+    def _show_progress(self) -> None:
+        """"Computing…" and the share done, while the job runs."""
+        if not self.runner.is_running():
+            self._progress_tick.stop()
+            return
+        fraction = self.runner.token.fraction if self.polls_cancel else None
+        text = self.tr("Computing the analysis of run #%1…").replace("%1", str(self.record.number))
+        self.page.show_progress(text, fraction)
 
     def _job_args(self) -> tuple:
         raise NotImplementedError
@@ -574,6 +618,7 @@ class RunView(QWidget):
         return self.runner.is_busy()
 
     def _on_result(self, result):
+        self._progress_tick.stop()
         self.result = result
         self.error = None
         if self.record is not None:
@@ -583,6 +628,7 @@ class RunView(QWidget):
         self.computed.emit()
 
     def _on_failed(self, message):
+        self._progress_tick.stop()
         self.error = message
         self.result = None
         self.page.show_placeholder(f"The analysis failed:\n{message.strip().splitlines()[0]}")

@@ -22,13 +22,13 @@ from ...model.robot import REVOLUTE
 # joint reactions
 
 
-def _reactions_job(record, should_cancel=None):
+def _reactions_job(record, should_cancel=None, on_progress=None):
     from ...analysis import joint_reactions
     from ...analysis._common import resolve
 
     src = resolve(record.scene)
     k, t, q, qd, qdd, _ = analysis_rows(record.table, src.model.n)
-    r = joint_reactions(src, t, q, qd, qdd, should_cancel=should_cancel)
+    r = joint_reactions(src, t, q, qd, qdd, should_cancel=should_cancel, on_progress=on_progress)
     return r, tuple(src.model.link_names), r.peaks(), k
 
 

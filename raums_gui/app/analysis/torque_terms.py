@@ -44,14 +44,15 @@ class TermsResult:
     stride: int = 1  # every stride-th row of the run (long runs)
 
 
-def _terms_job(record, should_cancel=None) -> TermsResult:
+def _terms_job(record, should_cancel=None, on_progress=None) -> TermsResult:
     from ...analysis import torque_terms
     from ...analysis._common import resolve, torque_unit
 
     src = resolve(record.scene)
     model = src.model
     k, t, q, qd, qdd, tau = analysis_rows(record.table, model.n)
-    terms = torque_terms(src, t, q, qd, qdd, method=record.method or DEFAULT_METHOD, should_cancel=should_cancel)
+    terms = torque_terms(src, t, q, qd, qdd, method=record.method or DEFAULT_METHOD, should_cancel=should_cancel,
+                         on_progress=on_progress)
     return TermsResult(t=t, tau=tau, terms=terms, names=tuple(model.link_names),
                        units=[torque_unit(model, j) for j in range(model.n)], stride=k)
 
