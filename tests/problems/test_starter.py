@@ -39,3 +39,30 @@ def test_the_starter_simulation_reaches_the_goal_and_the_motion_runs():
     np.testing.assert_allclose(q_end, motion.goal, rtol=0, atol=ATOL_REACHED)
     tau = solve(scene, "inverse-dynamics", check_contacts=False).block("tau", m.n)
     assert np.all(np.isfinite(tau)) and len(tau) == 201
+
+
+def test_the_ur5_starter_motion_touches_nothing():
+    """An imported UR5 (whose quarter-range goal, π on five joints, folds the wrist into the
+    forearm at 1.12 s): the starter motion's samples, checked as ``raums check`` does, touch nothing."""
+    import importlib.metadata
+    import os
+
+    import pytest
+
+    from raums_gui.io.urdf import import_urdf
+    from raums_gui.problems.contacts import allow_pairs_touching_at_zero, collision_report
+
+    try:
+        root = importlib.metadata.distribution("example-robot-data").locate_file("cmeel.prefix/share/example-robot-data/robots")
+    except importlib.metadata.PackageNotFoundError:
+        pytest.skip("example-robot-data is not installed")
+    path = os.path.join(str(root), "ur_description/urdf/ur5_robot.urdf")
+    scene = import_urdf(path, tip="tool0")
+    allow_pairs_touching_at_zero(scene)
+    unchecked, _ = starter_problems(scene.manipulator)
+    scene.motion = unchecked
+    assert collision_report(scene).first_contacts  # the quarter-range goal touches
+    scene.motion, scene.simulation = starter_problems(scene.manipulator, scene)
+    assert collision_report(scene).first_contacts == []
+    home, goal = np.array(scene.motion.start), np.array(scene.motion.goal)
+    assert np.abs(goal - home).max() >= 0.5  # still a motion worth running

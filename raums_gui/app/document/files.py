@@ -53,7 +53,7 @@ def _prepare_imported(scene) -> tuple:
     scene.scene_warnings = list(getattr(scene, "scene_warnings", [])) + allowed
     started = scene.motion is None and scene.simulation is None
     if started:
-        scene.motion, scene.simulation = starter_problems(scene.manipulator)
+        scene.motion, scene.simulation = starter_problems(scene.manipulator, scene)
     return allowed, started
 
 
