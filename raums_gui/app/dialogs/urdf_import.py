@@ -152,6 +152,8 @@ class UrdfImportDialog(QDialog):
 
         for d in remembered_package_dirs() if package_dirs is None else package_dirs:
             self.package_list.addItem(os.fspath(d))
+        self._typed = False  # the path field was typed in since the last Enter (or set_path)
+        self.path_edit.textEdited.connect(self._on_typed)
         self.path_edit.editingFinished.connect(self._read_file)
         self.set_path(path)
 
@@ -164,6 +166,7 @@ class UrdfImportDialog(QDialog):
 
     def set_path(self, path: str) -> None:
         """Show ``path`` and read it (its chain ends and a first import)."""
+        self._typed = False
         self.path_edit.setText(os.fspath(path) if path else "")
         self._read_file()
 
@@ -180,6 +183,19 @@ class UrdfImportDialog(QDialog):
             self._read_file()
 
     # ------------------------------------------------------------------ slots
+    def _on_typed(self, _text):
+        self._typed = True
+
+    def keyPressEvent(self, event):
+        """Enter in the path field after typing a path reads it and shows its preview (the chain,
+        the warnings) instead of importing at once; the next Enter imports."""
+        enter = event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter)
+        if enter and self._typed and self.focusWidget() is self.path_edit:
+            self._typed = False
+            event.accept()
+            return
+        super().keyPressEvent(event)
+
     def _browse(self):
         start = os.path.dirname(self.path_edit.text()) or self._directory
         path, _ = QFileDialog.getOpenFileName(self, "URDF file", start, URDF_FILTER)

@@ -190,3 +190,20 @@ def test_a_dropped_urdf_opens_the_import_dialog_on_it(window, fake_dialogs):
     window.dropEvent(event)
     assert ("import_urdf", FEATURE_ARM) in fake_dialogs.calls
     assert window.document.scene.name == "Test arm"  # the fake dialog was cancelled: nothing replaced
+
+
+def test_enter_in_the_path_field_shows_the_preview_before_importing(dialog, qtbot):
+    """A user types a URDF's path and presses Enter: the dialog stays open on the preview (its
+    chain and summary); only a second Enter imports."""
+    d = dialog()
+    d.show()
+    qtbot.waitExposed(d)
+    d.path_edit.setFocus()
+    qtbot.keyClicks(d.path_edit, FEATURE_ARM)
+    qtbot.keyClick(d.path_edit, Qt.Key.Key_Return)
+    assert d.isVisible() and d.result() == 0
+    assert d.result_import is not None and d.import_button.isEnabled()
+    assert "joint" in d.summary.text() and d.chain_label.text()
+    qtbot.keyClick(d.path_edit, Qt.Key.Key_Return)
+    assert not d.isVisible() and d.result() == d.DialogCode.Accepted
+    assert d.result_import.path == FEATURE_ARM
