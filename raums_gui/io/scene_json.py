@@ -169,7 +169,7 @@ def _pose(r: _Reader | None) -> Pose:
 
 
 POSE_KEYS = ("xyz", "rpy")
-SHAPE_KEYS = ("type", "size", "radius", "length", "file", "scale", "origin")
+SHAPE_KEYS = ("type", "size", "radius", "length", "file", "scale", "origin", "color")
 
 
 def _shape(obj, place) -> Shape:
@@ -182,6 +182,7 @@ def _shape(obj, place) -> Shape:
         file=r.string("file"),
         scale=tuple(r.vector("scale", default=[1.0, 1.0, 1.0])),
         origin=_pose(r.child("origin", POSE_KEYS)),
+        color=tuple(r.vector("color", length=4)) if r.has("color") else None,
     )
 
 
@@ -462,6 +463,8 @@ def _shape_dict(s: Shape) -> dict:
         d["scale"] = [_num(v) for v in s.scale]
     if not s.origin.is_identity():
         d["origin"] = _pose_dict(s.origin)
+    if s.color is not None:
+        d["color"] = [_num(v) for v in s.color]
     return d
 
 

@@ -34,7 +34,8 @@ What is read, and how
   ``shapes`` (for collision checking); when a link has none, its ``<visual>`` ones are used.
   The visual shapes are also kept, merged like the others, in each link's ``visual_shapes``
   (drawn by the 3D view, saved with the scene, not used by collision checks).
-  Materials and colours are not read.
+  A visual's ``<material>`` colour (its own ``<color rgba>``, else that of the top-level
+  ``<material>`` of that name) becomes the shape's ``color`` (textures are not read).
 - Mesh files are referenced, never loaded nor copied. ``package://NAME/rest`` is looked up, in
   order, in each folder DIR of ``package_dirs`` as ``DIR/NAME/rest`` then ``DIR/rest`` (DIR is
   the package folder itself), then likewise in the folders of ``ROS_PACKAGE_PATH``, then in the
@@ -186,6 +187,7 @@ class _Context:
         self.ros_dirs = [d for d in os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep) if d]
         self.warnings: list[Finding] = []
         self.ignored: Counter = Counter()  # (what, where) -> count
+        self.materials: dict = {}  # top-level <material> name -> rgba
         self._resolved: dict = {}
 
     def error(self, place, problem, line=None):
@@ -333,6 +335,34 @@ def _geometry(ctx: _Context, el, place) -> Optional[Shape]:
 LINK_CHILDREN = ("inertial", "visual", "collision")
 
 
+def _rgba(ctx: _Context, color_el, place) -> tuple:
+    rgba = ctx.floats(color_el, "rgba", 4, f"{place}.color.rgba")
+    if any(not 0.0 <= v <= 1.0 for v in rgba):
+        ctx.warn(place, f"colour {list(rgba)} outside 0..1: clipped (line {color_el.line})")
+    return tuple(min(max(float(v), 0.0), 1.0) for v in rgba)
+
+
+def _material_color(ctx: _Context, visual_el, place) -> Optional[tuple]:
+    """The rgba (0..1) of a ``<visual>``'s ``<material>``: its own ``<color>``, else the named
+    top-level material's; None without either (a texture only, say)."""
+    m = visual_el.find("material")
+    if m is None:
+        return None
+    c = m.find("color")
+    if c is not None:
+        return _rgba(ctx, c, place)
+    return ctx.materials.get(m.get("name"))
+
+
+def _top_level_materials(ctx: _Context, root) -> dict:
+    """name -> rgba of the robot's top-level ``<material>`` elements that give a colour."""
+    out = {}
+    for el in root.children:
+        if el.tag == "material" and el.get("name") and el.find("color") is not None:
+            out[el.get("name")] = _rgba(ctx, el.find("color"), f"material '{el.get('name')}'")
+    return out
+
+
 def _link(ctx: _Context, el) -> _ULink:
     name = el.get("name")
     if not name:
@@ -365,6 +395,8 @@ def _link(ctx: _Context, el) -> _ULink:
     for kind in ("collision", "visual"):
         for k, ge in enumerate(el.findall(kind)):
             s = _geometry(ctx, ge, f"{place}.{kind}[{k}]")
+            if s is not None and kind == "visual":
+                s.color = _material_color(ctx, ge, f"{place}.visual[{k}].material")
             if s is not None:
                 getattr(ul, kind + "s").append(_Geom(s, f"{place}.{kind}[{k}]"))
     for c in el.children:
@@ -492,6 +524,7 @@ def _read_tree(path, package_dirs) -> _Tree:
             "robot", f"this is a xacro file (it has <{xacro[0]}>): expand it first, e.g. 'xacro FILE.xacro > FILE.urdf'"
         )
 
+    ctx.materials = _top_level_materials(ctx, root)
     links: dict[str, _ULink] = {}
     joints: dict[str, _UJoint] = {}
     transmissions = []
@@ -509,7 +542,7 @@ def _read_tree(path, package_dirs) -> _Tree:
         elif el.tag == "transmission":
             transmissions.append(el.get("name") or f"line {el.line}")
         elif el.tag == "material":
-            pass  # colours: not read
+            pass  # read first, into ctx.materials
         else:
             ctx.ignored[(f"<{el.tag}>", "at the top level")] += 1
     if transmissions:

@@ -27,7 +27,8 @@ def moved_shape(s: Shape, T: np.ndarray, exact: bool) -> Shape:
         origin = Pose(tuple(s.origin.xyz), tuple(s.origin.rpy))
     else:
         origin = pose_of(T @ s.origin.matrix())
-    return Shape(s.type, size=s.size, radius=s.radius, length=s.length, file=s.file, scale=s.scale, origin=origin)
+    return Shape(s.type, size=s.size, radius=s.radius, length=s.length, file=s.file, scale=s.scale, origin=origin,
+                 color=s.color)
 
 
 def link_owners(tree: _Tree, tip: str, body_joints: list) -> dict:

@@ -68,7 +68,8 @@ SHAPE_TYPES = ("box", "sphere", "cylinder", "capsule", "mesh")
 class Shape:
     """A solid: box (``size``), sphere (``radius``), cylinder/capsule (``radius``, ``length``,
     along z, centred) or mesh (``file`` relative to the scene file, ``scale``).
-    ``origin`` places it in its link or object frame."""
+    ``origin`` places it in its link or object frame; ``color`` (r, g, b, a in 0..1) is how the
+    3D view draws it (None: the view's own colour for links or objects)."""
 
     type: str = "box"
     size: Optional[tuple] = None
@@ -77,6 +78,7 @@ class Shape:
     file: Optional[str] = None
     scale: tuple = (1.0, 1.0, 1.0)
     origin: Pose = field(default_factory=Pose)
+    color: Optional[tuple] = None
 
 
 @dataclass

@@ -152,6 +152,12 @@ def check_shape(c: _Collector, place: str, shape: Shape, base_dir: Optional[str]
             for k, v in enumerate(shape.scale):
                 if v == 0:
                     c.error(f"{place}.scale[{k}]", "must not be zero")
+    if shape.color is not None:
+        if len(shape.color) != 4:
+            c.error(f"{place}.color", f"a colour is [r, g, b, a], got {list(shape.color)!r}")
+        for k, v in enumerate(shape.color):
+            if c.finite(f"{place}.color[{k}]", v, nonnegative=True) and v > 1.0:
+                c.error(f"{place}.color[{k}]", f"must be within 0..1, got {v}")
     _check_pose(c, f"{place}.origin", shape.origin)
 
 

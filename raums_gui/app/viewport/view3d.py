@@ -138,9 +138,9 @@ class Viewport3D(QWidget):
         self._changed_timer = QTimer(self)
         self._changed_timer.setSingleShot(True)
         self._changed_timer.setInterval(0)
-        self._changed_timer.timeout.connect(self.rebuild)
+        self._changed_timer.timeout.connect(self._after_edit)
         document.sceneReset.connect(self._on_scene_reset)
-        document.structureChanged.connect(self.rebuild)
+        document.structureChanged.connect(self._after_edit)
         document.changed.connect(self._on_changed)
         document.selectionChanged.connect(self._on_selection)
         self.rebuild()
@@ -206,11 +206,18 @@ class Viewport3D(QWidget):
             return
         self._changed_timer.start()
 
+    def _after_edit(self):
+        """The picture made again after an edit and, unless the user has moved the camera, the
+        scene fitted in the view again (an arm that grows, link by link or by its DH lengths,
+        stays in the picture)."""
+        self.rebuild()
+        self._auto_fit()
+
     def flush(self):
         """Apply a pending rebuild now (edits are applied on the next event-loop turn)."""
         if self._changed_timer.isActive():
             self._changed_timer.stop()
-            self.rebuild()
+            self._after_edit()
 
     # ---------------------------------------------------------------- state
     def home_configuration(self, n: int) -> np.ndarray:
@@ -343,6 +350,8 @@ class Viewport3D(QWidget):
             r = self._radius
             geometry = primitive("box", 2 * r, 2 * r, 2 * r)
             color = (0.9, 0.2, 0.6, 1.0)
+        elif shape.color is not None:  # the scene's own colour (a URDF material, say)
+            color = tuple(shape.color)
         item = self._mesh(geometry, color, smooth=shape.type in ("sphere", "cylinder", "capsule"))
         self._add(item, parent)
         if shape.origin is not None and not shape.origin.is_identity():

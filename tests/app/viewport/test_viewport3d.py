@@ -477,3 +477,54 @@ def test_a_click_selects_what_is_under_the_pointer(make_view, qtbot):
     assert doc.selection is links[1]
     QTest.mouseClick(view.view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(int(x), int(y)))
     assert doc.selection is wall
+
+
+def blue_mask(px):  # a shape's own blue (a URDF material), however lit
+    r, g, b = px[..., 0], px[..., 1], px[..., 2]
+    return (b > 60) & (b > 2.0 * r) & (b > 2.0 * g)
+
+
+def test_shapes_are_drawn_in_their_own_colours(make_view):
+    """A shape with a colour (a URDF <material>) is drawn in it; the others in the links' orange."""
+    scene = standing_arm(shapes=True)
+    scene.manipulator.links[1].shapes[0].color = (0.1, 0.15, 0.9, 1.0)
+    doc, view = make_view(scene)
+    item = view.link_meshes[1][0]
+    assert view.item_color(item) == (0.1, 0.15, 0.9, 1.0)
+    px = pixels(view)
+    assert blue_mask(px).sum() > 500 and link_mask(px).sum() > 500
+    doc.select(scene.manipulator.links[1])  # selection still shows, and goes back to the shape's colour
+    assert view.item_color(item) == SELECTED_COLOR
+    doc.select(None)
+    assert view.item_color(item) == (0.1, 0.15, 0.9, 1.0)
+
+
+def test_the_view_refits_as_the_arm_grows_until_the_user_moves_the_camera(make_view, qtbot):
+    """Building from scratch: every added link, and a longer DH a, keeps the whole arm in the
+    picture; once the user has zoomed, edits leave the camera where the user put it."""
+    from PySide6.QtCore import QPoint, QPointF, Qt
+    from PySide6.QtGui import QWheelEvent
+    from PySide6.QtWidgets import QApplication
+
+    from raums_gui.model import edits
+
+    doc, view = make_view(edits.new_scene())
+    distances = [view.view.opts["distance"]]
+    for _ in range(3):
+        doc.apply_structural(edits.add_link(doc.scene))
+        view.flush()
+        assert view.in_view(*view.scene_bounds())
+        distances.append(view.view.opts["distance"])
+    link = doc.scene.manipulator.links[-1]
+    assert not doc.apply_edit([edits.AttrChange(link.joint.dh, "a", 1.5)], "a")
+    view.flush()
+    assert view.in_view(*view.scene_bounds())
+    distances.append(view.view.opts["distance"])
+    assert all(b > a for a, b in zip(distances, distances[1:])), distances
+    wheel = QWheelEvent(QPointF(100, 100), QPointF(100, 100), QPoint(0, 0), QPoint(0, 120), Qt.MouseButton.NoButton,
+                        Qt.KeyboardModifier.NoModifier, Qt.ScrollPhase.NoScrollPhase, False)
+    QApplication.sendEvent(view.view, wheel)
+    zoomed = view.view.opts["distance"]
+    doc.apply_structural(edits.add_link(doc.scene))
+    view.flush()
+    assert view.view.opts["distance"] == zoomed
