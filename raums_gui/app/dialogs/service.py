@@ -8,7 +8,7 @@ from __future__ import annotations
 import os
 from typing import Optional
 
-from PySide6.QtWidgets import QFileDialog, QMessageBox
+from PySide6.QtWidgets import QDialog, QFileDialog, QMessageBox
 
 SCENE_FILTER = "RAUMS scenes (*.json);;All files (*)"
 URDF_SAVE_FILTER = "URDF robot descriptions (*.urdf);;All files (*)"
@@ -99,6 +99,17 @@ class Dialogs:
         from .urdf_import import ask_urdf_import
 
         return ask_urdf_import(parent, path)
+
+    def cartesian_goal(self, parent, document) -> bool:
+        """The motion's goal from a Cartesian target of the tool (the dialog of
+        :mod:`~raums_gui.app.dialogs.cartesian_goal`); True when the goal was set."""
+        from .cartesian_goal import CartesianGoalDialog
+
+        dialog = CartesianGoalDialog(document, parent)
+        try:
+            return dialog.exec() == QDialog.DialogCode.Accepted
+        finally:
+            dialog.deleteLater()
 
     def save_urdf(self, parent, suggested: str = "") -> Optional[str]:
         path, _ = QFileDialog.getSaveFileName(parent, "Export the manipulator as URDF", suggested, URDF_SAVE_FILTER)

@@ -44,6 +44,7 @@ from ...dynamics import METHOD_LABELS
 from ...model.components import INTEGRATORS, MOTION_TYPES, ON_CONTACT, TORQUE_TYPES
 from ...model.edits import POINT_TO_POINT, InputBinding
 from ..widgets.fields import CheckEdit, ChoiceEdit, FieldForm, FieldRow, NumberEdit, VectorEdit, add_row
+from ..dialogs.cartesian_goal import cartesian_goal_button
 from ..widgets.playback import PlaybackBar
 from ..threads.solve_worker import SolveWorker
 
@@ -160,6 +161,7 @@ class DynamicsPanel(QWidget, FieldForm):
         self.motionDt = self._number(form, "Step dt", "motion", "dt", "motionDt", "s")
         self.motionStart = self._vector(form, "Start q", "motion", "start", "motionStart", optional=False)
         self.motionGoal = self._vector(form, "Goal q", "motion", "goal", "motionGoal", optional=False)
+        form.addRow("", cartesian_goal_button(self))
         self.motion_note = QLabel("")
         self.motion_note.setWordWrap(True)
         form.addRow(self.motion_note)
