@@ -23,7 +23,7 @@ the motion, axis z). Centre of mass, inertia and shapes are re-expressed in the 
 - Shapes go to ``<collision>`` and, unless the links carry a ``visual_shapes`` list, to
   ``<visual>`` too. A capsule, which URDF lacks, is written as its exact union: a cylinder and
   two spheres. Mesh files are referenced relative to the output file's folder (absolute when on
-  another drive), not copied.
+  another drive), not copied. A visual shape's ``color`` becomes its ``<material>``.
 - Environment objects, loads and the problems' inputs are not part of a URDF (a warning lists
   the objects left out).
 
@@ -117,6 +117,9 @@ class _Writer:
             self.add(indent + 1, "<geometry>")
             self.add(indent + 2, g)
             self.add(indent + 1, "</geometry>")
+            if kind == "visual" and s.color is not None:
+                name = "#" + "".join(f"{round(255 * v):02x}" for v in s.color)
+                self.add(indent + 1, f'<material name="{name}"><color rgba="{_vec(s.color)}"/></material>')
             self.add(indent, f"</{kind}>")
 
 

@@ -72,3 +72,14 @@ def test_a_bad_colour_in_a_scene_file_is_refused_where_it_stands(tmp_path, colou
     with pytest.raises(SceneError, match=message) as info:
         load_scene(path)
     assert "links[0].visual_shapes[0].color" in str(info.value)
+
+
+def test_colours_survive_urdf_export_and_import(tmp_path):
+    from raums_gui.io.urdf import export_urdf
+
+    scene, _ = imported(tmp_path)
+    out = tmp_path / "exported.urdf"
+    export_urdf(scene, out)
+    back, _ = import_urdf_with_report(str(out))
+    assert [s.color for s in back.manipulator.links[0].visual_shapes] == \
+        [s.color for s in scene.manipulator.links[0].visual_shapes]
