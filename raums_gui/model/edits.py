@@ -15,7 +15,7 @@ return an :class:`Edit`; the GUI's document pushes it as one undoable step.
 from __future__ import annotations
 
 import copy
-import math
+import os
 import re
 from dataclasses import dataclass
 from typing import Callable, Optional
@@ -125,24 +125,21 @@ def box_inertia(mass: float, size) -> Inertia:
 
 
 def default_link(scene: Scene, name: Optional[str] = None, like: Optional[Link] = None) -> Link:
-    """A plausible new link: 1 kg, 0.3 m long box, a revolute joint in the representation the
-    neighbouring link uses (DH, or origin/axis)."""
+    """A plausible new link: 1 kg spread like a 0.3 m long, 0.06 m thick bar, a revolute joint in
+    the representation the neighbouring link uses (DH, or origin/axis). It has no shapes: its
+    collision geometry and its picture follow its joint (capsules along its segments, see
+    docs/scene-format.md) until the user gives it a shape."""
     m = scene.manipulator
     name = unique_name(name or f"link{m.n + 1}", (l.name for l in m.links))
-    size = (0.3, 0.06, 0.06)
-    standard = m.dh_convention == "standard"
     if like is not None and like.joint.dh is None:
         joint = Joint("revolute", dh=None, origin=Pose((0.0, 0.0, 0.3)), axis=(0.0, 0.0, 1.0))
-        origin = Pose((0.0, 0.0, 0.15), (0.0, math.pi / 2, 0.0))
         com = (0.0, 0.0, 0.15)
         inertia = box_inertia(1.0, (0.06, 0.06, 0.3))
     else:
         joint = Joint("revolute", dh=DH(a=0.3))
-        origin = Pose((-0.15, 0.0, 0.0)) if standard else Pose((0.15, 0.0, 0.0))
-        com = origin.xyz
-        inertia = box_inertia(1.0, size)
-    return Link(name=name, joint=joint, mass=1.0, com=com, inertia=inertia,
-                shapes=[Shape("box", size=size, origin=origin)], drive=Drive())
+        com = (-0.15, 0.0, 0.0) if m.dh_convention == "standard" else (0.15, 0.0, 0.0)
+        inertia = box_inertia(1.0, (0.3, 0.06, 0.06))
+    return Link(name=name, joint=joint, mass=1.0, com=com, inertia=inertia, shapes=[], drive=Drive())
 
 
 SHAPE_DEFAULTS = {
@@ -198,12 +195,23 @@ def default_load(scene: Scene, kind: str, link: Optional[Link] = None) -> Load:
     return Load(name=name, type=kind, link=link.name if link else "", vector=vector, frame="world")
 
 
+UNTITLED = "Untitled"  # the name of a new scene, until it is saved (see :func:`file_scene_name`)
+
+
 def new_scene() -> Scene:
     """The scene of File ▸ New: a one-link arm, ready to be extended."""
-    scene = Scene(name="Untitled")
+    scene = Scene(name=UNTITLED)
     scene.manipulator.name = "manipulator"
     scene.manipulator.links.append(default_link(scene, "link1"))
     return scene
+
+
+def file_scene_name(scene: Scene, path: str) -> Optional[str]:
+    """The name a scene takes when it is saved to ``path``: the file's name without its ending
+    when the scene has none yet (empty, or :data:`UNTITLED`); None when it keeps its own."""
+    if (scene.name or "").strip() not in ("", UNTITLED):
+        return None
+    return os.path.splitext(os.path.basename(path))[0] or None
 
 
 # --------------------------------------------------------------------------- per-joint vectors
@@ -531,6 +539,7 @@ def move_item(lst: list, item, delta: int, text: str) -> Optional[Edit]:
 __all__ = [
     "AttrChange", "ListChange", "Edit", "Binding", "InputBinding", "unique_name", "box_inertia", "default_link",
     "SHAPE_DEFAULTS", "default_shape", "shape_half_height", "default_object", "default_load", "new_scene",
+    "UNTITLED", "file_scene_name",
     "joint_vector_changes", "rename_link_changes", "default_motion", "motion_ends", "converted_motion",
     "with_torque_defaults", "input_owner", "input_changes", "add_link", "remove_link", "duplicate_link",
     "move_link", "add_item", "remove_item", "duplicate_item", "move_item",

@@ -22,7 +22,7 @@ from ...model.validation import SceneError
 from .. import SCENES, plural
 from ..dialogs import dialogs
 from ..settings import as_list, settings
-from ...model.edits import new_scene
+from ...model.edits import AttrChange, file_scene_name, new_scene
 
 MAX_RECENT = 10
 DEFAULT_SCENE = SCENES / "puma560.json"  # the scene a window starts on (an unsaved copy of it)
@@ -196,15 +196,19 @@ class FileController(QObject):
         imported = doc.path is None and getattr(doc.scene, "urdf_path", None) is not None
         rebase = rebased_mesh_files(doc.scene, doc.path or doc.scene.source_path, path, absolute_too=imported)
         scene = doc.scene
-        if rebase:
+        name = file_scene_name(doc.scene, path)  # a new scene is named after its first file
+        if rebase or name:
             memo: dict = {}
             scene = copy.deepcopy(doc.scene, memo)
             for shape, file in rebase:
                 memo[id(shape)].file = file
+            scene.name = name or scene.name
         if not self._written("Cannot save the scene", path, lambda: save_scene(scene, path)):
             return False
         for shape, file in rebase:
             shape.file = file
+        if name:
+            doc.apply_edit([AttrChange(doc.scene, "name", name)], self.tr("Name the scene after its file"))
         doc.mark_saved(path)
         self.autosave.discard()
         self._add_recent(path)
