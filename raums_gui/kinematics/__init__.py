@@ -39,7 +39,11 @@ def point_jacobian(robot, q, link: int, point_body=(0.0, 0.0, 0.0)) -> np.ndarra
     """Geometric Jacobian (6, n) of a point fixed to body ``link`` (body-frame coordinates, m):
     rows 0–2 the point's linear velocity, rows 3–5 the body's angular velocity, world frame."""
     model = as_model(robot)
-    T = body_transforms(model, np.asarray(q, dtype=float))
+    return jacobian_at(model, body_transforms(model, np.asarray(q, dtype=float)), link, point_body)
+
+
+def jacobian_at(model: RobotModel, T: np.ndarray, link: int, point_body=(0.0, 0.0, 0.0)) -> np.ndarray:
+    """:func:`point_jacobian` from the body frames ``T`` = world_T_body (n, 4, 4) already computed."""
     p = T[link, :3, :3] @ np.asarray(point_body, dtype=float) + T[link, :3, 3]
     Jac = np.zeros((6, model.n))
     for i in range(link + 1):

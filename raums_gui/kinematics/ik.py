@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..model.robot import as_model
-from . import tool_jacobian, tool_transform
+from . import body_transforms, jacobian_at
 
 TOL_POSITION = 1e-6  # m
 TOL_ROTATION = 1e-6  # rad
@@ -83,19 +83,21 @@ def solve_ik(robot, world_T_target, q0, *, orientation: bool = True, tol_positio
     lower, upper = model.q_lower, model.q_upper
     q = np.clip(np.asarray(q0, dtype=float).copy(), lower, upper)
     rows = slice(0, 6) if orientation else slice(0, 3)
-    e = pose_error(tool_transform(model, q), target, orientation)
+    T = body_transforms(model, q)
+    e = pose_error(T[-1] @ model.body_T_tool, target, orientation)
     cost = float(e @ e)
     lam = float(damping)
     iterations = 0
     while iterations < max_iterations and not _within(e, tol_position, tol_rotation):
         iterations += 1
-        J = tool_jacobian(model, q)[rows]
+        J = jacobian_at(model, T, model.n - 1, model.body_T_tool[:3, 3])[rows]
         y = np.linalg.solve(J @ J.T + lam * lam * np.eye(J.shape[0]), e[rows])
         q_new = np.clip(q + J.T @ y, lower, upper)
-        e_new = pose_error(tool_transform(model, q_new), target, orientation)
+        T_new = body_transforms(model, q_new)
+        e_new = pose_error(T_new[-1] @ model.body_T_tool, target, orientation)
         cost_new = float(e_new @ e_new)
         if cost_new < cost:
-            q, e, cost = q_new, e_new, cost_new
+            q, T, e, cost = q_new, T_new, e_new, cost_new
             lam = max(lam * 0.5, 1e-9)
         else:
             lam *= 4.0

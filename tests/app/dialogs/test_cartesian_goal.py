@@ -121,3 +121,12 @@ def test_a_full_pose_in_degrees_on_the_ur5(qtbot):
     qtbot.mouseClick(d.apply_button, Qt.MouseButton.LeftButton)
     reached = tool_transform(scene.manipulator, doc.scene.motion.goal)
     np.testing.assert_allclose(reached, T, rtol=0, atol=1e-5)
+
+
+def test_a_scene_with_errors_is_told_so(qtbot):
+    from raums_gui.model.components import Scene
+
+    d = open_dialog(qtbot, SceneDocument(Scene(name="empty")))  # no links: an error of the scene
+    assert d.fields["x"].text() == ""  # no pose to start from
+    fill(qtbot, d, {k: "0" for k in ("x", "y", "z", "roll", "pitch", "yaw")})
+    assert not d.solve() and d.status.text().startswith("The scene has errors")
