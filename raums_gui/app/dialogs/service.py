@@ -118,6 +118,17 @@ class Dialogs:
 
         return ask_urdf_import(parent, path)
 
+    def cartesian_goal(self, parent, document) -> bool:
+        """The motion's goal from a Cartesian target of the tool (the dialog of
+        :mod:`~raums_gui.app.dialogs.cartesian_goal`); True when the goal was set."""
+        from .cartesian_goal import CartesianGoalDialog
+
+        dialog = CartesianGoalDialog(document, parent)
+        try:
+            return dialog.exec() == QDialog.DialogCode.Accepted
+        finally:
+            dialog.deleteLater()
+
     def save_urdf(self, parent, suggested: str = "") -> Optional[str]:
         path, _ = QFileDialog.getSaveFileName(parent, "Export the manipulator as URDF", suggested, URDF_SAVE_FILTER)
         if path and not os.path.splitext(path)[1]:
