@@ -30,6 +30,7 @@ from .components import (
     Scene,
     Shape,
 )
+from .validation_messages import message
 
 
 MAX_LENGTH = 1e6  # m (and rad, for joint values and angles): beyond it FCL's narrow phase may not return
@@ -63,11 +64,16 @@ class SceneError(ValueError):
 
 @dataclass(frozen=True)
 class Finding:
-    """A validation finding: ``severity`` is "error" or "warning"."""
+    """A validation finding: ``severity`` is "error" or "warning"; ``problem`` is English. The
+    validator's own findings also carry ``code`` (a key of
+    :data:`~raums_gui.model.validation_messages.MESSAGES`) and ``args`` (strings), from which
+    ``problem`` is made, so that the GUI can show them in another language."""
 
     severity: str
     place: str
     problem: str
+    code: str = ""
+    args: tuple = ()
 
     def __str__(self) -> str:
         return f"{self.place}: {self.problem}"
@@ -77,35 +83,36 @@ class _Collector:
     def __init__(self):
         self.findings: list[Finding] = []
 
-    def error(self, place, problem):
-        self.findings.append(Finding("error", place, problem))
+    def error(self, place, code, *args):
+        """An error at ``place``: the message ``code`` (:mod:`.validation_messages`) with ``args`` (strings)."""
+        self.findings.append(Finding("error", place, message(code, args), code, args))
 
-    def warning(self, place, problem):
-        self.findings.append(Finding("warning", place, problem))
+    def warning(self, place, code, *args):
+        self.findings.append(Finding("warning", place, message(code, args), code, args))
 
     def finite(self, place, value, *, positive=False, nonnegative=False, bound=MAX_VALUE) -> bool:
         """A finite number within ±``bound`` (and positive or non-negative when asked)."""
         if value is None or isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-            self.error(place, f"expected a number, got {value!a}")
+            self.error(place, "not-a-number", ascii(value))
             return False
         if not math.isfinite(value):
-            self.error(place, f"must be finite, got {value}")
+            self.error(place, "not-finite", str(value))
             return False
         if abs(value) > bound:
-            what = "sizes, positions and joint values" if bound == MAX_LENGTH else "numbers"
-            self.error(place, f"{value:g} is beyond the bound of ±{bound:g} for {what}")
+            code = "beyond-length-bound" if bound == MAX_LENGTH else "beyond-value-bound"
+            self.error(place, code, f"{value:g}", f"{bound:g}")
             return False
         if positive and not value > 0:
-            self.error(place, f"must be positive, got {value}")
+            self.error(place, "not-positive", str(value))
             return False
         if nonnegative and value < 0:
-            self.error(place, f"must not be negative, got {value}")
+            self.error(place, "negative", str(value))
             return False
         return True
 
     def vector(self, place, value, length=3, bound=MAX_VALUE) -> bool:
         if value is None or len(value) != length:
-            self.error(place, f"expected {length} numbers, got {value!a}")
+            self.error(place, "wrong-length", str(length), ascii(value))
             return False
         return all(self.finite(f"{place}[{k}]", v, bound=bound) for k, v in enumerate(value))
 
@@ -116,12 +123,11 @@ class _Collector:
             count = factor * sample_count(duration, dt)
             if count > MAX_SAMPLES:
                 asked = f"{count:,.0f}" if count < 1e15 else f"{count:.4g}"
-                self.error(place, f"a step of {dt:g} s over {duration:g} s asks for {asked} samples; "
-                                  f"the limit is {MAX_SAMPLES:,} (raise the step or shorten the duration)")
+                self.error(place, "too-many-samples", f"{dt:g}", f"{duration:g}", asked, f"{MAX_SAMPLES:,}")
 
     def choice(self, place, value, allowed) -> bool:
         if value not in allowed:
-            self.error(place, f"must be one of {', '.join(repr(a) for a in allowed)}, got {value!r}")
+            self.error(place, "not-a-choice", ", ".join(repr(a) for a in allowed), repr(value))
             return False
         return True
 
@@ -131,7 +137,7 @@ def check_shape(c: _Collector, place: str, shape: Shape, base_dir: Optional[str]
         return
     if shape.type == "box":
         if shape.size is None or len(shape.size) != 3:
-            c.error(f"{place}.size", f"a box needs size [lx, ly, lz], got {shape.size!r}")
+            c.error(f"{place}.size", "box-size", repr(shape.size))
         else:
             for k, v in enumerate(shape.size):
                 c.finite(f"{place}.size[{k}]", v, positive=True, bound=MAX_LENGTH)
@@ -143,15 +149,15 @@ def check_shape(c: _Collector, place: str, shape: Shape, base_dir: Optional[str]
                  bound=MAX_LENGTH)
     elif shape.type == "mesh":
         if not shape.file:
-            c.error(f"{place}.file", "a mesh needs a file")
+            c.error(f"{place}.file", "mesh-no-file")
         elif base_dir is not None:
             path = os.path.join(base_dir, shape.file)
             if not os.path.isfile(path):
-                c.error(f"{place}.file", f"mesh file not found: {os.path.normpath(path)}")
+                c.error(f"{place}.file", "mesh-not-found", os.path.normpath(path))
         if c.vector(f"{place}.scale", shape.scale, bound=MAX_LENGTH):
             for k, v in enumerate(shape.scale):
                 if v == 0:
-                    c.error(f"{place}.scale[{k}]", "must not be zero")
+                    c.error(f"{place}.scale[{k}]", "zero")
     _check_pose(c, f"{place}.origin", shape.origin)
 
 
@@ -167,43 +173,39 @@ def check_inertia(c: _Collector, place: str, link: Link) -> None:
         return
     for k in ("ixx", "iyy", "izz"):
         if getattr(I, k) < 0:
-            c.error(f"{place}.{k}", f"a principal moment must not be negative, got {getattr(I, k)}")
+            c.error(f"{place}.{k}", "negative-moment", str(getattr(I, k)))
             return
     M = I.matrix()
     scale = max(1.0, float(np.abs(M).max()))
     eig = np.linalg.eigvalsh(M)
     if eig[0] < -1e-12 * scale:
-        c.error(place, f"the inertia tensor is not positive semi-definite (eigenvalues {np.round(eig, 12).tolist()})")
+        c.error(place, "inertia-not-psd", str(np.round(eig, 12).tolist()))
         return
     d = (I.ixx, I.iyy, I.izz)
     tol = 1e-9 * scale
     for k in range(3):
         if d[k] > d[(k + 1) % 3] + d[(k + 2) % 3] + tol:
-            c.warning(
-                place,
-                f"{names[k]} = {d[k]} exceeds the sum of the other two principal moments "
-                "(triangle inequality): no real body has it, lumped published models do",
-            )
+            c.warning(place, "triangle-inequality", names[k], str(d[k]))
             break
 
 
 def check_link(c: _Collector, place: str, link: Link, base_dir: Optional[str] = None) -> None:
     if not isinstance(link.name, str) or not link.name:
-        c.error(f"{place}.name", "a link needs a non-empty name")
+        c.error(f"{place}.name", "link-no-name")
     j = link.joint
     c.choice(f"{place}.joint.type", j.type, JOINT_TYPES)
     if j.dh is not None:
         for k in ("a", "alpha", "d", "theta"):
             c.finite(f"{place}.joint.dh.{k}", getattr(j.dh, k), bound=MAX_LENGTH)
         if j.origin is not None or j.axis is not None:
-            c.error(f"{place}.joint", "give either 'dh' or 'origin'/'axis', not both")
+            c.error(f"{place}.joint", "dh-and-origin")
     else:
         if j.origin is not None:
             _check_pose(c, f"{place}.joint.origin", j.origin)
         if j.axis is None:
-            c.error(f"{place}.joint.axis", "a joint without 'dh' needs an 'axis'")
+            c.error(f"{place}.joint.axis", "no-axis")
         elif c.vector(f"{place}.joint.axis", j.axis) and np.linalg.norm(j.axis) < 1e-12:
-            c.error(f"{place}.joint.axis", "the axis must not be the zero vector")
+            c.error(f"{place}.joint.axis", "zero-axis")
     lim = j.limits
     for k in ("lower", "upper", "velocity", "effort"):
         v = getattr(lim, k)
@@ -211,7 +213,7 @@ def check_link(c: _Collector, place: str, link: Link, base_dir: Optional[str] = 
             c.finite(f"{place}.joint.limits.{k}", v, positive=k in ("velocity", "effort"),
                      bound=MAX_LENGTH if k in ("lower", "upper") else MAX_VALUE)
     if lim.lower is not None and lim.upper is not None and _num(lim.lower) and _num(lim.upper) and lim.lower > lim.upper:
-        c.error(f"{place}.joint.limits", f"lower ({lim.lower}) is above upper ({lim.upper})")
+        c.error(f"{place}.joint.limits", "limits-reversed", str(lim.lower), str(lim.upper))
     c.finite(f"{place}.mass", link.mass, nonnegative=True)
     c.vector(f"{place}.com", link.com, bound=MAX_LENGTH)
     check_inertia(c, f"{place}.inertia", link)
@@ -222,7 +224,7 @@ def check_link(c: _Collector, place: str, link: Link, base_dir: Optional[str] = 
     d = link.drive
     c.finite(f"{place}.drive.gear_ratio", d.gear_ratio)
     if _num(d.gear_ratio) and d.gear_ratio == 0:
-        c.error(f"{place}.drive.gear_ratio", "must not be zero")
+        c.error(f"{place}.drive.gear_ratio", "zero")
     for k in ("rotor_inertia", "viscous_friction"):
         c.finite(f"{place}.drive.{k}", getattr(d, k), nonnegative=True)
     check_coulomb(c, f"{place}.drive.coulomb_friction", d.coulomb_friction)
@@ -235,8 +237,7 @@ def check_coulomb(c: _Collector, place: str, value) -> None:
     """``Drive.coulomb_friction``: a number c >= 0 or a pair [c_pos, c_neg] of magnitudes >= 0."""
     if isinstance(value, (tuple, list)):
         if len(value) != 2:
-            c.error(place, f"expected a number c or a pair [c_pos, c_neg] (the magnitudes while q̇ > 0 and "
-                           f"while q̇ < 0), got {len(value)} numbers")
+            c.error(place, "coulomb-pair", str(len(value)))
             return
         for k, v in enumerate(value):
             c.finite(f"{place}[{k}]", v, nonnegative=True)
@@ -252,7 +253,7 @@ def _check_q_vector(c: _Collector, place: str, value, n: int, bound=MAX_LENGTH) 
     """``n`` joint values (rad or m; other per-joint numbers such as torques or gains pass
     ``bound``)."""
     if value is None:
-        c.error(place, f"missing: expected {n} joint values")
+        c.error(place, "missing-joint-values", str(n))
     else:
         c.vector(place, value, n, bound)
 
@@ -266,18 +267,18 @@ def check_motion(c: _Collector, place: str, motion, n: int) -> None:
         _check_q_vector(c, f"{place}.start", motion.start, n)
         _check_q_vector(c, f"{place}.goal", motion.goal, n)
         if _num(motion.duration) and _num(motion.dt) and motion.dt > motion.duration > 0:
-            c.error(f"{place}.dt", f"the step ({motion.dt} s) is longer than the duration ({motion.duration} s)")
+            c.error(f"{place}.dt", "step-over-duration", str(motion.dt), str(motion.duration))
         c.samples(f"{place}.dt", motion.duration, motion.dt)
     elif motion.type == "via-points":
         c.finite(f"{place}.dt", motion.dt, positive=True)
         pts = motion.points or []
         if len(pts) < 2:
-            c.error(f"{place}.points", f"needs at least 2 points, got {len(pts)}")
+            c.error(f"{place}.points", "too-few-points", str(len(pts)))
         last = -math.inf
         for k, (t, q) in enumerate(pts):
             if c.finite(f"{place}.points[{k}].t", t):
                 if t <= last:
-                    c.error(f"{place}.points[{k}].t", f"times must increase ({t} after {last})")
+                    c.error(f"{place}.points[{k}].t", "times-not-increasing", str(t), str(last))
                 last = t
             _check_q_vector(c, f"{place}.points[{k}].q", q, n)
         if len(pts) >= 2 and _num(pts[0][0]) and _num(last):
@@ -288,17 +289,17 @@ def check_motion(c: _Collector, place: str, motion, n: int) -> None:
 
 def _check_table(c: _Collector, place: str, t, rows, key: str, n: int, bound=MAX_LENGTH) -> None:
     if not t or len(t) < 2:
-        c.error(f"{place}.t", f"needs at least 2 times, got {0 if not t else len(t)}")
+        c.error(f"{place}.t", "too-few-times", str(0 if not t else len(t)))
         return
     last = -math.inf
     for k, tk in enumerate(t):
         if c.finite(f"{place}.t[{k}]", tk):
             if tk <= last:
-                c.error(f"{place}.t[{k}]", f"times must increase ({tk} after {last})")
+                c.error(f"{place}.t[{k}]", "times-not-increasing", str(tk), str(last))
                 return
             last = tk
     if rows is None or len(rows) != len(t):
-        c.error(f"{place}.{key}", f"expected {len(t)} rows (one per time), got {0 if rows is None else len(rows)}")
+        c.error(f"{place}.{key}", "row-count", str(len(t)), str(0 if rows is None else len(rows)))
         return
     for k, row in enumerate(rows):
         _check_q_vector(c, f"{place}.{key}[{k}]", row, n, bound)
@@ -329,7 +330,7 @@ def check_simulation(c: _Collector, place: str, sim, n: int) -> None:
         for k in ("kp", "kd"):
             v = getattr(tq, k)
             if v is not None and len(v) == n and all(_num(x) for x in v) and any(x < 0 for x in v):
-                c.error(f"{tp}.{k}", "gains must not be negative")
+                c.error(f"{tp}.{k}", "negative-gains")
 
 
 def validate_scene(scene: Scene) -> list[Finding]:
@@ -343,24 +344,23 @@ def validate_scene(scene: Scene) -> list[Finding]:
     _check_pose(c, "manipulator.base", m.base)
     _check_pose(c, "manipulator.tool", m.tool)
     if not m.links:
-        c.error("manipulator.links", "the manipulator has no links")
+        c.error("manipulator.links", "no-links")
     seen = {}
     for i, link in enumerate(m.links):
         place = f"manipulator.links[{i}]"
         check_link(c, place, link, base_dir)
         if link.name in seen:
-            c.error(f"{place}.name", f"duplicate link name {link.name!r} (also links[{seen[link.name]}])")
+            c.error(f"{place}.name", "duplicate-link", repr(link.name), str(seen[link.name]))
         seen.setdefault(link.name, i)
     names = {}
     for k, obj in enumerate(scene.environment):
         place = f"environment[{k}]"
         if not obj.name:
-            c.error(f"{place}.name", "an environment object needs a non-empty name")
+            c.error(f"{place}.name", "object-no-name")
         elif obj.name in names:
-            c.error(f"{place}.name", f"duplicate object name {obj.name!r} (also environment[{names[obj.name]}])")
+            c.error(f"{place}.name", "duplicate-object", repr(obj.name), str(names[obj.name]))
         elif obj.name in seen:
-            c.error(f"{place}.name", f"{obj.name!r} is also the name of manipulator.links[{seen[obj.name]}]: "
-                                     "objects and links need different names")
+            c.error(f"{place}.name", "object-named-like-link", repr(obj.name), str(seen[obj.name]))
         names.setdefault(obj.name, k)
         check_shape(c, f"{place}.shape", obj.shape, base_dir)
         _check_pose(c, f"{place}.pose", obj.pose)
@@ -368,22 +368,25 @@ def validate_scene(scene: Scene) -> list[Finding]:
     for k, pair in enumerate(m.allowed_collisions):
         for side, name in enumerate(pair):
             if name not in known:
-                c.error(f"manipulator.allowed_collisions[{k}][{side}]", f"no link or environment object named {name!r}")
+                c.error(f"manipulator.allowed_collisions[{k}][{side}]", "unknown-collision-name", repr(name))
         if all(name in names for name in pair):
-            c.error(f"manipulator.allowed_collisions[{k}]", "a pair needs at least one link (objects never collide with each other here)")
+            c.error(f"manipulator.allowed_collisions[{k}]", "object-pair")
     for k, load in enumerate(scene.loads):
         place = f"loads[{k}]"
         c.choice(f"{place}.type", load.type, LOAD_TYPES)
         c.choice(f"{place}.frame", load.frame, LOAD_FRAMES)
         if load.link not in seen:
-            c.error(f"{place}.link", f"no link named {load.link!r} (links: {', '.join(seen) or 'none'})")
+            if seen:
+                c.error(f"{place}.link", "unknown-load-link", repr(load.link), ", ".join(seen))
+            else:
+                c.error(f"{place}.link", "unknown-load-link-no-links", repr(load.link))
         c.vector(f"{place}.vector", load.vector)
         c.vector(f"{place}.point", load.point, bound=MAX_LENGTH)
         for key in ("start", "end"):
             if getattr(load, key) is not None:
                 c.finite(f"{place}.{key}", getattr(load, key))
         if _num(load.start) and _num(load.end) and load.start > load.end:
-            c.error(f"{place}.end", f"ends ({load.end} s) before it starts ({load.start} s)")
+            c.error(f"{place}.end", "load-ends-before-start", str(load.end), str(load.start))
     n = m.n
     if scene.motion is not None:
         check_motion(c, "motion", scene.motion, n)
