@@ -25,6 +25,8 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
     g = sub.add_parser("gui", help="the desktop application")
     g.add_argument("scene", nargs="?", help="a scene (.json) to open, or a URDF (.urdf) to import")
+    g.add_argument("--lang", choices=["en", "ru"],
+                   help="the interface language (default: $RAUMS_LANG, else View → Language, else the system's)")
     s = sub.add_parser("solve", help="solve a problem on a scene and write the result table")
     s.add_argument("scene")
     s.add_argument("--problem", required=True, choices=["inverse-dynamics", "forward-dynamics"],
@@ -188,7 +190,7 @@ def _cmd_gui(a) -> int:
                      "session or under xvfb-run, or use `raums solve` headless")
     from .app import run
 
-    return run(a.scene)
+    return run(a.scene, a.lang)
 
 
 COMMANDS = {
@@ -220,7 +222,7 @@ def main(argv=None) -> int:
 
 def gui_main() -> int:
     """Entry point of ``raums-gui``."""
-    return main(["gui", *sys.argv[1:2]])
+    return main(["gui", *sys.argv[1:]])
 
 
 if __name__ == "__main__":

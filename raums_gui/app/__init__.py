@@ -39,11 +39,12 @@ def create_main_window(scene_path=None):
     return _create(scene_path)
 
 
-def run(scene_path=None) -> int:
-    """Run the desktop application; returns the exit status."""
+def run(scene_path=None, language=None) -> int:
+    """Run the desktop application (in ``language``, "en" or "ru"; None: the chosen or the
+    system's); returns the exit status."""
     from .application import run as _run
 
-    return _run(scene_path)
+    return _run(scene_path, language)
 
 
 __all__ = ["create_main_window", "run", "icon", "plural", "ORGANIZATION", "APPLICATION"]

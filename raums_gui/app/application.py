@@ -1,5 +1,5 @@
 """The application object and the process-wide settings of the GUI, made once:
-:func:`application` (the QApplication with names, style, palette, icon, the pyqtgraph
+:func:`application` (the QApplication with names, language, style, palette, icon, the pyqtgraph
 workarounds of :mod:`raums_gui.app.compat`, garbage collection on the GUI thread and the
 interpreter's switch interval) and :func:`run` (the desktop application)."""
 from __future__ import annotations
@@ -8,12 +8,13 @@ import gc
 import sys
 import time
 import traceback
+from typing import Optional
 
-from PySide6.QtCore import QObject, QTimer
+from PySide6.QtCore import QCoreApplication, QObject, QTimer
 from PySide6.QtGui import QColor, QPalette
 from PySide6.QtWidgets import QApplication
 
-from . import APPLICATION, ORGANIZATION, RESOURCES, compat, icon
+from . import APPLICATION, ORGANIZATION, RESOURCES, compat, i18n, icon
 from .threads import running
 
 # The interpreter hands its lock to a waiting thread every SWITCH_INTERVAL s (Python's default:
@@ -87,11 +88,12 @@ def light_palette() -> QPalette:
     return p
 
 
-def _configure(app: QApplication) -> None:
+def _configure(app: QApplication, language: Optional[str]) -> None:
     """What the whole process shares, set on the first call of :func:`application`."""
     app.setOrganizationName(ORGANIZATION)
     if app.applicationName() == "" or app.applicationName().startswith("python"):
         app.setApplicationName(APPLICATION)
+    i18n.install(i18n.choose_language(language))
     app.setApplicationDisplayName("RAUMS")
     app.setWindowIcon(icon("raums"))
     app.setStyle("Fusion")
@@ -107,29 +109,34 @@ def _configure(app: QApplication) -> None:
     app.setProperty("raumsConfigured", True)
 
 
-def application() -> QApplication:
-    """The QApplication (made when there is none), set up once (:func:`_configure`)."""
+def application(language: Optional[str] = None) -> QApplication:
+    """The QApplication (made when there is none), set up once (:func:`_configure`), in
+    ``language`` ("en", "ru") or the one :func:`raums_gui.app.i18n.choose_language` picks."""
     app = QApplication.instance()
     if app is None:
         app = QApplication(sys.argv[:1])
     if not app.property("raumsConfigured"):
-        _configure(app)
+        _configure(app, language)
+    elif language is not None:
+        i18n.install(language)
     return app
 
 
-def run(scene_path=None) -> int:
-    """Run the desktop application on ``scene_path`` (see :func:`create_main_window`); returns
-    the exit status. An unexpected error is printed, the work autosaved, the status bar told."""
+def run(scene_path=None, language: Optional[str] = None) -> int:
+    """Run the desktop application on ``scene_path`` (see :func:`create_main_window`) in
+    ``language`` (None: :func:`raums_gui.app.i18n.choose_language`); returns the exit status. An
+    unexpected error is printed, the work autosaved, the status bar told."""
     from .main_window import create_main_window
 
-    app = application()
+    app = application(language)
     window = create_main_window(scene_path)
     window.show()
 
     def excepthook(kind, value, tb):
         print("".join(traceback.format_exception(kind, value, tb)), file=sys.stderr)
         window.autosave.write_now()
-        window.statusBar().showMessage(f"Internal error: {value} (details on the console)", 15000)
+        text = QCoreApplication.translate("Application", "Internal error: %1 (details on the console)")
+        window.statusBar().showMessage(text.replace("%1", str(value)), 15000)
 
     sys.excepthook = excepthook
     return app.exec()

@@ -5,10 +5,11 @@ from __future__ import annotations
 import os
 from typing import Optional
 
-from PySide6.QtCore import QObject, Qt
+from PySide6.QtCore import QCoreApplication, QObject, Qt
 from PySide6.QtWidgets import QLabel, QStatusBar, QToolButton
 
-from . import icon, plural
+from . import icon
+from .i18n import finding_text, severity_text
 
 
 def window_title(document) -> str:
@@ -27,7 +28,9 @@ def path_text(document) -> str:
     if document.path:
         return document.path
     source = document.scene.source_path
-    return f"from {os.path.basename(source)} (unsaved copy)" if source else "not saved yet"
+    if source:
+        return QCoreApplication.translate("StatusBar", "from %1 (unsaved copy)").replace("%1", os.path.basename(source))
+    return QCoreApplication.translate("StatusBar", "not saved yet")
 
 
 def fill_status_bar(status_bar: QStatusBar, document, tree_model) -> tuple:
@@ -40,7 +43,7 @@ def fill_status_bar(status_bar: QStatusBar, document, tree_model) -> tuple:
     indicator = ProblemsIndicator(document, tree_model, status_bar)
     status_bar.addPermanentWidget(label)
     status_bar.addPermanentWidget(indicator)
-    status_bar.showMessage("Ready", 3000)
+    status_bar.showMessage(QCoreApplication.translate("StatusBar", "Ready"), 3000)
     return label, indicator
 
 
@@ -66,17 +69,21 @@ class ProblemsIndicator(QToolButton):
         errors = [f for f in findings if f.severity == "error"]
         warnings = [f for f in findings if f.severity == "warning"]
         self.problems = errors + warnings
+        errors_text = QCoreApplication.translate("StatusBar", "%n error(s)", None, len(errors))
+        warnings_text = QCoreApplication.translate("StatusBar", "%n warning(s)", None, len(warnings))
         if errors:
             self.setIcon(icon("error"))
-            self.setText(plural(len(errors), "error") + (f", {plural(len(warnings), 'warning')}" if warnings else ""))
+            self.setText(errors_text + (", " + warnings_text if warnings else ""))
         elif warnings:
             self.setIcon(icon("warning"))
-            self.setText(plural(len(warnings), "warning"))
+            self.setText(warnings_text)
         else:
             self.setIcon(icon("ok"))
-            self.setText("Scene valid")
-        tip = "\n".join(f"{f.severity}: {f}" for f in self.problems[:20]) or "No errors or warnings"
-        self.setToolTip(tip + ("\n\nClick to select the first one" if self.problems else ""))
+            self.setText(QCoreApplication.translate("StatusBar", "Scene valid"))
+        tip = "\n".join(problem_line(f) for f in self.problems[:20])
+        if self.problems:
+            tip += "\n\n" + QCoreApplication.translate("StatusBar", "Click to select the first one")
+        self.setToolTip(tip or QCoreApplication.translate("StatusBar", "No errors or warnings"))
 
     def select_first(self) -> None:
         """Select the innermost component whose place holds the first problem."""
@@ -91,7 +98,7 @@ class ProblemsIndicator(QToolButton):
                 if best is None or len(p) > len(best.place):
                     best = n
         self.document.select(best.obj if best else self.document.scene)
-        self.status_bar.showMessage(f"{f.severity}: {f}", 10000)
+        self.status_bar.showMessage(problem_line(f), 10000)
 
 
 class RunStatus(QObject):
@@ -103,13 +110,15 @@ class RunStatus(QObject):
         self.status_bar = status_bar
         self.export_action = export_action
         self.failed: Optional[str] = None  # the first line of the running run's failure
-        panel.runStarted.connect(lambda: status_bar.showMessage("Running…"))
+        panel.runStarted.connect(lambda: status_bar.showMessage(QCoreApplication.translate("StatusBar", "Running…")))
         panel.runFailed.connect(self.on_failed)
         panel.runFinished.connect(self.on_finished)
 
     def on_failed(self, message: str = "") -> None:
-        self.failed = message.strip().splitlines()[0] if message.strip() else "the run failed"
-        self.status_bar.showMessage(f"Run failed: {self.failed}", 15000)
+        self.failed = (message.strip().splitlines()[0] if message.strip()
+                       else QCoreApplication.translate("StatusBar", "the run failed"))
+        self.status_bar.showMessage(QCoreApplication.translate("StatusBar", "Run failed: %1").replace("%1", self.failed),
+                                    15000)
 
     def on_finished(self, table=None) -> None:
         failed, self.failed = self.failed, None
@@ -118,6 +127,26 @@ class RunStatus(QObject):
         if failed:
             return  # the failure message stays
         if table is None:
-            self.status_bar.showMessage("Run ended without results", 8000)
+            self.status_bar.showMessage(QCoreApplication.translate("StatusBar", "Run ended without results"), 8000)
             return
-        self.status_bar.showMessage(f"Run {table.status or 'finished'}: {table.n_rows} samples", 8000)
+        self.status_bar.showMessage(run_end_text(table.status, table.n_rows), 8000)
+
+
+def run_end_text(status: str, n_rows: int) -> str:
+    """"Run complete: 101 samples" in the installed language (``status`` a ResultTable's)."""
+    if status == "complete":
+        return QCoreApplication.translate("StatusBar", "Run complete: %n sample(s)", None, n_rows)
+    if status == "cancelled":
+        return QCoreApplication.translate("StatusBar", "Run cancelled: %n sample(s)", None, n_rows)
+    if status == "stopped on contact":
+        return QCoreApplication.translate("StatusBar", "Run stopped on contact: %n sample(s)", None, n_rows)
+    if status == "failed":
+        return QCoreApplication.translate("StatusBar", "Run failed: %n sample(s)", None, n_rows)
+    if not status:
+        return QCoreApplication.translate("StatusBar", "Run finished: %n sample(s)", None, n_rows)
+    return QCoreApplication.translate("StatusBar", "Run %1: %n sample(s)", None, n_rows).replace("%1", status)
+
+
+def problem_line(finding) -> str:
+    """"error: place: problem" in the installed language."""
+    return f"{severity_text(finding.severity)}: {finding_text(finding)}"

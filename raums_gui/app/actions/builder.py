@@ -1,14 +1,25 @@
-"""QActions, menus and toolbars made from the actions table (:mod:`raums_gui.app.actions.specs`)."""
+"""QActions, menus and toolbars made from the actions table (:mod:`raums_gui.app.actions.specs`).
+
+The table's texts are English, marked with ``QT_TRANSLATE_NOOP("Actions", …)``; they are
+translated here, when the window is built (:func:`translated`)."""
 from __future__ import annotations
 
 from operator import attrgetter
 
-from PySide6.QtCore import QSize, Qt
+from PySide6.QtCore import QCoreApplication, QSize, Qt
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QMenu, QToolBar, QToolButton
 
 from .. import icon
 from .specs import Action, MenuButton, Submenu, Toolbar
+
+
+CONTEXT = "Actions"
+
+
+def translated(text: str) -> str:
+    """A text of the actions table in the installed language."""
+    return QCoreApplication.translate(CONTEXT, text) if text else text
 
 
 def resolve(window, path: str):
@@ -32,16 +43,18 @@ def _connect(window, action: QAction, spec: Action) -> None:
 
 def make_action(window, spec: Action) -> QAction:
     """The QAction of ``spec``, a child of ``window`` (its shortcuts live as long as the window)."""
-    a = spec.make(window, spec.text) if spec.make is not None else QAction(spec.text, window)
+    text = translated(spec.text)
+    a = spec.make(window, text) if spec.make is not None else QAction(text, window)
     a.setObjectName(spec.id)
     if spec.icon:
         a.setIcon(icon(spec.icon))
     if spec.shortcuts:
         a.setShortcuts([QKeySequence(k) for k in spec.shortcuts])
     if spec.tip:
-        a.setStatusTip(spec.tip)
+        tip = translated(spec.tip)
+        a.setStatusTip(tip)
         keys = a.shortcut().toString(QKeySequence.SequenceFormat.NativeText)
-        a.setToolTip(f"{spec.tip} ({keys})" if keys else spec.tip)
+        a.setToolTip(f"{tip} ({keys})" if keys else tip)
     if spec.role is not None:
         a.setMenuRole(spec.role)
     a.setCheckable(spec.checkable)
@@ -74,9 +87,13 @@ def _add_to_menu(window, menu: QMenu, item, actions: dict) -> None:
     if item is None:
         menu.addSeparator()
     elif isinstance(item, Submenu):
-        sub = menu.addMenu(icon(item.icon), item.text)
+        sub = menu.addMenu(icon(item.icon), translated(item.text))
         sub.setObjectName(item.id)
-        sub.aboutToShow.connect(lambda: resolve(window, item.fill)(sub))
+        fill = item.fill
+        if isinstance(fill, str):
+            sub.aboutToShow.connect(lambda: resolve(window, fill)(sub))
+        else:
+            sub.aboutToShow.connect(lambda: fill(window, sub))
         setattr(window, item.attr, sub)
     else:
         thing = _entry(window, item, actions)
@@ -92,7 +109,7 @@ def build_menus(window, specs, actions: dict) -> dict:
     """The menu bar's menus of ``specs``, in order; {id: QMenu}."""
     menus = {}
     for spec in specs:
-        menu = window.menuBar().addMenu(spec.text)
+        menu = window.menuBar().addMenu(translated(spec.text))
         menu.setObjectName(spec.id)
         for item in spec.items:
             _add_to_menu(window, menu, item, actions)
@@ -102,7 +119,7 @@ def build_menus(window, specs, actions: dict) -> dict:
 
 def build_toolbar(window, spec: Toolbar, actions: dict) -> QToolBar:
     """The toolbar of ``spec`` at the top of the window, also its attribute ``spec.attr``."""
-    tb = QToolBar(spec.text, window)
+    tb = QToolBar(translated(spec.text), window)
     tb.setObjectName(spec.id)
     tb.setIconSize(QSize(22, 22))
     tb.setMovable(True)
@@ -113,7 +130,7 @@ def build_toolbar(window, spec: Toolbar, actions: dict) -> QToolBar:
         elif isinstance(item, MenuButton):
             b = QToolButton(tb)
             b.setIcon(icon(item.icon))
-            b.setToolTip(item.tip)
+            b.setToolTip(translated(item.tip))
             b.setMenu(resolve(window, item.menu))
             b.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
             tb.addWidget(b)

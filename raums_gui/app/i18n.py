@@ -1,0 +1,130 @@
+"""The interface language: which one (``raums gui --lang``, ``$RAUMS_LANG``, the saved choice of
+View → Language, the system locale), its translators (RAUMS's catalogue
+``resources/translations/raums_<lang>.qm`` and Qt's own ``qtbase_<lang>.qm``, so that standard
+dialogs and buttons speak it too), the locale numbers are shown in (a decimal comma in Russian;
+files stay locale-independent) and the validator's findings in that language.
+
+English is the source language: its catalogue holds only the plural forms. A change of language takes effect at the
+next start (docs/i18n.md says why).
+"""
+from __future__ import annotations
+
+import os
+import sys
+from typing import Optional
+
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QLibraryInfo, QLocale, QTranslator
+
+from ..model.validation_messages import CONTEXT as VALIDATION, MESSAGES, fill
+from . import RESOURCES
+from .settings import settings
+
+LANGUAGES = {"en": "English", "ru": "Русский"}  # code -> the language's name in itself
+ENV = "RAUMS_LANG"
+SETTING = "ui/language"
+TRANSLATIONS = RESOURCES / "translations"
+
+_LOCALES = {"en": (QLocale.Language.English, QLocale.Country.UnitedStates),
+            "ru": (QLocale.Language.Russian, QLocale.Country.Russia)}
+_state: dict = {"language": "en", "translators": []}
+
+
+def system_language() -> str:
+    """"ru" when the system locale is Russian, else "en"."""
+    return "ru" if QLocale.system().language() == QLocale.Language.Russian else "en"
+
+
+def saved_language() -> Optional[str]:
+    """The language chosen in View → Language (None when none was chosen)."""
+    value = settings().value(SETTING)
+    return value if value in LANGUAGES else None
+
+
+def save_language(language: str) -> None:
+    """Keep ``language`` for the next start."""
+    if language not in LANGUAGES:
+        raise ValueError(f"unknown language {language!r} (known: {', '.join(LANGUAGES)})")
+    s = settings()
+    s.setValue(SETTING, language)
+    s.sync()
+
+
+def override() -> Optional[str]:
+    """The language ``$RAUMS_LANG`` asks for (None when unset; an unknown value is ignored)."""
+    value = os.environ.get(ENV, "").strip().lower()
+    return value if value in LANGUAGES else None
+
+
+def choose_language(option: Optional[str] = None) -> str:
+    """The language to start in: ``option`` (``--lang``), else ``$RAUMS_LANG``, else the saved
+    choice, else the system locale's (English when it is neither Russian nor English)."""
+    if option is not None:
+        if option not in LANGUAGES:
+            raise ValueError(f"unknown language {option!r} (known: {', '.join(LANGUAGES)})")
+        return option
+    return override() or saved_language() or system_language()
+
+
+def install(language: str) -> None:
+    """Make ``language`` the application's: its translators replace the previous ones and
+    QLocale's default becomes its locale (no group separators, so shown numbers copy back into
+    fields). Widgets made afterwards speak it."""
+    app = QCoreApplication.instance()
+    if language not in LANGUAGES:
+        raise ValueError(f"unknown language {language!r} (known: {', '.join(LANGUAGES)})")
+    for t in _state["translators"]:
+        app.removeTranslator(t)
+    _state["translators"] = []
+    ours = QTranslator(app)  # English: the plural forms only ("1 sample", "2 samples")
+    if not ours.load(f"raums_{language}.qm", str(TRANSLATIONS)):
+        raise FileNotFoundError(f"{TRANSLATIONS / f'raums_{language}.qm'}: the translation cannot be loaded")
+    if language != "en":
+        qt = QTranslator(app)
+        qt_folder = QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)
+        if qt.load(f"qtbase_{language}.qm", qt_folder):
+            app.installTranslator(qt)
+            _state["translators"].append(qt)
+        else:  # Qt without its catalogues (a stripped install): only its own dialogs stay English
+            print(f"raums: Qt's qtbase_{language}.qm is not in {qt_folder}", file=sys.stderr)
+    app.installTranslator(ours)
+    _state["translators"].append(ours)
+    loc = QLocale(*_LOCALES[language])
+    loc.setNumberOptions(QLocale.NumberOption.OmitGroupSeparator)
+    QLocale.setDefault(loc)
+    _state["language"] = language
+
+
+def language() -> str:
+    """The installed language ("en" until :func:`install` is called)."""
+    return _state["language"]
+
+
+def number(value: float, digits: int = 6) -> str:
+    """``value`` for display in the installed language's locale (``digits`` significant digits;
+    "0,25" in Russian)."""
+    return QLocale().toString(float(value), "g", digits)
+
+
+SEVERITIES = {"error": QT_TRANSLATE_NOOP("Validation", "error"),
+              "warning": QT_TRANSLATE_NOOP("Validation", "warning")}
+
+
+def severity_text(severity: str) -> str:
+    """"error" or "warning" in the installed language."""
+    return QCoreApplication.translate(VALIDATION, SEVERITIES[severity]) if severity in SEVERITIES else severity
+
+
+def problem_text(finding) -> str:
+    """A finding's problem in the installed language (its English text when it has no code)."""
+    if finding.code in MESSAGES:
+        return fill(QCoreApplication.translate(VALIDATION, MESSAGES[finding.code]), finding.args)
+    return finding.problem
+
+
+def finding_text(finding) -> str:
+    """"place: problem" of a finding in the installed language (the place as in the file)."""
+    return f"{finding.place}: {problem_text(finding)}"
+
+
+__all__ = ["LANGUAGES", "choose_language", "install", "language", "save_language", "saved_language",
+           "system_language", "override", "number", "finding_text", "problem_text", "severity_text"]
