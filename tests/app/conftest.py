@@ -2,7 +2,8 @@
 
 - Without a display the tests run on Qt's ``offscreen`` platform (the OpenGL tests run under
   Xvfb through pytest-xvfb, which sets DISPLAY).
-- The QApplication is the program's own (:func:`raums_gui.app.application.application`).
+- The QApplication is the program's own (:func:`raums_gui.app.application.application`), in
+  English whatever the machine's locale (``RAUMS_LANG=en`` unless the run sets it).
 - Settings and recovery files go to the test's tmp folder, never to the user's.
 - Every dialog is replaced by :class:`FakeDialogs` (answers set per test), so nothing blocks.
 - ``paced_solve`` paces runs by what a view shows, so that assertions on live updates hold
@@ -15,6 +16,7 @@ import os
 
 if not os.environ.get("DISPLAY"):
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+os.environ.setdefault("RAUMS_LANG", "en")
 
 import pytest
 
