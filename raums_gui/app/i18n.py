@@ -29,6 +29,13 @@ _LOCALES = {"en": (QLocale.Language.English, QLocale.Country.UnitedStates),
 _state: dict = {"language": "en", "translators": []}
 
 
+def _known(language: str) -> str:
+    """``language`` when RAUMS has it; a ValueError otherwise."""
+    if language not in LANGUAGES:
+        raise ValueError(f"unknown language {language!r} (known: {', '.join(LANGUAGES)})")
+    return language
+
+
 def system_language() -> str:
     """"ru" when the system locale is Russian, else "en"."""
     return "ru" if QLocale.system().language() == QLocale.Language.Russian else "en"
@@ -42,8 +49,7 @@ def saved_language() -> Optional[str]:
 
 def save_language(language: str) -> None:
     """Keep ``language`` for the next start."""
-    if language not in LANGUAGES:
-        raise ValueError(f"unknown language {language!r} (known: {', '.join(LANGUAGES)})")
+    _known(language)
     s = settings()
     s.setValue(SETTING, language)
     s.sync()
@@ -59,9 +65,7 @@ def choose_language(option: Optional[str] = None) -> str:
     """The language to start in: ``option`` (``--lang``), else ``$RAUMS_LANG``, else the saved
     choice, else the system locale's (English when it is neither Russian nor English)."""
     if option is not None:
-        if option not in LANGUAGES:
-            raise ValueError(f"unknown language {option!r} (known: {', '.join(LANGUAGES)})")
-        return option
+        return _known(option)
     return override() or saved_language() or system_language()
 
 
@@ -70,10 +74,10 @@ def install(language: str) -> None:
     QLocale's default becomes its locale (no group separators, so shown numbers copy back into
     fields). Widgets made afterwards speak it."""
     app = QCoreApplication.instance()
-    if language not in LANGUAGES:
-        raise ValueError(f"unknown language {language!r} (known: {', '.join(LANGUAGES)})")
+    _known(language)
     for t in _state["translators"]:
         app.removeTranslator(t)
+        t.deleteLater()
     _state["translators"] = []
     ours = QTranslator(app)  # English: the plural forms only ("1 sample", "2 samples")
     if not ours.load(f"raums_{language}.qm", str(TRANSLATIONS)):
