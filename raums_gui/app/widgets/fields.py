@@ -11,18 +11,32 @@ scene's value back.
   typed with :mod:`raums_gui.model.expressions` (``pi/2``, ``-1.5e-3``, ``2*pi``, ``30deg``;
   vectors separated by ``,``, ``;`` or spaces).
 - :class:`TextEdit` (a name, a file), :class:`ChoiceEdit` (one of a list), :class:`CheckEdit`.
+
+Other parts of the application add actions to the context menu of the one-line fields through
+:func:`add_field_menu_hook` (the hook sees the field, hence its ``binding``: the value it edits).
 """
 from __future__ import annotations
 
 import math
 from typing import Optional
 
-from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QCheckBox, QComboBox, QFormLayout, QHBoxLayout, QLabel, QLineEdit, QVBoxLayout, QWidget
+from PySide6.QtCore import QEvent, Qt
+from PySide6.QtWidgets import (
+    QCheckBox, QComboBox, QFormLayout, QHBoxLayout, QLabel, QLineEdit, QMenu, QVBoxLayout, QWidget,
+)
 
 from ...model.expressions import format_number, format_vector, parse_number, parse_vector
 
 AXIS_COLORS = ("#d32f2f", "#388e3c", "#1976d2")
+_MENU_HOOKS: list = []
+
+
+def add_field_menu_hook(hook):
+    """Call ``hook(field, menu)`` whenever a one-line field's context menu opens (``menu``: a
+    QMenu holding the standard editing actions), so that it can add actions about
+    ``field.binding``. Returns the function that removes the hook again."""
+    _MENU_HOOKS.append(hook)
+    return lambda: _MENU_HOOKS.remove(hook)
 
 
 class FieldForm:
@@ -145,8 +159,30 @@ class _LineField(QLineEdit, _FieldMixin):
             self.setText(self._shown)
             self.setCursorPosition(0)
 
+    def field_menu(self) -> QMenu:
+        """The context menu: the standard editing actions and those of the hooks
+        (:func:`add_field_menu_hook`)."""
+        menu = self.createStandardContextMenu()
+        for hook in list(_MENU_HOOKS):
+            hook(self, menu)
+        return menu
+
+    def contextMenuEvent(self, event):
+        menu = self.field_menu()
+        menu.exec(event.globalPos())
+        menu.deleteLater()
+
+    def _reverts_on_escape(self, event) -> bool:
+        return event.key() == Qt.Key.Key_Escape and (self.text() != self._shown or bool(self.error_text))
+
+    def event(self, event):
+        if event.type() == QEvent.Type.ShortcutOverride and self._reverts_on_escape(event):
+            event.accept()  # Esc puts the value back here, before any window shortcut (Cancel Run) sees it
+            return True
+        return super().event(event)
+
     def keyPressEvent(self, event):
-        if event.key() == Qt.Key.Key_Escape and (self.text() != self._shown or self.error_text):
+        if self._reverts_on_escape(event):
             self.set_error(None)
             self.setText(self._shown or "")
             event.accept()
@@ -340,12 +376,7 @@ class FieldRow(QWidget):
             u.setMinimumWidth(26)
             line.addWidget(u)
         outer.addLayout(line)
-        self.error_label = QLabel()
-        self.error_label.setObjectName("fieldError")
-        self.error_label.setWordWrap(True)
-        self.error_label.setStyleSheet("color: #c62828;")
-        self.error_label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
-        self.error_label.hide()
+        self.error_label = error_label("fieldError")
         outer.addWidget(self.error_label)
 
     def update_error(self) -> None:
@@ -356,6 +387,18 @@ class FieldRow(QWidget):
     def load(self) -> None:
         for f in self.fields:
             f.load()
+
+
+def error_label(name: str) -> QLabel:
+    """The red line under a field (or a grid) that says why what was entered is refused; hidden
+    while there is nothing to say."""
+    label = QLabel()
+    label.setObjectName(name)
+    label.setWordWrap(True)
+    label.setStyleSheet("color: #c62828;")
+    label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+    label.hide()
+    return label
 
 
 def add_row(form: QFormLayout, label: str, row: FieldRow, tip: str = "") -> FieldRow:
@@ -374,4 +417,4 @@ def add_row(form: QFormLayout, label: str, row: FieldRow, tip: str = "") -> Fiel
 
 
 __all__ = ["FieldForm", "NumberEdit", "VectorEdit", "TextEdit", "ChoiceEdit", "CheckEdit", "FieldRow", "add_row",
-           "AXIS_COLORS"]
+           "add_field_menu_hook", "error_label", "AXIS_COLORS"]

@@ -15,6 +15,7 @@ from raums_gui.app.widgets.fields import (  # noqa: E402
     CheckEdit, ChoiceEdit, FieldForm, FieldRow, NumberEdit, VectorEdit, add_row,
 )
 from raums_gui.model.edits import Binding, InputBinding  # noqa: E402
+from qt_input import type_into  # noqa: E402
 
 
 class Form(QWidget, FieldForm):
@@ -34,13 +35,6 @@ class Form(QWidget, FieldForm):
         self.show()  # a row added to a shown form is shown on the next event loop turn: now
         field.row.show()
         return field
-
-
-def type_into(qtbot, field, text):
-    field.setFocus()
-    field.selectAll()
-    qtbot.keyClicks(field, text)
-    qtbot.keyClick(field, Qt.Key.Key_Return)
 
 
 @pytest.fixture
