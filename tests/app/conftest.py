@@ -53,6 +53,7 @@ class FakeDialogs:
         self.open_scene_path = None
         self.save_scene_path = None
         self.mesh_path = None
+        self.table_path = None  # what dialogs.open_table hands back (a motion's CSV file)
         self.export_path = None
         self.export_plot_path = None  # what dialogs.export_plot hands back (a .png or .svg path)
         self.report_folder = None
@@ -70,6 +71,10 @@ class FakeDialogs:
     def open_mesh(self, parent, directory=""):
         self.calls.append(("open_mesh", directory))
         return self.mesh_path
+
+    def open_table(self, parent, directory=""):
+        self.calls.append(("open_table", directory))
+        return None if self.table_path is None else str(self.table_path)
 
     def export_results(self, parent, suggested=""):
         self.calls.append(("export_results", suggested))
@@ -116,7 +121,7 @@ def fake_dialogs(monkeypatch):
     from raums_gui.app import dialogs as module
 
     fake = FakeDialogs()
-    for name in ("open_scene", "save_scene", "open_mesh", "export_results", "export_plot", "choose_report_folder",
+    for name in ("open_scene", "save_scene", "open_mesh", "open_table", "export_results", "export_plot", "choose_report_folder",
                  "ask_save_changes", "ask_recover", "error", "info", "import_urdf", "save_urdf"):
         monkeypatch.setattr(module.dialogs, name, getattr(fake, name))
     return fake

@@ -8,6 +8,7 @@ from __future__ import annotations
 import os
 from typing import Optional
 
+from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 SCENE_FILTER = "RAUMS scenes (*.json);;All files (*)"
@@ -34,6 +35,13 @@ class Dialogs:
 
     def open_mesh(self, parent, directory: str = "") -> Optional[str]:
         path, _ = QFileDialog.getOpenFileName(parent, "Mesh file", directory, MESH_FILTER)
+        return path or None
+
+    def open_table(self, parent, directory: str = "") -> Optional[str]:
+        """A CSV (or tab-separated) file of a motion's rows."""
+        title = QCoreApplication.translate("Dialogs", "Import the motion's rows")
+        filters = QCoreApplication.translate("Dialogs", "Tables (*.csv *.tsv *.txt);;All files (*)")
+        path, _ = QFileDialog.getOpenFileName(parent, title, directory, filters)
         return path or None
 
     def export_results(self, parent, suggested: str = "") -> Optional[str]:

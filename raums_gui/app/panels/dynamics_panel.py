@@ -16,6 +16,10 @@ thread (:class:`~raums_gui.app.threads.solve_worker.SolveWorker`); it is disable
 lasts, ``cancelButton`` stops it. Results stream into the views given to
 :meth:`DynamicsPanel.attach_results`; the :class:`~raums_gui.app.widgets.playback.PlaybackBar`
 at the bottom plays the motion back in the viewport given to :meth:`DynamicsPanel.attach_viewport`.
+
+A via-point or table motion is edited in a grid
+(:class:`~raums_gui.app.widgets.motion_table.MotionTableEditor`); switching the motion's type to
+one of them samples the motion it was (:mod:`raums_gui.problems.motion_samples`).
 """
 from __future__ import annotations
 
@@ -43,7 +47,10 @@ from PySide6.QtWidgets import (
 from ...dynamics import METHOD_LABELS
 from ...model.components import INTEGRATORS, MOTION_TYPES, ON_CONTACT, TORQUE_TYPES
 from ...model.edits import POINT_TO_POINT, InputBinding
+from ...model.motion_grid import GRID_MOTIONS
+from ...problems.motion_samples import motion_type_changes
 from ..widgets.fields import CheckEdit, ChoiceEdit, FieldForm, FieldRow, NumberEdit, VectorEdit, add_row
+from ..widgets.motion_table import MotionTableEditor
 from ..widgets.playback import PlaybackBar
 from ..threads.solve_worker import SolveWorker
 
@@ -155,7 +162,8 @@ class DynamicsPanel(QWidget, FieldForm):
         self.motion_box = QGroupBox("Motion (input of inverse dynamics)")
         self.motion_box.setObjectName("motionInputs")
         form = QFormLayout(self.motion_box)
-        self.motionType = self._choice(form, "Type", "motion", "type", "motionType", MOTION_TYPES)
+        self.motionType = self._choice(form, "Type", "motion", "type", "motionType", MOTION_TYPES,
+                                       changes_fn=lambda kind: motion_type_changes(self.document.scene, kind))
         self.motionDuration = self._number(form, "Duration", "motion", "duration", "motionDuration", "s")
         self.motionDt = self._number(form, "Step dt", "motion", "dt", "motionDt", "s")
         self.motionStart = self._vector(form, "Start q", "motion", "start", "motionStart", optional=False)
@@ -163,6 +171,11 @@ class DynamicsPanel(QWidget, FieldForm):
         self.motion_note = QLabel("")
         self.motion_note.setWordWrap(True)
         form.addRow(self.motion_note)
+        self.motionTable = MotionTableEditor(self.document)
+        self.motionTable.statusMessage.connect(self.statusMessage)
+        self.motionTable.refused.connect(self.refused)
+        form.addRow(self.motionTable)
+        self._motion_form = form
         return self.motion_box
 
     def _build_sim_box(self) -> QGroupBox:
@@ -223,9 +236,9 @@ class DynamicsPanel(QWidget, FieldForm):
     def _vector(self, form, label, part, attr, name, optional=True) -> VectorEdit:
         return self._add(form, label, VectorEdit(self, self._input(part, attr), optional=optional, name=name))
 
-    def _choice(self, form, label, part, attr, name, values, tip="") -> ChoiceEdit:
-        return self._add(form, label, ChoiceEdit(self, self._input(part, attr), [(v, v) for v in values], name=name),
-                         tip=tip)
+    def _choice(self, form, label, part, attr, name, values, tip="", changes_fn=None) -> ChoiceEdit:
+        return self._add(form, label, ChoiceEdit(self, self._input(part, attr), [(v, v) for v in values], name=name,
+                                                 changes_fn=changes_fn), tip=tip)
 
     def edit_text(self, field) -> str:
         return f"Change the {_PART_NAMES[field.binding.part]}: {field.label_text}"
@@ -314,13 +327,8 @@ class DynamicsPanel(QWidget, FieldForm):
         for w in (self.motionDuration, self.motionStart, self.motionGoal):
             w.setEnabled(simple)
         self.motionDt.setEnabled(m is None or m.type != "table")
-        if m is None:
-            self.motion_note.setText("The scene has no motion yet: editing a field makes one.")
-        elif not simple:
-            count = len(m.points or []) if m.type == "via-points" else len(m.t or [])
-            self.motion_note.setText(f"{m.type}: {count} points, edited in the scene file.")
-        else:
-            self.motion_note.setText("")
+        self.motion_note.setText("The scene has no motion yet: editing a field makes one." if m is None else "")
+        self._motion_form.setRowVisible(self.motionTable, m is not None and m.type in GRID_MOTIONS)
         self._show_torque_rows(self.simTorqueType.current_value())
 
     def _show_torque_rows(self, kind):

@@ -16,18 +16,14 @@ from raums_gui.app.document.scene_document import SceneDocument  # noqa: E402
 from raums_gui.app.panels.dynamics_panel import DynamicsPanel  # noqa: E402
 from raums_gui.app.panels.property_editor import PropertyEditor  # noqa: E402
 from raums_gui.app.widgets.fields import NumberEdit, VectorEdit, add_field_menu_hook  # noqa: E402
-from raums_gui.model.components import (  # noqa: E402
-    DH, Inertia, Joint, Link, Manipulator, Motion, Scene, Simulation,
-)
+from raums_gui.model.components import Motion, Simulation  # noqa: E402
+from arms import planar_2r, scene_of  # noqa: E402
 from qt_input import type_into  # noqa: E402
 
 
-def two_joint_scene() -> Scene:
-    links = [Link(name=f"link{i + 1}", joint=Joint(dh=DH(a=0.5)), mass=1.0, com=(-0.25, 0.0, 0.0),
-                  inertia=Inertia(0.01, 0.02, 0.02)) for i in range(2)]
-    return Scene(name="two", manipulator=Manipulator(name="two", links=links),
-                 motion=Motion(type="quintic", duration=1.0, dt=0.01, start=[0.0, 0.0], goal=[1.0, 0.5]),
-                 simulation=Simulation(duration=0.5, dt=0.001, initial_q=[0.0, 0.0], initial_qd=[0.0, 0.0]))
+def two_joint_scene():
+    return scene_of(planar_2r(), Motion(type="quintic", duration=1.0, dt=0.01, start=[0.0, 0.0], goal=[1.0, 0.5]),
+                    Simulation(duration=0.5, dt=0.001, initial_q=[0.0, 0.0], initial_qd=[0.0, 0.0]))
 
 
 @pytest.fixture
