@@ -73,6 +73,7 @@ class MotionTableEditor(QWidget):
         self.document = document
         self.error_text: Optional[str] = None
         self._loading = False
+        self._shown = None  # (headers, texts) of the scene's rows while the grid shows just them
 
         self.table = _GridTable(self)
         self.table.setObjectName("motionTable")
@@ -130,11 +131,15 @@ class MotionTableEditor(QWidget):
         for j, link in enumerate(scene.manipulator.links, start=1):
             unit = self.tr("q%1 (m)") if link.joint.type == "prismatic" else self.tr("q%1 (rad)")
             headers.append(unit.replace("%1", str(j)))
-        self._set_texts([[format_number(v) for v in row] for row in rows], headers)
-        self._show_error(None)
+        shown = (headers, [[format_number(v) for v in row] for row in rows])
+        if shown != self._shown or self.error_text is not None:  # a long table is not refilled for nothing
+            self._set_texts(shown[1], headers)
+            self._shown = shown
+            self._show_error(None)
         self.setEnabled(m is not None)
 
     def _set_texts(self, texts, headers=None) -> None:
+        self._shown = None
         self._loading = True
         try:
             if headers is not None:
@@ -200,6 +205,7 @@ class MotionTableEditor(QWidget):
     # ---------------------------------------------------------------- editing
     def _on_item_changed(self, _item) -> None:
         if not self._loading:
+            self._shown = None
             self.commit()
 
     def commit(self, text: Optional[str] = None) -> bool:

@@ -197,3 +197,14 @@ def test_import_a_csv_file_or_a_results_export(via_rig, fake_dialogs, tmp_path):
     path = tmp_path / "scene.json"
     save_scene(r.document.scene, path)
     assert load_scene(path).motion.points == [(0.0, [0.0, 0.0]), (1.0, [0.5, 0.25])]
+
+
+def test_an_edit_elsewhere_leaves_a_long_grid_as_it_is(table_rig):
+    r = table_rig
+    filled = []
+    r.grid.itemChanged.connect(filled.append)
+    r.panel.simDuration.setValue(0.25)  # the simulation's: the motion's rows stay as they are
+    assert r.document.scene.simulation.duration == 0.25 and filled == []
+    r.document.undo_stack.undo()
+    r.type_into_cell(2, 1, "0,5")  # a real change refills the grid (with the canonical text)
+    assert r.grid.item(2, 1).text() == "0.5" and filled
