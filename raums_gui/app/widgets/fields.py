@@ -12,7 +12,7 @@ scene's value back.
   vectors separated by ``,``, ``;`` or spaces).
 - :class:`TextEdit` (a name, a file), :class:`ChoiceEdit` (one of a list), :class:`CheckEdit`.
 
-Other parts of the application add actions to the context menu of the one-line fields through
+Other parts of the application add actions to the context menu of every field through
 :func:`add_field_menu_hook` (the hook sees the field, hence its ``binding``: the value it edits).
 """
 from __future__ import annotations
@@ -116,6 +116,26 @@ class _FieldMixin:
         None to cancel it)."""
         return self.changes_fn(value) if self.changes_fn else self.binding.changes(value)
 
+    def base_menu(self) -> QMenu:
+        """The context menu's own actions (a line field's: undo, cut, copy, paste …)."""
+        return QMenu(self)
+
+    def field_menu(self) -> QMenu:
+        """The context menu: :meth:`base_menu` and the actions of the hooks (:func:`add_field_menu_hook`)."""
+        menu = self.base_menu()
+        for hook in list(_MENU_HOOKS):
+            hook(self, menu)
+        return menu
+
+    def show_field_menu(self, event) -> None:
+        """Open :meth:`field_menu` for a context-menu event (none when it is empty)."""
+        menu = self.field_menu()
+        if menu.actions():
+            menu.exec(event.globalPos())
+        else:
+            event.ignore()
+        menu.deleteLater()
+
     def set_error(self, message: Optional[str], base=None) -> None:
         self.error_text = message
         self._error_base = base
@@ -159,18 +179,11 @@ class _LineField(QLineEdit, _FieldMixin):
             self.setText(self._shown)
             self.setCursorPosition(0)
 
-    def field_menu(self) -> QMenu:
-        """The context menu: the standard editing actions and those of the hooks
-        (:func:`add_field_menu_hook`)."""
-        menu = self.createStandardContextMenu()
-        for hook in list(_MENU_HOOKS):
-            hook(self, menu)
-        return menu
+    def base_menu(self) -> QMenu:
+        return self.createStandardContextMenu()
 
     def contextMenuEvent(self, event):
-        menu = self.field_menu()
-        menu.exec(event.globalPos())
-        menu.deleteLater()
+        self.show_field_menu(event)
 
     def _reverts_on_escape(self, event) -> bool:
         return event.key() == Qt.Key.Key_Escape and (self.text() != self._shown or bool(self.error_text))
@@ -305,6 +318,9 @@ class ChoiceEdit(QComboBox, _FieldMixin):
         self.setCurrentIndex(i)
         self.blockSignals(False)
 
+    def contextMenuEvent(self, event):
+        self.show_field_menu(event)
+
     def wheelEvent(self, event):
         if self.hasFocus():
             super().wheelEvent(event)
@@ -340,6 +356,9 @@ class CheckEdit(QCheckBox, _FieldMixin):
         self.blockSignals(True)
         self.setChecked(bool(self.binding.get()))
         self.blockSignals(False)
+
+    def contextMenuEvent(self, event):
+        self.show_field_menu(event)
 
     def _on_toggled(self, on: bool) -> None:
         if not self.form.commit(self, self.changes_for(bool(on))):

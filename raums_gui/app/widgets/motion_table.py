@@ -14,6 +14,7 @@ turns red and keeps what was typed; Esc puts the scene's rows back.
 """
 from __future__ import annotations
 
+import re
 from typing import Optional
 
 from PySide6.QtCore import QEvent, Qt, Signal
@@ -33,6 +34,13 @@ from ..dialogs.service import dialogs
 from .fields import error_label
 
 INVALID_CELL = QColor("#ffcdd2")
+_PLACEHOLDER = re.compile(r"%(\d)")
+
+
+def _fill(template: str, *args) -> str:
+    """``template`` (a translated text) with ``%1``, ``%2`` … replaced by ``args`` in one pass
+    (an argument holding ``%2`` stays as it is)."""
+    return _PLACEHOLDER.sub(lambda m: str(args[int(m.group(1)) - 1]), template)
 
 
 class _GridTable(QTableWidget):
@@ -130,7 +138,7 @@ class MotionTableEditor(QWidget):
         headers = [self.tr("t (s)")]
         for j, link in enumerate(scene.manipulator.links, start=1):
             unit = self.tr("q%1 (m)") if link.joint.type == "prismatic" else self.tr("q%1 (rad)")
-            headers.append(unit.replace("%1", str(j)))
+            headers.append(_fill(unit, j))
         shown = (headers, [[format_number(v) for v in row] for row in rows])
         if shown != self._shown or self.error_text is not None:  # a long table is not refilled for nothing
             self._set_texts(shown[1], headers)
@@ -186,21 +194,20 @@ class MotionTableEditor(QWidget):
             self._loading = False
             self.table.setCurrentCell(row, column or 0)
         self.refused.emit(message)
-        self.statusMessage.emit(self.tr("Refused: %1").replace("%1", message))
+        self.statusMessage.emit(_fill(self.tr("Refused: %1"), message))
         return False
 
     def _located(self, row: Optional[int], column: Optional[int], problem: str) -> str:
         if row is None:
             return problem
         if column is None:
-            return self.tr("Row %1: %2").replace("%1", str(row + 1)).replace("%2", problem)
-        return (self.tr("Row %1, column %2: %3").replace("%1", str(row + 1))
-                .replace("%2", self.column_name(column)).replace("%3", problem))
+            return _fill(self.tr("Row %1: %2"), row + 1, problem)
+        return _fill(self.tr("Row %1, column %2: %3"), row + 1, self.column_name(column), problem)
 
     def _grid_problem(self, e: GridError) -> str:
         if e.kind == "number":
-            return self.tr("expected a number, got “%1”").replace("%1", e.text)
-        return self.tr("expected %1 columns, got %2").replace("%1", str(e.expected)).replace("%2", str(e.got))
+            return _fill(self.tr("expected a number, got “%1”"), e.text)
+        return _fill(self.tr("expected %1 columns, got %2"), e.expected, e.got)
 
     # ---------------------------------------------------------------- editing
     def _on_item_changed(self, _item) -> None:
@@ -282,9 +289,8 @@ class MotionTableEditor(QWidget):
         c0 = max(self.table.currentColumn(), 0)
         width, columns = max(len(row) for row in cells), self.table.columnCount()
         if c0 + width > columns:
-            return self._show_error(self.tr("The pasted rows have %1 columns; from column %2 on there are %3")
-                                    .replace("%1", str(width)).replace("%2", self.column_name(c0))
-                                    .replace("%3", str(columns - c0)))
+            return self._show_error(_fill(self.tr("The pasted rows have %1 columns; from column %2 on there are %3"),
+                                          width, self.column_name(c0), columns - c0))
         texts = self.texts()
         texts += [[""] * columns for _ in range(r0 + len(cells) - len(texts))]
         for i, row in enumerate(cells):
@@ -304,16 +310,15 @@ class MotionTableEditor(QWidget):
         try:
             text = read_input(path).decode("utf-8-sig")
         except UnicodeDecodeError:
-            return self._show_error(self.tr("%1 is not a text file (UTF-8)").replace("%1", str(path)))
+            return self._show_error(_fill(self.tr("%1 is not a text file (UTF-8)"), path))
         except SceneError as exc:  # not a regular file, too large, unreadable: says which
             return self._show_error(str(exc))
         try:
             texts = table_from_text(text, self.document.scene.manipulator.n)
         except GridError as e:
-            return self._show_error(self.tr("Line %1 of %2: %3").replace("%1", str(e.row + 1))
-                                    .replace("%2", str(path)).replace("%3", self._grid_problem(e)))
+            return self._show_error(_fill(self.tr("Line %1 of %2: %3"), e.row + 1, path, self._grid_problem(e)))
         if not texts:
-            return self._show_error(self.tr("%1 has no rows").replace("%1", str(path)))
+            return self._show_error(_fill(self.tr("%1 has no rows"), path))
         self._set_texts(texts)
         return self.commit(self.tr("Import the motion from a file"))
 

@@ -107,9 +107,12 @@ def test_other_parts_add_to_a_fields_context_menu(panel):
         texts = [a.text() for a in menu.actions()]
         assert texts[-1] == "Vary in study…" and len(texts) > 1  # after the standard editing actions
         assert seen == ["initial_q"]
+        menu = panel.simIntegrator.field_menu()  # a choice: the hook's actions only
+        assert [a.text() for a in menu.actions()] == ["Vary in study…"] and seen[-1] == "integrator"
     finally:
         remove()
     assert [a.text() for a in panel.motionDuration.field_menu().actions()][-1] != "Vary in study…"
+    assert panel.simIntegrator.field_menu().actions() == []
 
 
 def test_esc_in_a_field_puts_the_value_back_before_cancel_run_sees_it(window, qtbot, monkeypatch):
