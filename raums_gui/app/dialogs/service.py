@@ -38,6 +38,13 @@ class Dialogs:
         path, _ = QFileDialog.getOpenFileName(parent, "Mesh file", directory, MESH_FILTER)
         return path or None
 
+    def open_table(self, parent, directory: str = "") -> Optional[str]:
+        """A CSV (or tab-separated) file of a motion's rows."""
+        title = QCoreApplication.translate("Dialogs", "Import the motion's rows")
+        filters = QCoreApplication.translate("Dialogs", "Tables (*.csv *.tsv *.txt);;All files (*)")
+        path, _ = QFileDialog.getOpenFileName(parent, title, directory, filters)
+        return path or None
+
     def export_results(self, parent, suggested: str = "") -> Optional[str]:
         filters = ";;".join(RESULT_FILTERS)
         path, chosen = QFileDialog.getSaveFileName(parent, "Export results", suggested, filters)
