@@ -123,6 +123,10 @@ CASES = {
     "unknown-load-link-no-links": (
         lambda s: (setattr(s.manipulator, "links", []), setattr(s, "motion", None), setattr(s, "simulation", None)),
         "loads[0].link", "no link named 'fore' (links: none)"),
+    "colour-length": (_set(lambda s: s.environment[0].shape, "color", (1.0, 0.0, 0.0)), "environment[0].shape.color",
+                      "a colour is [r, g, b, a], got [1.0, 0.0, 0.0]"),
+    "colour-range": (_set(lambda s: s.environment[0].shape, "color", (1.0, 0.0, 2.0, 1.0)),
+                     "environment[0].shape.color[2]", "must be within 0..1, got 2.0"),
     "load-ends-before-start": (lambda s: (setattr(s.loads[0], "start", 0.5), setattr(s.loads[0], "end", 0.2)),
                                "loads[0].end", "ends (0.2 s) before it starts (0.5 s)"),
 }
