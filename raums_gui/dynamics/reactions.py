@@ -21,6 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..kinematics.frames import body_transforms_into
 from .kernels import loads_at, make_work, ne_tau, wrench_generalized_forces
 from .kernels.work import JIT
 
@@ -36,6 +37,7 @@ def ne_reactions(model, q, qd, qdd, g, fext, next_, f_body, n_body, f_world, n_w
     ``wk`` a :func:`kernels.make_work` workspace, ``tau`` (n,) scratch."""
     ne_tau(model, q, qd, qdd, g, fext, next_, tau, wk)
     T, F, N = wk.world_T_body, wk.force, wk.moment
+    body_transforms_into(model.joint_type, model.parent_T_joint, q, T, wk.mat[7])
     for i in range(q.shape[0]):
         Ti = T[i]
         for r in range(3):

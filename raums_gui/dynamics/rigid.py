@@ -2,13 +2,23 @@
 
 ``q, qd, qdd, tau`` are (n,) for one sample or (S, n) for a batch; the mass matrix is (n, n) or
 (S, n, n). Rigid bodies only: no drive terms, no loads (those enter the problems).
+
+A single sample takes a thin path (:mod:`.kernels.single`): the model packed once into one flat
+array, a workspace per thread, the finiteness checks inside the kernel. A manipulator given in
+place of a model is compiled once and reused while it is unchanged (:func:`~raums_gui.model.robot.as_model`).
 """
 from __future__ import annotations
+
+import threading
+import weakref
 
 import numpy as np
 
 from ..model.robot import RobotModel, as_model
 from . import kernels
+from .kernels.single import (
+    ONE_NONFINITE, ONE_SINGULAR, OP_FORWARD, OP_MASS, OP_TAU, one_sample, pack_model, work_size,
+)
 
 METHODS = {"lagrange-euler": kernels.METHOD_LE, "newton-euler": kernels.METHOD_NE}
 DEFAULT_METHOD = "lagrange-euler"
@@ -46,6 +56,59 @@ def no_drives(n: int) -> kernels.DriveArrays:
     return kernels.DriveArrays(*(np.zeros(n) for _ in range(4)))
 
 
+_packed: "weakref.WeakKeyDictionary[RobotModel, np.ndarray]" = weakref.WeakKeyDictionary()
+_local = threading.local()  # per thread: {n: flat workspace of work_size(n)}
+DEFAULT_GRAVITY = (0.0, 0.0, -9.81)
+_DEFAULT_G = np.array(DEFAULT_GRAVITY)
+
+
+def _packed_model(model: RobotModel) -> np.ndarray:
+    """The model's arrays packed for :func:`~.kernels.single.one_sample`, once per model (read-only)."""
+    buf = _packed.get(model)
+    if buf is None:
+        buf = pack_model(model_arrays(model))
+        buf.setflags(write=False)
+        _packed[model] = buf
+    return buf
+
+
+def _thread_work(n: int) -> np.ndarray:
+    """This thread's flat workspace for n joints, made once."""
+    works = getattr(_local, "works", None)
+    if works is None:
+        works = _local.works = {}
+    work = works.get(n)
+    if work is None:
+        work = works[n] = np.zeros(work_size(n))
+    return work
+
+
+def _one(op, model: RobotModel, method, q, qd, x, gravity, out_rows):
+    """One sample by the thin path (``q``, ``qd``, ``x`` (n,) float arrays): the result (n,) or
+    (n, n), or None when an input is not finite (the batch path then says which)."""
+    g = _DEFAULT_G if gravity is DEFAULT_GRAVITY else np.asarray(gravity, dtype=float).reshape(3)
+    out = np.empty((out_rows, model.n))
+    code = one_sample(op, method_code(method), _packed_model(model), _thread_work(model.n), q, qd, x, g, out)
+    if code == ONE_NONFINITE:
+        return None
+    if code == ONE_SINGULAR:
+        raise DynamicsError(singular_message(model, q))
+    return out if op == OP_MASS else out[0]
+
+
+def _vectors(model: RobotModel, *xs):
+    """``xs`` as writable, C-contiguous float64 (n,) arrays (the one type the kernel is compiled
+    for), or None unless every one is a single sample."""
+    out = []
+    for x in xs:
+        a = np.asarray(x, dtype=float)
+        if a.shape != (model.n,):
+            return None
+        flags = a.flags
+        out.append(a if flags.c_contiguous and flags.writeable else np.array(a))
+    return out
+
+
 def _batch(model: RobotModel, name: str, x) -> tuple[np.ndarray, bool]:
     a = np.asarray(x, dtype=float)
     single = a.ndim == 1
@@ -75,9 +138,14 @@ def _broadcast(arrays):
     return out
 
 
-def inverse_dynamics(robot, q, qd, qdd, gravity=(0.0, 0.0, -9.81), method="lagrange-euler"):
+def inverse_dynamics(robot, q, qd, qdd, gravity=DEFAULT_GRAVITY, method="lagrange-euler"):
     """Generalized forces τ = D(q) q̈ + h(q, q̇) + c(q) (N·m for revolute, N for prismatic)."""
     model = as_model(robot)
+    one = _vectors(model, q, qd, qdd)
+    if one is not None:
+        tau = _one(OP_TAU, model, method, *one, gravity, 1)
+        if tau is not None:
+            return tau
     (q, s1), (qd, s2), (qdd, s3) = (_batch(model, k, v) for k, v in (("q", q), ("qd", qd), ("qdd", qdd)))
     q, qd, qdd = _broadcast([q, qd, qdd])
     out = np.empty_like(q)
@@ -88,16 +156,26 @@ def inverse_dynamics(robot, q, qd, qdd, gravity=(0.0, 0.0, -9.81), method="lagra
 def mass_matrix(robot, q, method="lagrange-euler"):
     """Joint-space inertia (mass) matrix D(q), (n, n) or (S, n, n)."""
     model = as_model(robot)
+    one = _vectors(model, q)
+    if one is not None:
+        D = _one(OP_MASS, model, method, one[0], one[0], one[0], DEFAULT_GRAVITY, model.n)
+        if D is not None:
+            return D
     q, single = _batch(model, "q", q)
     out = np.empty((q.shape[0], model.n, model.n))
     kernels.batch_mass(method_code(method), model_arrays(model), q, out)
     return out[0] if single else out
 
 
-def forward_dynamics(robot, q, qd, tau, gravity=(0.0, 0.0, -9.81), method="lagrange-euler"):
+def forward_dynamics(robot, q, qd, tau, gravity=DEFAULT_GRAVITY, method="lagrange-euler"):
     """Joint accelerations solving D(q) q̈ = τ − h(q, q̇) − c(q). Raises :class:`DynamicsError`
     where D is singular (a massless chain end, for instance)."""
     model = as_model(robot)
+    one = _vectors(model, q, qd, tau)
+    if one is not None:
+        qdd = _one(OP_FORWARD, model, method, *one, gravity, 1)
+        if qdd is not None:
+            return qdd
     (q, s1), (qd, s2), (tau, s3) = (_batch(model, k, v) for k, v in (("q", q), ("qd", qd), ("tau", tau)))
     q, qd, tau = _broadcast([q, qd, tau])
     out = np.empty_like(q)

@@ -9,6 +9,7 @@ Units: SI throughout (m, kg, kg·m², s, rad, N, N·m). Poses are URDF-style (xy
 from __future__ import annotations
 
 import copy
+import itertools
 from dataclasses import dataclass, field
 from typing import Optional
 
@@ -18,9 +19,30 @@ from ..spatial import pose_matrix
 
 Vec3 = tuple  # (x, y, z)
 
+_edit_counter = itertools.count(1)
+_edit_stamp = 0
+
+
+def edit_stamp() -> int:
+    """A number renewed by every attribute assignment on a component a robot model is compiled
+    from (a manipulator and its poses, links, joints, DH, limits, inertias, drives)."""
+    return _edit_stamp
+
+
+class _Stamped:
+    """Base of those components: assigning an attribute renews :func:`edit_stamp`, so that a
+    :class:`~raums_gui.model.robot.RobotModel` compiled earlier is known to be stale."""
+
+    __slots__ = ()
+
+    def __setattr__(self, name, value):
+        global _edit_stamp
+        object.__setattr__(self, name, value)
+        _edit_stamp = next(_edit_counter)  # next() is atomic: a concurrent edit never restores an old stamp
+
 
 @dataclass
-class Pose:
+class Pose(_Stamped):
     """A frame: translation ``xyz`` (m), then rotation ``rpy`` (rad, URDF order)."""
 
     xyz: tuple = (0.0, 0.0, 0.0)
@@ -35,7 +57,7 @@ class Pose:
 
 
 @dataclass
-class Inertia:
+class Inertia(_Stamped):
     """Inertia tensor entries (kg·m²) about the centre of mass, in the link frame's axes."""
 
     ixx: float = 0.0
@@ -80,7 +102,7 @@ class Shape:
 
 
 @dataclass
-class DH:
+class DH(_Stamped):
     """Denavit–Hartenberg parameters (m, rad). The joint variable adds to ``theta`` (revolute)
     or to ``d`` (prismatic); the convention is the manipulator's ``dh_convention``."""
 
@@ -91,7 +113,7 @@ class DH:
 
 
 @dataclass
-class Limits:
+class Limits(_Stamped):
     """Joint limits: position (rad or m), velocity (rad/s or m/s), effort (N·m or N)."""
 
     lower: Optional[float] = None
@@ -104,7 +126,7 @@ JOINT_TYPES = ("revolute", "prismatic")
 
 
 @dataclass
-class Joint:
+class Joint(_Stamped):
     """A joint, given either by ``dh`` or URDF-style by ``origin`` (parent link frame -> joint
     frame) and ``axis`` (unit vector in the joint frame)."""
 
@@ -116,7 +138,7 @@ class Joint:
 
 
 @dataclass
-class Drive:
+class Drive(_Stamped):
     """Drive data of a joint.
 
     ``gear_ratio`` G (motor turns per joint turn); ``rotor_inertia`` Jm (kg·m², motor side,
@@ -160,7 +182,7 @@ def coulomb_pair(value) -> tuple:
 
 
 @dataclass
-class Link:
+class Link(_Stamped):
     """A link of the serial chain with the joint that moves it (joint i moves link i)."""
 
     name: str = "link"
@@ -177,7 +199,7 @@ DH_CONVENTIONS = ("standard", "modified")
 
 
 @dataclass
-class Manipulator:
+class Manipulator(_Stamped):
     """A serial manipulator: ``base`` (world -> base frame), links base to tip, ``tool``
     (last link frame -> tool point)."""
 

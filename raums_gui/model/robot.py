@@ -21,12 +21,13 @@ friction is kept as two magnitudes per joint, ``coulomb_pos`` (while q̇ > 0) an
 """
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..spatial import dh_modified, dh_standard, rot_x_h, rot_z_h, rotation_z_to, trans_x, trans_z, transform
-from .components import Manipulator
+from .components import Manipulator, edit_stamp
 
 REVOLUTE = 0
 PRISMATIC = 1
@@ -180,10 +181,44 @@ def compile_manipulator(manipulator: Manipulator) -> RobotModel:
     return RobotModel(name=manipulator.name, link_names=tuple(l.name for l in links), **arrays)
 
 
+# id(manipulator) -> (weak reference to it, edit stamp before compiling, its links, their ids, model)
+_compiled: dict = {}
+
+
+def _holds_mutable_values(manipulator: Manipulator) -> bool:
+    """True when a value the model is compiled from could change without an attribute
+    assignment: a list or an array held where a tuple or a number is expected (a com given as a
+    list, then edited in place). Such a manipulator is compiled at every call."""
+    parts = [manipulator.base, manipulator.tool]
+    for link in manipulator.links:
+        j = link.joint
+        parts += [link, link.inertia, link.drive, j, j.dh, j.origin, j.limits]
+    mutable = (list, dict, set, np.ndarray)
+    for part in parts:
+        for name, v in (vars(part).items() if part is not None else ()):
+            if name not in ("shapes", "visual_shapes") and (
+                    isinstance(v, mutable) or isinstance(v, tuple) and any(isinstance(x, mutable) for x in v)):
+                return True
+    return False
+
+
 def as_model(robot) -> RobotModel:
-    """A :class:`RobotModel` from a model or a :class:`Manipulator` (compiled on the fly)."""
+    """A :class:`RobotModel` from a model or a :class:`Manipulator`. A manipulator is compiled
+    once and its model reused while it is unchanged: no attribute of its components assigned
+    since (:func:`~raums_gui.model.components.edit_stamp`) and the same link objects in its list."""
     if isinstance(robot, RobotModel):
         return robot
-    if isinstance(robot, Manipulator):
-        return compile_manipulator(robot)
-    raise TypeError(f"expected a Manipulator or RobotModel, got {type(robot).__name__}")
+    if not isinstance(robot, Manipulator):
+        raise TypeError(f"expected a Manipulator or RobotModel, got {type(robot).__name__}")
+    key = id(robot)
+    entry = _compiled.get(key)
+    if (entry is not None and entry[1] == edit_stamp() and entry[0]() is robot
+            and entry[3] == list(map(id, robot.links))):
+        return entry[4]
+    stamp = edit_stamp()  # taken first: an edit made while compiling renews it
+    links = tuple(robot.links)
+    model = compile_manipulator(robot)
+    if not _holds_mutable_values(robot):
+        ref = weakref.ref(robot, lambda _, key=key: _compiled.pop(key, None))
+        _compiled[key] = (ref, stamp, links, [id(link) for link in links], model)
+    return model

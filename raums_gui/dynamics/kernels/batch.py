@@ -39,36 +39,46 @@ def rigid_mass(method, model, q, M, wk):
 
 @njit(**JIT)
 def cholesky_solve(M, b, x):
-    """Solve M x = b for symmetric positive definite M (n small). Returns False if not SPD."""
+    """Solve M x = b for symmetric positive definite M (n small), allocating nothing: M's lower
+    triangle is overwritten by its Cholesky factor L and b by L⁻¹ b. Returns False if not SPD."""
     n = b.shape[0]
-    L = np.zeros((n, n))
     scale = 0.0
     for i in range(n):
         scale = max(scale, abs(M[i, i]))
     for j in range(n):
         s = M[j, j]
         for k in range(j):
-            s -= L[j, k] * L[j, k]
+            s -= M[j, k] * M[j, k]
         if not s > 1e-14 * max(scale, 1e-300):
             return False
-        L[j, j] = np.sqrt(s)
+        M[j, j] = np.sqrt(s)
         for i in range(j + 1, n):
             s = M[i, j]
             for k in range(j):
-                s -= L[i, k] * L[j, k]
-            L[i, j] = s / L[j, j]
-    y = np.empty(n)
+                s -= M[i, k] * M[j, k]
+            M[i, j] = s / M[j, j]
     for i in range(n):
         s = b[i]
         for k in range(i):
-            s -= L[i, k] * y[k]
-        y[i] = s / L[i, i]
+            s -= M[i, k] * b[k]
+        b[i] = s / M[i, i]
     for i in range(n - 1, -1, -1):
-        s = y[i]
+        s = b[i]
         for k in range(i + 1, n):
-            s -= L[k, i] * x[k]
-        x[i] = s / L[i, i]
+            s -= M[k, i] * x[k]
+        x[i] = s / M[i, i]
     return True
+
+
+@njit(**JIT)
+def forward_sample(method, model, q, qd, tau, g, qdd, wk):
+    """Rigid-body q̈ = D⁻¹ (τ − h − c) at one sample into ``qdd``; False where D is singular."""
+    M, b = wk.mass_matrix, wk.rhs
+    rigid_tau(method, model, q, qd, wk.zero, g, wk.no_wrench, wk.no_wrench, b, wk)
+    for i in range(q.shape[0]):
+        b[i] = tau[i] - b[i]
+    rigid_mass(method, model, q, M, wk)
+    return cholesky_solve(M, b, qdd)
 
 
 @njit(**JIT)
@@ -115,13 +125,8 @@ def batch_forward(method, model, q, qd, tau, g, out):
     first sample with a singular mass matrix, or -1."""
     S, n = q.shape
     wk = make_work(n)
-    M, b = wk.mass_matrix, wk.rhs
     for k in range(S):
-        rigid_tau(method, model, q[k], qd[k], wk.zero, g, wk.no_wrench, wk.no_wrench, b, wk)
-        for i in range(n):
-            b[i] = tau[k, i] - b[i]
-        rigid_mass(method, model, q[k], M, wk)
-        if not cholesky_solve(M, b, out[k]):
+        if not forward_sample(method, model, q[k], qd[k], tau[k], g, out[k], wk):
             return k
     return -1
 

@@ -61,16 +61,30 @@ def _gen_mul(A, B, C):
 
 
 @njit(**JIT)
+def _gen_gen_mul(A, B, C):
+    """C = A @ B for 4x4 A and B whose last rows are zero (generators or velocities); C's is too."""
+    for r in range(3):
+        for s in range(4):
+            C[r, s] = A[r, 0] * B[0, s] + A[r, 1] * B[1, s] + A[r, 2] * B[2, s]
+    for s in range(4):
+        C[3, s] = 0.0
+
+
+@njit(**JIT)
 def _world_pseudo_inertia(Ti, J, out, tmp):
-    """out = T J Tᵀ (4x4 symmetric); ``tmp`` a 4x4 scratch."""
-    for r in range(4):
+    """out = T J Tᵀ (4x4 symmetric) for a rigid transform T (last row [0, 0, 0, 1]) and a
+    symmetric J; ``tmp`` a 4x4 scratch (its first three rows are T J)."""
+    for r in range(3):
         for s in range(4):
             tmp[r, s] = Ti[r, 0] * J[0, s] + Ti[r, 1] * J[1, s] + Ti[r, 2] * J[2, s] + Ti[r, 3] * J[3, s]
-    for r in range(4):
-        for s in range(r, 4):
+    for r in range(3):
+        for s in range(r, 3):
             v = tmp[r, 0] * Ti[s, 0] + tmp[r, 1] * Ti[s, 1] + tmp[r, 2] * Ti[s, 2] + tmp[r, 3] * Ti[s, 3]
             out[r, s] = v
             out[s, r] = v
+        out[r, 3] = tmp[r, 3]
+        out[3, r] = tmp[r, 3]
+    out[3, 3] = J[3, 3]
 
 
 @njit(**JIT)
@@ -99,8 +113,8 @@ def le_tau(model, q, qd, qdd, g, tau, wk):
     for j in range(n):
         _generator(jtype[j], T[j], W[j])
         if qd[j] != 0.0:
-            _gen_mul(V, W[j], VW)
-            _gen_mul(W[j], V, WV)
+            _gen_gen_mul(V, W[j], VW)
+            _gen_gen_mul(W[j], V, WV)
             for r in range(3):
                 for s in range(4):
                     Acc[r, s] += qd[j] * (VW[r, s] - WV[r, s])
@@ -108,7 +122,7 @@ def le_tau(model, q, qd, qdd, g, tau, wk):
             for s in range(4):
                 Acc[r, s] += qdd[j] * W[j, r, s]
                 V[r, s] += qd[j] * W[j, r, s]
-        _gen_mul(V, V, A)
+        _gen_gen_mul(V, V, A)
         for r in range(3):
             for s in range(4):
                 A[r, s] += Acc[r, s]

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from ...kinematics.frames import affine_mul, body_transforms_into, joint_frame
+from ...kinematics.frames import body_transforms_into, joint_frame
 from ...model.robot import REVOLUTE
 from .work import JIT
 
@@ -26,12 +26,13 @@ def ne_tau(model, q, qd, qdd, g, fext, next_, tau, wk):
     in body frames.
 
     ``fext``/``next_`` (n,3): external force and moment acting on each body, about the body
-    origin, in body coordinates (subtracted from what the joints must supply). Leaves
-    ``wk.world_T_body`` set and the joint reactions — force and moment that link i-1 exerts on
-    link i about joint i's origin, body-i coordinates — in ``wk.force`` and ``wk.moment``."""
+    origin, in body coordinates (subtracted from what the joints must supply). Only 3x3
+    rotations and 3-vectors of the parent_T_body transforms: ``wk.world_T_body`` is not set.
+    Leaves ``wk.parent_T_body`` set and the joint reactions — force and moment that link i-1
+    exerts on link i about joint i's origin, body-i coordinates — in ``wk.force`` and ``wk.moment``."""
     n = q.shape[0]
     jtype, mass, com, inertia = model.joint_type, model.mass, model.com, model.inertia
-    T, X, F, v, N = wk.world_T_body, wk.parent_T_body, wk.force, wk.vec, wk.moment
+    X, F, v, N = wk.parent_T_body, wk.force, wk.vec, wk.moment
     w, dw, a, t1, t2, t3, wn, dwn, an, f, m, p = v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]
     w[:] = 0.0
     dw[:] = 0.0
@@ -41,10 +42,6 @@ def ne_tau(model, q, qd, qdd, g, fext, next_, tau, wk):
     for i in range(n):
         A = X[i]  # parent_T_body: rotation parent_R_body, body origin p in the parent frame
         joint_frame(model.parent_T_joint[i], jtype[i], q[i], A)
-        if i == 0:
-            T[0, :, :] = A
-        else:
-            affine_mul(T[i - 1], A, T[i])
         p[0] = A[0, 3]
         p[1] = A[1, 3]
         p[2] = A[2, 3]
