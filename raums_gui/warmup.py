@@ -50,9 +50,10 @@ def warm_dynamics() -> float:
                 solve(scene, problem, method=method, check_contacts=False)
     model = compile_manipulator(Manipulator(links=links))
     for method in ("lagrange-euler", "newton-euler"):
-        tau = inverse_dynamics(model, [0, 0], [0, 0], [0, 0], method=method)
-        forward_dynamics(model, [0, 0], [0, 0], tau, method=method)
-        mass_matrix(model, [0, 0], method=method)
+        for q in ([0, 0], [[0, 0]]):  # one sample (a kernel of its own) and a batch
+            tau = inverse_dynamics(model, q, q, q, method=method)
+            forward_dynamics(model, q, q, tau, method=method)
+            mass_matrix(model, q, method=method)
     z = np.zeros((1, 2))
     batch_reactions(model_arrays(model), np.zeros(1), z, z, z, np.zeros(3), compile_loads([load], model),
                     *(np.empty((1, 2, 3)) for _ in range(4)))

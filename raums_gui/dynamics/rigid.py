@@ -17,7 +17,7 @@ import numpy as np
 from ..model.robot import RobotModel, as_model
 from . import kernels
 from .kernels.single import (
-    ONE_NONFINITE, ONE_SINGULAR, OP_FORWARD, OP_MASS, OP_TAU, one_sample, pack_model, work_size,
+    ONE_NONFINITE, ONE_SINGULAR, OP_FORWARD, OP_MASS, OP_TAU, model_view, one_sample, pack_model, work_size,
 )
 
 METHODS = {"lagrange-euler": kernels.METHOD_LE, "newton-euler": kernels.METHOD_NE}
@@ -38,9 +38,10 @@ def method_code(method: str) -> int:
 
 
 def model_arrays(model: RobotModel) -> kernels.ModelArrays:
-    """The kinematic and inertial arrays the kernels read, named."""
-    return kernels.ModelArrays(model.joint_type, model.parent_T_joint, model.pseudo_inertia, model.mass, model.com,
-                               model.inertia)
+    """The kinematic and inertial arrays the kernels read, named: views of the model's packed
+    array (:func:`_packed_model`), writable like :func:`drive_arrays` (numba checks writable
+    arrays fastest), never written."""
+    return _packed_model(model)[1]
 
 
 def drive_arrays(model: RobotModel) -> kernels.DriveArrays:
@@ -56,20 +57,22 @@ def no_drives(n: int) -> kernels.DriveArrays:
     return kernels.DriveArrays(*(np.zeros(n) for _ in range(4)))
 
 
-_packed: "weakref.WeakKeyDictionary[RobotModel, np.ndarray]" = weakref.WeakKeyDictionary()
+# model -> (its arrays packed into one flat array, the ModelArrays viewing it)
+_packed: "weakref.WeakKeyDictionary[RobotModel, tuple]" = weakref.WeakKeyDictionary()
 _local = threading.local()  # per thread: {n: flat workspace of work_size(n)}
 DEFAULT_GRAVITY = (0.0, 0.0, -9.81)
 _DEFAULT_G = np.array(DEFAULT_GRAVITY)
 
 
-def _packed_model(model: RobotModel) -> np.ndarray:
-    """The model's arrays packed for :func:`~.kernels.single.one_sample`, once per model (read-only)."""
-    buf = _packed.get(model)
-    if buf is None:
-        buf = pack_model(model_arrays(model))
-        buf.setflags(write=False)
-        _packed[model] = buf
-    return buf
+def _packed_model(model: RobotModel) -> tuple:
+    """The model's arrays packed for :func:`~.kernels.single.one_sample` and their named views,
+    made once per model."""
+    entry = _packed.get(model)
+    if entry is None:
+        buf = pack_model(kernels.ModelArrays(model.joint_type, model.parent_T_joint, model.pseudo_inertia,
+                                             model.mass, model.com, model.inertia))
+        entry = _packed[model] = (buf, model_view(buf, model.n))
+    return entry
 
 
 def _thread_work(n: int) -> np.ndarray:
@@ -88,7 +91,7 @@ def _one(op, model: RobotModel, method, q, qd, x, gravity, out_rows):
     (n, n), or None when an input is not finite (the batch path then says which)."""
     g = _DEFAULT_G if gravity is DEFAULT_GRAVITY else np.asarray(gravity, dtype=float).reshape(3)
     out = np.empty((out_rows, model.n))
-    code = one_sample(op, method_code(method), _packed_model(model), _thread_work(model.n), q, qd, x, g, out)
+    code = one_sample(op, method_code(method), _packed_model(model)[0], _thread_work(model.n), q, qd, x, g, out)
     if code == ONE_NONFINITE:
         return None
     if code == ONE_SINGULAR:

@@ -61,16 +61,6 @@ def _gen_mul(A, B, C):
 
 
 @njit(**JIT)
-def _gen_gen_mul(A, B, C):
-    """C = A @ B for 4x4 A and B whose last rows are zero (generators or velocities); C's is too."""
-    for r in range(3):
-        for s in range(4):
-            C[r, s] = A[r, 0] * B[0, s] + A[r, 1] * B[1, s] + A[r, 2] * B[2, s]
-    for s in range(4):
-        C[3, s] = 0.0
-
-
-@njit(**JIT)
 def _world_pseudo_inertia(Ti, J, out, tmp):
     """out = T J Tᵀ (4x4 symmetric) for a rigid transform T (last row [0, 0, 0, 1]) and a
     symmetric J; ``tmp`` a 4x4 scratch (its first three rows are T J)."""
@@ -100,33 +90,58 @@ def _trace_ABt_gen(A, W):
 @njit(**JIT)
 def le_tau(model, q, qd, qdd, g, tau, wk):
     """Rigid-body τ = D q̈ + h + c by the Lagrange–Euler sums (see the module docstring) of a
-    :class:`ModelArrays` ``model``; leaves ``wk.world_T_body`` and ``wk.generator`` set."""
+    :class:`ModelArrays` ``model``; leaves ``wk.world_T_body`` and ``wk.generator`` set.
+
+    V_j and Σ q̈_k W_k + Σ q̇_b [V_{b-1}, W_b] + G are kept as twists (ω, v), the matrices
+    [[skew(ω), v], [0, 0]]: the bracket of two is (ω₁ × ω₂, ω₁ × v₂ − ω₂ × v₁) and
+    V² = [[ω ωᵀ − |ω|² 1, ω × v], [0, 0]]."""
     n = q.shape[0]
     jtype, T, W, F, S = model.joint_type, wk.world_T_body, wk.generator, wk.per_joint, wk.mat
-    V, Acc, VW, WV, A, Jt, E = S[0], S[1], S[2], S[3], S[4], S[5], S[6]
+    tmp, A, Jt, E = S[2], S[4], S[5], S[6]
     body_transforms_into(jtype, model.parent_T_joint, q, T, A)
-    V[:, :] = 0.0
-    Acc[:, :] = 0.0  # Σ q̈_k W_k + Σ q̇_b [V_{b-1}, W_b] + G (without V²)
-    Acc[0, 3] = -g[0]
-    Acc[1, 3] = -g[1]
-    Acc[2, 3] = -g[2]
+    w0 = w1 = w2 = v0 = v1 = v2 = 0.0  # V
+    al0 = al1 = al2 = 0.0  # the sum without V² (G: the translation -g)
+    be0, be1, be2 = -g[0], -g[1], -g[2]
     for j in range(n):
-        _generator(jtype[j], T[j], W[j])
-        if qd[j] != 0.0:
-            _gen_gen_mul(V, W[j], VW)
-            _gen_gen_mul(W[j], V, WV)
-            for r in range(3):
-                for s in range(4):
-                    Acc[r, s] += qd[j] * (VW[r, s] - WV[r, s])
-        for r in range(3):
-            for s in range(4):
-                Acc[r, s] += qdd[j] * W[j, r, s]
-                V[r, s] += qd[j] * W[j, r, s]
-        _gen_gen_mul(V, V, A)
-        for r in range(3):
-            for s in range(4):
-                A[r, s] += Acc[r, s]
-        _world_pseudo_inertia(T[j], model.pseudo_inertia[j], Jt, VW)
+        Wj = W[j]
+        _generator(jtype[j], T[j], Wj)
+        z0, z1, z2 = Wj[2, 1], Wj[0, 2], Wj[1, 0]
+        u0, u1, u2 = Wj[0, 3], Wj[1, 3], Wj[2, 3]
+        d = qd[j]
+        if d != 0.0:
+            al0 += d * (w1 * z2 - w2 * z1)
+            al1 += d * (w2 * z0 - w0 * z2)
+            al2 += d * (w0 * z1 - w1 * z0)
+            be0 += d * ((w1 * u2 - w2 * u1) - (z1 * v2 - z2 * v1))
+            be1 += d * ((w2 * u0 - w0 * u2) - (z2 * v0 - z0 * v2))
+            be2 += d * ((w0 * u1 - w1 * u0) - (z0 * v1 - z1 * v0))
+        dd = qdd[j]
+        al0 += dd * z0
+        al1 += dd * z1
+        al2 += dd * z2
+        be0 += dd * u0
+        be1 += dd * u1
+        be2 += dd * u2
+        w0 += d * z0
+        w1 += d * z1
+        w2 += d * z2
+        v0 += d * u0
+        v1 += d * u1
+        v2 += d * u2
+        ww = w0 * w0 + w1 * w1 + w2 * w2
+        A[0, 0] = w0 * w0 - ww
+        A[0, 1] = w0 * w1 - al2
+        A[0, 2] = w0 * w2 + al1
+        A[1, 0] = w1 * w0 + al2
+        A[1, 1] = w1 * w1 - ww
+        A[1, 2] = w1 * w2 - al0
+        A[2, 0] = w2 * w0 - al1
+        A[2, 1] = w2 * w1 + al0
+        A[2, 2] = w2 * w2 - ww
+        A[0, 3] = (w1 * v2 - w2 * v1) + be0
+        A[1, 3] = (w2 * v0 - w0 * v2) + be1
+        A[2, 3] = (w0 * v1 - w1 * v0) + be2
+        _world_pseudo_inertia(T[j], model.pseudo_inertia[j], Jt, tmp)
         _gen_mul(A, Jt, F[j])
     E[:, :] = 0.0
     for i in range(n - 1, -1, -1):

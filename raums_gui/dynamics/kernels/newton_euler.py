@@ -32,82 +32,89 @@ def ne_tau(model, q, qd, qdd, g, fext, next_, tau, wk):
     exerts on link i about joint i's origin, body-i coordinates — in ``wk.force`` and ``wk.moment``."""
     n = q.shape[0]
     jtype, mass, com, inertia = model.joint_type, model.mass, model.com, model.inertia
-    X, F, v, N = wk.parent_T_body, wk.force, wk.vec, wk.moment
-    w, dw, a, t1, t2, t3, wn, dwn, an, f, m, p = v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]
-    w[:] = 0.0
-    dw[:] = 0.0
-    a[0] = -g[0]
-    a[1] = -g[1]
-    a[2] = -g[2]
+    X, F, N = wk.parent_T_body, wk.force, wk.moment
+    # angular velocity w, angular acceleration dw, linear acceleration a (gravity as -g) of the
+    # body origin, in the current body's frame, as scalars
+    w0 = w1 = w2 = dw0 = dw1 = dw2 = 0.0
+    a0, a1, a2 = -g[0], -g[1], -g[2]
     for i in range(n):
         A = X[i]  # parent_T_body: rotation parent_R_body, body origin p in the parent frame
         joint_frame(model.parent_T_joint[i], jtype[i], q[i], A)
-        p[0] = A[0, 3]
-        p[1] = A[1, 3]
-        p[2] = A[2, 3]
-        # a_parent + dw x p + w x (w x p), then rotate into the body frame
-        _cross(dw, p, t1)
-        _cross(w, p, t2)
-        _cross(w, t2, t3)
-        for r in range(3):
-            t1[r] = a[r] + t1[r] + t3[r]
-        for s in range(3):
-            wn[s] = A[0, s] * w[0] + A[1, s] * w[1] + A[2, s] * w[2]
-            dwn[s] = A[0, s] * dw[0] + A[1, s] * dw[1] + A[2, s] * dw[2]
-            an[s] = A[0, s] * t1[0] + A[1, s] * t1[1] + A[2, s] * t1[2]
+        px, py, pz = A[0, 3], A[1, 3], A[2, 3]
+        # t = a_parent + dw x p + w x (w x p), then rotated into the body frame
+        c0 = w1 * pz - w2 * py
+        c1 = w2 * px - w0 * pz
+        c2 = w0 * py - w1 * px
+        t0 = a0 + (dw1 * pz - dw2 * py) + (w1 * c2 - w2 * c1)
+        t1 = a1 + (dw2 * px - dw0 * pz) + (w2 * c0 - w0 * c2)
+        t2 = a2 + (dw0 * py - dw1 * px) + (w0 * c1 - w1 * c0)
+        nw0 = A[0, 0] * w0 + A[1, 0] * w1 + A[2, 0] * w2
+        nw1 = A[0, 1] * w0 + A[1, 1] * w1 + A[2, 1] * w2
+        nw2 = A[0, 2] * w0 + A[1, 2] * w1 + A[2, 2] * w2
+        ndw0 = A[0, 0] * dw0 + A[1, 0] * dw1 + A[2, 0] * dw2
+        ndw1 = A[0, 1] * dw0 + A[1, 1] * dw1 + A[2, 1] * dw2
+        ndw2 = A[0, 2] * dw0 + A[1, 2] * dw1 + A[2, 2] * dw2
+        a0 = A[0, 0] * t0 + A[1, 0] * t1 + A[2, 0] * t2
+        a1 = A[0, 1] * t0 + A[1, 1] * t1 + A[2, 1] * t2
+        a2 = A[0, 2] * t0 + A[1, 2] * t1 + A[2, 2] * t2
         if jtype[i] == REVOLUTE:
             # dw += (R^T w_parent) x (qd z) + qdd z ; w += qd z
-            dwn[0] += wn[1] * qd[i]
-            dwn[1] += -wn[0] * qd[i]
-            dwn[2] += qdd[i]
-            wn[2] += qd[i]
+            dw0 = ndw0 + nw1 * qd[i]
+            dw1 = ndw1 - nw0 * qd[i]
+            dw2 = ndw2 + qdd[i]
+            w0, w1, w2 = nw0, nw1, nw2 + qd[i]
         else:
             # a += 2 w x (qd z) + qdd z
-            an[0] += 2.0 * wn[1] * qd[i]
-            an[1] += -2.0 * wn[0] * qd[i]
-            an[2] += qdd[i]
-        for r in range(3):
-            w[r] = wn[r]
-            dw[r] = dwn[r]
-            a[r] = an[r]
-        c = com[i]
-        _cross(dw, c, t1)
-        _cross(w, c, t2)
-        _cross(w, t2, t3)
+            a0 += 2.0 * nw1 * qd[i]
+            a1 += -2.0 * nw0 * qd[i]
+            a2 += qdd[i]
+            w0, w1, w2, dw0, dw1, dw2 = nw0, nw1, nw2, ndw0, ndw1, ndw2
+        # body force m (a + dw x c + w x (w x c)); moment about the com I dw + w x I w, then
+        # about the body origin: + c x F
+        cx, cy, cz = com[i, 0], com[i, 1], com[i, 2]
+        c0 = w1 * cz - w2 * cy
+        c1 = w2 * cx - w0 * cz
+        c2 = w0 * cy - w1 * cx
+        m = mass[i]
+        f0 = m * (a0 + (dw1 * cz - dw2 * cy) + (w1 * c2 - w2 * c1))
+        f1 = m * (a1 + (dw2 * cx - dw0 * cz) + (w2 * c0 - w0 * c2))
+        f2 = m * (a2 + (dw0 * cy - dw1 * cx) + (w0 * c1 - w1 * c0))
         I = inertia[i]
-        for r in range(3):
-            F[i, r] = mass[i] * (a[r] + t1[r] + t3[r])
-            t2[r] = I[r, 0] * w[0] + I[r, 1] * w[1] + I[r, 2] * w[2]
-        _cross(w, t2, t3)
-        for r in range(3):
-            N[i, r] = I[r, 0] * dw[0] + I[r, 1] * dw[1] + I[r, 2] * dw[2] + t3[r]
-        # moment about the body origin: N_c + c x F
-        _cross(c, F[i], t1)
-        for r in range(3):
-            N[i, r] += t1[r] - next_[i, r]
-            F[i, r] -= fext[i, r]
+        i0 = I[0, 0] * w0 + I[0, 1] * w1 + I[0, 2] * w2
+        i1 = I[1, 0] * w0 + I[1, 1] * w1 + I[1, 2] * w2
+        i2 = I[2, 0] * w0 + I[2, 1] * w1 + I[2, 2] * w2
+        N[i, 0] = (I[0, 0] * dw0 + I[0, 1] * dw1 + I[0, 2] * dw2 + (w1 * i2 - w2 * i1)) + (
+            (cy * f2 - cz * f1) - next_[i, 0])
+        N[i, 1] = (I[1, 0] * dw0 + I[1, 1] * dw1 + I[1, 2] * dw2 + (w2 * i0 - w0 * i2)) + (
+            (cz * f0 - cx * f2) - next_[i, 1])
+        N[i, 2] = (I[2, 0] * dw0 + I[2, 1] * dw1 + I[2, 2] * dw2 + (w0 * i1 - w1 * i0)) + (
+            (cx * f1 - cy * f0) - next_[i, 2])
+        F[i, 0] = f0 - fext[i, 0]
+        F[i, 1] = f1 - fext[i, 1]
+        F[i, 2] = f2 - fext[i, 2]
+    f0 = f1 = f2 = m0 = m1 = m2 = 0.0
     for i in range(n - 1, -1, -1):
         # f_i = F_i + R_{i+1} f_{i+1};  n_i = N_i + R_{i+1} n_{i+1} + p_{i+1} x (R_{i+1} f_{i+1})
         if i < n - 1:
             Xk = X[i + 1]
-            for r in range(3):
-                t1[r] = Xk[r, 0] * f[0] + Xk[r, 1] * f[1] + Xk[r, 2] * f[2]
-                t2[r] = Xk[r, 0] * m[0] + Xk[r, 1] * m[1] + Xk[r, 2] * m[2]
-            p[0] = Xk[0, 3]
-            p[1] = Xk[1, 3]
-            p[2] = Xk[2, 3]
-            _cross(p, t1, t3)
-            for r in range(3):
-                f[r] = F[i, r] + t1[r]
-                m[r] = N[i, r] + t2[r] + t3[r]
+            r0 = Xk[0, 0] * f0 + Xk[0, 1] * f1 + Xk[0, 2] * f2
+            r1 = Xk[1, 0] * f0 + Xk[1, 1] * f1 + Xk[1, 2] * f2
+            r2 = Xk[2, 0] * f0 + Xk[2, 1] * f1 + Xk[2, 2] * f2
+            s0 = Xk[0, 0] * m0 + Xk[0, 1] * m1 + Xk[0, 2] * m2
+            s1 = Xk[1, 0] * m0 + Xk[1, 1] * m1 + Xk[1, 2] * m2
+            s2 = Xk[2, 0] * m0 + Xk[2, 1] * m1 + Xk[2, 2] * m2
+            px, py, pz = Xk[0, 3], Xk[1, 3], Xk[2, 3]
+            f0, f1, f2 = F[i, 0] + r0, F[i, 1] + r1, F[i, 2] + r2
+            m0 = N[i, 0] + s0 + (py * r2 - pz * r1)
+            m1 = N[i, 1] + s1 + (pz * r0 - px * r2)
+            m2 = N[i, 2] + s2 + (px * r1 - py * r0)
         else:
-            for r in range(3):
-                f[r] = F[i, r]
-                m[r] = N[i, r]
-        for r in range(3):  # keep the joint reaction (body i's frame, about its origin)
-            F[i, r] = f[r]
-            N[i, r] = m[r]
-        tau[i] = m[2] if jtype[i] == REVOLUTE else f[2]
+            f0, f1, f2 = F[i, 0], F[i, 1], F[i, 2]
+            m0, m1, m2 = N[i, 0], N[i, 1], N[i, 2]
+        # keep the joint reaction (body i's frame, about its origin)
+        F[i, 0], F[i, 1], F[i, 2] = f0, f1, f2
+        N[i, 0], N[i, 1], N[i, 2] = m0, m1, m2
+        tau[i] = m2 if jtype[i] == REVOLUTE else f2
 
 
 @njit(**JIT)

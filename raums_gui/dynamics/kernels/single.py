@@ -2,10 +2,11 @@
 
 numba checks the type of every argument on every call, a named tuple of arrays field by field;
 for one sample that check would cost more than the dynamics. So the single-sample entry point
-takes few, flat arguments: the model's arrays packed by :func:`pack_model` into one float64
-array (the joint types stored as int64 bit patterns), and a flat float64 workspace of
-:func:`work_size` values, made once per thread and reused. Inside, both are viewed again as the
-:class:`ModelArrays` and :class:`Work` the batch kernels read, so a single sample runs the very
+takes few, flat, writable arguments (numba's fast check): the model's arrays packed by
+:func:`pack_model` into one float64 array (the joint types stored as int64 bit patterns), and a
+flat float64 workspace of :func:`work_size` values, made once per thread and reused. Inside, both
+are viewed again as the :class:`ModelArrays` and :class:`Work` the batch kernels read — the batch
+callers' ModelArrays are the same views (:func:`model_view`) — so a single sample runs the very
 code of a batch (same results, bit for bit). Frames and units as in :mod:`.batch`.
 """
 from __future__ import annotations
@@ -23,6 +24,11 @@ OP_FORWARD = 2
 ONE_OK = 0
 ONE_SINGULAR = 1
 ONE_NONFINITE = 2
+
+
+def model_view(buf: np.ndarray, n: int) -> ModelArrays:
+    """The :class:`ModelArrays` viewing a packed model ``buf`` (in Python: numpy views)."""
+    return _model_view.py_func(buf, n)
 
 
 def pack_model(model: ModelArrays) -> np.ndarray:
