@@ -14,7 +14,8 @@ simulation command, in processes started the same way). Prints ratios; lower is 
    ``raums solve ... --problem forward-dynamics`` process against a process doing the same with
    Pinocchio's ``aba`` and writing the same CSV (target <= 2.0).
 
-Run:  .venv/bin/python benchmarks/bench_dynamics.py   (needs ``pip install pin``)
+Run:  .venv/bin/python benchmarks/bench_dynamics.py [--no-process]   (needs ``pip install pin``;
+``--no-process`` leaves out 4)
 """
 from __future__ import annotations
 

@@ -24,6 +24,7 @@ from numba import njit
 
 from ...kinematics.frames import body_transforms_into
 from ...model.robot import REVOLUTE
+from .vec3 import axpy3, cross3
 from .work import JIT
 
 
@@ -109,25 +110,15 @@ def le_tau(model, q, qd, qdd, g, tau, wk):
         u0, u1, u2 = Wj[0, 3], Wj[1, 3], Wj[2, 3]
         d = qd[j]
         if d != 0.0:
-            al0 += d * (w1 * z2 - w2 * z1)
-            al1 += d * (w2 * z0 - w0 * z2)
-            al2 += d * (w0 * z1 - w1 * z0)
-            be0 += d * ((w1 * u2 - w2 * u1) - (z1 * v2 - z2 * v1))
-            be1 += d * ((w2 * u0 - w0 * u2) - (z2 * v0 - z0 * v2))
-            be2 += d * ((w0 * u1 - w1 * u0) - (z0 * v1 - z1 * v0))
-        dd = qdd[j]
-        al0 += dd * z0
-        al1 += dd * z1
-        al2 += dd * z2
-        be0 += dd * u0
-        be1 += dd * u1
-        be2 += dd * u2
-        w0 += d * z0
-        w1 += d * z1
-        w2 += d * z2
-        v0 += d * u0
-        v1 += d * u1
-        v2 += d * u2
+            c0, c1, c2 = cross3(w0, w1, w2, z0, z1, z2)
+            al0, al1, al2 = axpy3(d, c0, c1, c2, al0, al1, al2)
+            c0, c1, c2 = cross3(w0, w1, w2, u0, u1, u2)
+            e0, e1, e2 = cross3(z0, z1, z2, v0, v1, v2)
+            be0, be1, be2 = axpy3(d, c0 - e0, c1 - e1, c2 - e2, be0, be1, be2)
+        al0, al1, al2 = axpy3(qdd[j], z0, z1, z2, al0, al1, al2)
+        be0, be1, be2 = axpy3(qdd[j], u0, u1, u2, be0, be1, be2)
+        w0, w1, w2 = axpy3(d, z0, z1, z2, w0, w1, w2)
+        v0, v1, v2 = axpy3(d, u0, u1, u2, v0, v1, v2)
         ww = w0 * w0 + w1 * w1 + w2 * w2
         A[0, 0] = w0 * w0 - ww
         A[0, 1] = w0 * w1 - al2
@@ -138,9 +129,10 @@ def le_tau(model, q, qd, qdd, g, tau, wk):
         A[2, 0] = w2 * w0 - al1
         A[2, 1] = w2 * w1 + al0
         A[2, 2] = w2 * w2 - ww
-        A[0, 3] = (w1 * v2 - w2 * v1) + be0
-        A[1, 3] = (w2 * v0 - w0 * v2) + be1
-        A[2, 3] = (w0 * v1 - w1 * v0) + be2
+        c0, c1, c2 = cross3(w0, w1, w2, v0, v1, v2)
+        A[0, 3] = c0 + be0
+        A[1, 3] = c1 + be1
+        A[2, 3] = c2 + be2
         _world_pseudo_inertia(T[j], model.pseudo_inertia[j], Jt, tmp)
         _gen_mul(A, Jt, F[j])
     E[:, :] = 0.0

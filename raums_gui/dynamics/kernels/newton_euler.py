@@ -10,6 +10,7 @@ from numba import njit
 
 from ...kinematics.frames import body_transforms_into, joint_frame
 from ...model.robot import REVOLUTE
+from .vec3 import cross3, mat3, mat3_t
 from .work import JIT
 
 
@@ -42,53 +43,40 @@ def ne_tau(model, q, qd, qdd, g, fext, next_, tau, wk):
         joint_frame(model.parent_T_joint[i], jtype[i], q[i], A)
         px, py, pz = A[0, 3], A[1, 3], A[2, 3]
         # t = a_parent + dw x p + w x (w x p), then rotated into the body frame
-        c0 = w1 * pz - w2 * py
-        c1 = w2 * px - w0 * pz
-        c2 = w0 * py - w1 * px
-        t0 = a0 + (dw1 * pz - dw2 * py) + (w1 * c2 - w2 * c1)
-        t1 = a1 + (dw2 * px - dw0 * pz) + (w2 * c0 - w0 * c2)
-        t2 = a2 + (dw0 * py - dw1 * px) + (w0 * c1 - w1 * c0)
-        nw0 = A[0, 0] * w0 + A[1, 0] * w1 + A[2, 0] * w2
-        nw1 = A[0, 1] * w0 + A[1, 1] * w1 + A[2, 1] * w2
-        nw2 = A[0, 2] * w0 + A[1, 2] * w1 + A[2, 2] * w2
-        ndw0 = A[0, 0] * dw0 + A[1, 0] * dw1 + A[2, 0] * dw2
-        ndw1 = A[0, 1] * dw0 + A[1, 1] * dw1 + A[2, 1] * dw2
-        ndw2 = A[0, 2] * dw0 + A[1, 2] * dw1 + A[2, 2] * dw2
-        a0 = A[0, 0] * t0 + A[1, 0] * t1 + A[2, 0] * t2
-        a1 = A[0, 1] * t0 + A[1, 1] * t1 + A[2, 1] * t2
-        a2 = A[0, 2] * t0 + A[1, 2] * t1 + A[2, 2] * t2
+        e0, e1, e2 = cross3(dw0, dw1, dw2, px, py, pz)
+        c0, c1, c2 = cross3(w0, w1, w2, px, py, pz)
+        h0, h1, h2 = cross3(w0, w1, w2, c0, c1, c2)
+        a0, a1, a2 = mat3_t(A, a0 + e0 + h0, a1 + e1 + h1, a2 + e2 + h2)
+        nw0, nw1, nw2 = mat3_t(A, w0, w1, w2)
+        dw0, dw1, dw2 = mat3_t(A, dw0, dw1, dw2)
         if jtype[i] == REVOLUTE:
             # dw += (R^T w_parent) x (qd z) + qdd z ; w += qd z
-            dw0 = ndw0 + nw1 * qd[i]
-            dw1 = ndw1 - nw0 * qd[i]
-            dw2 = ndw2 + qdd[i]
+            dw0 = dw0 + nw1 * qd[i]
+            dw1 = dw1 - nw0 * qd[i]
+            dw2 = dw2 + qdd[i]
             w0, w1, w2 = nw0, nw1, nw2 + qd[i]
         else:
             # a += 2 w x (qd z) + qdd z
             a0 += 2.0 * nw1 * qd[i]
             a1 += -2.0 * nw0 * qd[i]
             a2 += qdd[i]
-            w0, w1, w2, dw0, dw1, dw2 = nw0, nw1, nw2, ndw0, ndw1, ndw2
+            w0, w1, w2 = nw0, nw1, nw2
         # body force m (a + dw x c + w x (w x c)); moment about the com I dw + w x I w, then
         # about the body origin: + c x F
         cx, cy, cz = com[i, 0], com[i, 1], com[i, 2]
-        c0 = w1 * cz - w2 * cy
-        c1 = w2 * cx - w0 * cz
-        c2 = w0 * cy - w1 * cx
+        e0, e1, e2 = cross3(dw0, dw1, dw2, cx, cy, cz)
+        c0, c1, c2 = cross3(w0, w1, w2, cx, cy, cz)
+        h0, h1, h2 = cross3(w0, w1, w2, c0, c1, c2)
         m = mass[i]
-        f0 = m * (a0 + (dw1 * cz - dw2 * cy) + (w1 * c2 - w2 * c1))
-        f1 = m * (a1 + (dw2 * cx - dw0 * cz) + (w2 * c0 - w0 * c2))
-        f2 = m * (a2 + (dw0 * cy - dw1 * cx) + (w0 * c1 - w1 * c0))
+        f0, f1, f2 = m * (a0 + e0 + h0), m * (a1 + e1 + h1), m * (a2 + e2 + h2)
         I = inertia[i]
-        i0 = I[0, 0] * w0 + I[0, 1] * w1 + I[0, 2] * w2
-        i1 = I[1, 0] * w0 + I[1, 1] * w1 + I[1, 2] * w2
-        i2 = I[2, 0] * w0 + I[2, 1] * w1 + I[2, 2] * w2
-        N[i, 0] = (I[0, 0] * dw0 + I[0, 1] * dw1 + I[0, 2] * dw2 + (w1 * i2 - w2 * i1)) + (
-            (cy * f2 - cz * f1) - next_[i, 0])
-        N[i, 1] = (I[1, 0] * dw0 + I[1, 1] * dw1 + I[1, 2] * dw2 + (w2 * i0 - w0 * i2)) + (
-            (cz * f0 - cx * f2) - next_[i, 1])
-        N[i, 2] = (I[2, 0] * dw0 + I[2, 1] * dw1 + I[2, 2] * dw2 + (w0 * i1 - w1 * i0)) + (
-            (cx * f1 - cy * f0) - next_[i, 2])
+        i0, i1, i2 = mat3(I, w0, w1, w2)
+        h0, h1, h2 = cross3(w0, w1, w2, i0, i1, i2)
+        i0, i1, i2 = mat3(I, dw0, dw1, dw2)
+        e0, e1, e2 = cross3(cx, cy, cz, f0, f1, f2)
+        N[i, 0] = (i0 + h0) + (e0 - next_[i, 0])
+        N[i, 1] = (i1 + h1) + (e1 - next_[i, 1])
+        N[i, 2] = (i2 + h2) + (e2 - next_[i, 2])
         F[i, 0] = f0 - fext[i, 0]
         F[i, 1] = f1 - fext[i, 1]
         F[i, 2] = f2 - fext[i, 2]
@@ -97,17 +85,11 @@ def ne_tau(model, q, qd, qdd, g, fext, next_, tau, wk):
         # f_i = F_i + R_{i+1} f_{i+1};  n_i = N_i + R_{i+1} n_{i+1} + p_{i+1} x (R_{i+1} f_{i+1})
         if i < n - 1:
             Xk = X[i + 1]
-            r0 = Xk[0, 0] * f0 + Xk[0, 1] * f1 + Xk[0, 2] * f2
-            r1 = Xk[1, 0] * f0 + Xk[1, 1] * f1 + Xk[1, 2] * f2
-            r2 = Xk[2, 0] * f0 + Xk[2, 1] * f1 + Xk[2, 2] * f2
-            s0 = Xk[0, 0] * m0 + Xk[0, 1] * m1 + Xk[0, 2] * m2
-            s1 = Xk[1, 0] * m0 + Xk[1, 1] * m1 + Xk[1, 2] * m2
-            s2 = Xk[2, 0] * m0 + Xk[2, 1] * m1 + Xk[2, 2] * m2
-            px, py, pz = Xk[0, 3], Xk[1, 3], Xk[2, 3]
+            r0, r1, r2 = mat3(Xk, f0, f1, f2)
+            s0, s1, s2 = mat3(Xk, m0, m1, m2)
+            e0, e1, e2 = cross3(Xk[0, 3], Xk[1, 3], Xk[2, 3], r0, r1, r2)
             f0, f1, f2 = F[i, 0] + r0, F[i, 1] + r1, F[i, 2] + r2
-            m0 = N[i, 0] + s0 + (py * r2 - pz * r1)
-            m1 = N[i, 1] + s1 + (pz * r0 - px * r2)
-            m2 = N[i, 2] + s2 + (px * r1 - py * r0)
+            m0, m1, m2 = N[i, 0] + s0 + e0, N[i, 1] + s1 + e1, N[i, 2] + s2 + e2
         else:
             f0, f1, f2 = F[i, 0], F[i, 1], F[i, 2]
             m0, m1, m2 = N[i, 0], N[i, 1], N[i, 2]
