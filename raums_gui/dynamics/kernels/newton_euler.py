@@ -8,8 +8,9 @@ from __future__ import annotations
 
 from numba import njit
 
-from ...kinematics.frames import affine_mul, body_transforms_into, joint_frame
+from ...kinematics.frames import body_transforms_into, joint_frame
 from ...model.robot import REVOLUTE
+from .vec3 import cross3, mat3, mat3_t
 from .work import JIT
 
 
@@ -26,91 +27,76 @@ def ne_tau(model, q, qd, qdd, g, fext, next_, tau, wk):
     in body frames.
 
     ``fext``/``next_`` (n,3): external force and moment acting on each body, about the body
-    origin, in body coordinates (subtracted from what the joints must supply). Leaves
-    ``wk.world_T_body`` set and the joint reactions — force and moment that link i-1 exerts on
-    link i about joint i's origin, body-i coordinates — in ``wk.force`` and ``wk.moment``."""
+    origin, in body coordinates (subtracted from what the joints must supply). Only 3x3
+    rotations and 3-vectors of the parent_T_body transforms: ``wk.world_T_body`` is not set.
+    Leaves ``wk.parent_T_body`` set and the joint reactions — force and moment that link i-1
+    exerts on link i about joint i's origin, body-i coordinates — in ``wk.force`` and ``wk.moment``."""
     n = q.shape[0]
     jtype, mass, com, inertia = model.joint_type, model.mass, model.com, model.inertia
-    T, X, F, v, N = wk.world_T_body, wk.parent_T_body, wk.force, wk.vec, wk.moment
-    w, dw, a, t1, t2, t3, wn, dwn, an, f, m, p = v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]
-    w[:] = 0.0
-    dw[:] = 0.0
-    a[0] = -g[0]
-    a[1] = -g[1]
-    a[2] = -g[2]
+    X, F, N = wk.parent_T_body, wk.force, wk.moment
+    # angular velocity w, angular acceleration dw, linear acceleration a (gravity as -g) of the
+    # body origin, in the current body's frame, as scalars
+    w0 = w1 = w2 = dw0 = dw1 = dw2 = 0.0
+    a0, a1, a2 = -g[0], -g[1], -g[2]
     for i in range(n):
         A = X[i]  # parent_T_body: rotation parent_R_body, body origin p in the parent frame
         joint_frame(model.parent_T_joint[i], jtype[i], q[i], A)
-        if i == 0:
-            T[0, :, :] = A
-        else:
-            affine_mul(T[i - 1], A, T[i])
-        p[0] = A[0, 3]
-        p[1] = A[1, 3]
-        p[2] = A[2, 3]
-        # a_parent + dw x p + w x (w x p), then rotate into the body frame
-        _cross(dw, p, t1)
-        _cross(w, p, t2)
-        _cross(w, t2, t3)
-        for r in range(3):
-            t1[r] = a[r] + t1[r] + t3[r]
-        for s in range(3):
-            wn[s] = A[0, s] * w[0] + A[1, s] * w[1] + A[2, s] * w[2]
-            dwn[s] = A[0, s] * dw[0] + A[1, s] * dw[1] + A[2, s] * dw[2]
-            an[s] = A[0, s] * t1[0] + A[1, s] * t1[1] + A[2, s] * t1[2]
+        px, py, pz = A[0, 3], A[1, 3], A[2, 3]
+        # t = a_parent + dw x p + w x (w x p), then rotated into the body frame
+        e0, e1, e2 = cross3(dw0, dw1, dw2, px, py, pz)
+        c0, c1, c2 = cross3(w0, w1, w2, px, py, pz)
+        h0, h1, h2 = cross3(w0, w1, w2, c0, c1, c2)
+        a0, a1, a2 = mat3_t(A, a0 + e0 + h0, a1 + e1 + h1, a2 + e2 + h2)
+        nw0, nw1, nw2 = mat3_t(A, w0, w1, w2)
+        dw0, dw1, dw2 = mat3_t(A, dw0, dw1, dw2)
         if jtype[i] == REVOLUTE:
             # dw += (R^T w_parent) x (qd z) + qdd z ; w += qd z
-            dwn[0] += wn[1] * qd[i]
-            dwn[1] += -wn[0] * qd[i]
-            dwn[2] += qdd[i]
-            wn[2] += qd[i]
+            dw0 = dw0 + nw1 * qd[i]
+            dw1 = dw1 - nw0 * qd[i]
+            dw2 = dw2 + qdd[i]
+            w0, w1, w2 = nw0, nw1, nw2 + qd[i]
         else:
             # a += 2 w x (qd z) + qdd z
-            an[0] += 2.0 * wn[1] * qd[i]
-            an[1] += -2.0 * wn[0] * qd[i]
-            an[2] += qdd[i]
-        for r in range(3):
-            w[r] = wn[r]
-            dw[r] = dwn[r]
-            a[r] = an[r]
-        c = com[i]
-        _cross(dw, c, t1)
-        _cross(w, c, t2)
-        _cross(w, t2, t3)
+            a0 += 2.0 * nw1 * qd[i]
+            a1 += -2.0 * nw0 * qd[i]
+            a2 += qdd[i]
+            w0, w1, w2 = nw0, nw1, nw2
+        # body force m (a + dw x c + w x (w x c)); moment about the com I dw + w x I w, then
+        # about the body origin: + c x F
+        cx, cy, cz = com[i, 0], com[i, 1], com[i, 2]
+        e0, e1, e2 = cross3(dw0, dw1, dw2, cx, cy, cz)
+        c0, c1, c2 = cross3(w0, w1, w2, cx, cy, cz)
+        h0, h1, h2 = cross3(w0, w1, w2, c0, c1, c2)
+        m = mass[i]
+        f0, f1, f2 = m * (a0 + e0 + h0), m * (a1 + e1 + h1), m * (a2 + e2 + h2)
         I = inertia[i]
-        for r in range(3):
-            F[i, r] = mass[i] * (a[r] + t1[r] + t3[r])
-            t2[r] = I[r, 0] * w[0] + I[r, 1] * w[1] + I[r, 2] * w[2]
-        _cross(w, t2, t3)
-        for r in range(3):
-            N[i, r] = I[r, 0] * dw[0] + I[r, 1] * dw[1] + I[r, 2] * dw[2] + t3[r]
-        # moment about the body origin: N_c + c x F
-        _cross(c, F[i], t1)
-        for r in range(3):
-            N[i, r] += t1[r] - next_[i, r]
-            F[i, r] -= fext[i, r]
+        i0, i1, i2 = mat3(I, w0, w1, w2)
+        h0, h1, h2 = cross3(w0, w1, w2, i0, i1, i2)
+        i0, i1, i2 = mat3(I, dw0, dw1, dw2)
+        e0, e1, e2 = cross3(cx, cy, cz, f0, f1, f2)
+        N[i, 0] = (i0 + h0) + (e0 - next_[i, 0])
+        N[i, 1] = (i1 + h1) + (e1 - next_[i, 1])
+        N[i, 2] = (i2 + h2) + (e2 - next_[i, 2])
+        F[i, 0] = f0 - fext[i, 0]
+        F[i, 1] = f1 - fext[i, 1]
+        F[i, 2] = f2 - fext[i, 2]
+    f0 = f1 = f2 = m0 = m1 = m2 = 0.0
     for i in range(n - 1, -1, -1):
         # f_i = F_i + R_{i+1} f_{i+1};  n_i = N_i + R_{i+1} n_{i+1} + p_{i+1} x (R_{i+1} f_{i+1})
         if i < n - 1:
             Xk = X[i + 1]
-            for r in range(3):
-                t1[r] = Xk[r, 0] * f[0] + Xk[r, 1] * f[1] + Xk[r, 2] * f[2]
-                t2[r] = Xk[r, 0] * m[0] + Xk[r, 1] * m[1] + Xk[r, 2] * m[2]
-            p[0] = Xk[0, 3]
-            p[1] = Xk[1, 3]
-            p[2] = Xk[2, 3]
-            _cross(p, t1, t3)
-            for r in range(3):
-                f[r] = F[i, r] + t1[r]
-                m[r] = N[i, r] + t2[r] + t3[r]
+            r0, r1, r2 = mat3(Xk, f0, f1, f2)
+            s0, s1, s2 = mat3(Xk, m0, m1, m2)
+            e0, e1, e2 = cross3(Xk[0, 3], Xk[1, 3], Xk[2, 3], r0, r1, r2)
+            f0, f1, f2 = F[i, 0] + r0, F[i, 1] + r1, F[i, 2] + r2
+            m0, m1, m2 = N[i, 0] + s0 + e0, N[i, 1] + s1 + e1, N[i, 2] + s2 + e2
         else:
-            for r in range(3):
-                f[r] = F[i, r]
-                m[r] = N[i, r]
-        for r in range(3):  # keep the joint reaction (body i's frame, about its origin)
-            F[i, r] = f[r]
-            N[i, r] = m[r]
-        tau[i] = m[2] if jtype[i] == REVOLUTE else f[2]
+            f0, f1, f2 = F[i, 0], F[i, 1], F[i, 2]
+            m0, m1, m2 = N[i, 0], N[i, 1], N[i, 2]
+        # keep the joint reaction (body i's frame, about its origin)
+        F[i, 0], F[i, 1], F[i, 2] = f0, f1, f2
+        N[i, 0], N[i, 1], N[i, 2] = m0, m1, m2
+        tau[i] = m2 if jtype[i] == REVOLUTE else f2
 
 
 @njit(**JIT)
