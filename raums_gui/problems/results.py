@@ -18,6 +18,7 @@ import numpy as np
 
 from ..model.robot import REVOLUTE, RobotModel
 from ..io.atomic import atomic_path
+from ..io.tables import table_text
 
 #: the columns every run fills: a non-finite value there is an overflow, not a result
 _FILLED = re.compile(r"t|(q|qd|qdd|tau)\d+|kinetic_energy|potential_energy|total_energy")
@@ -191,23 +192,16 @@ class ResultTable:
             return self.column_names
         return [f"{c.name} [{c.unit}]" if c.unit else c.name for c in self.columns]
 
+    def label_columns(self) -> dict:
+        """Column index -> texts by code, of the label columns."""
+        return {k: c.labels for k, c in enumerate(self.columns) if c.kind == "label"}
+
     def write_csv(self, path) -> None:
         """Write the filled rows as CSV (header row of column names; full precision), atomically."""
         with atomic_path(path) as tmp:
             with open(tmp, "w", encoding="utf-8", newline="") as f:
                 f.write(",".join(self.column_names) + "\n")
-                f.writelines(self._csv_lines())
-
-    def _csv_lines(self):
-        labels = [(k, c.labels) for k, c in enumerate(self.columns) if c.kind == "label"]
-        data = self.data[: self.n_rows]
-        label_idx = {k for k, _ in labels}
-        for r in range(data.shape[0]):
-            row = data[r].tolist()
-            for k, lab in labels:
-                v = row[k]
-                row[k] = "" if v != v else lab[int(v)]
-            yield ",".join(x if k in label_idx else repr(x) for k, x in enumerate(row)) + "\n"
+                f.writelines(table_text(self.data[: self.n_rows], self.label_columns()))
 
     def write(self, path) -> None:
         """Write by the file's ending: ``.csv`` (others as the io.tables module supports)."""
