@@ -8,15 +8,29 @@
 - :mod:`.compare` — the difference of two result tables;
 - :mod:`.report` — the HTML/CSV report (``raums report``), charts from :mod:`.svg`.
 """
-from .compare import ColumnDifference, RunDifference, compare_runs
-from .drives import DriveSizing, JointDrive, TorqueSpeed, drive_sizing, envelope_polygon
-from .energy import (EnergyBalance, IntegratorComparison, IntegratorRun, add_energy_columns, compare_integrators,
-                     energy_balance)
-from .inner import (CrossCheck, InnerWorkings, Matrix, RoundTrip, format_latex, format_text, inner_workings,
-                    inner_workings_at, method_cross_check, method_cross_check_of, round_trip)
-from .reactions import JointReactions, add_reaction_columns, joint_reactions, joint_reactions_of
-from .report import Report, build_report
-from .terms import TERM_LABELS, TERM_NAMES, add_torque_term_columns, torque_terms, torque_terms_of
+from importlib import import_module
+
+# each name is imported from its module when first asked for (a command needing one analysis
+# does not import them all)
+_MODULES = {
+    "compare": ("ColumnDifference", "RunDifference", "compare_runs"),
+    "drives": ("DriveSizing", "JointDrive", "TorqueSpeed", "drive_sizing", "envelope_polygon"),
+    "energy": ("EnergyBalance", "IntegratorComparison", "IntegratorRun", "add_energy_columns", "compare_integrators",
+               "energy_balance"),
+    "inner": ("CrossCheck", "InnerWorkings", "Matrix", "RoundTrip", "format_latex", "format_text", "inner_workings",
+              "inner_workings_at", "method_cross_check", "method_cross_check_of", "round_trip"),
+    "reactions": ("JointReactions", "add_reaction_columns", "joint_reactions", "joint_reactions_of"),
+    "report": ("Report", "build_report"),
+    "terms": ("TERM_LABELS", "TERM_NAMES", "add_torque_term_columns", "torque_terms", "torque_terms_of"),
+}
+_HOME = {name: module for module, names in _MODULES.items() for name in names}
+
+
+def __getattr__(name):
+    if name not in _HOME:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(import_module(f".{_HOME[name]}", __name__), name)
+
 
 __all__ = [
     "torque_terms", "torque_terms_of", "add_torque_term_columns", "TERM_NAMES", "TERM_LABELS",
