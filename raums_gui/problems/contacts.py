@@ -54,8 +54,8 @@ def _notes(world, result) -> list[str]:
 class ContactMonitor:
     """Adds the contact columns to a :class:`ResultTable`, chunk by chunk."""
 
-    def __init__(self, scene: Scene, model: RobotModel, table: ResultTable):
-        self.world = collision_world(scene, model)
+    def __init__(self, scene: Scene, model: RobotModel, table: ResultTable, world=None):
+        self.world = collision_world(scene, model) if world is None else world
         self.model = model
         self.table = table
         self.labels = ("",)

@@ -81,8 +81,9 @@ def _prepare(scene: Scene) -> RobotModel:
     return compile_manipulator(scene.manipulator)
 
 
-def _contact_monitor(scene: Scene, model: RobotModel, table: ResultTable, check: bool):
-    """A :class:`ContactMonitor` when asked for and the scene has geometry to check, else None."""
+def _contact_monitor(scene: Scene, model: RobotModel, table: ResultTable, check: bool, world=None):
+    """A :class:`ContactMonitor` when asked for and the scene has geometry to check, else None;
+    ``world``: the scene's collision world when the caller has it (else it is built)."""
     if not check:
         return None
     if not scene.environment and not any(l.shapes for l in scene.manipulator.links):
@@ -90,7 +91,7 @@ def _contact_monitor(scene: Scene, model: RobotModel, table: ResultTable, check:
         return None
     from .contacts import ContactMonitor
 
-    return ContactMonitor(scene, model, table)
+    return ContactMonitor(scene, model, table, world)
 
 
 def _contact_warnings(monitor, table: ResultTable) -> None:
@@ -130,9 +131,10 @@ def _limit_mask(model: RobotModel, q) -> np.ndarray:
 
 
 def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, should_cancel=None,
-                         check_contacts=True) -> ResultTable:
+                         check_contacts=True, world=None) -> ResultTable:
     """τ(t) along the scene's motion, with energies, the character of motion and (unless
-    ``check_contacts`` is false) the contact columns."""
+    ``check_contacts`` is false) the contact columns; ``world``: a collision world of the
+    scene's geometry to sweep (one is built when None)."""
     if scene.motion is None:
         raise SceneError("motion", "the scene has no motion: the inverse-dynamics problem needs one", scene.source_path)
     code = method_code(method)
@@ -154,7 +156,7 @@ def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
     loads = compile_loads(scene.loads, model)
     g = np.asarray(scene.gravity, dtype=float)
     arrays, drives = model_arrays(model), drive_arrays(model)
-    monitor = _contact_monitor(scene, model, table, check_contacts)
+    monitor = _contact_monitor(scene, model, table, check_contacts, world)
     stream = _Stream(table, len(t), on_chunk, should_cancel)
     start = 0
     while start < len(t):
@@ -226,7 +228,7 @@ def initial_state(scene: Scene, n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, should_cancel=None,
-                         check_contacts=True) -> ResultTable:
+                         check_contacts=True, world=None) -> ResultTable:
     """The motion under the scene's drive torques, integrated as the simulation says; with
     ``check_contacts`` false no contact columns and no stop on contact."""
     sim = scene.simulation
@@ -244,7 +246,7 @@ def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
     g = np.asarray(scene.gravity, dtype=float)
     arrays, drives = model_arrays(model), drive_arrays(model)
     steps = kernels.Integration(INTEGRATOR_CODES[sim.integrator], dt, model.q_lower, model.q_upper)
-    monitor = _contact_monitor(scene, model, table, check_contacts)
+    monitor = _contact_monitor(scene, model, table, check_contacts, world)
     stream = _Stream(table, total, on_chunk, should_cancel)
     done = 0
     while done < total:
@@ -297,13 +299,15 @@ RUNNERS: dict[str, Callable] = {
 
 def solve(scene: Scene, problem: str, method: str = "lagrange-euler",
           on_chunk: Optional[Callable] = None, should_cancel: Optional[Callable[[], bool]] = None,
-          check_contacts: bool = True) -> ResultTable:
-    """Run ``problem`` ("inverse-dynamics" or "forward-dynamics") on ``scene``."""
+          check_contacts: bool = True, world=None) -> ResultTable:
+    """Run ``problem`` ("inverse-dynamics" or "forward-dynamics") on ``scene`` (``world``: see
+    :func:`inverse_dynamics_run`)."""
     try:
         runner = RUNNERS[problem]
     except KeyError:
         raise ValueError(f"unknown problem {problem!r}: use one of {', '.join(RUNNERS)}") from None
-    return runner(scene, method=method, on_chunk=on_chunk, should_cancel=should_cancel, check_contacts=check_contacts)
+    return runner(scene, method=method, on_chunk=on_chunk, should_cancel=should_cancel, check_contacts=check_contacts,
+                  world=world)
 
 
 __all__ = ["solve", "PROBLEMS", "Cancelled", "RunError", "DynamicsError", "inverse_dynamics_run", "forward_dynamics_run"]

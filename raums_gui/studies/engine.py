@@ -7,9 +7,14 @@ machine, thread, process or Dask worker. Per joint j it keeps (:data:`FIGURES`, 
 scene's drives and loads included); then the least clearance (m, NaN when the scene has nothing
 to collide with) and whether anything touched. With a catalog it also keeps what the variant
 asks of each candidate drive (:func:`.catalog.pair_figures`, on τ without the scene's drive terms).
+
+A worker parses the scene document once per job and sets each variant's values on that parsed
+scene where that gives what parsing the variant's document gives (:mod:`.patch`); when no varied
+path can move the collision geometry it also builds the scene's collision world once.
 """
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 from typing import Optional
 
@@ -19,10 +24,12 @@ from ..dynamics import kernels
 from ..dynamics.rigid import DynamicsError, method_code, model_arrays, no_drives
 from ..io import scene_from_dict
 from ..model.robot import compile_manipulator
-from ..model.validation import SceneError
+from ..model.validation import SceneError, validate_scene
 from ..problems import RunError, solve
+from ..problems.contacts import collision_world
 from ..model.loads import compile_loads
 from .catalog import pair_figures
+from .patch import can_patch, keeps_geometry, patched
 from .spec import variant_document
 
 FIGURES = ("peak_tau", "rms_tau", "peak_qd", "peak_qdd", "peak_power")
@@ -55,6 +62,43 @@ class Job:
     pairs: Optional[dict] = None  # catalog.Catalog.pair_arrays(), or None
 
 
+@dataclass
+class _Base:
+    """What a worker keeps of a job between its variants: the parsed scene when the variants can
+    be set on it (else None), the scene's collision world when they keep its geometry (else None)."""
+
+    job: Job
+    scene: object = None
+    world: object = None
+
+
+_LOCAL = threading.local()  # each thread its own _Base (a collision world sweeps under a lock)
+
+
+def _base(job: Job) -> _Base:
+    base = getattr(_LOCAL, "base", None)
+    if base is not None and base.job is job:
+        return base
+    base = _LOCAL.base = _Base(job)
+    try:
+        scene = scene_from_dict(job.document, job.scene_file, validate=False)
+        if keeps_geometry(job.entries) and not any(f.severity == "error" for f in validate_scene(scene)):
+            base.world = collision_world(scene, compile_manipulator(scene.manipulator))
+    except SceneError:  # every variant then parses its document and meets the error itself
+        return base
+    if can_patch(job.document, scene, job.entries):
+        base.scene = scene
+    return base
+
+
+def _variant(job: Job, values):
+    """(the variant's scene, unvalidated; the collision world to reuse or None)."""
+    base = _base(job)
+    if base.scene is not None:
+        return patched(base.scene, job.entries, values), base.world
+    return scene_from_dict(variant_document(job.document, job.entries, values), job.scene_file, validate=False), base.world
+
+
 def _free_drive_torque(scene, table, method: str) -> np.ndarray:
     """(S, n) rigid-body force plus loads along the table's samples, without drive terms."""
     model = compile_manipulator(scene.manipulator)
@@ -71,8 +115,8 @@ def evaluate(job: Job, values) -> VariantResult:
     """Solve one variant; a variant that the scene validator refuses or whose run fails gets its
     one-line error as ``status``."""
     try:  # solve validates the scene (parsing it validates nothing, not to do it twice)
-        scene = scene_from_dict(variant_document(job.document, job.entries, values), job.scene_file, validate=False)
-        table = solve(scene, job.problem, method=job.method)
+        scene, world = _variant(job, values)
+        table = solve(scene, job.problem, method=job.method, world=world)
     except (SceneError, RunError, DynamicsError) as e:
         return VariantResult(status=(str(e).splitlines() or ["error"])[0])
     n = scene.manipulator.n
