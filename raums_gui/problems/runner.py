@@ -50,7 +50,10 @@ class RunError(ValueError):
 
 
 class _Stream:
-    """Chunk sizing (about ``target`` seconds of work a chunk) and throttled callbacks."""
+    """Chunk sizing (about ``target`` seconds of work a chunk) and throttled callbacks; a run
+    with neither callback (a study's variant, the command line) goes in chunks of the largest size."""
+
+    LARGEST = 1 << 16
 
     def __init__(self, table, total, on_chunk, should_cancel, target=1 / 30):
         self.table = table
@@ -58,7 +61,7 @@ class _Stream:
         self.on_chunk = on_chunk
         self.should_cancel = should_cancel
         self.target = target
-        self.size = 64
+        self.size = 64 if on_chunk is not None or should_cancel is not None else self.LARGEST
         self._t = time.perf_counter()
 
     def next_size(self, remaining: int) -> int:
@@ -67,7 +70,7 @@ class _Stream:
     def done_chunk(self, rows: int, final=False) -> None:
         now = time.perf_counter()
         elapsed = max(now - self._t, 1e-6)
-        self.size = int(np.clip(rows * self.target / elapsed, 16, 1 << 16))
+        self.size = int(np.clip(rows * self.target / elapsed, 16, self.LARGEST))
         self._t = now
         if self.on_chunk is not None:
             self.on_chunk(self.table, 1.0 if final else self.table.n_rows / self.total)

@@ -10,11 +10,14 @@ asks of each candidate drive (:func:`.catalog.pair_figures`, on τ without the s
 
 A worker parses the scene document once per job and sets each variant's values on that parsed
 scene where that gives what parsing the variant's document gives (:mod:`.patch`); when no varied
-path can move the collision geometry it also builds the scene's collision world once.
+path can move the collision geometry it also builds the scene's collision world once, and keeps
+the latest sweeps of it: variants that share the motion too (a grid varying masses and one
+duration) sweep the same configurations, and a sweep is a pure function of them.
 """
 from __future__ import annotations
 
 import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import Optional
 
@@ -62,6 +65,30 @@ class Job:
     pairs: Optional[dict] = None  # catalog.Catalog.pair_arrays(), or None
 
 
+class _RememberedSweeps:
+    """A collision world whose latest :data:`SIZE` sweeps are kept, by their configurations and
+    options, and given again (the same :class:`~raums_gui.collision.SweepResult`, read only)."""
+
+    SIZE = 32
+
+    def __init__(self, world):
+        self.world = world
+        self.links_without_geometry = world.links_without_geometry
+        self._kept = OrderedDict()
+
+    def sweep(self, t, q, **options):
+        t, q = np.ascontiguousarray(t, dtype=float), np.ascontiguousarray(q, dtype=float)
+        key = (t.tobytes(), q.shape, q.tobytes(), tuple(sorted(options.items())))
+        result = self._kept.get(key)
+        if result is None:
+            result = self._kept[key] = self.world.sweep(t, q, **options)
+            if len(self._kept) > self.SIZE:
+                self._kept.popitem(last=False)
+        else:
+            self._kept.move_to_end(key)
+        return result
+
+
 @dataclass
 class _Base:
     """What a worker keeps of a job between its variants: the parsed scene when the variants can
@@ -83,7 +110,7 @@ def _base(job: Job) -> _Base:
     try:
         scene = scene_from_dict(job.document, job.scene_file, validate=False)
         if keeps_geometry(job.entries) and not any(f.severity == "error" for f in validate_scene(scene)):
-            base.world = collision_world(scene, compile_manipulator(scene.manipulator))
+            base.world = _RememberedSweeps(collision_world(scene, compile_manipulator(scene.manipulator)))
     except SceneError:  # every variant then parses its document and meets the error itself
         return base
     if can_patch(job.document, scene, job.entries):
