@@ -202,8 +202,23 @@ COMMANDS = {
 }
 
 
+_COMPILING = ("solve", "check", "report", "study", "import-urdf")  # the commands that run numba kernels
+
+
+def _tell_compiling() -> None:
+    from .kernel_cache import cache_dir
+
+    folder = os.environ.get("NUMBA_CACHE_DIR") or cache_dir()
+    print(f"raums: compiling the numerical kernels for this installation (once; a minute or more), "
+          f"then kept in {folder}", file=sys.stderr, flush=True)
+
+
 def main(argv=None) -> int:
     args = _parser().parse_args(argv)
+    if args.command in _COMPILING and sys.stderr.isatty() and not getattr(args, "quiet", False):
+        from .kernel_cache import on_first_compile
+
+        on_first_compile(_tell_compiling)  # said on a terminal only: scripts read stderr for errors
     from .dynamics.rigid import DynamicsError
     from .model.validation import SceneError
     from .problems.runner import RunError

@@ -8,7 +8,8 @@ named by a hash of all of them, any change to any kernel source starts a fresh c
 itself rejects a cache written by another numba version.
 
 :func:`configure` runs when ``raums_gui`` is imported, before any kernel module; a
-``NUMBA_CACHE_DIR`` set by the user is left alone.
+``NUMBA_CACHE_DIR`` set by the user is left alone. :func:`on_first_compile` lets a program say
+why its first run waits (numba compiles a kernel missing from the cache at its first call).
 """
 from __future__ import annotations
 
@@ -16,6 +17,7 @@ import hashlib
 import os
 import sys
 from pathlib import Path
+from typing import Callable
 
 PACKAGE = Path(__file__).resolve().parent
 # the files whose text the compiled kernels depend on (folders: every .py in them)
@@ -54,3 +56,29 @@ def configure() -> None:
     numba = sys.modules.get("numba")
     if numba is not None:  # numba imported before raums_gui: its configuration is already read
         numba.config.CACHE_DIR = str(folder)
+
+
+_WATCHED = []  # the one listener of this process, once on_first_compile has run
+
+
+def on_first_compile(tell: Callable[[], None]) -> None:
+    """Have ``tell()`` called once in this process, when numba starts compiling a kernel that it
+    did not find in the cache (after an install, or after a kernel source changed; the compile
+    takes from seconds to minutes). Imports numba. Only the first call's ``tell`` is kept."""
+    if _WATCHED:
+        return
+    from numba.core import event
+
+    class _Once(event.Listener):
+        told = False
+
+        def on_start(self, ev):
+            if not self.told:
+                self.told = True
+                tell()
+
+        def on_end(self, ev):
+            pass
+
+    _WATCHED.append(_Once())
+    event.register("numba:compile", _WATCHED[0])

@@ -50,3 +50,17 @@ def test_numba_caches_in_the_keyed_folder_unless_the_user_chose_one(tmp_path):
     env["NUMBA_CACHE_DIR"] = str(tmp_path / "mine")
     assert _numba_cache_dir(env) == str(tmp_path / "mine")
     assert kernel_cache.cache_dir().name == f"kernels-{source_hash()}"
+
+
+def test_a_compile_is_told_once_and_a_cached_kernel_not_at_all(tmp_path):
+    """on_first_compile: told at the first real compile in a process; a kernel loaded from the
+    cache is not a compile."""
+    (tmp_path / "kern.py").write_text("import numba\n\n@numba.njit(cache=True)\ndef f(x):\n    return x + 1\n")
+    script = ("import sys; sys.path.insert(0, sys.argv[1]); from raums_gui import kernel_cache\n"
+              "told = []\nkernel_cache.on_first_compile(lambda: told.append(1))\n"
+              "kernel_cache.on_first_compile(lambda: told.append(2))\n"
+              "import kern; kern.f(1); kern.f(2.5); print(len(told), told[:1])\n")
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    runs = [subprocess.run([sys.executable, "-c", script, str(tmp_path)], capture_output=True, text=True, env=env,
+                           timeout=300) for _ in range(2)]
+    assert [r.stdout.split() for r in runs] == [["1", "[1]"], ["0", "[]"]], [r.stderr[-2000:] for r in runs]
