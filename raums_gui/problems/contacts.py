@@ -63,9 +63,8 @@ class ContactMonitor:
         self.notes: list[str] = []
         self._checked = 0
         self._pair_code: dict[str, int] = {}
-        table.add_column(Column("min_distance", "m"))
-        table.add_column(Column("contact", ""))
-        table.add_column(Column("contact_pair", "", "label", self.labels))
+        table.set_columns([Column("min_distance", "m"), Column("contact", ""),
+                           Column("contact_pair", "", "label", self.labels)])
 
     def _code(self, label: str) -> int:
         if label not in self._pair_code:
