@@ -51,24 +51,23 @@ def fmt_tick(v: float, step: float) -> str:
 
 
 def decimate(x, y, max_points: int = 1200):
-    """Keep min and max of y per bucket (order preserved) when there are more than max_points."""
+    """Keep min and max of y per bucket (order preserved) when there are more than max_points:
+    per bucket the first index of each as numpy's nanargmin / nanargmax give it (NaN read as
+    +inf for the minimum and -inf for the maximum; a bucket of NaN only keeps its first sample)."""
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     if len(x) <= max_points:
         return x, y
-    buckets = max_points // 2
-    edges = np.linspace(0, len(x), buckets + 1).astype(int)
-    idx = []
-    for a, b in zip(edges[:-1], edges[1:]):
-        if b <= a:
-            continue
-        seg = y[a:b]
-        if np.all(np.isnan(seg)):
-            idx.append(a)
-            continue
-        i, j = a + int(np.nanargmin(seg)), a + int(np.nanargmax(seg))
-        idx += sorted({i, j})
-    idx = np.array(sorted(set(idx) | {0, len(x) - 1}))
+    edges = np.unique(np.linspace(0, len(x), max_points // 2 + 1).astype(int))
+    starts, sizes = edges[:-1], np.diff(edges)
+    nan = np.isnan(y)
+    where = np.arange(len(y))
+    keep = [np.array([0, len(y) - 1])]
+    for fill, extreme in ((np.inf, np.minimum), (-np.inf, np.maximum)):
+        filled = np.where(nan, fill, y)
+        value = np.repeat(extreme.reduceat(filled, starts), sizes)
+        keep.append(np.minimum.reduceat(np.where(filled == value, where, len(y)), starts))
+    idx = np.unique(np.concatenate(keep))
     return x[idx], y[idx]
 
 
