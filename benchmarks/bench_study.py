@@ -5,8 +5,9 @@ and a paper estimate for a large cluster. Prints figures; nothing here is a pass
    arm mass × duration, 10 values each), run in-process (1 worker), on a local pool of threads and
    of processes (2 workers), against a loop in one process that calls Pinocchio's ``rnea`` per
    sample for the same variants (rigid body only: no validation, no drives, no contacts).
-2. The per-variant overhead: scene edit, parse, the solve (validation, model compile, kernel,
-   energies, contact sweep), of which the validation and the contacts alone.
+2. The per-variant overhead: the variant set on the parsed scene (against parsing its document),
+   the solve (validation, model compile, kernel, energies, contact sweep of the shared world), of
+   which the validation, the compile and the contacts alone.
 3. The same study on a Dask LocalCluster of 1 and 2 single-thread worker processes: speed-up and
    per-task overhead; then the estimate for 1,000,000 variants on 100 workers.
 
@@ -66,21 +67,30 @@ def pinocchio_loop(study) -> float:
 
 
 def overhead(study, count=40) -> dict:
-    """Mean seconds per variant of each part of a variant's evaluation."""
+    """Mean seconds per variant of each part of a variant's evaluation (studies/engine.py): the
+    variant set on the parsed scene, against parsing its document; the validation and the model
+    compile (both inside the solve); the solve with the worker's shared collision world, and
+    without contacts."""
     from raums_gui.io import scene_from_dict
+    from raums_gui.model.robot import compile_manipulator
+    from raums_gui.model.validation import validate_scene
     from raums_gui.problems import solve
+    from raums_gui.studies import engine
     from raums_gui.studies.spec import variant_document
 
-    from raums_gui.model.validation import validate_scene
-
-    parts = {"scene edit": 0.0, "parse": 0.0, "validate": 0.0, "solve with contacts": 0.0, "solve without contacts": 0.0}
+    job = study.job()
+    parts = {"variant on the parsed scene": 0.0, "parse the variant's document": 0.0, "validate": 0.0,
+             "compile the model": 0.0, "solve, shared world": 0.0, "solve without contacts": 0.0}
+    engine._variant(job, study.spec.variants()[0])  # the worker's parsed scene and world, built once
     for values in study.spec.variants()[:count]:
-        t, doc = timed(lambda: variant_document(study.document, study.spec.entries, values))
-        parts["scene edit"] += t
-        t, scene = timed(lambda: scene_from_dict(doc, study.scene_file, validate=False))
-        parts["parse"] += t
+        t, (scene, world) = timed(lambda: engine._variant(job, values))
+        parts["variant on the parsed scene"] += t
+        parts["parse the variant's document"] += timed(lambda: scene_from_dict(
+            variant_document(study.document, study.spec.entries, values), study.scene_file, validate=False))[0]
         parts["validate"] += timed(lambda: validate_scene(scene))[0]
-        parts["solve with contacts"] += timed(lambda: solve(scene, "inverse-dynamics", method="newton-euler"))[0]
+        parts["compile the model"] += timed(lambda: compile_manipulator(scene.manipulator))[0]
+        parts["solve, shared world"] += timed(lambda: solve(scene, "inverse-dynamics", method="newton-euler",
+                                                           world=world))[0]
         parts["solve without contacts"] += timed(
             lambda: solve(scene, "inverse-dynamics", method="newton-euler", check_contacts=False))[0]
     return {k: v / count for k, v in parts.items()}
@@ -115,19 +125,23 @@ def bench_local(study) -> float:
     local = {}
     for label, kw in (("in-process, 1 worker", dict(workers=1)), ("2 threads", dict(workers=2, pool="thread")),
                       ("2 processes (default)", dict(workers=2, pool="process"))):
+        cpu0 = time.process_time()
         t, _ = timed(lambda: run_study(study, **kw))
         local[label] = t
-        print(f"  {label:24s} {t:7.2f} s   {total / t:7.1f} variants/s")
+        cpu = f"   CPU {time.process_time() - cpu0:6.2f} s" if kw["workers"] == 1 else ""
+        print(f"  {label:24s} {t:7.2f} s   {total / t:7.1f} variants/s{cpu}")
     try:
+        cpu0 = time.process_time()
         t_pin = pinocchio_loop(study)
-        print(f"  Pinocchio rnea loop      {t_pin:7.2f} s   {total / t_pin:7.1f} variants/s (rigid body only)")
+        print(f"  Pinocchio rnea loop      {t_pin:7.2f} s   {total / t_pin:7.1f} variants/s   "
+              f"CPU {time.process_time() - cpu0:6.2f} s (rigid body only)")
     except ImportError:
         print("  Pinocchio not installed (pip install pin): loop skipped")
     parts = overhead(study)
     print("per-variant parts (ms): " + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in parts.items()))
     serial = local["in-process, 1 worker"] / total
-    contacts = parts["solve with contacts"] - parts["solve without contacts"]
-    print(f"  whole variant in-process {serial * 1e3:.2f} ms; contacts {contacts * 1e3:.2f} ms of it")
+    contacts = parts["solve, shared world"] - parts["solve without contacts"]
+    print(f"  whole variant in-process {serial * 1e3:.2f} ms; contacts (remembered sweeps) {contacts * 1e3:.2f} ms of it")
     return serial
 
 
