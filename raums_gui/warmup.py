@@ -11,11 +11,13 @@ import time
 
 import numpy as np
 
+from .analysis.terms import torque_terms
 from .collision import kernels as collision_kernels
 from .collision.world import CollisionWorld
 from .dynamics import forward_dynamics, inverse_dynamics, mass_matrix
 from .dynamics.reactions import batch_load_forces, batch_reactions
 from .dynamics.rigid import model_arrays
+from .kinematics import body_transforms
 from .model.components import (
     DH, Drive, EnvironmentObject, Inertia, Joint, Link, Load, Manipulator, Motion, Pose, Scene, Shape, Simulation,
     TorqueInput,
@@ -36,8 +38,9 @@ def _arm() -> list[Link]:
 
 
 def warm_dynamics() -> float:
-    """Both problems by both methods (PD and from-motion torques, a load), the rigid-body API and
-    the joint-reaction kernels on the 2-joint arm; returns the seconds it took."""
+    """Both problems by both methods (PD and from-motion torques, a load), the rigid-body API, the
+    joint-reaction and torque-term kernels and the body frames on the 2-joint arm; returns the
+    seconds it took."""
     t0 = time.perf_counter()
     links = _arm()
     load = Load(name="f", link="b", vector=(0, 0, 1))
@@ -57,6 +60,8 @@ def warm_dynamics() -> float:
     batch_reactions(model_arrays(model), np.zeros(1), z, z, z, np.zeros(3), compile_loads([load], model),
                     *(np.empty((1, 2, 3)) for _ in range(4)))
     batch_load_forces(model_arrays(model), np.zeros(1), z, compile_loads([load], model), np.empty((1, 2)))
+    torque_terms(model, None, z, z, z)  # the report's torque terms
+    body_transforms(model, np.zeros(2))  # the report's inner workings (the model's read-only arrays)
     return time.perf_counter() - t0
 
 
