@@ -19,7 +19,7 @@ _EXPORTS = {
     ".engine": ("FIGURES", "VariantResult", "evaluate"),
     ".output": ("read_study", "write_study"),
     ".spec": ("SpecError", "StudySpec", "load_spec", "parse_spec"),
-    ".study": ("Study", "StudyResult", "prepare", "run_study"),
+    ".study": ("Study", "StudyResult", "prepare", "prepare_document", "run_study"),
 }
 _WHERE = {name: module for module, names in _EXPORTS.items() for name in names}
 __all__ = sorted(_WHERE)

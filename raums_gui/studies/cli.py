@@ -1,4 +1,5 @@
-"""``raums study SCENE --spec STUDY.json --out DIR [--scheduler ADDRESS] [--workers N] [--catalog DRIVES.json]``.
+"""``raums study SCENE --spec STUDY.json --out DIR [--scheduler ADDRESS] [--workers N] [--catalog DRIVES.json]
+[--keep-tables]``.
 
 Everything is checked before anything runs or is written: a bad spec or catalog ends with exit
 status 2 and one line naming the file, the entry and the problem. On a terminal a progress line
@@ -26,6 +27,8 @@ def add_study_parser(sub) -> None:
                    help="with --catalog: add the chosen drives' masses to their links and choose again until the choice holds")
     s.add_argument("--pool", choices=["process", "thread"], default="process",
                    help="local workers as processes (default, measured faster) or threads")
+    s.add_argument("--keep-tables", action="store_true",
+                   help="also write each variant's result table (DIR/tables/variant_00000.csv, as raums solve writes it)")
 
 
 class Progress:
@@ -58,7 +61,7 @@ def _fail(message: str) -> int:
 def run_study_command(a) -> int:
     """The ``study`` subcommand (SceneError from the scene file is left to the caller)."""
     from .catalog import load_catalog
-    from .output import write_study
+    from .output import table_writer, write_study
     from .spec import SpecError, load_spec
     from .study import prepare, run_study
 
@@ -75,9 +78,11 @@ def run_study_command(a) -> int:
     except SpecError as e:
         return _fail(str(e))
     progress = Progress() if sys.stderr.isatty() else None
+    tables = table_writer(os.path.join(a.out, "tables")) if a.keep_tables else None
     try:
         result = run_study(study, scheduler=a.scheduler, workers=a.workers, pool=a.pool,
-                           drive_masses=a.drive_masses, on_progress=progress)
+                           drive_masses=a.drive_masses, on_progress=progress, on_results=tables,
+                           keep_tables=a.keep_tables)
     except OSError as e:  # no scheduler at that address
         return _fail(f"{a.scheduler or 'raums study'}: {e}")
     finally:

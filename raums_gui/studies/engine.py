@@ -37,6 +37,7 @@ class VariantResult:
     min_distance: float = float("nan")
     contact: Optional[int] = None
     pairs: Optional[dict] = None  # catalog.pair_figures, when a catalog was given
+    table: object = None  # the variant's ResultTable, when the job keeps tables
 
     @property
     def ok(self) -> bool:
@@ -53,6 +54,7 @@ class Job:
     problem: str
     method: str
     pairs: Optional[dict] = None  # catalog.Catalog.pair_arrays(), or None
+    keep_tables: bool = False  # each VariantResult brings its ResultTable back
 
 
 def _free_drive_torque(scene, table, method: str) -> np.ndarray:
@@ -85,7 +87,7 @@ def evaluate(job: Job, values) -> VariantResult:
     pairs = None
     if job.pairs is not None:
         pairs = pair_figures(job.pairs, _free_drive_torque(scene, table, job.method), qd, qdd)
-    return VariantResult("ok", figures, min_distance, contact, pairs)
+    return VariantResult("ok", figures, min_distance, contact, pairs, table if job.keep_tables else None)
 
 
 def evaluate_batch(job: Job, batch) -> list[VariantResult]:

@@ -1,4 +1,5 @@
-"""The files of a study folder: ``variants.csv``, ``study.json`` and, with a catalog, ``selection.csv``.
+"""The files of a study folder: ``variants.csv``, ``study.json``, with a catalog ``selection.csv``,
+and with ``--keep-tables`` one result table per variant (``tables/variant_00000.csv``).
 
 Floats are written as Python's ``repr`` (the shortest text that reads back as the same double), so
 the same study gives the same bytes wherever it ran (``wall_time_s`` and ``ran_on`` aside).
@@ -32,21 +33,44 @@ def _csv(header, rows) -> str:
     return buf.getvalue()
 
 
+def variant_header(paths, n: int) -> list[str]:
+    """The columns of ``variants.csv`` for the varied ``paths`` of an arm of ``n`` joints."""
+    return ["variant", *paths, *(f"{f}{j + 1}" for j in range(n) for f in FIGURES), "min_distance", "contact",
+            "status"]
+
+
+def variant_row(k: int, values, r, n: int) -> list[str]:
+    """The cells of variant ``k`` (its varied ``values``, its engine.VariantResult ``r``) in ``variants.csv``."""
+    row = [str(k), *(repr(float(v)) for v in values)]
+    if r.ok:
+        row += [repr(float(r.figures[f, j])) for j in range(n) for f in range(len(FIGURES))]
+        row += [_num(r.min_distance), str(r.contact)]
+    else:
+        row += [""] * (n * len(FIGURES) + 2)
+    return row + [r.status]
+
+
 def variants_csv(result) -> str:
     n = result.n
-    header = ["variant", *result.study.spec.paths]
-    header += [f"{f}{j + 1}" for j in range(n) for f in FIGURES]
-    header += ["min_distance", "contact", "status"]
-    rows = []
-    for k, (values, r) in enumerate(zip(result.variants, result.results)):
-        row = [str(k), *(repr(float(v)) for v in values)]
-        if r.ok:
-            row += [repr(float(r.figures[f, j])) for j in range(n) for f in range(len(FIGURES))]
-            row += [_num(r.min_distance), str(r.contact)]
-        else:
-            row += [""] * (n * len(FIGURES) + 2)
-        rows.append(row + [r.status])
-    return _csv(header, rows)
+    rows = [variant_row(k, values, r, n) for k, (values, r) in enumerate(zip(result.variants, result.results))]
+    return _csv(variant_header(result.study.spec.paths, n), rows)
+
+
+def table_writer(folder):
+    """An ``on_results`` for :func:`~.study.run_study` (with ``keep_tables``) that writes each
+    variant's result table to ``folder/variant_00000.csv`` (the text of ``raums solve``); a
+    variant without a table (it failed) has no file. The folder is made at the first batch."""
+
+    def write(_round: int, start: int, results: list) -> None:
+        os.makedirs(folder, exist_ok=True)
+        for i, r in enumerate(results):
+            path = os.path.join(folder, f"variant_{start + i:05d}.csv")
+            if r.table is not None:
+                r.table.write_csv(path)
+            elif os.path.exists(path):  # written in an earlier round of the drive-mass re-selection
+                os.remove(path)
+
+    return write
 
 
 def selection_csv(selection) -> str:

@@ -3,8 +3,11 @@
 Variants go out in batches (:func:`batches`) so that the per-task overhead stays small, and come
 back in variant order. Each batch is a pure function of (job, values): a batch lost with a dead
 Dask worker is simply run again elsewhere, and the numbers never depend on where it ran.
-``on_progress(done, total)`` is called as batches finish; ``should_cancel()`` is polled between
-them (:class:`~raums_gui.problems.Cancelled` is raised, pending work cancelled, Dask futures too).
+``on_progress(done, total)`` is called as batches finish, and ``on_results(start, results)`` with
+each finished batch (``results[i]`` is variant ``start + i``; batches may finish out of order);
+``should_cancel()`` is polled at least every 0.2 s (:class:`~raums_gui.problems.Cancelled` is
+raised at once, pending work cancelled, Dask futures too; batches already running in pool
+processes finish unobserved).
 """
 from __future__ import annotations
 
@@ -20,6 +23,8 @@ from .engine import Job, evaluate_batch
 
 BATCHES_PER_WORKER = 4  # enough batches to balance the load, few enough to keep overhead small
 MAX_BATCH = 64
+SERIAL_BATCH = 8  # in the calling process: a cancel is seen after at most this many variants
+POLL_S = 0.2  # how often a pool's or a cluster's wait looks at should_cancel
 
 _JOB: Job | None = None  # the job of a pool worker process, set once by _init_worker
 
@@ -52,16 +57,27 @@ def _pool_batch(batch):
     return evaluate_batch(_JOB, batch)
 
 
-def _collect(futures: dict, total: int, on_progress, should_cancel, cancel) -> list:
-    """Wait for ``futures`` (future → batch index) and return their results in batch order."""
+def _starts(parts: list) -> list:
+    """The variant index of each batch's first variant."""
+    return [sum(len(p) for p in parts[:k]) for k in range(len(parts))]
+
+
+def _collect(futures: dict, parts: list, on_progress, should_cancel, cancel, on_results=None, wait_some=wait) -> list:
+    """Wait for ``futures`` (future → batch index into ``parts``; ``wait_some`` is
+    ``concurrent.futures.wait`` or its Dask equivalent) and return their results in variant order."""
     out = [None] * len(futures)
+    starts = _starts(parts)
+    total = sum(len(p) for p in parts)
     pending = set(futures)
     done = 0
     while pending:
-        finished, pending = wait(pending, timeout=0.2, return_when=FIRST_COMPLETED)
+        finished, pending = wait_some(pending, timeout=POLL_S, return_when=FIRST_COMPLETED)
         for f in finished:
-            out[futures[f]] = f.result()
-            done += len(out[futures[f]])
+            k = futures[f]
+            out[k] = f.result()
+            done += len(out[k])
+            if on_results is not None:
+                on_results(starts[k], out[k])
         if finished and on_progress is not None:
             on_progress(done, total)
         if should_cancel is not None and should_cancel():
@@ -70,29 +86,36 @@ def _collect(futures: dict, total: int, on_progress, should_cancel, cancel) -> l
     return [r for batch in out for r in batch]
 
 
-def run_local(job: Job, variants: list, workers=None, pool="process", on_progress=None, should_cancel=None) -> list:
+def run_local(job: Job, variants: list, workers=None, pool="process", on_progress=None, should_cancel=None,
+              on_results=None) -> list:
     """The variants on this machine: in this process for one worker, else a pool of ``workers``
     processes (``pool="process"``, the default: the per-variant scene parsing and validation hold
     the interpreter lock) or threads (``"thread"``: the kernels release it)."""
     workers = workers or default_workers()
     if workers == 1:
-        return _collect_serial(job, variants, on_progress, should_cancel)
+        return _collect_serial(job, variants, on_progress, should_cancel, on_results)
     if pool == "thread":
         executor, task = ThreadPoolExecutor(workers), partial(evaluate_batch, job)
     else:
         executor = ProcessPoolExecutor(workers, mp_context=_process_context(),
                                        initializer=_init_worker, initargs=(job,))
         task = _pool_batch
-    with executor:
-        futures = {executor.submit(task, b): k for k, b in enumerate(batches(variants, workers))}
-        return _collect(futures, len(variants), on_progress, should_cancel,
-                        lambda: executor.shutdown(wait=False, cancel_futures=True))
+    parts = batches(variants, workers)
+    try:
+        futures = {executor.submit(task, b): k for k, b in enumerate(parts)}
+        return _collect(futures, parts, on_progress, should_cancel,
+                        lambda: executor.shutdown(wait=False, cancel_futures=True), on_results)
+    finally:  # every future is done, or the study was cancelled: nothing to wait for
+        executor.shutdown(wait=False, cancel_futures=True)
 
 
-def _collect_serial(job, variants, on_progress, should_cancel) -> list:
+def _collect_serial(job, variants, on_progress, should_cancel, on_results) -> list:
     out = []
-    for batch in batches(variants, 1):
-        out += evaluate_batch(job, batch)
+    for k in range(0, len(variants), SERIAL_BATCH):
+        results = evaluate_batch(job, variants[k:k + SERIAL_BATCH])
+        out += results
+        if on_results is not None:
+            on_results(k, results)
         if on_progress is not None:
             on_progress(len(out), len(variants))
         if should_cancel is not None and should_cancel():
@@ -100,26 +123,23 @@ def _collect_serial(job, variants, on_progress, should_cancel) -> list:
     return out
 
 
-def run_dask(job: Job, variants: list, address: str, on_progress=None, should_cancel=None) -> list:
+def run_dask(job: Job, variants: list, address: str, on_progress=None, should_cancel=None, on_results=None) -> list:
     """The variants on the Dask distributed cluster at ``address`` (``tcp://HOST:PORT``): the job is
     scattered to every worker once, then one task per batch; Dask reruns the tasks of a worker
     that dies. Its workers must be able to import raums_gui."""
-    from distributed import Client, as_completed
+    from distributed import Client, wait as dask_wait
+
+    def wait_some(pending, timeout, return_when):
+        try:
+            done, pending = dask_wait(pending, timeout=timeout, return_when=return_when)
+        except TimeoutError:  # nothing finished within the timeout
+            return set(), pending
+        return set(done), set(pending)
 
     with Client(address, timeout="5s") as client:
         workers = max(1, len(client.scheduler_info().get("workers", {})))
         parts = batches(variants, workers)
         job_future = client.scatter(job, broadcast=True, hash=False)
-        futures = [client.submit(evaluate_batch, job_future, b, pure=False, retries=2) for b in parts]
-        index = {f.key: k for k, f in enumerate(futures)}
-        out = [None] * len(parts)
-        done = 0
-        for f in as_completed(futures):
-            out[index[f.key]] = f.result()
-            done += len(out[index[f.key]])
-            if on_progress is not None:
-                on_progress(done, len(variants))
-            if should_cancel is not None and should_cancel():
-                client.cancel(futures)
-                raise Cancelled(None)
-        return [r for batch in out for r in batch]
+        futures = {client.submit(evaluate_batch, job_future, b, pure=False, retries=2): k for k, b in enumerate(parts)}
+        return _collect(futures, parts, on_progress, should_cancel, lambda: client.cancel(list(futures)),
+                        on_results, wait_some)

@@ -34,10 +34,10 @@ class Study:
     scene: object  # the scene as loaded (validated)
     catalog: Optional[Catalog] = None
 
-    def job(self, document=None) -> Job:
+    def job(self, document=None, keep_tables=False) -> Job:
         return Job(document if document is not None else self.document, self.scene_file, self.spec.entries,
                    self.spec.problem, self.spec.method,
-                   None if self.catalog is None else self.catalog.pair_arrays())
+                   None if self.catalog is None else self.catalog.pair_arrays(), keep_tables)
 
 
 @dataclass
@@ -82,6 +82,13 @@ class StudyResult:
 def prepare(scene_file: str, spec: StudySpec, spec_file=None, catalog: Optional[Catalog] = None) -> Study:
     """Load the scene (SceneError when it is bad) and check the spec's paths against it."""
     document = read_json(scene_file, lambda place, problem: SceneError(place, problem, scene_file))
+    return prepare_document(document, scene_file, spec, spec_file, catalog)
+
+
+def prepare_document(document: dict, scene_file, spec: StudySpec, spec_file=None,
+                     catalog: Optional[Catalog] = None) -> Study:
+    """:func:`prepare` on a scene file's JSON document already in memory (``scene_file``, or None,
+    names it in messages and resolves its mesh files)."""
     scene = scene_from_dict(document, scene_file)
     needs = "motion" if spec.problem == "inverse-dynamics" else "simulation"
     if getattr(scene, needs) is None:
@@ -90,11 +97,12 @@ def prepare(scene_file: str, spec: StudySpec, spec_file=None, catalog: Optional[
     return Study(spec, document, scene_file, scene, catalog)
 
 
-def _run(study: Study, variants, document, scheduler, workers, pool, on_progress, should_cancel):
-    job = study.job(document)
+def _run(study: Study, variants, document, run, on_results):
+    scheduler, workers, pool, on_progress, should_cancel, keep_tables = run
+    job = study.job(document, keep_tables)
     if scheduler:
-        return run_dask(job, variants, scheduler, on_progress, should_cancel)
-    return run_local(job, variants, workers, pool, on_progress, should_cancel)
+        return run_dask(job, variants, scheduler, on_progress, should_cancel, on_results)
+    return run_local(job, variants, workers, pool, on_progress, should_cancel, on_results)
 
 
 def _selection(study: Study, results) -> Optional[list]:
@@ -109,13 +117,20 @@ def _selection(study: Study, results) -> Optional[list]:
 
 
 def run_study(study: Study, scheduler: Optional[str] = None, workers: Optional[int] = None, pool="process",
-              drive_masses=False, on_progress=None, should_cancel=None) -> StudyResult:
+              drive_masses=False, on_progress=None, should_cancel=None, on_results=None,
+              keep_tables=False) -> StudyResult:
     """Run every variant; with a catalog choose the drives. ``drive_masses``: add each chosen
     drive's mass to the link that carries it and run again until the choice no longer changes
-    (at most MAX_ROUNDS rounds); the result is then the last round's."""
+    (at most MAX_ROUNDS rounds); the result is then the last round's.
+
+    ``on_results(round, start, results)`` (optional) gets every batch as it finishes (round 0, 1, …
+    of the drive-mass re-selection; ``results[i]`` is variant ``start + i``); with ``keep_tables``
+    each of those results holds its ResultTable in ``table`` (dropped once ``on_results`` returns:
+    the StudyResult keeps none)."""
     variants = study.spec.variants()
     start = time.perf_counter()
-    results = _run(study, variants, None, scheduler, workers, pool, on_progress, should_cancel)
+    run = (scheduler, workers, pool, on_progress, should_cancel, keep_tables and on_results is not None)
+    results = _run(study, variants, None, run, _round_results(on_results, 0))
     selection = _selection(study, results)
     out = StudyResult(study, variants, results, 0.0, scheduler or "local", selection)
     if drive_masses and selection is not None and any(c.chosen for c in selection):
@@ -123,7 +138,7 @@ def run_study(study: Study, scheduler: Optional[str] = None, workers: Optional[i
         out.converged = False
         while len(out.rounds) < MAX_ROUNDS:
             document = drive_mass_document(study.document, study.scene, selection)
-            results = _run(study, variants, document, scheduler, workers, pool, on_progress, should_cancel)
+            results = _run(study, variants, document, run, _round_results(on_results, len(out.rounds)))
             new = _selection(study, results)
             out = replace(out, results=results, selection=new, rounds=out.rounds + [new])
             if _names(new) == _names(selection):
@@ -132,6 +147,20 @@ def run_study(study: Study, scheduler: Optional[str] = None, workers: Optional[i
             selection = new
     out.wall_time_s = time.perf_counter() - start
     return out
+
+
+def _round_results(on_results, round_: int):
+    """The runners' ``on_results(start, results)`` of one round: hands the batch on, then drops
+    its tables."""
+    if on_results is None:
+        return None
+
+    def hand_on(start: int, results: list) -> None:
+        on_results(round_, start, results)
+        for r in results:
+            r.table = None
+
+    return hand_on
 
 
 def _names(selection) -> list:
