@@ -28,6 +28,8 @@ from .panels.property_editor import PropertyEditor
 from .panels.results_plot import ResultsPlot
 from .panels.results_table import ResultsTableView
 from .settings import as_bool, restore_window, save_window, settings
+from .studies.dock import StudyPanel
+from .studies.vary_menu import VaryEntries
 from .viewport.view3d import Viewport3D
 from .window_status import RunStatus, fill_status_bar, path_text, window_title
 
@@ -120,6 +122,9 @@ class MainWindow(QMainWindow):
         self.results_plot = ResultsPlot()
         self.dynamics_panel = DynamicsPanel(doc, self)
         self.analysis = AnalysisController(self, self.dynamics_panel, doc)
+        self.study_panel = StudyPanel(doc, self)
+        self.vary_entries = VaryEntries(doc, [self.property_editor, self.dynamics_panel], self)
+        self.vary_entries.requested.connect(self.study_panel.add_path)
 
     def _make_docks(self) -> None:
         for corner, area in CORNERS:
@@ -130,8 +135,9 @@ class MainWindow(QMainWindow):
         self.table_dock = _dock(self, "resultsTableDock", "Results Table", self.results_table)
         self.plot_dock = _dock(self, "resultsPlotDock", "Results Plot", self.results_plot)
         self.analysis_docks = self.analysis.make_docks(lambda name, title, widget: _dock(self, name, title, widget))
+        self.study_dock = _dock(self, "studyDock", self.tr("Study"), self.study_panel)
         self.docks = [self.tree_dock, self.property_dock, self.dynamics_dock, self.table_dock, self.plot_dock]
-        self.docks += self.analysis_docks
+        self.docks += self.analysis_docks + [self.study_dock]
         self.setTabPosition(Qt.DockWidgetArea.BottomDockWidgetArea, QTabWidget.TabPosition.North)
         self.apply_default_layout()
 
@@ -145,7 +151,7 @@ class MainWindow(QMainWindow):
         self.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, self.plot_dock)
         self.splitDockWidget(self.tree_dock, self.property_dock, Qt.Orientation.Vertical)
         self.splitDockWidget(self.dynamics_dock, self.table_dock, Qt.Orientation.Vertical)
-        for d in self.analysis_docks:
+        for d in self.analysis_docks + [self.study_dock]:
             self.tabifyDockWidget(self.plot_dock, d)
         for d in self.docks:
             d.show()

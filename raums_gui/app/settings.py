@@ -37,6 +37,14 @@ def as_bool(value, default: bool) -> bool:
     return bool(value)
 
 
+def as_int(value, default: int) -> int:
+    """A stored whole number (None or not one -> ``default``)."""
+    try:
+        return int(value)
+    except (TypeError, ValueError):
+        return default
+
+
 def restore_window(window, state_version: int) -> None:
     """``window``'s geometry and dock layout as last saved (layouts of another
     ``state_version`` are ignored); without a saved geometry, 1600×1000 px centred on the screen."""

@@ -8,11 +8,13 @@ from __future__ import annotations
 import os
 from typing import Optional
 
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
 from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 SCENE_FILTER = "RAUMS scenes (*.json);;All files (*)"
 URDF_SAVE_FILTER = "URDF robot descriptions (*.urdf);;All files (*)"
 MESH_FILTER = "Meshes (*.stl *.obj *.ply *.dae *.glb *.gltf *.off);;All files (*)"
+_JSON_FILTER = QT_TRANSLATE_NOOP("Dialogs", "JSON files (*.json);;All files (*)")  # studies (raums-study), drive catalogs (raums-drives)
 RESULT_FILTERS = {
     "CSV table (*.csv)": ".csv",
     "Excel workbook (*.xlsx)": ".xlsx",
@@ -99,6 +101,23 @@ class Dialogs:
         from .urdf_import import ask_urdf_import
 
         return ask_urdf_import(parent, path)
+
+    def open_study_spec(self, parent, directory: str = "") -> Optional[str]:
+        path, _ = QFileDialog.getOpenFileName(parent, QCoreApplication.translate("Dialogs", "Load study"), directory,
+                                              QCoreApplication.translate("Dialogs", _JSON_FILTER))
+        return path or None
+
+    def save_study_spec(self, parent, suggested: str = "") -> Optional[str]:
+        path, _ = QFileDialog.getSaveFileName(parent, QCoreApplication.translate("Dialogs", "Save study as"), suggested,
+                                              QCoreApplication.translate("Dialogs", _JSON_FILTER))
+        if path and not os.path.splitext(path)[1]:
+            path += ".json"
+        return path or None
+
+    def open_catalog(self, parent, directory: str = "") -> Optional[str]:
+        path, _ = QFileDialog.getOpenFileName(parent, QCoreApplication.translate("Dialogs", "Drive catalog"), directory,
+                                              QCoreApplication.translate("Dialogs", _JSON_FILTER))
+        return path or None
 
     def save_urdf(self, parent, suggested: str = "") -> Optional[str]:
         path, _ = QFileDialog.getSaveFileName(parent, "Export the manipulator as URDF", suggested, URDF_SAVE_FILTER)

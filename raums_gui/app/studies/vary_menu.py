@@ -1,0 +1,91 @@
+""""Vary in study…" in the context menu of the number fields of the property editor and the
+dynamics panel.
+
+:class:`VaryEntries` watches panels of fields (any QLineEdit with a ``binding``, the fields of
+:mod:`raums_gui.app.widgets.fields`) without their help: it filters the fields' context-menu
+events, and looks for new fields whenever the document changes or the selection moves (the
+property editor rebuilds its fields then). The menu is the field's standard one plus the entry;
+choosing it emits :attr:`VaryEntries.requested` with the scene-file path of the number, as
+error messages name it (``manipulator.links[5].mass``, ``motion.duration``,
+``simulation.initial.q[1]``), and its value in the scene's units (radians, not the degrees a
+field may show). A field holding several numbers gets one entry per number, in a submenu.
+"""
+from __future__ import annotations
+
+from PySide6.QtCore import QEvent, QObject, Signal
+from PySide6.QtWidgets import QLineEdit, QMenu
+
+from ...model.expressions import format_number
+
+
+def field_numbers(document, field) -> list[tuple[str, float]]:
+    """(path, value) of each number that ``field`` edits; empty when it edits no number of the
+    scene file (a name, a choice, a motion the scene does not have yet)."""
+    binding = getattr(field, "binding", None)
+    owner = getattr(binding, "owner", None)
+    if binding is None or not document.contains(owner):
+        return []
+    value = binding.get()
+    path = document.place_of_attr(owner, binding.attr, binding.index)
+    if isinstance(value, bool):
+        return []
+    if isinstance(value, (int, float)):
+        return [(path, float(value))]
+    if isinstance(value, (list, tuple)) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+        return [(f"{path}[{i}]", float(v)) for i, v in enumerate(value)]
+    return []
+
+
+class VaryEntries(QObject):
+    """Adds "Vary in study…" to the number fields of ``panels`` (see the module docstring)."""
+
+    requested = Signal(str, float)  # path, value
+
+    def __init__(self, document, panels, parent=None):
+        super().__init__(parent)
+        self.document = document
+        self.panels = list(panels)
+        for signal in (document.selectionChanged, document.contentChanged):
+            signal.connect(self.watch_fields)  # connected after the panels': their fields are new by then
+        self.watch_fields()
+
+    def watch_fields(self, *_) -> None:
+        """Filter the context-menu events of every field of the panels (installing twice is harmless)."""
+        for panel in self.panels:
+            for field in panel.findChildren(QLineEdit):
+                if hasattr(field, "binding"):
+                    field.installEventFilter(self)
+
+    def context_menu(self, field) -> QMenu:
+        """The field's standard context menu with the "Vary in study…" entry (objectName
+        ``actionVaryInStudy``; disabled when the field holds no number of the scene file)."""
+        menu = field.createStandardContextMenu()
+        menu.addSeparator()
+        numbers = field_numbers(self.document, field)
+        if len(numbers) > 1:
+            sub = menu.addMenu(self.tr("Vary in Study"))
+            sub.setObjectName("varyInStudyMenu")
+            for path, value in numbers:
+                action = sub.addAction(self.tr("%1 (now %2)").replace("%1", path).replace("%2", format_number(value)))
+                action.setObjectName(f"actionVaryInStudy_{path}")
+                action.triggered.connect(lambda _=False, p=path, v=value: self.requested.emit(p, v))
+            return menu
+        action = menu.addAction(self.tr("Vary in Study…"))
+        action.setObjectName("actionVaryInStudy")
+        path, value = numbers[0] if numbers else ("", 0.0)
+        action.setEnabled(bool(numbers))
+        if numbers:
+            action.setStatusTip(self.tr("Vary %1 in the Study panel").replace("%1", path))
+        action.triggered.connect(lambda _=False: self.requested.emit(path, value))
+        return menu
+
+    def eventFilter(self, obj, event) -> bool:
+        if event.type() == QEvent.Type.ContextMenu and isinstance(obj, QLineEdit):
+            menu = self.context_menu(obj)
+            menu.exec(event.globalPos())
+            menu.deleteLater()
+            return True
+        return False
+
+
+__all__ = ["VaryEntries", "field_numbers"]
