@@ -7,6 +7,7 @@ import socket
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from raums_gui.cli import main
@@ -126,3 +127,19 @@ def test_a_worker_killed_during_a_study_loses_no_variant(tmp_path, cluster):
     write_study(result, tmp_path / "dask")
     same_files(tmp_path / "local", tmp_path / "dask", ["variants.csv", "study.json"])
     assert local.variants == result.variants
+
+
+def test_every_batch_comes_back_through_on_results(cluster):
+    address, _ = cluster
+    got = {}
+
+    def keep(round_, start, results):
+        assert round_ == 0
+        for i, r in enumerate(results):
+            assert start + i not in got
+            got[start + i] = r
+
+    result = run_study(prepare(PLANAR, parse_spec(SPEC)), scheduler=address, on_results=keep)
+    assert sorted(got) == list(range(len(result.results)))
+    for k, r in enumerate(result.results):
+        assert got[k].status == r.status and np.array_equal(got[k].figures, r.figures)

@@ -313,7 +313,7 @@ class StudyPanel(QWidget):
     def _on_failed(self, message: str) -> None:
         self._set_running(False)
         self.plots.redraw()
-        self.status.setText(self.tr("The study failed: %1").replace("%1", message.splitlines()[0]))
+        self.status.setText(self.tr("The study failed: %1").replace("%1", message.split("\n\nTraceback")[0].strip()))
 
     # ================================================================ apply
     def apply_selection(self) -> bool:

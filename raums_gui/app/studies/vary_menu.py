@@ -57,26 +57,27 @@ class VaryEntries(QObject):
                     field.installEventFilter(self)
 
     def context_menu(self, field) -> QMenu:
-        """The field's standard context menu with the "Vary in study…" entry (objectName
-        ``actionVaryInStudy``; disabled when the field holds no number of the scene file)."""
+        """The field's standard context menu, with "Vary in Study…" (objectName
+        ``actionVaryInStudy``; a submenu of ``actionVaryInStudy_<path>`` entries for a field of
+        several numbers) when the field holds numbers of the scene file."""
         menu = field.createStandardContextMenu()
-        menu.addSeparator()
         numbers = field_numbers(self.document, field)
-        if len(numbers) > 1:
-            sub = menu.addMenu(self.tr("Vary in Study"))
-            sub.setObjectName("varyInStudyMenu")
-            for path, value in numbers:
-                action = sub.addAction(self.tr("%1 (now %2)").replace("%1", path).replace("%2", format_number(value)))
-                action.setObjectName(f"actionVaryInStudy_{path}")
-                action.triggered.connect(lambda _=False, p=path, v=value: self.requested.emit(p, v))
+        if not numbers:
             return menu
-        action = menu.addAction(self.tr("Vary in Study…"))
-        action.setObjectName("actionVaryInStudy")
-        path, value = numbers[0] if numbers else ("", 0.0)
-        action.setEnabled(bool(numbers))
-        if numbers:
+        menu.addSeparator()
+        if len(numbers) == 1:
+            path, value = numbers[0]
+            action = menu.addAction(self.tr("Vary in Study…"))
+            action.setObjectName("actionVaryInStudy")
             action.setStatusTip(self.tr("Vary %1 in the Study panel").replace("%1", path))
-        action.triggered.connect(lambda _=False: self.requested.emit(path, value))
+            action.triggered.connect(lambda _=False: self.requested.emit(path, value))
+            return menu
+        sub = menu.addMenu(self.tr("Vary in Study"))
+        sub.setObjectName("varyInStudyMenu")
+        for path, value in numbers:
+            action = sub.addAction(self.tr("%1 (now %2)").replace("%1", path).replace("%2", format_number(value)))
+            action.setObjectName(f"actionVaryInStudy_{path}")
+            action.triggered.connect(lambda _=False, p=path, v=value: self.requested.emit(p, v))
         return menu
 
     def eventFilter(self, obj, event) -> bool:

@@ -224,3 +224,40 @@ def test_closing_the_window_cancels_a_running_study(qtbot, window, panel):
     assert panel.worker.wait(0)  # its thread has ended: closing waited for it
     qtbot.waitUntil(lambda: panel.worker not in registry.running(), timeout=RUN_TIMEOUT_MS)
     assert panel.model.rowCount() < 400
+
+
+def test_a_name_field_has_no_vary_entry(window):
+    doc = window.document
+    doc.select(doc.scene.manipulator.links[0])
+    name = next(f for f in window.property_editor.fields.values() if getattr(f.binding, "attr", "") == "name")
+    menu = window.vary_entries.context_menu(name)
+    assert menu.findChild(QAction, "actionVaryInStudy") is None
+    assert menu.actions()  # the field's own entries (undo, copy, paste…) stay
+
+
+def test_a_right_click_on_a_field_offers_the_entry(window, panel):
+    from PySide6.QtCore import QPoint, QTimer
+    from PySide6.QtGui import QContextMenuEvent
+    from PySide6.QtWidgets import QApplication
+
+    doc = window.document
+    doc.select(doc.scene.manipulator.links[2])
+    field = window.property_editor.field("mass")
+    chosen = []
+
+    def choose():  # inside the menu's own event loop
+        menu = QApplication.activePopupWidget()
+        if menu is None:
+            QTimer.singleShot(20, choose)
+            return
+        action = menu.findChild(QAction, "actionVaryInStudy")
+        chosen.append(action is not None)
+        if action is not None:
+            action.trigger()
+        menu.close()
+
+    QTimer.singleShot(0, choose)
+    at = QPoint(4, 4)
+    QApplication.sendEvent(field, QContextMenuEvent(QContextMenuEvent.Reason.Mouse, at, field.mapToGlobal(at)))
+    assert chosen == [True]
+    assert panel.editor.paths() == ["manipulator.links[2].mass"]
