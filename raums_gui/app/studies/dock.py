@@ -58,7 +58,6 @@ class StudyPanel(QWidget):
         self.worker.cancelled.connect(self._on_cancelled)
         self.worker.failed.connect(self._on_failed)
         self._round = 0
-        self._scheduler = None  # the address the study runs on (None: this machine)
         self.editor = SpecEditor()
         self.model = VariantsModel(self)
         self.plots = StudyPlots(self.model)
@@ -157,13 +156,14 @@ class StudyPanel(QWidget):
 
     # ================================================================ settings
     def _load_settings(self) -> None:
+        """Where to run and the catalog as last chosen (``study/…``); from then on every change is kept."""
         s = settings()
         self.where.setCurrentIndex(max(0, self.where.findData(s.value("study/where", "local"))))
         self.workers.setValue(as_int(s.value("study/workers"), default_workers()))
         self.scheduler.setText(str(s.value("study/scheduler", "") or ""))
         self.catalog.setText(str(s.value("study/catalog", DEFAULT_CATALOG) or ""))
         self._on_where()
-        self.where.currentIndexChanged.connect(self._on_where)  # from here on, every change is kept
+        self.where.currentIndexChanged.connect(self._on_where)
         self.where.currentIndexChanged.connect(lambda _i: self._save_settings())
         for w in (self.scheduler, self.catalog):
             w.editingFinished.connect(self._save_settings)
@@ -224,22 +224,28 @@ class StudyPanel(QWidget):
         self.status.setText(self.tr("Loaded the study from %1").replace("%1", path))
         return True
 
+    def address(self):
+        """The scheduler's address, or None for this machine (SpecError when it is not an address)."""
+        if self.where.currentData() != "scheduler":
+            return None
+        text = self.scheduler.text().strip()
+        if "://" not in text:
+            raise SpecError(None, self.tr("Scheduler"),
+                            self.tr("expected an address such as tcp://HOST:PORT, got %1").replace("%1", repr(text)))
+        return text
+
     def prepare(self):
         """The study of the spec on a snapshot of the scene, or None (the problem shown inline)."""
         try:
             spec = parse_spec(self.editor.spec_document())
             path = self.catalog.text().strip()
             catalog = load_catalog(path) if path else None
-            scheduler = self.scheduler.text().strip() if self.where.currentData() == "scheduler" else None
-            if scheduler is not None and "://" not in scheduler:
-                raise SpecError(None, self.tr("Scheduler"),
-                                self.tr("expected an address such as tcp://HOST:PORT, got %1").replace("%1", repr(scheduler)))
+            self.address()
             study = prepare_document(scene_to_dict(self.document.snapshot()), self.document.path, spec, None, catalog)
         except (SpecError, SceneError) as e:
             self.editor.show_error(str(e).splitlines()[0])
             return None
         self.editor.show_error(None)
-        self._scheduler = scheduler
         return study
 
     # ================================================================ running
@@ -260,10 +266,10 @@ class StudyPanel(QWidget):
         self.selection.show_selection(None)
         self.progress.setRange(0, study.spec.total)
         self.progress.setValue(0)
-        where = self._scheduler or self.tr("this machine")
+        address = self.address()
+        where = address or self.tr("this machine")
         self.status.setText(self.tr("Running %n variants on %1…", "", study.spec.total).replace("%1", where))
-        workers = self.workers.value()
-        self.worker.start_study(study, self._scheduler, workers, drive_masses)
+        self.worker.start_study(study, address, self.workers.value(), drive_masses)
         self._set_running(True)
         return True
 
@@ -333,10 +339,6 @@ class StudyPanel(QWidget):
             return False
         self.status.setText(self.tr("Applied the drive choice (%n changes; Undo takes it back).", "", len(changes)))
         return True
-
-    def shutdown(self) -> None:
-        """Cancel a running study and wait for it (the window closes)."""
-        self.worker.shutdown()
 
 
 __all__ = ["StudyPanel", "DEFAULT_CATALOG"]

@@ -261,3 +261,20 @@ def test_a_right_click_on_a_field_offers_the_entry(window, panel):
     QApplication.sendEvent(field, QContextMenuEvent(QContextMenuEvent.Reason.Mouse, at, field.mapToGlobal(at)))
     assert chosen == [True]
     assert panel.editor.paths() == ["manipulator.links[2].mass"]
+
+
+def test_no_scheduler_at_the_address_is_one_line_in_the_status(qtbot, window, panel):
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]  # free once closed: nothing listens there
+    vary_from_property_editor(window, 1, "mass")
+    panel.where.setCurrentIndex(panel.where.findData("scheduler"))
+    panel.scheduler.setText(f"tcp://127.0.0.1:{port}")
+    assert panel.run()
+    wait_idle(qtbot, panel)
+    assert panel.worker.state == "failed"
+    text = panel.status.text()
+    assert text.startswith(f"The study failed: tcp://127.0.0.1:{port}: ") and "\n" not in text
+    assert panel.model.rowCount() == 0 and panel.run_button.isEnabled()
