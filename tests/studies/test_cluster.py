@@ -3,9 +3,6 @@ and no variant lost when a worker dies during the study."""
 import json
 import os
 import signal
-import socket
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -13,52 +10,21 @@ import pytest
 from raums_gui.cli import main
 from raums_gui.studies import parse_catalog, parse_spec, prepare, run_study, write_study
 
+from dask_cluster import free_port, start_cluster
 from test_selection import CATALOG
 from test_study import PLANAR
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-DASK = os.path.join(os.path.dirname(sys.executable), "dask")
 SPEC = {"format": "raums-study", "version": 1, "problem": "inverse-dynamics", "mode": "random", "samples": 24,
         "seed": 11, "vary": [{"path": "manipulator.links[1].mass", "uniform": [0.5, 2.0]},
                              {"path": "motion.duration", "uniform": [1.0, 2.0]},
                              {"path": "manipulator.links[0].com[0]", "values": [-0.5, -0.45]}]}
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @pytest.fixture(scope="module")
 def cluster(request):
-    """(address, worker processes): a scheduler and two single-thread workers (no nanny, so a
-    worker's process id is the worker), shared by this module's tests (the last one kills a
-    worker), all stopped by process id at the end."""
-    if not os.path.exists(DASK):
-        pytest.skip("the dask command is not installed next to this Python")
-    env = dict(os.environ, PYTHONPATH=ROOT)
-    port = free_port()
-    address = f"tcp://127.0.0.1:{port}"
-    procs = []
-
-    def stop():
-        for p in reversed(procs):
-            if p.poll() is None:
-                os.kill(p.pid, signal.SIGKILL)
-            p.wait()
-
-    request.addfinalizer(stop)
-    quiet = dict(env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    procs.append(subprocess.Popen([DASK, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"], **quiet))
-    workers = [subprocess.Popen([DASK, "worker", address, "--nthreads", "1", "--no-nanny", "--no-dashboard"], **quiet)
-               for _ in range(2)]
-    procs.extend(workers)
-    from distributed import Client
-
-    with Client(address, timeout="60s") as client:
-        client.wait_for_workers(2, timeout=120)
-    return address, workers
+    """(address, worker processes): a scheduler and two single-thread workers, shared by this
+    module's tests (one of them kills a worker)."""
+    return start_cluster(request)
 
 
 def local_files(tmp_path, catalog=None):

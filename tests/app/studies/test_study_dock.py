@@ -278,3 +278,34 @@ def test_no_scheduler_at_the_address_is_one_line_in_the_status(qtbot, window, pa
     text = panel.status.text()
     assert text.startswith(f"The study failed: tcp://127.0.0.1:{port}: ") and "\n" not in text
     assert panel.model.rowCount() == 0 and panel.run_button.isEnabled()
+
+
+@pytest.fixture(scope="module")
+def cluster(request):
+    from dask_cluster import start_cluster
+
+    return start_cluster(request, 1)
+
+
+def test_a_study_on_a_dask_cluster_runs_and_cancels(qtbot, window, panel, cluster):
+    address, _ = cluster
+    vary_from_property_editor(window, 2, "mass")
+    panel.editor.set_numbers(0, "0.25, 2, 3")
+    panel.where.setCurrentIndex(panel.where.findData("scheduler"))
+    panel.scheduler.setText(address)
+    assert panel.run()
+    wait_idle(qtbot, panel)
+    assert panel.worker.state == "finished", panel.status.text()
+    assert panel.result.ran_on == address
+    want = engine_result(window, panel)  # on this machine
+    assert panel.model.rowCount() == 3
+    for got, exp in zip(panel.model.results, want.results):
+        assert np.array_equal(got.figures, exp.figures)
+    panel.editor.set_numbers(0, "0.1, 5, 400")
+    assert panel.run()
+    qtbot.waitUntil(lambda: panel.model.rowCount() > 0, timeout=RUN_TIMEOUT_MS)
+    assert panel.cancel()
+    wait_idle(qtbot, panel)
+    assert panel.worker.state == "cancelled"
+    assert 0 < panel.model.rowCount() < 400
+    assert panel.status.text().startswith(f"Cancelled: {panel.model.rowCount()} of 400 variants")
