@@ -109,8 +109,9 @@ def test_a_bad_entry_is_named_inline_and_nothing_runs(window, panel):
     assert "two" in panel.editor.error.text()
 
 
-def test_cancel_ends_the_job_and_leaves_the_rows_that_came_back(qtbot, window, panel):
-    vary_from_property_editor(window, 2, "mass")
+def run_and_cancel(qtbot, panel) -> None:
+    """Run a 400-variant study of the entry in the table, cancel it once rows show, wait for the
+    end: the rows shown are the batches that came back before the cancel, and no more."""
     panel.editor.set_numbers(0, "0.1, 5, 400")
     assert panel.run()
     qtbot.waitUntil(lambda: panel.model.rowCount() > 0, timeout=RUN_TIMEOUT_MS)
@@ -118,8 +119,13 @@ def test_cancel_ends_the_job_and_leaves_the_rows_that_came_back(qtbot, window, p
     wait_idle(qtbot, panel)
     assert panel.worker.state == "cancelled"
     shown = panel.model.rowCount()
-    assert 0 < shown < 400  # the rows that came back before the cancel, and no more
+    assert 0 < shown < 400
     assert panel.status.text() == f"Cancelled: {shown} of 400 variants came back (shown); no drive choice."
+
+
+def test_cancel_ends_the_job_and_leaves_the_rows_that_came_back(qtbot, window, panel):
+    vary_from_property_editor(window, 2, "mass")
+    run_and_cancel(qtbot, panel)
     assert panel.run_button.isEnabled() and not panel.cancel_button.isEnabled()
     assert panel.result is None and not panel.selection.apply_button.isEnabled()
 
@@ -301,11 +307,4 @@ def test_a_study_on_a_dask_cluster_runs_and_cancels(qtbot, window, panel, cluste
     assert panel.model.rowCount() == 3
     for got, exp in zip(panel.model.results, want.results):
         assert np.array_equal(got.figures, exp.figures)
-    panel.editor.set_numbers(0, "0.1, 5, 400")
-    assert panel.run()
-    qtbot.waitUntil(lambda: panel.model.rowCount() > 0, timeout=RUN_TIMEOUT_MS)
-    assert panel.cancel()
-    wait_idle(qtbot, panel)
-    assert panel.worker.state == "cancelled"
-    assert 0 < panel.model.rowCount() < 400
-    assert panel.status.text().startswith(f"Cancelled: {panel.model.rowCount()} of 400 variants")
+    run_and_cancel(qtbot, panel)
