@@ -17,8 +17,8 @@ import json
 import os
 
 from PySide6.QtWidgets import (
-    QComboBox, QDockWidget, QFormLayout, QHBoxLayout, QLabel, QLineEdit, QProgressBar, QPushButton, QSpinBox,
-    QSplitter, QTableView, QTabWidget, QVBoxLayout, QWidget,
+    QComboBox, QDockWidget, QFormLayout, QFrame, QHBoxLayout, QLabel, QLineEdit, QProgressBar, QPushButton,
+    QScrollArea, QSpinBox, QSplitter, QTableView, QTabWidget, QVBoxLayout, QWidget,
 )
 from PySide6.QtCore import Qt
 
@@ -40,6 +40,7 @@ from .worker import StudyWorker
 
 DEFAULT_CATALOG = str(RESOURCES / "catalogs" / "example_drives.json")
 MAX_WORKERS = 256
+SETUP_WIDTH = 440  # px: the spec and run settings, left of the results
 
 
 class StudyPanel(QWidget):
@@ -68,10 +69,15 @@ class StudyPanel(QWidget):
 
         layout = QVBoxLayout(self)
         layout.setContentsMargins(4, 4, 4, 4)
-        split = QSplitter(Qt.Orientation.Vertical)
-        split.addWidget(self._build_setup())
+        setup = QScrollArea()  # the dock shares the bottom area with the plots: it asks for little height
+        setup.setWidgetResizable(True)
+        setup.setFrameShape(QFrame.Shape.NoFrame)
+        setup.setWidget(self._build_setup())
+        split = QSplitter(Qt.Orientation.Horizontal)
+        split.addWidget(setup)
         split.addWidget(self._build_results())
         split.setStretchFactor(1, 1)
+        split.setSizes([SETUP_WIDTH, 2 * SETUP_WIDTH])
         layout.addWidget(split, 1)
         self._load_settings()
         self._set_running(False)
