@@ -145,7 +145,6 @@ class SpecEditor(QWidget):
         self.table.setItem(row, 2, QTableWidgetItem(", ".join(format_number(v) for v in numbers)))
         self.table.blockSignals(False)
         combo = QComboBox()
-        combo.setObjectName(f"studyKind_{row}")
         self._fill_kinds(combo, kind)
         combo.currentIndexChanged.connect(lambda _i: self.edited.emit())
         self.table.setCellWidget(row, 1, combo)
@@ -172,11 +171,6 @@ class SpecEditor(QWidget):
 
     def kind(self, row: int) -> str:
         return self.table.cellWidget(row, 1).currentData()
-
-    def set_kind(self, row: int, kind: str) -> None:
-        combo = self.table.cellWidget(row, 1)
-        self._fill_kinds(combo, kind)
-        self.edited.emit()
 
     def set_numbers(self, row: int, text: str) -> None:
         self.table.item(row, 2).setText(text)

@@ -54,10 +54,6 @@ class VariantsModel(QAbstractTableModel):
     def column_of(self, name: str) -> int:
         return self.header.index(name)
 
-    def values(self, entry: int) -> list[float]:
-        """The varied value of entry ``entry`` in the rows shown."""
-        return [float(self.variants[k][entry]) for k in range(len(self.results))]
-
     # ---------------------------------------------------------------- the model
     def rowCount(self, parent=QModelIndex()) -> int:
         return 0 if parent.isValid() else len(self._cells)

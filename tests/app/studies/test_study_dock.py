@@ -93,6 +93,11 @@ def test_vary_the_duration_from_the_dynamics_panel(window, panel):
     doc = panel.editor.spec_document()
     assert doc["vary"][0] == {"path": "motion.duration", "range": [0.8, 1.2, 5.0]}
     assert doc["vary"][1]["range"] == pytest.approx([1.1 * 0.8, 1.1 * 1.2, 5.0])
+    menu = window.vary_entries.context_menu(window.dynamics_panel.motionDuration)
+    menu.findChild(QAction, "actionVaryInStudy").trigger()  # listed already: selected, not added again
+    assert panel.editor.paths() == ["motion.duration", "motion.goal[1]"]
+    panel.editor.remove_button.click()
+    assert panel.editor.paths() == ["motion.goal[1]"]
 
 
 def test_a_bad_entry_is_named_inline_and_nothing_runs(window, panel):
