@@ -8,13 +8,14 @@ from __future__ import annotations
 import os
 from typing import Optional
 
-from PySide6.QtCore import QCoreApplication, QUrl
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QUrl
 from PySide6.QtGui import QDesktopServices
 from PySide6.QtWidgets import QDialog, QFileDialog, QMessageBox
 
 SCENE_FILTER = "RAUMS scenes (*.json);;All files (*)"
 URDF_SAVE_FILTER = "URDF robot descriptions (*.urdf);;All files (*)"
 MESH_FILTER = "Meshes (*.stl *.obj *.ply *.dae *.glb *.gltf *.off);;All files (*)"
+_JSON_FILTER = QT_TRANSLATE_NOOP("Dialogs", "JSON files (*.json);;All files (*)")  # studies (raums-study), drive catalogs (raums-drives)
 RESULT_FILTERS = {
     "CSV table (*.csv)": ".csv",
     "Excel workbook (*.xlsx)": ".xlsx",
@@ -135,6 +136,23 @@ class Dialogs:
             return dialog.exec() == QDialog.DialogCode.Accepted
         finally:
             dialog.deleteLater()
+
+    def open_study_spec(self, parent, directory: str = "") -> Optional[str]:
+        path, _ = QFileDialog.getOpenFileName(parent, QCoreApplication.translate("Dialogs", "Load study"), directory,
+                                              QCoreApplication.translate("Dialogs", _JSON_FILTER))
+        return path or None
+
+    def save_study_spec(self, parent, suggested: str = "") -> Optional[str]:
+        path, _ = QFileDialog.getSaveFileName(parent, QCoreApplication.translate("Dialogs", "Save study as"), suggested,
+                                              QCoreApplication.translate("Dialogs", _JSON_FILTER))
+        if path and not os.path.splitext(path)[1]:
+            path += ".json"
+        return path or None
+
+    def open_catalog(self, parent, directory: str = "") -> Optional[str]:
+        path, _ = QFileDialog.getOpenFileName(parent, QCoreApplication.translate("Dialogs", "Drive catalog"), directory,
+                                              QCoreApplication.translate("Dialogs", _JSON_FILTER))
+        return path or None
 
     def save_urdf(self, parent, suggested: str = "") -> Optional[str]:
         path, _ = QFileDialog.getSaveFileName(parent, "Export the manipulator as URDF", suggested, URDF_SAVE_FILTER)
