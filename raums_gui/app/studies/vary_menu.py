@@ -1,21 +1,20 @@
 """"Vary in study…" in the context menu of the number fields of the property editor and the
 dynamics panel.
 
-:class:`VaryEntries` watches panels of fields (any QLineEdit with a ``binding``, the fields of
-:mod:`raums_gui.app.widgets.fields`) without their help: it filters the fields' context-menu
-events, and looks for new fields whenever the document changes or the selection moves (the
-property editor rebuilds its fields then). The menu is the field's standard one plus the entry;
-choosing it emits :attr:`VaryEntries.requested` with the scene-file path of the number, as
+:class:`VaryEntries` adds its entries through the fields' context-menu hook
+(:func:`~raums_gui.app.widgets.fields.add_field_menu_hook`) to the fields inside the panels it
+is given; choosing one emits :attr:`VaryEntries.requested` with the scene-file path of the number, as
 error messages name it (``manipulator.links[5].mass``, ``motion.duration``,
 ``simulation.initial.q[1]``), and its value in the scene's units (radians, not the degrees a
 field may show). A field holding several numbers gets one entry per number, in a submenu.
 """
 from __future__ import annotations
 
-from PySide6.QtCore import QEvent, QObject, Signal
-from PySide6.QtWidgets import QLineEdit, QMenu
+from PySide6.QtCore import QObject, Signal
+from PySide6.QtWidgets import QMenu
 
 from ...model.expressions import format_number
+from ..widgets.fields import add_field_menu_hook
 
 
 def field_numbers(document, field) -> list[tuple[str, float]]:
@@ -45,25 +44,22 @@ class VaryEntries(QObject):
         super().__init__(parent)
         self.document = document
         self.panels = list(panels)
-        for signal in (document.selectionChanged, document.contentChanged):
-            signal.connect(self.watch_fields)  # connected after the panels': their fields are new by then
-        self.watch_fields()
-
-    def watch_fields(self, *_) -> None:
-        """Filter the context-menu events of every field of the panels (installing twice is harmless)."""
-        for panel in self.panels:
-            for field in panel.findChildren(QLineEdit):
-                if hasattr(field, "binding"):
-                    field.installEventFilter(self)
+        remove = add_field_menu_hook(self.add_entries)
+        self.destroyed.connect(lambda *_: remove())
 
     def context_menu(self, field) -> QMenu:
-        """The field's standard context menu, with "Vary in Study…" (objectName
-        ``actionVaryInStudy``; a submenu of ``actionVaryInStudy_<path>`` entries for a field of
-        several numbers) when the field holds numbers of the scene file."""
-        menu = field.createStandardContextMenu()
+        """The field's context menu (its own actions, then every hook's: "Vary in Study…" among them)."""
+        return field.field_menu()
+
+    def add_entries(self, field, menu: QMenu) -> None:
+        """The hook: "Vary in Study…" (objectName ``actionVaryInStudy``; a submenu of
+        ``actionVaryInStudy_<path>`` entries for a field of several numbers) when ``field`` is one
+        of the panels' and holds numbers of the scene file."""
+        if not any(panel.isAncestorOf(field) for panel in self.panels):
+            return
         numbers = field_numbers(self.document, field)
         if not numbers:
-            return menu
+            return
         menu.addSeparator()
         if len(numbers) == 1:
             path, value = numbers[0]
@@ -71,22 +67,13 @@ class VaryEntries(QObject):
             action.setObjectName("actionVaryInStudy")
             action.setStatusTip(self.tr("Vary %1 in the Study panel").replace("%1", path))
             action.triggered.connect(lambda _=False: self.requested.emit(path, value))
-            return menu
+            return
         sub = menu.addMenu(self.tr("Vary in Study"))
         sub.setObjectName("varyInStudyMenu")
         for path, value in numbers:
             action = sub.addAction(self.tr("%1 (now %2)").replace("%1", path).replace("%2", format_number(value)))
             action.setObjectName(f"actionVaryInStudy_{path}")
             action.triggered.connect(lambda _=False, p=path, v=value: self.requested.emit(p, v))
-        return menu
-
-    def eventFilter(self, obj, event) -> bool:
-        if event.type() == QEvent.Type.ContextMenu and isinstance(obj, QLineEdit):
-            menu = self.context_menu(obj)
-            menu.exec(event.globalPos())
-            menu.deleteLater()
-            return True
-        return False
 
 
 __all__ = ["VaryEntries", "field_numbers"]
