@@ -2,6 +2,78 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>ComponentTreeModel</name>
+    <message numerus="yes">
+        <source>%n joint(s) · %1</source>
+        <translation>
+            <numerusform>%n joint · %1</numerusform>
+            <numerusform>%n joints · %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n object(s)</source>
+        <translation>
+            <numerusform>%n object</numerusform>
+            <numerusform>%n objects</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n load(s)</source>
+        <translation>
+            <numerusform>%n load</numerusform>
+            <numerusform>%n loads</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ComponentTreePanel</name>
+    <message numerus="yes">
+        <source>Remove link &apos;%1&apos; and %n load(s) on it</source>
+        <translation>
+            <numerusform>Remove link &apos;%1&apos; and %n load on it</numerusform>
+            <numerusform>Remove link &apos;%1&apos; and %n loads on it</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>PropertyEditor</name>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… and %n more</numerusform>
+            <numerusform>… and %n more</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n fixed object(s)</source>
+        <translation>
+            <numerusform>%n fixed object</numerusform>
+            <numerusform>%n fixed objects</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n external load(s)</source>
+        <translation>
+            <numerusform>%n external load</numerusform>
+            <numerusform>%n external loads</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 · %n joint(s)</source>
+        <translation>
+            <numerusform>%1 · %n joint</numerusform>
+            <numerusform>%1 · %n joints</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n object(s)</source>
+        <translation>
+            <numerusform>%n object</numerusform>
+            <numerusform>%n objects</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>StatusBar</name>
     <message numerus="yes">
         <source>%n error(s)</source>
@@ -57,6 +129,68 @@
         <translation>
             <numerusform>Run %1: %n sample</numerusform>
             <numerusform>Run %1: %n samples</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>UrdfImportDialog</name>
+    <message numerus="yes">
+        <source>%n joint(s)</source>
+        <translation>
+            <numerusform>%n joint</numerusform>
+            <numerusform>%n joints</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n base object(s)</source>
+        <translation>
+            <numerusform>%n base object</numerusform>
+            <numerusform>%n base objects</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n mesh shape(s)</source>
+        <translation>
+            <numerusform>%n mesh shape</numerusform>
+            <numerusform>%n mesh shapes</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s)</source>
+        <translation>
+            <numerusform>%n warning</numerusform>
+            <numerusform>%n warnings</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 — %n mesh file(s) not found: add the package folder</source>
+        <translation>
+            <numerusform>%1 — %n mesh file not found: add the package folder</numerusform>
+            <numerusform>%1 — %n mesh files not found: add the package folder</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 — %n joint(s)</source>
+        <translation>
+            <numerusform>%1 — %n joint</numerusform>
+            <numerusform>%1 — %n joints</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 — %n joint(s) (not a leaf)</source>
+        <translation>
+            <numerusform>%1 — %n joint (not a leaf)</numerusform>
+            <numerusform>%1 — %n joints (not a leaf)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>Viewport3D</name>
+    <message numerus="yes">
+        <source>Reading %n mesh file(s)…</source>
+        <translation>
+            <numerusform>Reading %n mesh file…</numerusform>
+            <numerusform>Reading %n mesh files…</numerusform>
         </translation>
     </message>
 </context>

@@ -2,6 +2,24 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ru" sourcelanguage="en">
 <context>
+    <name></name>
+    <message>
+        <source>Dialogs</source>
+        <comment>Write the report into the folder</comment>
+        <translation>Записать отчёт в папку</translation>
+    </message>
+    <message>
+        <source>Dialogs</source>
+        <comment>Report folder:</comment>
+        <translation>Папка отчёта:</translation>
+    </message>
+    <message>
+        <source>Dialogs</source>
+        <comment>Write Report</comment>
+        <translation>Составить отчёт</translation>
+    </message>
+</context>
+<context>
     <name>Actions</name>
     <message>
         <source>RAUMS — modelling of robot manipulators and their working environment.
@@ -217,10 +235,587 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
 </context>
 <context>
+    <name>AnalysisController</name>
+    <message>
+        <source>starting</source>
+        <translation>запуск</translation>
+    </message>
+    <message>
+        <source>Writing the report into %1: %2…</source>
+        <translation>Запись отчёта в %1: %2…</translation>
+    </message>
+</context>
+<context>
     <name>Application</name>
     <message>
         <source>Internal error: %1 (details on the console)</source>
         <translation>Внутренняя ошибка: %1 (подробности — в консоли)</translation>
+    </message>
+</context>
+<context>
+    <name>Autosave</name>
+    <message>
+        <source>Unsaved changes to %1 were kept from %2.</source>
+        <translation>Несохранённые изменения файла %1 сохранены в резервной копии от %2.</translation>
+    </message>
+    <message>
+        <source>Unsaved changes to an untitled scene were kept from %1.</source>
+        <translation>Несохранённые изменения безымянной сцены сохранены в резервной копии от %1.</translation>
+    </message>
+    <message>
+        <source>%1 changed on disk since then: recovering replaces that version in the editor (the file itself stays as it is until you save).</source>
+        <translation>С тех пор файл %1 изменился на диске: восстановление заменит эту версию в редакторе (сам файл не изменится, пока вы его не сохраните).</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Не удалось выполнить автосохранение: %1</translation>
+    </message>
+</context>
+<context>
+    <name>CartesianGoal</name>
+    <message>
+        <source>Cartesian…</source>
+        <translation>Декартова цель…</translation>
+    </message>
+    <message>
+        <source>Set the goal q from where the tool should be: x, y, z, roll, pitch, yaw (inverse kinematics)</source>
+        <translation>Задать целевые q по требуемому положению инструмента: x, y, z, крен, тангаж, рыскание (обратная задача кинематики)</translation>
+    </message>
+</context>
+<context>
+    <name>CartesianGoalDialog</name>
+    <message>
+        <source>Goal from a Cartesian target</source>
+        <translation>Цель по декартовым координатам</translation>
+    </message>
+    <message>
+        <source>Cannot solve: %1</source>
+        <translation>Не удалось решить: %1</translation>
+    </message>
+    <message>
+        <source>Where the tool point should be at the end of the motion (world frame). The joint values are found from the motion&apos;s start.</source>
+        <translation>Где должна оказаться точка инструмента в конце движения (в мировой системе координат). Значения обобщённых координат ищутся от начала движения.</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>rad</source>
+        <translation>рад</translation>
+    </message>
+    <message>
+        <source>Position only (any orientation)</source>
+        <translation>Только положение (ориентация любая)</translation>
+    </message>
+    <message>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation>крен</translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation>тангаж</translation>
+    </message>
+    <message>
+        <source>yaw</source>
+        <translation>рыскание</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>м</translation>
+    </message>
+    <message>
+        <source>Angles in</source>
+        <translation>Углы в</translation>
+    </message>
+    <message>
+        <source>Solve</source>
+        <translation>Решить</translation>
+    </message>
+    <message>
+        <source>Set goal</source>
+        <translation>Задать цель</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>The motion is of type %1: it has no single goal to set.</source>
+        <translation>Движение типа %1 не имеет единственной цели, которую можно задать.</translation>
+    </message>
+    <message>
+        <source>The scene has errors: correct them first (see the property editor).</source>
+        <translation>В сцене есть ошибки: сначала исправьте их (см. редактор свойств).</translation>
+    </message>
+    <message>
+        <source>Solving…</source>
+        <translation>Решение…</translation>
+    </message>
+    <message>
+        <source>The tool cannot reach this target from the motion&apos;s start within the joint limits: it stays %1 m and %2° away. Nothing was changed.</source>
+        <translation>Из начала движения инструмент не достигает этой цели в пределах ограничений сочленений: остаётся %1 м и %2°. Ничего не изменено.</translation>
+    </message>
+    <message>
+        <source>Reached (within %1 m). Goal q: %2</source>
+        <translation>Цель достигнута (с точностью %1 м). Целевые q: %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>; </translation>
+    </message>
+    <message>
+        <source>Set the motion&apos;s goal from a Cartesian target</source>
+        <translation>Задать цель движения по декартовым координатам</translation>
+    </message>
+</context>
+<context>
+    <name>ComponentTree</name>
+    <message>
+        <source>Box</source>
+        <translation>Параллелепипед</translation>
+    </message>
+    <message>
+        <source>Sphere</source>
+        <translation>Сфера</translation>
+    </message>
+    <message>
+        <source>Cylinder</source>
+        <translation>Цилиндр</translation>
+    </message>
+    <message>
+        <source>Capsule</source>
+        <translation>Капсула</translation>
+    </message>
+    <message>
+        <source>Mesh…</source>
+        <translation>Полигональная модель…</translation>
+    </message>
+    <message>
+        <source>box</source>
+        <translation>параллелепипед</translation>
+    </message>
+    <message>
+        <source>sphere</source>
+        <translation>сфера</translation>
+    </message>
+    <message>
+        <source>cylinder</source>
+        <translation>цилиндр</translation>
+    </message>
+    <message>
+        <source>capsule</source>
+        <translation>капсула</translation>
+    </message>
+    <message>
+        <source>mesh</source>
+        <translation>полигональная модель</translation>
+    </message>
+    <message>
+        <source>revolute</source>
+        <translation>вращательное</translation>
+    </message>
+    <message>
+        <source>prismatic</source>
+        <translation>поступательное</translation>
+    </message>
+    <message>
+        <source>force</source>
+        <translation>сила</translation>
+    </message>
+    <message>
+        <source>moment</source>
+        <translation>момент</translation>
+    </message>
+    <message>
+        <source>object</source>
+        <translation>объект</translation>
+    </message>
+    <message>
+        <source>load</source>
+        <translation>нагрузка</translation>
+    </message>
+    <message>
+        <source>%1 %2 m</source>
+        <translation>%1 %2 м</translation>
+    </message>
+    <message>
+        <source>%1 r %2 m</source>
+        <translation>%1 r %2 м</translation>
+    </message>
+    <message>
+        <source>%1 r %2, l %3 m</source>
+        <translation>%1 r %2, l %3 м</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>(no file)</source>
+        <translation>(файл не задан)</translation>
+    </message>
+    <message>
+        <source>standard DH</source>
+        <translation>стандартная нотация DH</translation>
+    </message>
+    <message>
+        <source>modified DH</source>
+        <translation>модифицированная нотация DH</translation>
+    </message>
+    <message>
+        <source>URDF-style joints</source>
+        <translation>сочленения в стиле URDF</translation>
+    </message>
+    <message>
+        <source>mixed joints</source>
+        <translation>сочленения заданы по-разному</translation>
+    </message>
+    <message>
+        <source>Component</source>
+        <translation>Компонент</translation>
+    </message>
+    <message>
+        <source>Details</source>
+        <translation>Сведения</translation>
+    </message>
+</context>
+<context>
+    <name>ComponentTreeModel</name>
+    <message>
+        <source>scene</source>
+        <translation>сцена</translation>
+    </message>
+    <message>
+        <source>Scene</source>
+        <translation>Сцена</translation>
+    </message>
+    <message>
+        <source>scene · g %1 m/s²</source>
+        <translation>сцена · g %1 м/с²</translation>
+    </message>
+    <message>
+        <source>Manipulator</source>
+        <translation>Манипулятор</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n joint(s) · %1</source>
+        <translation>
+            <numerusform>%n сочленение · %1</numerusform>
+            <numerusform>%n сочленения · %1</numerusform>
+            <numerusform>%n сочленений · %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>J%1 · %2 · %3 kg</source>
+        <translation>J%1 · %2 · %3 кг</translation>
+    </message>
+    <message>
+        <source>DH</source>
+        <translation>DH</translation>
+    </message>
+    <message>
+        <source>origin/axis</source>
+        <translation>начало и ось</translation>
+    </message>
+    <message>
+        <source>joint</source>
+        <translation>сочленение</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <source>visual</source>
+        <translation>визуальная</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>для столкновений</translation>
+    </message>
+    <message>
+        <source>drive</source>
+        <translation>привод</translation>
+    </message>
+    <message>
+        <source>ideal</source>
+        <translation>идеальный</translation>
+    </message>
+    <message>
+        <source>gear %1</source>
+        <translation>передаточное число %1</translation>
+    </message>
+    <message>
+        <source>Environment</source>
+        <translation>Рабочая среда</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n object(s)</source>
+        <translation>
+            <numerusform>%n объект</numerusform>
+            <numerusform>%n объекта</numerusform>
+            <numerusform>%n объектов</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Loads</source>
+        <translation>Нагрузки</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n load(s)</source>
+        <translation>
+            <numerusform>%n нагрузка</numerusform>
+            <numerusform>%n нагрузки</numerusform>
+            <numerusform>%n нагрузок</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>force %1 N on %2</source>
+        <translation>сила %1 Н на звено %2</translation>
+    </message>
+    <message>
+        <source>moment %1 N·m on %2</source>
+        <translation>момент %1 Н·м на звено %2</translation>
+    </message>
+</context>
+<context>
+    <name>ComponentTreePanel</name>
+    <message>
+        <source>Add</source>
+        <translation>Добавить</translation>
+    </message>
+    <message>
+        <source>Add a link, a shape, an environment object or a load</source>
+        <translation>Добавить звено, форму, объект рабочей среды или нагрузку</translation>
+    </message>
+    <message>
+        <source>Add &amp;Link</source>
+        <translation>Добавить &amp;звено</translation>
+    </message>
+    <message>
+        <source>Add a link after the selected one (or at the tip)</source>
+        <translation>Добавить звено после выделенного (или в конец цепи)</translation>
+    </message>
+    <message>
+        <source>&amp;Remove</source>
+        <translation>&amp;Удалить</translation>
+    </message>
+    <message>
+        <source>Remove the selected component</source>
+        <translation>Удалить выделенный компонент</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate</source>
+        <translation>&amp;Дублировать</translation>
+    </message>
+    <message>
+        <source>Duplicate the selected component</source>
+        <translation>Дублировать выделенный компонент</translation>
+    </message>
+    <message>
+        <source>Move &amp;Up</source>
+        <translation>Переместить &amp;вверх</translation>
+    </message>
+    <message>
+        <source>Move the selected component up (towards the base)</source>
+        <translation>Переместить выделенный компонент вверх (к основанию)</translation>
+    </message>
+    <message>
+        <source>Move &amp;Down</source>
+        <translation>Переместить в&amp;низ</translation>
+    </message>
+    <message>
+        <source>Move the selected component down (towards the tip)</source>
+        <translation>Переместить выделенный компонент вниз (к концу цепи)</translation>
+    </message>
+    <message>
+        <source>Add Environment &amp;Object</source>
+        <translation>Добавить &amp;объект рабочей среды</translation>
+    </message>
+    <message>
+        <source>Add a %1 to the environment</source>
+        <translation>Добавить в рабочую среду: %1</translation>
+    </message>
+    <message>
+        <source>Add &amp;Shape to Link</source>
+        <translation>Добавить &amp;форму к звену</translation>
+    </message>
+    <message>
+        <source>Add a %1 to the selected link</source>
+        <translation>Добавить к выделенному звену: %1</translation>
+    </message>
+    <message>
+        <source>Add Loa&amp;d</source>
+        <translation>Добавить &amp;нагрузку</translation>
+    </message>
+    <message>
+        <source>Force</source>
+        <translation>Сила</translation>
+    </message>
+    <message>
+        <source>Add a force acting on the selected link</source>
+        <translation>Добавить силу, действующую на выделенное звено</translation>
+    </message>
+    <message>
+        <source>Moment</source>
+        <translation>Момент</translation>
+    </message>
+    <message>
+        <source>Add a moment acting on the selected link</source>
+        <translation>Добавить момент, действующий на выделенное звено</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>Д&amp;обавить</translation>
+    </message>
+    <message>
+        <source>Add link &apos;%1&apos;</source>
+        <translation>Добавить звено «%1»</translation>
+    </message>
+    <message>
+        <source>Added link &apos;%1&apos;</source>
+        <translation>Добавлено звено «%1»</translation>
+    </message>
+    <message>
+        <source>Add %1 &apos;%2&apos;</source>
+        <translation>Добавить: %1 «%2»</translation>
+    </message>
+    <message>
+        <source>Added environment object &apos;%1&apos;</source>
+        <translation>Добавлен объект рабочей среды «%1»</translation>
+    </message>
+    <message>
+        <source>Add %1 to link &apos;%2&apos;</source>
+        <translation>Добавить к звену «%2»: %1</translation>
+    </message>
+    <message>
+        <source>Added %1 &apos;%2&apos; on link &apos;%3&apos;</source>
+        <translation>Добавлено: %1 «%2» на звено «%3»</translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove link &apos;%1&apos; and %n load(s) on it</source>
+        <translation>
+            <numerusform>Удалить звено «%1» и %n нагрузку на нём</numerusform>
+            <numerusform>Удалить звено «%1» и %n нагрузки на нём</numerusform>
+            <numerusform>Удалить звено «%1» и %n нагрузок на нём</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Remove link &apos;%1&apos;</source>
+        <translation>Удалить звено «%1»</translation>
+    </message>
+    <message>
+        <source>Remove visual %1 of link &apos;%2&apos;</source>
+        <translation>Удалить визуальную форму звена «%2»: %1</translation>
+    </message>
+    <message>
+        <source>Remove %1 of link &apos;%2&apos;</source>
+        <translation>Удалить форму звена «%2»: %1</translation>
+    </message>
+    <message>
+        <source>Remove %1 &apos;%2&apos;</source>
+        <translation>Удалить: %1 «%2»</translation>
+    </message>
+    <message>
+        <source>Duplicate link &apos;%1&apos;</source>
+        <translation>Дублировать звено «%1»</translation>
+    </message>
+    <message>
+        <source>Duplicate visual %1 of link &apos;%2&apos;</source>
+        <translation>Дублировать визуальную форму звена «%2»: %1</translation>
+    </message>
+    <message>
+        <source>Duplicate %1 of link &apos;%2&apos;</source>
+        <translation>Дублировать форму звена «%2»: %1</translation>
+    </message>
+    <message>
+        <source>Duplicate %1 &apos;%2&apos;</source>
+        <translation>Дублировать: %1 «%2»</translation>
+    </message>
+    <message>
+        <source>Move %1 &apos;%2&apos; up</source>
+        <translation>Переместить вверх: %1 «%2»</translation>
+    </message>
+    <message>
+        <source>Move %1 &apos;%2&apos; down</source>
+        <translation>Переместить вниз: %1 «%2»</translation>
+    </message>
+    <message>
+        <source>link</source>
+        <translation>звено</translation>
+    </message>
+    <message>
+        <source>shape</source>
+        <translation>форма</translation>
+    </message>
+</context>
+<context>
+    <name>Dialogs</name>
+    <message>
+        <source>Import the motion&apos;s rows</source>
+        <translation>Импорт строк движения</translation>
+    </message>
+    <message>
+        <source>Tables (*.csv *.tsv *.txt);;All files (*)</source>
+        <translation>Таблицы (*.csv *.tsv *.txt);;Все файлы (*)</translation>
+    </message>
+</context>
+<context>
+    <name>DynamicsPanel</name>
+    <message>
+        <source>Choose the problem</source>
+        <translation>Выберите задачу</translation>
+    </message>
+    <message>
+        <source>Choose the method</source>
+        <translation>Выберите метод</translation>
+    </message>
+</context>
+<context>
+    <name>Fields</name>
+    <message>
+        <source>Set %1</source>
+        <translation>Изменить: %1</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>Отклонено: %1</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>Предупреждение: %1</translation>
+    </message>
+    <message>
+        <source>a value is needed</source>
+        <translation>нужно задать значение</translation>
+    </message>
+    <message>
+        <source>expected a number, got nothing</source>
+        <translation>ожидалось число, ничего не задано</translation>
+    </message>
+    <message>
+        <source>e.g. 0, pi/2, -90deg</source>
+        <translation>например: 0; pi/2; -90deg</translation>
+    </message>
+</context>
+<context>
+    <name>FileController</name>
+    <message>
+        <source>Name the scene after its file</source>
+        <translation>Назвать сцену по имени файла</translation>
     </message>
 </context>
 <context>
@@ -236,6 +831,724 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>Language</source>
         <translation>Язык</translation>
+    </message>
+</context>
+<context>
+    <name>MotionTableEditor</name>
+    <message>
+        <source>Add row</source>
+        <translation>Добавить строку</translation>
+    </message>
+    <message>
+        <source>Add a row after the current one</source>
+        <translation>Добавить строку после текущей</translation>
+    </message>
+    <message>
+        <source>Remove rows</source>
+        <translation>Удалить строки</translation>
+    </message>
+    <message>
+        <source>Remove the selected rows</source>
+        <translation>Удалить выделенные строки</translation>
+    </message>
+    <message>
+        <source>Paste</source>
+        <translation>Вставить</translation>
+    </message>
+    <message>
+        <source>Paste a spreadsheet&apos;s cells at the current cell (tab or ; separated)</source>
+        <translation>Вставить ячейки электронной таблицы начиная с текущей (разделитель — табуляция или ;)</translation>
+    </message>
+    <message>
+        <source>Import CSV…</source>
+        <translation>Импорт CSV…</translation>
+    </message>
+    <message>
+        <source>Replace the rows by those of a CSV file (t, q1 … qn)</source>
+        <translation>Заменить строки строками файла CSV (t, q1 … qn)</translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation>t (с)</translation>
+    </message>
+    <message>
+        <source>q%1 (m)</source>
+        <translation>q%1 (м)</translation>
+    </message>
+    <message>
+        <source>q%1 (rad)</source>
+        <translation>q%1 (рад)</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>Отклонено: %1</translation>
+    </message>
+    <message>
+        <source>Row %1: %2</source>
+        <translation>Строка %1: %2</translation>
+    </message>
+    <message>
+        <source>Row %1, column %2: %3</source>
+        <translation>Строка %1, столбец %2: %3</translation>
+    </message>
+    <message>
+        <source>expected a number, got “%1”</source>
+        <translation>ожидалось число, задано «%1»</translation>
+    </message>
+    <message>
+        <source>expected %1 columns, got %2</source>
+        <translation>ожидалось столбцов: %1, задано: %2</translation>
+    </message>
+    <message>
+        <source>Edit the via points</source>
+        <translation>Изменить опорные точки</translation>
+    </message>
+    <message>
+        <source>Edit the motion table</source>
+        <translation>Изменить таблицу движения</translation>
+    </message>
+    <message>
+        <source>Add a row to the motion</source>
+        <translation>Добавить строку в движение</translation>
+    </message>
+    <message>
+        <source>Remove rows from the motion</source>
+        <translation>Удалить строки из движения</translation>
+    </message>
+    <message>
+        <source>Nothing to paste: the clipboard holds no cells</source>
+        <translation>Нечего вставить: в буфере обмена нет ячеек</translation>
+    </message>
+    <message>
+        <source>The pasted rows have %1 columns; from column %2 on there are %3</source>
+        <translation>Во вставляемых строках столбцов: %1, а в таблице начиная со столбца %2 их %3</translation>
+    </message>
+    <message>
+        <source>Paste into the motion</source>
+        <translation>Вставить в движение</translation>
+    </message>
+    <message>
+        <source>%1 is not a text file (UTF-8)</source>
+        <translation>%1 — не текстовый файл (UTF-8)</translation>
+    </message>
+    <message>
+        <source>Line %1 of %2: %3</source>
+        <translation>Строка %1 файла %2: %3</translation>
+    </message>
+    <message>
+        <source>%1 has no rows</source>
+        <translation>В файле %1 нет строк</translation>
+    </message>
+    <message>
+        <source>Import the motion from a file</source>
+        <translation>Импортировать движение из файла</translation>
+    </message>
+</context>
+<context>
+    <name>PlaybackBar</name>
+    <message>
+        <source>Play / pause the motion of the last run</source>
+        <translation>Воспроизвести / приостановить движение последнего расчёта</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Playback speed (times real time)</source>
+        <translation>Скорость воспроизведения (относительно реального времени)</translation>
+    </message>
+    <message>
+        <source>t = — s</source>
+        <translation>t = — с</translation>
+    </message>
+    <message>
+        <source>t = %1 s / %2 s</source>
+        <translation>t = %1 с / %2 с</translation>
+    </message>
+</context>
+<context>
+    <name>PlotExport</name>
+    <message>
+        <source>Cannot export the plot</source>
+        <translation>Не удалось экспортировать график</translation>
+    </message>
+</context>
+<context>
+    <name>PropertyEditor</name>
+    <message>
+        <source>Set %1 of %2</source>
+        <translation>Изменить: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos;</source>
+        <translation>«%1»</translation>
+    </message>
+    <message>
+        <source>joint</source>
+        <translation>сочленение</translation>
+    </message>
+    <message>
+        <source>drive</source>
+        <translation>привод</translation>
+    </message>
+    <message>
+        <source>shape</source>
+        <translation>форма</translation>
+    </message>
+    <message>
+        <source>scene</source>
+        <translation>сцена</translation>
+    </message>
+    <message>
+        <source>manipulator</source>
+        <translation>манипулятор</translation>
+    </message>
+    <message>
+        <source>this component</source>
+        <translation>этот компонент</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… и ещё %n</numerusform>
+            <numerusform>… и ещё %n</numerusform>
+            <numerusform>… и ещё %n</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No selection</source>
+        <translation>Ничего не выделено</translation>
+    </message>
+    <message>
+        <source>Select a component in the tree</source>
+        <translation>Выделите компонент в дереве</translation>
+    </message>
+    <message>
+        <source>Scene</source>
+        <translation>Сцена</translation>
+    </message>
+    <message>
+        <source>Manipulator</source>
+        <translation>Манипулятор</translation>
+    </message>
+    <message>
+        <source>Link %1 (joint %1)</source>
+        <translation>Звено %1 (сочленение %1)</translation>
+    </message>
+    <message>
+        <source>Revolute joint</source>
+        <translation>Вращательное сочленение</translation>
+    </message>
+    <message>
+        <source>Prismatic joint</source>
+        <translation>Поступательное сочленение</translation>
+    </message>
+    <message>
+        <source>Joint of %1</source>
+        <translation>Сочленение звена %1</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Сочленение</translation>
+    </message>
+    <message>
+        <source>Drive of %1</source>
+        <translation>Привод звена %1</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <translation>Привод</translation>
+    </message>
+    <message>
+        <source>Visual shape (display only)</source>
+        <translation>Визуальная форма (только для отображения)</translation>
+    </message>
+    <message>
+        <source>Link shape</source>
+        <translation>Форма звена</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 — звено %2</translation>
+    </message>
+    <message>
+        <source>Environment object</source>
+        <translation>Объект рабочей среды</translation>
+    </message>
+    <message>
+        <source>Load (%1)</source>
+        <translation>Нагрузка (%1)</translation>
+    </message>
+    <message>
+        <source>Environment</source>
+        <translation>Рабочая среда</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n fixed object(s)</source>
+        <translation>
+            <numerusform>%n неподвижный объект</numerusform>
+            <numerusform>%n неподвижных объекта</numerusform>
+            <numerusform>%n неподвижных объектов</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Loads</source>
+        <translation>Нагрузки</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n external load(s)</source>
+        <translation>
+            <numerusform>%n внешняя нагрузка</numerusform>
+            <numerusform>%n внешние нагрузки</numerusform>
+            <numerusform>%n внешних нагрузок</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Положение</translation>
+    </message>
+    <message>
+        <source>Translation (m)</source>
+        <translation>Смещение (м)</translation>
+    </message>
+    <message>
+        <source>Rotation</source>
+        <translation>Поворот</translation>
+    </message>
+    <message>
+        <source>Roll, pitch, yaw: R = Rz(yaw)·Ry(pitch)·Rx(roll)</source>
+        <translation>Крен φ, тангаж θ, рыскание ψ: R = R_z(ψ)·R_y(θ)·R_x(φ)</translation>
+    </message>
+    <message>
+        <source>Select a component in the tree to edit its properties.
+
+Every edit can be undone (Ctrl+Z); values the scene cannot take are refused with the reason.</source>
+        <translation>Выделите компонент в дереве, чтобы изменить его свойства.
+
+Любое изменение можно отменить (Ctrl+Z); значения, недопустимые для сцены, отклоняются с указанием причины.</translation>
+    </message>
+    <message>
+        <source>Shape</source>
+        <translation>Форма</translation>
+    </message>
+    <message>
+        <source>Placement in the link frame</source>
+        <translation>Положение в системе координат звена</translation>
+    </message>
+    <message>
+        <source>Object</source>
+        <translation>Объект</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Имя</translation>
+    </message>
+    <message>
+        <source>Pose in the world</source>
+        <translation>Положение в мировой системе координат</translation>
+    </message>
+    <message>
+        <source>Shape origin in the object frame</source>
+        <translation>Начало формы в системе координат объекта</translation>
+    </message>
+    <message>
+        <source>Gravity</source>
+        <translation>Ускорение свободного падения</translation>
+    </message>
+    <message>
+        <source>Gravity vector in the world frame</source>
+        <translation>Вектор ускорения свободного падения в мировой системе координат</translation>
+    </message>
+    <message>
+        <source>Contents</source>
+        <translation>Состав</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>нет</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 · %n joint(s)</source>
+        <translation>
+            <numerusform>%1 · %n сочленение</numerusform>
+            <numerusform>%1 · %n сочленения</numerusform>
+            <numerusform>%1 · %n сочленений</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n object(s)</source>
+        <translation>
+            <numerusform>%n объект</numerusform>
+            <numerusform>%n объекта</numerusform>
+            <numerusform>%n объектов</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Motion</source>
+        <translation>Движение</translation>
+    </message>
+    <message>
+        <source>Simulation</source>
+        <translation>Моделирование</translation>
+    </message>
+    <message>
+        <source>%1, %2 s</source>
+        <translation>%1, %2 с</translation>
+    </message>
+    <message>
+        <source>DH convention</source>
+        <translation>Нотация DH</translation>
+    </message>
+    <message>
+        <source>Standard (Fu–Gonzalez–Lee, Corke)</source>
+        <translation>Стандартная (Фу–Гонсалес–Ли, Корке)</translation>
+    </message>
+    <message>
+        <source>Modified (Craig)</source>
+        <translation>Модифицированная (по Крейгу)</translation>
+    </message>
+    <message>
+        <source>How the DH parameters of the joints are read</source>
+        <translation>Как читаются параметры Денавита–Хартенберга сочленений</translation>
+    </message>
+    <message>
+        <source>Base frame (in the world)</source>
+        <translation>Система координат основания (в мировой)</translation>
+    </message>
+    <message>
+        <source>Tool point (in the last link frame)</source>
+        <translation>Точка инструмента (в системе координат последнего звена)</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Звено</translation>
+    </message>
+    <message>
+        <source>Loads acting on the link follow a rename</source>
+        <translation>Нагрузки на звено сохраняют связь с ним при переименовании</translation>
+    </message>
+    <message>
+        <source>Mass</source>
+        <translation>Масса</translation>
+    </message>
+    <message>
+        <source>Centre of mass</source>
+        <translation>Центр масс</translation>
+    </message>
+    <message>
+        <source>In the link frame</source>
+        <translation>В системе координат звена</translation>
+    </message>
+    <message>
+        <source>Inertia about the centre of mass</source>
+        <translation>Тензор инерции относительно центра масс</translation>
+    </message>
+    <message>
+        <source>Moments</source>
+        <translation>Осевые моменты</translation>
+    </message>
+    <message>
+        <source>Principal entries of the inertia tensor, link frame axes</source>
+        <translation>Диагональные элементы тензора инерции (осевые моменты инерции) в осях системы координат звена</translation>
+    </message>
+    <message>
+        <source>Products</source>
+        <translation>Центробежные моменты</translation>
+    </message>
+    <message>
+        <source>Off-diagonal entries of the inertia tensor</source>
+        <translation>Внедиагональные элементы тензора инерции (центробежные моменты инерции)</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Тип</translation>
+    </message>
+    <message>
+        <source>Given by</source>
+        <translation>Способ задания</translation>
+    </message>
+    <message>
+        <source>DH parameters</source>
+        <translation>Параметры Денавита–Хартенберга</translation>
+    </message>
+    <message>
+        <source>Origin and axis (URDF)</source>
+        <translation>Начало и ось (URDF)</translation>
+    </message>
+    <message>
+        <source>DH parameters (standard)</source>
+        <translation>Параметры Денавита–Хартенберга (стандартные)</translation>
+    </message>
+    <message>
+        <source>DH parameters (modified)</source>
+        <translation>Параметры Денавита–Хартенберга (модифицированные)</translation>
+    </message>
+    <message>
+        <source>Link length</source>
+        <translation>Длина звена</translation>
+    </message>
+    <message>
+        <source>Link twist</source>
+        <translation>Угол скручивания звена</translation>
+    </message>
+    <message>
+        <source>Link offset</source>
+        <translation>Смещение звена</translation>
+    </message>
+    <message>
+        <source>Link offset; the joint variable adds to it</source>
+        <translation>Смещение звена; к нему прибавляется обобщённая координата</translation>
+    </message>
+    <message>
+        <source>Joint angle offset; the joint variable adds to it</source>
+        <translation>Начальный угол сочленения; к нему прибавляется обобщённая координата</translation>
+    </message>
+    <message>
+        <source>Joint angle offset</source>
+        <translation>Начальный угол сочленения</translation>
+    </message>
+    <message>
+        <source>Joint frame</source>
+        <translation>Система координат сочленения</translation>
+    </message>
+    <message>
+        <source>Origin</source>
+        <translation>Начало</translation>
+    </message>
+    <message>
+        <source>Parent link frame → joint frame</source>
+        <translation>Система координат предыдущего звена → система координат сочленения</translation>
+    </message>
+    <message>
+        <source>Origin rpy</source>
+        <translation>Ориентация начала</translation>
+    </message>
+    <message>
+        <source>Axis</source>
+        <translation>Ось</translation>
+    </message>
+    <message>
+        <source>Unit vector in the joint frame</source>
+        <translation>Единичный вектор в системе координат сочленения</translation>
+    </message>
+    <message>
+        <source>Limits</source>
+        <translation>Ограничения</translation>
+    </message>
+    <message>
+        <source>Lower</source>
+        <translation>Нижний предел</translation>
+    </message>
+    <message>
+        <source>Upper</source>
+        <translation>Верхний предел</translation>
+    </message>
+    <message>
+        <source>Velocity</source>
+        <translation>Скорость</translation>
+    </message>
+    <message>
+        <source>unlimited</source>
+        <translation>без ограничения</translation>
+    </message>
+    <message>
+        <source>Effort</source>
+        <translation>Предельное усилие</translation>
+    </message>
+    <message>
+        <source>The joint frame starts at the parent frame: set its origin and axis</source>
+        <translation>Система координат сочленения совпадает с системой координат предыдущего звена: задайте её начало и ось</translation>
+    </message>
+    <message>
+        <source>Gear ratio</source>
+        <translation>Передаточное число</translation>
+    </message>
+    <message>
+        <source>Motor turns per joint turn</source>
+        <translation>Число оборотов двигателя на один оборот сочленения</translation>
+    </message>
+    <message>
+        <source>Rotor inertia</source>
+        <translation>Момент инерции ротора</translation>
+    </message>
+    <message>
+        <source>Motor side; reflected as G²·Jm</source>
+        <translation>Со стороны двигателя; приводится к сочленению как G²·Jₘ</translation>
+    </message>
+    <message>
+        <source>Viscous friction</source>
+        <translation>Вязкое трение</translation>
+    </message>
+    <message>
+        <source>Joint side</source>
+        <translation>Со стороны сочленения</translation>
+    </message>
+    <message>
+        <source>Torque limit</source>
+        <translation>Предельный момент</translation>
+    </message>
+    <message>
+        <source>Velocity limit</source>
+        <translation>Предельная скорость</translation>
+    </message>
+    <message>
+        <source>Coulomb friction</source>
+        <translation>Кулоново трение</translation>
+    </message>
+    <message>
+        <source>The same both ways</source>
+        <translation>Одинаковое в обе стороны</translation>
+    </message>
+    <message>
+        <source>Per direction of motion</source>
+        <translation>Своё для каждого направления движения</translation>
+    </message>
+    <message>
+        <source>Asymmetric friction (as in Corke&apos;s PUMA 560 data) has one magnitude for each direction</source>
+        <translation>Несимметричное трение (как в данных PUMA 560 у Корке) имеет свою величину для каждого направления</translation>
+    </message>
+    <message>
+        <source>Joint side, magnitudes ≥ 0: the drive adds +c while the joint moves forwards, −c while it moves backwards</source>
+        <translation>Со стороны сочленения, величины ≥ 0: привод добавляет +c, пока сочленение движется в положительном направлении, и −c, пока в отрицательном</translation>
+    </message>
+    <message>
+        <source>coulomb friction (%1)</source>
+        <translation>кулоново трение (%1)</translation>
+    </message>
+    <message>
+        <source>Joint side: +c while q̇ &gt; 0, −c while q̇ &lt; 0</source>
+        <translation>Со стороны сочленения: +c при q̇ &gt; 0, −c при q̇ &lt; 0</translation>
+    </message>
+    <message>
+        <source>coulomb friction</source>
+        <translation>кулоново трение</translation>
+    </message>
+    <message>
+        <source>Coulomb friction: the mean of the two directions</source>
+        <translation>Кулоново трение: среднее двух направлений</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Размеры</translation>
+    </message>
+    <message>
+        <source>Edge lengths, centred</source>
+        <translation>Длины рёбер, с центром в начале координат</translation>
+    </message>
+    <message>
+        <source>Radius</source>
+        <translation>Радиус</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Длина</translation>
+    </message>
+    <message>
+        <source>Along z, centred; without the end caps</source>
+        <translation>Вдоль z, с центром в начале координат; без полусфер на концах</translation>
+    </message>
+    <message>
+        <source>Along z, centred</source>
+        <translation>Вдоль z, с центром в начале координат</translation>
+    </message>
+    <message>
+        <source>Choose the mesh file</source>
+        <translation>Выбрать файл полигональной модели</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Файл</translation>
+    </message>
+    <message>
+        <source>Relative to the scene file&apos;s folder</source>
+        <translation>Относительно папки файла сцены</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Масштаб</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation>Нагрузка</translation>
+    </message>
+    <message>
+        <source>Acts on link</source>
+        <translation>Действует на звено</translation>
+    </message>
+    <message>
+        <source>Force</source>
+        <translation>Сила</translation>
+    </message>
+    <message>
+        <source>Moment</source>
+        <translation>Момент</translation>
+    </message>
+    <message>
+        <source>Point</source>
+        <translation>Точка приложения</translation>
+    </message>
+    <message>
+        <source>Application point, in the link frame</source>
+        <translation>Точка приложения в системе координат звена</translation>
+    </message>
+    <message>
+        <source>Vector frame</source>
+        <translation>Система координат вектора</translation>
+    </message>
+    <message>
+        <source>World</source>
+        <translation>Мировая</translation>
+    </message>
+    <message>
+        <source>The frame the vector is given in</source>
+        <translation>Система координат, в которой задан вектор</translation>
+    </message>
+    <message>
+        <source>Active</source>
+        <translation>Время действия</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>С</translation>
+    </message>
+    <message>
+        <source>the start</source>
+        <translation>начала</translation>
+    </message>
+    <message>
+        <source>Until</source>
+        <translation>До</translation>
+    </message>
+    <message>
+        <source>the end</source>
+        <translation>конца</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Добавить</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(нет)</translation>
+    </message>
+    <message>
+        <source>%1 on %2</source>
+        <translation>%1 на звено %2</translation>
+    </message>
+</context>
+<context>
+    <name>RunHistoryView</name>
+    <message>
+        <source>Scene</source>
+        <translation>Сцена</translation>
+    </message>
+</context>
+<context>
+    <name>RunView</name>
+    <message>
+        <source>Computing the analysis of run #%1…</source>
+        <translation>Вычисляется анализ расчёта № %1…</translation>
     </message>
 </context>
 <context>
@@ -346,6 +1659,208 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
 </context>
 <context>
+    <name>Units</name>
+    <message>
+        <source>m</source>
+        <translation>м</translation>
+    </message>
+    <message>
+        <source>kg</source>
+        <translation>кг</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>с</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>Н</translation>
+    </message>
+    <message>
+        <source>N·m</source>
+        <translation>Н·м</translation>
+    </message>
+    <message>
+        <source>kg·m²</source>
+        <translation>кг·м²</translation>
+    </message>
+    <message>
+        <source>m/s</source>
+        <translation>м/с</translation>
+    </message>
+    <message>
+        <source>m/s²</source>
+        <translation>м/с²</translation>
+    </message>
+    <message>
+        <source>rad</source>
+        <translation>рад</translation>
+    </message>
+    <message>
+        <source>rad/s</source>
+        <translation>рад/с</translation>
+    </message>
+    <message>
+        <source>/s</source>
+        <translation>/с</translation>
+    </message>
+    <message>
+        <source>°/s</source>
+        <translation>°/с</translation>
+    </message>
+    <message>
+        <source>N·m·s/rad</source>
+        <translation>Н·м·с/рад</translation>
+    </message>
+    <message>
+        <source>N·s/m</source>
+        <translation>Н·с/м</translation>
+    </message>
+    <message>
+        <source>W</source>
+        <translation>Вт</translation>
+    </message>
+    <message>
+        <source>J</source>
+        <translation>Дж</translation>
+    </message>
+</context>
+<context>
+    <name>UrdfImportDialog</name>
+    <message>
+        <source>Import URDF</source>
+        <translation>Импорт URDF</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
+    </message>
+    <message>
+        <source>Folders where package://NAME/… mesh paths are looked up, as FOLDER/NAME/… or FOLDER/… (remembered). The folders beside the URDF are searched anyway.</source>
+        <translation>Папки, в которых ищутся файлы полигональных моделей с путями package://ИМЯ/…, как ПАПКА/ИМЯ/… или ПАПКА/… (запоминаются). Папки рядом с файлом URDF просматриваются в любом случае.</translation>
+    </message>
+    <message>
+        <source>Add…</source>
+        <translation>Добавить…</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Удалить</translation>
+    </message>
+    <message>
+        <source>The link the manipulator&apos;s chain ends at. Branches off the chain (fingers, sensors) are locked and merged into the link they hang on.</source>
+        <translation>Звено, которым заканчивается цепь манипулятора. Ответвления от цепи (пальцы схвата, датчики) фиксируются и объединяются со звеном, к которому они крепятся.</translation>
+    </message>
+    <message>
+        <source>Choose a URDF file.</source>
+        <translation>Выберите файл URDF.</translation>
+    </message>
+    <message>
+        <source>No warnings.</source>
+        <translation>Предупреждений нет.</translation>
+    </message>
+    <message>
+        <source>URDF file</source>
+        <translation>Файл URDF</translation>
+    </message>
+    <message>
+        <source>Package folders</source>
+        <translation>Папки пакетов</translation>
+    </message>
+    <message>
+        <source>Chain ends at</source>
+        <translation>Конец цепи</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>Импортировать</translation>
+    </message>
+    <message>
+        <source>Package folder</source>
+        <translation>Папка пакета</translation>
+    </message>
+    <message>
+        <source>Cannot read the URDF</source>
+        <translation>Не удалось прочитать URDF</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2: %3: %4</source>
+        <translation>%1: %2: %3: %4</translation>
+    </message>
+    <message>
+        <source>The URDF has no movable joint: there is no chain to import.</source>
+        <translation>В URDF нет подвижных сочленений: импортировать нечего.</translation>
+    </message>
+    <message>
+        <source>Cannot import</source>
+        <translation>Не удалось импортировать</translation>
+    </message>
+    <message>
+        <source>“%1”: %2, %3, %4; %5</source>
+        <translation>«%1»: %2, %3, %4; %5</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n joint(s)</source>
+        <translation>
+            <numerusform>%n сочленение</numerusform>
+            <numerusform>%n сочленения</numerusform>
+            <numerusform>%n сочленений</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n base object(s)</source>
+        <translation>
+            <numerusform>%n объект основания</numerusform>
+            <numerusform>%n объекта основания</numerusform>
+            <numerusform>%n объектов основания</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n mesh shape(s)</source>
+        <translation>
+            <numerusform>%n полигональная модель</numerusform>
+            <numerusform>%n полигональные модели</numerusform>
+            <numerusform>%n полигональных моделей</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s)</source>
+        <translation>
+            <numerusform>%n предупреждение</numerusform>
+            <numerusform>%n предупреждения</numerusform>
+            <numerusform>%n предупреждений</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 — %n mesh file(s) not found: add the package folder</source>
+        <translation>
+            <numerusform>%1 — не найден %n файл полигональной модели: добавьте папку пакета</numerusform>
+            <numerusform>%1 — не найдено %n файла полигональных моделей: добавьте папку пакета</numerusform>
+            <numerusform>%1 — не найдено %n файлов полигональных моделей: добавьте папку пакета</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 — %n joint(s)</source>
+        <translation>
+            <numerusform>%1 — %n сочленение</numerusform>
+            <numerusform>%1 — %n сочленения</numerusform>
+            <numerusform>%1 — %n сочленений</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 — %n joint(s) (not a leaf)</source>
+        <translation>
+            <numerusform>%1 — %n сочленение (не конечное звено)</numerusform>
+            <numerusform>%1 — %n сочленения (не конечное звено)</numerusform>
+            <numerusform>%1 — %n сочленений (не конечное звено)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>Validation</name>
     <message>
         <source>error</source>
@@ -406,6 +1921,14 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>mesh file not found: %1</source>
         <translation>файл полигональной модели не найден: %1</translation>
+    </message>
+    <message>
+        <source>a colour is [r, g, b, a], got %1</source>
+        <translation>цвет задаётся как [r, g, b, a], задано %1</translation>
+    </message>
+    <message>
+        <source>must be within 0..1, got %1</source>
+        <translation>значение должно быть в пределах 0..1, задано %1</translation>
     </message>
     <message>
         <source>a principal moment must not be negative, got %1</source>
@@ -510,6 +2033,125 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>ends (%1 s) before it starts (%2 s)</source>
         <translation>заканчивается (%1 с) раньше, чем начинается (%2 с)</translation>
+    </message>
+</context>
+<context>
+    <name>Viewport3D</name>
+    <message>
+        <source>3D view</source>
+        <translation>Трёхмерный вид</translation>
+    </message>
+    <message>
+        <source>OpenGL view unavailable: %1</source>
+        <translation>Вид OpenGL недоступен: %1</translation>
+    </message>
+    <message>
+        <source>The 3D view needs OpenGL, which this display does not provide
+(Qt platform “%1”).
+
+Run the application on a desktop, or under Xvfb with Mesa
+(QT_QPA_PLATFORM=xcb xvfb-run …), to see the scene.</source>
+        <translation>Для трёхмерного вида нужен OpenGL, а этот дисплей его не предоставляет
+(платформа Qt «%1»).
+
+Чтобы увидеть сцену, запустите программу на рабочем столе или под Xvfb с Mesa
+(QT_QPA_PLATFORM=xcb xvfb-run …).</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Вписать</translation>
+    </message>
+    <message>
+        <source>Fit the scene in the view</source>
+        <translation>Вписать сцену в окно</translation>
+    </message>
+    <message>
+        <source>Front</source>
+        <translation>Спереди</translation>
+    </message>
+    <message>
+        <source>View from the front (−y)</source>
+        <translation>Вид спереди (−y)</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Сбоку</translation>
+    </message>
+    <message>
+        <source>View from the side (+x)</source>
+        <translation>Вид сбоку (+x)</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Сверху</translation>
+    </message>
+    <message>
+        <source>View from above</source>
+        <translation>Вид сверху</translation>
+    </message>
+    <message>
+        <source>Iso</source>
+        <translation>Изометрия</translation>
+    </message>
+    <message>
+        <source>Isometric view</source>
+        <translation>Изометрический вид</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Оси</translation>
+    </message>
+    <message>
+        <source>Show the joint axes</source>
+        <translation>Показывать оси сочленений</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>Системы координат</translation>
+    </message>
+    <message>
+        <source>Show the link frames (x red, y green, z blue)</source>
+        <translation>Показывать системы координат звеньев (x — красная, y — зелёная, z — синяя)</translation>
+    </message>
+    <message>
+        <source>Loads</source>
+        <translation>Нагрузки</translation>
+    </message>
+    <message>
+        <source>Show the loads (forces and moments)</source>
+        <translation>Показывать нагрузки (силы и моменты)</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Сетка</translation>
+    </message>
+    <message>
+        <source>Show the ground grid</source>
+        <translation>Показывать сетку основания</translation>
+    </message>
+    <message>
+        <source>Collision</source>
+        <translation>Столкновения</translation>
+    </message>
+    <message>
+        <source>Draw the collision shapes (what the collision checks see) instead of the links&apos; visual shapes</source>
+        <translation>Показывать формы для проверки столкновений вместо визуальных форм звеньев</translation>
+    </message>
+    <message>
+        <source>The scene has errors: the manipulator is not drawn (see the property editor).</source>
+        <translation>В сцене есть ошибки: манипулятор не отображается (см. редактор свойств).</translation>
+    </message>
+    <message>
+        <source>shape %1 (%2): %3</source>
+        <translation>форма %1 (%2): %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reading %n mesh file(s)…</source>
+        <translation>
+            <numerusform>Чтение %n файла полигональной модели…</numerusform>
+            <numerusform>Чтение %n файлов полигональных моделей…</numerusform>
+            <numerusform>Чтение %n файлов полигональных моделей…</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

@@ -169,6 +169,16 @@ def build_scene():
 
 
 @pytest.fixture
+def russian():
+    """The interface in Russian for the test, English again after it."""
+    from raums_gui.app import i18n
+
+    i18n.install("ru")
+    yield
+    i18n.install("en")
+
+
+@pytest.fixture
 def scene():
     return build_scene()
 

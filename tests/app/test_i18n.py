@@ -13,29 +13,18 @@ from raums_gui.model.components import Inertia
 
 from untranslated import english_words, leftovers, menu_texts, widget_texts
 
-# entries of the menus and the toolbar that other modules make (the component tree's actions and
-# submenus, the docks' show/hide actions, the analysis views' actions from app/analysis/controller.py):
-# their texts are translated in the pass over those modules; this list then shrinks to nothing
+# entries of the menus and the toolbar that other modules make (the docks' show/hide actions, the
+# analysis views' actions from app/analysis/controller.py, the recent-files menu): their texts are
+# translated in the pass over those modules; this list then shrinks to nothing
 MADE_ELSEWHERE = [
-    r"/editMenu/action(AddLink|Duplicate|Remove|MoveUp|MoveDown)\.",
-    r"/editMenu/Add (&Shape to Link|Environment &Object|Loa&d)",
     r"/viewMenu/actionShow_\w+Dock\.",
     r"/analysisMenu/actionShow(TorqueTerms|JointReactions|DriveSizing|Energy|InnerWorkings|RunHistory)\.",
-    r"^actionAddLink[./]",
     r"/fileMenu/recentMenu/Clear Recent Files\.",
 ]
 
 
 def made_elsewhere(where: str) -> bool:
     return any(re.search(p, where) for p in MADE_ELSEWHERE)
-
-
-@pytest.fixture
-def russian():
-    """The interface in Russian for the test, English again after it."""
-    i18n.install("ru")
-    yield
-    i18n.install("en")
 
 
 @pytest.fixture

@@ -24,9 +24,11 @@ from PySide6.QtWidgets import (
 from ...kinematics import tool_transform
 from ...kinematics.ik import IKResult, solve_ik
 from ...model.edits import POINT_TO_POINT, input_changes
-from ...model.expressions import format_number, parse_number
+from ...model.expressions import parse_number
 from ...spatial import matrix_to_rpy, pose_matrix
+from ..i18n import number
 from ..threads.jobs import Job
+from ..widgets.fields import field_number
 
 POSITION_KEYS = ("x", "y", "z")
 ANGLE_KEYS = ("roll", "pitch", "yaw")
@@ -136,7 +138,7 @@ class CartesianGoalDialog(QDialog):
         values = dict(zip(POSITION_KEYS, T[:3, 3]))
         values.update(zip(ANGLE_KEYS, matrix_to_rpy(T[:3, :3]) / self._angle_scale()))
         for key, v in values.items():
-            self.fields[key].setText(format_number(round(float(v), 9)))
+            self.fields[key].setText(field_number(round(float(v), 9)))
 
     def target(self) -> np.ndarray:
         """world_T_target (4 x 4) from the fields; ValueError naming the field that is not a number."""
@@ -168,7 +170,7 @@ class CartesianGoalDialog(QDialog):
                 value = parse_number(self.fields[key].text(), old)
             except ValueError:
                 continue
-            self.fields[key].setText(format_number(round(value / self._angle_scale(), 9)))
+            self.fields[key].setText(field_number(round(value / self._angle_scale(), 9)))
 
     def _say(self, text: str, problem: bool = False) -> None:
         self.status.setStyleSheet("QLabel { color: %s; }" % ("#b00020" if problem else "#1f4d2b"))
@@ -201,13 +203,13 @@ class CartesianGoalDialog(QDialog):
         if not result.converged:
             self._say(self.tr("The tool cannot reach this target from the motion's start within the joint limits: "
                               "it stays %1 m and %2° away. Nothing was changed.")
-                      .replace("%1", f"{result.position_error:.3g}")
-                      .replace("%2", f"{math.degrees(result.rotation_error):.3g}"), True)
+                      .replace("%1", number(result.position_error, 3))
+                      .replace("%2", number(math.degrees(result.rotation_error), 3)), True)
             return
         self.solution = result
         self.apply_button.setEnabled(True)
-        self._say(self.tr("Reached (within %1 m). Goal q: %2").replace("%1", f"{result.position_error:.1g}")
-                  .replace("%2", ", ".join(format_number(round(float(v), 6)) for v in result.q)))
+        self._say(self.tr("Reached (within %1 m). Goal q: %2").replace("%1", number(result.position_error, 1))
+                  .replace("%2", self.tr(", ").join(number(float(v), 6) for v in result.q)))
 
     def accept(self) -> None:
         """Set the solution as the motion's goal (one undoable edit), then close."""

@@ -77,7 +77,7 @@ class UrdfImportDialog(QDialog):
     def __init__(self, parent=None, path: str = "", package_dirs=None, directory: str = ""):
         super().__init__(parent)
         self.setObjectName("urdfImportDialog")
-        self.setWindowTitle("Import URDF")
+        self.setWindowTitle(self.tr("Import URDF"))
         self.setMinimumWidth(620)
         self._directory = directory
         self._ends: list = []
@@ -86,7 +86,7 @@ class UrdfImportDialog(QDialog):
         self.path_edit = QLineEdit(self)
         self.path_edit.setObjectName("urdfPath")
         self.path_edit.setPlaceholderText("robot.urdf")
-        browse = QPushButton("Browse…", self)
+        browse = QPushButton(self.tr("Browse…"), self)
         browse.setObjectName("urdfBrowse")
         browse.clicked.connect(self._browse)
         file_row = QHBoxLayout()
@@ -95,13 +95,14 @@ class UrdfImportDialog(QDialog):
 
         self.package_list = QListWidget(self)
         self.package_list.setObjectName("urdfPackageDirs")
-        self.package_list.setToolTip("Folders where package://NAME/… mesh paths are looked up, as FOLDER/NAME/… "
-                                     "or FOLDER/… (remembered). The folders beside the URDF are searched anyway.")
+        self.package_list.setToolTip(self.tr("Folders where package://NAME/… mesh paths are looked up, as "
+                                             "FOLDER/NAME/… or FOLDER/… (remembered). The folders beside the URDF "
+                                             "are searched anyway."))
         self.package_list.setMaximumHeight(90)
-        add = QPushButton("Add…", self)
+        add = QPushButton(self.tr("Add…"), self)
         add.setObjectName("urdfAddPackageDir")
         add.clicked.connect(self._add_package_dir)
-        self.remove_button = QPushButton("Remove", self)
+        self.remove_button = QPushButton(self.tr("Remove"), self)
         self.remove_button.setObjectName("urdfRemovePackageDir")
         self.remove_button.clicked.connect(self._remove_package_dir)
         buttons = QVBoxLayout()
@@ -114,31 +115,31 @@ class UrdfImportDialog(QDialog):
 
         self.tip_combo = QComboBox(self)
         self.tip_combo.setObjectName("urdfTip")
-        self.tip_combo.setToolTip("The link the manipulator's chain ends at. Branches off the chain (fingers, "
-                                  "sensors) are locked and merged into the link they hang on.")
+        self.tip_combo.setToolTip(self.tr("The link the manipulator's chain ends at. Branches off the chain "
+                                          "(fingers, sensors) are locked and merged into the link they hang on."))
         self.tip_combo.currentIndexChanged.connect(self._refresh)
         self.chain_label = QLabel("", self)
         self.chain_label.setObjectName("urdfChain")
         self.chain_label.setWordWrap(True)
         self.chain_label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
 
-        self.summary = QLabel("Choose a URDF file.", self)
+        self.summary = QLabel(self.tr("Choose a URDF file."), self)
         self.summary.setObjectName("urdfSummary")
         self.summary.setWordWrap(True)
         self.warnings_view = QPlainTextEdit(self)
         self.warnings_view.setObjectName("urdfWarnings")
         self.warnings_view.setReadOnly(True)
-        self.warnings_view.setPlaceholderText("No warnings.")
+        self.warnings_view.setPlaceholderText(self.tr("No warnings."))
         self.warnings_view.setMinimumHeight(110)
 
         form = QFormLayout()
-        form.addRow("URDF file", file_row)
-        form.addRow("Package folders", package_row)
-        form.addRow("Chain ends at", self.tip_combo)
+        form.addRow(self.tr("URDF file"), file_row)
+        form.addRow(self.tr("Package folders"), package_row)
+        form.addRow(self.tr("Chain ends at"), self.tip_combo)
         form.addRow("", self.chain_label)
 
         self.button_box = QDialogButtonBox(QDialogButtonBox.StandardButton.Cancel, self)
-        self.import_button = self.button_box.addButton("Import", QDialogButtonBox.ButtonRole.AcceptRole)
+        self.import_button = self.button_box.addButton(self.tr("Import"), QDialogButtonBox.ButtonRole.AcceptRole)
         self.import_button.setObjectName("urdfImportButton")
         self.import_button.setDefault(True)
         self.button_box.accepted.connect(self.accept)
@@ -198,12 +199,12 @@ class UrdfImportDialog(QDialog):
 
     def _browse(self):
         start = os.path.dirname(self.path_edit.text()) or self._directory
-        path, _ = QFileDialog.getOpenFileName(self, "URDF file", start, URDF_FILTER)
+        path, _ = QFileDialog.getOpenFileName(self, self.tr("URDF file"), start, URDF_FILTER)
         if path:
             self.set_path(path)
 
     def _add_package_dir(self):
-        folder = QFileDialog.getExistingDirectory(self, "Package folder", self._directory)
+        folder = QFileDialog.getExistingDirectory(self, self.tr("Package folder"), self._directory)
         if folder:
             self.add_package_dir(folder)
 
@@ -221,14 +222,15 @@ class UrdfImportDialog(QDialog):
         with QSignalBlocker(self.tip_combo):
             self.tip_combo.clear()
             if not path:
-                self._show(None, "Choose a URDF file.", [])
+                self._show(None, self.tr("Choose a URDF file."), [])
                 return
-            ends, ok = self._attempt("Cannot read the URDF", path, lambda: urdf_chain_ends(path, self.package_dirs()))
+            ends, ok = self._attempt(self.tr("Cannot read the URDF"), path,
+                                     lambda: urdf_chain_ends(path, self.package_dirs()))
             if not ok:
                 return
             self._ends = ends
             for end in ends:
-                self.tip_combo.addItem(end.describe(), end.link)
+                self.tip_combo.addItem(self._describe(end), end.link)
             remembered = settings().value("urdf/tips") or {}
             wanted = [keep, remembered.get(os.path.abspath(path)) if isinstance(remembered, dict) else None,
                       preferred_chain_end(ends)]
@@ -244,9 +246,10 @@ class UrdfImportDialog(QDialog):
         try:
             return read(), True
         except SceneError as e:
-            message = f"{what}: {e}"
+            message = self.tr("%1: %2").replace("%1", what).replace("%2", str(e))
         except Exception as e:
-            message = f"{what}: {path}: {type(e).__name__}: {e}"
+            message = self.tr("%1: %2: %3: %4").replace("%1", what).replace("%2", path).replace(
+                "%3", type(e).__name__).replace("%4", str(e))
         self._show(None, message, [], error=True)
         return None, False
 
@@ -259,9 +262,9 @@ class UrdfImportDialog(QDialog):
         self.result_import = None
         if not path or end is None:
             if path and not self._ends:
-                self._show(None, "The URDF has no movable joint: there is no chain to import.", [], error=True)
+                self._show(None, self.tr("The URDF has no movable joint: there is no chain to import."), [], error=True)
             return
-        report, ok = self._attempt("Cannot import", path,
+        report, ok = self._attempt(self.tr("Cannot import"), path,
                                    lambda: import_urdf_with_report(path, tip=tip, package_dirs=self.package_dirs()))
         if not ok:
             return
@@ -270,11 +273,13 @@ class UrdfImportDialog(QDialog):
         meshes = mesh_shapes(scene)
         missing = sum(1 for w in warnings if "not found" in w.problem or "cannot find" in w.problem)
         n = len(scene.manipulator.links)
-        text = (f"“{scene.name}”: {n} joint{'s' if n != 1 else ''}, {len(scene.environment)} base object"
-                f"{'s' if len(scene.environment) != 1 else ''}, {len(meshes)} mesh shape{'s' if len(meshes) != 1 else ''}"
-                f"; {len(warnings)} warning{'s' if len(warnings) != 1 else ''}")
+        text = self.tr("“%1”: %2, %3, %4; %5").replace("%1", scene.name).replace(
+            "%2", self.tr("%n joint(s)", "", n)).replace(
+            "%3", self.tr("%n base object(s)", "", len(scene.environment))).replace(
+            "%4", self.tr("%n mesh shape(s)", "", len(meshes))).replace("%5", self.tr("%n warning(s)", "",
+                                                                                      len(warnings)))
         if missing:
-            text += f" — {missing} mesh file{'s' if missing != 1 else ''} not found: add the package folder"
+            text = self.tr("%1 — %n mesh file(s) not found: add the package folder", "", missing).replace("%1", text)
         self._show(self.result_import, text, warnings, error=False, attention=bool(missing))
 
     def _show(self, result, text: str, warnings, error: bool = False, attention: bool = False):
@@ -283,6 +288,12 @@ class UrdfImportDialog(QDialog):
         self.summary.setText(text)
         self.warnings_view.setPlainText("\n".join(f"• {w}" for w in warnings))
         self.import_button.setEnabled(result is not None)
+
+    def _describe(self, end) -> str:
+        """A chain end in the list: its link and the number of movable joints up to it."""
+        text = self.tr("%1 — %n joint(s)", "", len(end.joints)) if end.leaf else \
+            self.tr("%1 — %n joint(s) (not a leaf)", "", len(end.joints))
+        return text.replace("%1", end.link)
 
     def accept(self):
         if self.result_import is None:

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
-from PySide6.QtCore import QLockFile, QObject, QStandardPaths, QTimer, Signal
+from PySide6.QtCore import QCoreApplication, QLockFile, QObject, QStandardPaths, QTimer, Signal
 
 from ...io.atomic import atomic_write_text
 from ...io.scene_json import CURRENT_VERSION, LOADERS, scene_from_dict, scene_to_dict
@@ -67,12 +67,18 @@ class RecoveryInfo:
     changed_on_disk: bool = False  # the scene file was modified after the recovery was written
 
     def describe(self) -> str:
+        """What the recovery question tells, in the installed language."""
         when = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(self.written))
-        what = os.path.basename(self.original) if self.original else "an untitled scene"
-        text = f"Unsaved changes to {what} were kept from {when}."
+        if self.original:
+            text = QCoreApplication.translate("Autosave", "Unsaved changes to %1 were kept from %2.").replace(
+                "%1", os.path.basename(self.original)).replace("%2", when)
+        else:
+            text = QCoreApplication.translate("Autosave", "Unsaved changes to an untitled scene were kept from %1.")\
+                .replace("%1", when)
         if self.changed_on_disk:
-            text += (f" {what} changed on disk since then: recovering replaces that version in the editor "
-                     "(the file itself stays as it is until you save).")
+            text += " " + QCoreApplication.translate(
+                "Autosave", "%1 changed on disk since then: recovering replaces that version in the editor "
+                "(the file itself stays as it is until you save).").replace("%1", os.path.basename(self.original or ""))
         return text
 
 
@@ -218,7 +224,7 @@ class Autosave(QObject):
             }
             atomic_write_text(file, json.dumps(data, indent=1, ensure_ascii=False) + "\n")
         except Exception as e:  # never let autosave take the application down
-            self.failed.emit(f"Autosave failed: {e}")
+            self.failed.emit(self.tr("Autosave failed: %1").replace("%1", str(e)))
             return None
         self._written_rev = doc.revision
         self.written.emit(str(file))

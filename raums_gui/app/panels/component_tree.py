@@ -8,7 +8,9 @@ import itertools
 import os
 from typing import Optional
 
-from PySide6.QtCore import QAbstractItemModel, QItemSelectionModel, QModelIndex, QSize, Qt, Signal
+from PySide6.QtCore import (
+    QT_TRANSLATE_NOOP, QAbstractItemModel, QCoreApplication, QItemSelectionModel, QModelIndex, QSize, Qt, Signal,
+)
 from PySide6.QtGui import QAction, QBrush, QColor, QFont, QKeySequence
 from PySide6.QtWidgets import (
     QAbstractItemView, QHeaderView, QMenu, QToolBar, QToolButton, QTreeView, QVBoxLayout, QWidget,
@@ -17,30 +19,59 @@ from PySide6.QtWidgets import (
 from ...model.components import SHAPE_TYPES, Drive, EnvironmentObject, Link, Load, Scene, Shape
 from ...model import edits
 from .. import icon
+from ..i18n import finding_text, number, severity_text
 from ..dialogs.service import dialogs
 
 ComponentRole = Qt.ItemDataRole.UserRole + 1
 KindRole = Qt.ItemDataRole.UserRole + 2
 PlaceRole = Qt.ItemDataRole.UserRole + 3
 
-SHAPE_LABELS = {"box": "Box", "sphere": "Sphere", "cylinder": "Cylinder", "capsule": "Capsule", "mesh": "Mesh…"}
+SHAPE_LABELS = {"box": QT_TRANSLATE_NOOP("ComponentTree", "Box"), "sphere": QT_TRANSLATE_NOOP("ComponentTree",
+                                                                                              "Sphere"),
+                "cylinder": QT_TRANSLATE_NOOP("ComponentTree", "Cylinder"),
+                "capsule": QT_TRANSLATE_NOOP("ComponentTree", "Capsule"), "mesh": QT_TRANSLATE_NOOP("ComponentTree",
+                                                                                                    "Mesh…")}
+# the kinds' names in running text ("Add a sphere to the environment"): the scene file's words stay English
+SHAPE_NAMES = {"box": QT_TRANSLATE_NOOP("ComponentTree", "box"), "sphere": QT_TRANSLATE_NOOP("ComponentTree", "sphere"),
+               "cylinder": QT_TRANSLATE_NOOP("ComponentTree", "cylinder"),
+               "capsule": QT_TRANSLATE_NOOP("ComponentTree", "capsule"), "mesh": QT_TRANSLATE_NOOP("ComponentTree",
+                                                                                                   "mesh")}
+KIND_NAMES = {"revolute": QT_TRANSLATE_NOOP("ComponentTree", "revolute"),
+              "prismatic": QT_TRANSLATE_NOOP("ComponentTree", "prismatic"),
+              "force": QT_TRANSLATE_NOOP("ComponentTree", "force"), "moment": QT_TRANSLATE_NOOP("ComponentTree",
+                                                                                                "moment"),
+              "object": QT_TRANSLATE_NOOP("ComponentTree", "object"), "load": QT_TRANSLATE_NOOP("ComponentTree",
+                                                                                                "load")}
 _ids = itertools.count(1)
 
 
 def _fmt(v) -> str:
-    return f"{float(v):.4g}"
+    return number(v, 4)
+
+
+def kind_name(kind: str) -> str:
+    """A shape, joint or load kind's name in running text, in the installed language (an unknown
+    kind as it is)."""
+    table = SHAPE_NAMES if kind in SHAPE_NAMES else KIND_NAMES
+    return QCoreApplication.translate("ComponentTree", table[kind]) if kind in table else kind
 
 
 def shape_summary(s: Shape) -> str:
+    """The shape's kind and size for reading ("box 0,1 × 0,2 × 0,3 m" in the installed language)."""
+    name = kind_name(s.type)
     if s.type == "box" and s.size:
-        return f"box {' × '.join(_fmt(v) for v in s.size)} m"
+        return QCoreApplication.translate("ComponentTree", "%1 %2 m").replace("%1", name).replace(
+            "%2", " × ".join(_fmt(v) for v in s.size))
     if s.type == "sphere" and s.radius is not None:
-        return f"sphere r {_fmt(s.radius)} m"
+        return QCoreApplication.translate("ComponentTree", "%1 r %2 m").replace("%1", name).replace(
+            "%2", _fmt(s.radius))
     if s.type in ("cylinder", "capsule") and s.radius is not None:
-        return f"{s.type} r {_fmt(s.radius)}, l {_fmt(s.length or 0)} m"
+        return QCoreApplication.translate("ComponentTree", "%1 r %2, l %3 m").replace("%1", name).replace(
+            "%2", _fmt(s.radius)).replace("%3", _fmt(s.length or 0))
     if s.type == "mesh":
-        return f"mesh {os.path.basename(s.file or '') or '(no file)'}"
-    return s.type
+        return QCoreApplication.translate("ComponentTree", "%1 %2").replace("%1", name).replace(
+            "%2", os.path.basename(s.file or "") or QCoreApplication.translate("ComponentTree", "(no file)"))
+    return name
 
 
 def joints_summary(m) -> str:
@@ -48,8 +79,11 @@ def joints_summary(m) -> str:
     none), "URDF-style joints" when all are origin + axis, "mixed joints" otherwise."""
     dh = [l.joint.dh is not None for l in m.links]
     if all(dh):
-        return f"{m.dh_convention} DH"
-    return "URDF-style joints" if not any(dh) else "mixed joints"
+        return (QCoreApplication.translate("ComponentTree", "standard DH") if m.dh_convention == "standard" else
+                QCoreApplication.translate("ComponentTree", "modified DH"))
+    if not any(dh):
+        return QCoreApplication.translate("ComponentTree", "URDF-style joints")
+    return QCoreApplication.translate("ComponentTree", "mixed joints")
 
 
 def is_visual(node) -> bool:
@@ -79,7 +113,7 @@ class _Node:
 class ComponentTreeModel(QAbstractItemModel):
     """Two columns: the component, and a summary. ``ComponentRole`` gives the component."""
 
-    HEADERS = ("Component", "Details")
+    HEADERS = (QT_TRANSLATE_NOOP("ComponentTree", "Component"), QT_TRANSLATE_NOOP("ComponentTree", "Details"))
 
     def __init__(self, document, parent=None):
         super().__init__(parent)
@@ -140,7 +174,7 @@ class ComponentTreeModel(QAbstractItemModel):
                 if p == "" or f.place == p or f.place.startswith(p + ".") or f.place.startswith(p + "["):
                     if p == "" and f.place.startswith(("manipulator", "environment", "loads")):
                         continue
-                    n.messages.append(f"{f.severity}: {f}")
+                    n.messages.append(f"{severity_text(f.severity)}: {finding_text(f)}")
                     if f.severity == "error" or n.severity is None:
                         n.severity = f.severity
                     break
@@ -225,7 +259,7 @@ class ComponentTreeModel(QAbstractItemModel):
 
     def headerData(self, section, orientation, role=Qt.ItemDataRole.DisplayRole):
         if orientation == Qt.Orientation.Horizontal and role == Qt.ItemDataRole.DisplayRole and 0 <= section < len(self.HEADERS):
-            return self.HEADERS[section]
+            return QCoreApplication.translate("ComponentTree", self.HEADERS[section])
         return None
 
     def data(self, index, role=Qt.ItemDataRole.DisplayRole):
@@ -242,7 +276,7 @@ class ComponentTreeModel(QAbstractItemModel):
                 return icon("error" if n.severity == "error" else "warning")
             return None
         if role == Qt.ItemDataRole.ToolTipRole:
-            lines = [n.place or "scene"] if n.place is not None else []
+            lines = [n.place or self.tr("scene")] if n.place is not None else []
             return "\n".join(lines + n.messages)
         if role == Qt.ItemDataRole.ForegroundRole:
             if n.severity == "error":
@@ -267,36 +301,38 @@ class ComponentTreeModel(QAbstractItemModel):
         k = n.kind
         if k == "scene":
             g = sum(float(v) ** 2 for v in o.gravity) ** 0.5 if all(isinstance(v, (int, float)) for v in o.gravity) else 0
-            return (o.name or "Scene", f"scene · g {g:.3g} m/s²")
+            return (o.name or self.tr("Scene"), self.tr("scene · g %1 m/s²").replace("%1", number(g, 3)))
         if k == "manipulator":
-            return (o.name or "Manipulator", f"{o.n} joint{'s' if o.n != 1 else ''} · {joints_summary(o)}")
+            return (o.name or self.tr("Manipulator"),
+                    self.tr("%n joint(s) · %1", "", o.n).replace("%1", joints_summary(o)))
         if k == "link":
-            return (o.name, f"J{n.row + 1} · {o.joint.type} · {_fmt(o.mass)} kg")
+            return (o.name, self.tr("J%1 · %2 · %3 kg").replace("%1", str(n.row + 1)).replace(
+                "%2", kind_name(o.joint.type)).replace("%3", _fmt(o.mass)))
         if k == "joint":
-            rep = "DH" if o.dh is not None else "origin/axis"
-            return ("joint", f"{o.type} · {rep}")
+            rep = self.tr("DH") if o.dh is not None else self.tr("origin/axis")
+            return (self.tr("joint"), self.tr("%1 · %2").replace("%1", kind_name(o.type)).replace("%2", rep))
         if k == "shape":
-            details = shape_summary(o)[len(o.type):].strip()
+            details = shape_summary(o)[len(kind_name(o.type)):].strip()
             link = n.parent.obj
             if link.visual_shapes:  # the link's shapes split into collision and visual (display-only) ones
-                role = "visual" if is_visual(n) else "collision"
-                details = f"{role} · {details}" if details else role
-            return (o.type, details)
+                role = self.tr("visual") if is_visual(n) else self.tr("collision")
+                details = self.tr("%1 · %2").replace("%1", role).replace("%2", details) if details else role
+            return (kind_name(o.type), details)
         if k == "drive":
             default = Drive()
             if o == default:
-                return ("drive", "ideal")
-            return ("drive", f"gear {_fmt(o.gear_ratio)}")
+                return (self.tr("drive"), self.tr("ideal"))
+            return (self.tr("drive"), self.tr("gear %1").replace("%1", _fmt(o.gear_ratio)))
         if k == "environment":
-            return ("Environment", f"{len(o)} object{'s' if len(o) != 1 else ''}")
+            return (self.tr("Environment"), self.tr("%n object(s)", "", len(o)))
         if k == "object":
             return (o.name, shape_summary(o.shape))
         if k == "loads":
-            return ("Loads", f"{len(o)} load{'s' if len(o) != 1 else ''}")
+            return (self.tr("Loads"), self.tr("%n load(s)", "", len(o)))
         if k == "load":
-            unit = "N" if o.type == "force" else "N·m"
             mag = sum(float(v) ** 2 for v in o.vector) ** 0.5
-            return (o.name, f"{o.type} {mag:.3g} {unit} on {o.link or '?'}")
+            text = self.tr("force %1 N on %2") if o.type == "force" else self.tr("moment %1 N·m on %2")
+            return (o.name, text.replace("%1", number(mag, 3)).replace("%2", o.link or "?"))
         return ("", "")
 
     @staticmethod
@@ -419,8 +455,8 @@ class ComponentTreePanel(QWidget):
         bar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonIconOnly)
         add_button = QToolButton(bar)
         add_button.setIcon(icon("add"))
-        add_button.setText("Add")
-        add_button.setToolTip("Add a link, a shape, an environment object or a load")
+        add_button.setText(self.tr("Add"))
+        add_button.setToolTip(self.tr("Add a link, a shape, an environment object or a load"))
         add_button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
         add_button.setMenu(self.add_menu)
         add_button.setObjectName("addComponentButton")
@@ -458,44 +494,47 @@ class ComponentTreePanel(QWidget):
         return a
 
     def _shape_menu(self, title: str, icon_name: str, prefix: str, add, tip: str):
-        """A menu with one action per shape kind (``<prefix>_<kind>``, calling ``add(kind)``);
-        returns (menu, {kind: action})."""
+        """A menu with one action per shape kind (``<prefix>_<kind>``, calling ``add(kind)``; ``tip``
+        with %1 for the kind); returns (menu, {kind: action})."""
         menu = QMenu(title, self)
         menu.setIcon(icon(icon_name))
         actions = {}
         for kind in SHAPE_TYPES:
-            a = self._action(f"{prefix}_{kind}", SHAPE_LABELS[kind], kind, slot=lambda k=kind: add(k),
-                             tip=tip.format(kind=kind))
+            a = self._action(f"{prefix}_{kind}", QCoreApplication.translate("ComponentTree", SHAPE_LABELS[kind]), kind,
+                             slot=lambda k=kind: add(k), tip=tip.replace("%1", kind_name(kind)))
             menu.addAction(a)
             actions[kind] = a
         return menu, actions
 
     def _make_actions(self) -> None:
-        self.actionAddLink = self._action("actionAddLink", "Add &Link", "link", "Ctrl+L", self.add_link,
-                                          "Add a link after the selected one (or at the tip)")
-        self.actionRemove = self._action("actionRemove", "&Remove", "remove", QKeySequence.StandardKey.Delete,
-                                         self.remove_selected, "Remove the selected component")
-        self.actionDuplicate = self._action("actionDuplicate", "D&uplicate", "duplicate", "Ctrl+D",
-                                            self.duplicate_selected, "Duplicate the selected component")
-        self.actionMoveUp = self._action("actionMoveUp", "Move &Up", "up", "Alt+Up", lambda: self.move_selected(-1),
-                                         "Move the selected component up (towards the base)")
-        self.actionMoveDown = self._action("actionMoveDown", "Move &Down", "down", "Alt+Down",
+        self.actionAddLink = self._action("actionAddLink", self.tr("Add &Link"), "link", "Ctrl+L", self.add_link,
+                                          self.tr("Add a link after the selected one (or at the tip)"))
+        self.actionRemove = self._action("actionRemove", self.tr("&Remove"), "remove", QKeySequence.StandardKey.Delete,
+                                         self.remove_selected, self.tr("Remove the selected component"))
+        self.actionDuplicate = self._action("actionDuplicate", self.tr("D&uplicate"), "duplicate", "Ctrl+D",
+                                            self.duplicate_selected, self.tr("Duplicate the selected component"))
+        self.actionMoveUp = self._action("actionMoveUp", self.tr("Move &Up"), "up", "Alt+Up",
+                                         lambda: self.move_selected(-1),
+                                         self.tr("Move the selected component up (towards the base)"))
+        self.actionMoveDown = self._action("actionMoveDown", self.tr("Move &Down"), "down", "Alt+Down",
                                            lambda: self.move_selected(1),
-                                           "Move the selected component down (towards the tip)")
+                                           self.tr("Move the selected component down (towards the tip)"))
         self.object_menu, self.object_actions = self._shape_menu(
-            "Add Environment &Object", "environment", "actionAddObject", lambda k: self.add_object(k),
-            "Add a {kind} to the environment")
+            self.tr("Add Environment &Object"), "environment", "actionAddObject", lambda k: self.add_object(k),
+            self.tr("Add a %1 to the environment"))
         self.shape_menu, self.shape_actions = self._shape_menu(
-            "Add &Shape to Link", "box", "actionAddShape", lambda k: self.add_shape(k),
-            "Add a {kind} to the selected link")
-        self.load_menu = QMenu("Add Loa&d", self)
+            self.tr("Add &Shape to Link"), "box", "actionAddShape", lambda k: self.add_shape(k),
+            self.tr("Add a %1 to the selected link"))
+        self.load_menu = QMenu(self.tr("Add Loa&d"), self)
         self.load_menu.setIcon(icon("loads"))
-        self.actionAddForce = self._action("actionAddForce", "Force", "force", slot=lambda: self.add_load("force"),
-                                           tip="Add a force acting on the selected link")
-        self.actionAddMoment = self._action("actionAddMoment", "Moment", "moment", slot=lambda: self.add_load("moment"),
-                                            tip="Add a moment acting on the selected link")
+        self.actionAddForce = self._action("actionAddForce", self.tr("Force"), "force",
+                                           slot=lambda: self.add_load("force"),
+                                           tip=self.tr("Add a force acting on the selected link"))
+        self.actionAddMoment = self._action("actionAddMoment", self.tr("Moment"), "moment",
+                                            slot=lambda: self.add_load("moment"),
+                                            tip=self.tr("Add a moment acting on the selected link"))
         self.load_menu.addActions([self.actionAddForce, self.actionAddMoment])
-        self.add_menu = QMenu("&Add", self)
+        self.add_menu = QMenu(self.tr("&Add"), self)
         self.add_menu.addAction(self.actionAddLink)
         self.add_menu.addMenu(self.shape_menu)
         self.add_menu.addSeparator()
@@ -539,8 +578,12 @@ class ComponentTreePanel(QWidget):
         return node.obj if node is not None else None
 
     # ------------------------------------------------------------------ edits
-    def _apply(self, edit: edits.Edit):
-        """Make a structural edit; the component it selects."""
+    def _apply(self, edit: Optional[edits.Edit], text: str):
+        """Make a structural edit (``text``: its undo text in the installed language); the component
+        it selects."""
+        if edit is None:
+            return None
+        edit.text = text
         self.document.apply_structural(edit)
         return edit.select
 
@@ -548,8 +591,9 @@ class ComponentTreePanel(QWidget):
         links = self.document.scene.manipulator.links
         target = self._target_link()
         index = next((k + 1 for k, l in enumerate(links) if l is target), None)
-        link = self._apply(edits.add_link(self.document.scene, index))
-        self.statusMessage.emit(f"Added link {link.name!r}")
+        edit = edits.add_link(self.document.scene, index)
+        link = self._apply(edit, self.tr("Add link '%1'").replace("%1", edit.select.name))
+        self.statusMessage.emit(self.tr("Added link '%1'").replace("%1", link.name))
         return link
 
     def _mesh_file(self) -> Optional[str]:
@@ -567,8 +611,9 @@ class ComponentTreePanel(QWidget):
                 return None
         scene = self.document.scene
         obj = edits.default_object(scene, kind, file)
-        self._apply(edits.add_item(scene.environment, obj, f"Add {kind} {obj.name!r}"))
-        self.statusMessage.emit(f"Added environment object {obj.name!r}")
+        text = self.tr("Add %1 '%2'").replace("%1", kind_name(kind)).replace("%2", obj.name)
+        self._apply(edits.add_item(scene.environment, obj, text), text)
+        self.statusMessage.emit(self.tr("Added environment object '%1'").replace("%1", obj.name))
         return obj
 
     def add_shape(self, kind: str, file: Optional[str] = None) -> Optional[Shape]:
@@ -585,7 +630,8 @@ class ComponentTreePanel(QWidget):
                 v = getattr(shape, attr)
                 if v is not None:
                     setattr(shape, attr, tuple(x * 0.25 for x in v) if isinstance(v, tuple) else v * 0.25)
-        self._apply(edits.add_item(link.shapes, shape, f"Add {kind} to link {link.name!r}"))
+        text = self.tr("Add %1 to link '%2'").replace("%1", kind_name(kind)).replace("%2", link.name)
+        self._apply(edits.add_item(link.shapes, shape, text), text)
         return shape
 
     def add_load(self, kind: str) -> Optional[Load]:
@@ -593,8 +639,10 @@ class ComponentTreePanel(QWidget):
         if not scene.manipulator.links:
             return None
         load = edits.default_load(scene, kind, self._target_link())
-        self._apply(edits.add_item(scene.loads, load, f"Add {kind} {load.name!r}"))
-        self.statusMessage.emit(f"Added {kind} {load.name!r} on link {load.link!r}")
+        text = self.tr("Add %1 '%2'").replace("%1", kind_name(kind)).replace("%2", load.name)
+        self._apply(edits.add_item(scene.loads, load, text), text)
+        self.statusMessage.emit(self.tr("Added %1 '%2' on link '%3'").replace("%1", kind_name(kind)).replace(
+            "%2", load.name).replace("%3", load.link))
         return load
 
     def remove_selected(self) -> bool:
@@ -603,15 +651,20 @@ class ComponentTreePanel(QWidget):
             return False
         doc, obj = self.document, node.obj
         if node.kind == "link":
-            self._apply(edits.remove_link(doc.scene, obj))
+            gone = sum(1 for l in doc.scene.loads if l.link == obj.name)
+            text = (self.tr("Remove link '%1' and %n load(s) on it", "", gone) if gone else
+                    self.tr("Remove link '%1'")).replace("%1", obj.name)
+            self._apply(edits.remove_link(doc.scene, obj), text)
         elif node.kind == "shape":
             link = node.parent.obj
-            what = f"visual {obj.type}" if is_visual(node) else obj.type
-            self._apply(edits.remove_item(node.owner_list, obj, f"Remove {what} of link {link.name!r}"))
+            text = self.tr("Remove visual %1 of link '%2'") if is_visual(node) else self.tr("Remove %1 of link '%2'")
+            text = text.replace("%1", kind_name(obj.type)).replace("%2", link.name)
+            self._apply(edits.remove_item(node.owner_list, obj, text), text)
             if not doc.contains(doc.selection):
                 doc.select(link)
         elif node.kind in ("object", "load"):
-            self._apply(edits.remove_item(node.owner_list, obj, f"Remove {node.kind} {obj.name!r}"))
+            text = self.tr("Remove %1 '%2'").replace("%1", kind_name(node.kind)).replace("%2", obj.name)
+            self._apply(edits.remove_item(node.owner_list, obj, text), text)
             if not doc.contains(doc.selection):
                 doc.select(node.owner_list)
         else:
@@ -625,17 +678,17 @@ class ComponentTreePanel(QWidget):
             return None
         doc, obj = self.document, node.obj
         if node.kind == "link":
-            return self._apply(edits.duplicate_link(doc.scene, obj))
+            return self._apply(edits.duplicate_link(doc.scene, obj), self.tr("Duplicate link '%1'").replace("%1",
+                                                                                                            obj.name))
         if node.kind == "shape":
-            what = f"visual {obj.type}" if is_visual(node) else obj.type
-            return self._apply(edits.duplicate_item(node.owner_list, obj,
-                                                    f"Duplicate {what} of link {node.parent.obj.name!r}"))
-        if node.kind == "object":
-            return self._apply(edits.duplicate_item(node.owner_list, obj, f"Duplicate object {obj.name!r}",
-                                                    names=[o.name for o in node.owner_list]))
-        if node.kind == "load":
-            return self._apply(edits.duplicate_item(node.owner_list, obj, f"Duplicate load {obj.name!r}",
-                                                    names=[l.name for l in node.owner_list]))
+            text = (self.tr("Duplicate visual %1 of link '%2'") if is_visual(node) else
+                    self.tr("Duplicate %1 of link '%2'"))
+            text = text.replace("%1", kind_name(obj.type)).replace("%2", node.parent.obj.name)
+            return self._apply(edits.duplicate_item(node.owner_list, obj, text), text)
+        if node.kind in ("object", "load"):
+            text = self.tr("Duplicate %1 '%2'").replace("%1", kind_name(node.kind)).replace("%2", obj.name)
+            return self._apply(edits.duplicate_item(node.owner_list, obj, text,
+                                                    names=[o.name for o in node.owner_list]), text)
         return None
 
     def move_selected(self, delta: int) -> bool:
@@ -643,13 +696,18 @@ class ComponentTreePanel(QWidget):
         if node is None:
             return False
         doc, obj = self.document, node.obj
-        if node.kind == "link":
-            return doc.apply_structural(edits.move_link(doc.scene, obj, delta))
-        if node.kind in ("shape", "object", "load"):
-            name = getattr(obj, "name", None) or obj.type
-            return doc.apply_structural(edits.move_item(node.owner_list, obj, delta,
-                                                        f"Move {node.kind} {name!r} {'up' if delta < 0 else 'down'}"))
-        return False
+        if node.kind not in ("link", "shape", "object", "load"):
+            return False
+        name = getattr(obj, "name", None) or kind_name(obj.type)
+        text = (self.tr("Move %1 '%2' up") if delta < 0 else self.tr("Move %1 '%2' down")).replace(
+            "%1", self._kind_word(node.kind)).replace("%2", name)
+        edit = (edits.move_link(doc.scene, obj, delta) if node.kind == "link" else
+                edits.move_item(node.owner_list, obj, delta, text))
+        return self._apply(edit, text) is not None
+
+    def _kind_word(self, kind: str) -> str:
+        """"link", "shape", "object", "load" in the installed language."""
+        return {"link": self.tr("link"), "shape": self.tr("shape")}.get(kind) or kind_name(kind)
 
     # ------------------------------------------------------------------ context menu
     def context_menu_for(self, node) -> QMenu:

@@ -28,9 +28,11 @@ from ...model.components import (
 )
 from ...spatial import dh_modified, matrix_to_rpy
 from ...model.edits import SHAPE_DEFAULTS, AttrChange, Binding, rename_link_changes
-from ...model.expressions import format_number
 from .. import icon
 from ..dialogs.service import dialogs
+from ..i18n import finding_text, number, problem_text, severity_text
+from ..widgets.units import unit_text
+from .component_tree import kind_name, shape_summary
 from ..widgets.fields import ChoiceEdit, FieldForm, FieldRow, NumberEdit, TextEdit, add_row
 
 
@@ -152,7 +154,7 @@ class PropertyEditor(QWidget, FieldForm):
     # ------------------------------------------------------------------ commit (FieldForm)
     def edit_text(self, field) -> str:
         label = field.label_text or field.objectName().removeprefix("prop_")
-        return f"Set {label} of {self._component_name()}"
+        return self.tr("Set %1 of %2").replace("%1", label).replace("%2", self._component_name())
 
     def edit_component(self, field):
         return self.component
@@ -160,7 +162,11 @@ class PropertyEditor(QWidget, FieldForm):
     def _component_name(self) -> str:
         c = self.component
         name = getattr(c, "name", None)
-        return repr(name) if name else type(c).__name__.lower()
+        if name:
+            return self.tr("'%1'").replace("%1", name)
+        kinds = {Joint: self.tr("joint"), Drive: self.tr("drive"), Shape: self.tr("shape"), Scene: self.tr("scene"),
+                 Manipulator: self.tr("manipulator")}
+        return kinds.get(type(c), type(c).__name__.lower())
 
     # ------------------------------------------------------------------ building
     def _compute_signature(self):
@@ -249,14 +255,15 @@ class PropertyEditor(QWidget, FieldForm):
         lines = []
         for f in mine[:4]:
             color = "#c62828" if f.severity == "error" else "#9a5b00"
-            rel = f.place[len(place):].lstrip(".") or "this component"
-            problem = f.problem if len(f.problem) <= 110 else f.problem[:107] + "…"
-            lines.append(f'<span style="color:{color}"><b>{f.severity.capitalize()}</b> · {_html(rel)}: '
-                         f'{_html(problem)}</span>')
+            rel = f.place[len(place):].lstrip(".") or self.tr("this component")
+            problem = problem_text(f)
+            problem = problem if len(problem) <= 110 else problem[:107] + "…"
+            lines.append(f'<span style="color:{color}"><b>{_capital(severity_text(f.severity))}</b> · '
+                         f'{_html(rel)}: {_html(problem)}</span>')
         if len(mine) > 4:
-            lines.append(f"… and {len(mine) - 4} more")
+            lines.append(self.tr("… and %n more", "", len(mine) - 4))
         self.findings_label.setText("<br>".join(lines))
-        self.findings_label.setToolTip("\n".join(f"{f.severity}: {f}" for f in mine))
+        self.findings_label.setToolTip("\n".join(f"{severity_text(f.severity)}: {finding_text(f)}" for f in mine))
         self.findings_label.show()
 
     def _own_findings(self, c, place: str) -> list:
@@ -278,32 +285,37 @@ class PropertyEditor(QWidget, FieldForm):
     def _describe(self, c):
         doc = self.document
         if c is None:
-            return ("No selection", "Select a component in the tree", "info")
+            return (self.tr("No selection"), self.tr("Select a component in the tree"), "info")
         if isinstance(c, Scene):
-            return (c.name or "Scene", "Scene", "scene")
+            return (c.name or self.tr("Scene"), self.tr("Scene"), "scene")
         if isinstance(c, Manipulator):
-            return (c.name or "Manipulator", "Manipulator", "manipulator")
+            return (c.name or self.tr("Manipulator"), self.tr("Manipulator"), "manipulator")
         if isinstance(c, Link):
             i = next((k for k, l in enumerate(doc.scene.manipulator.links) if l is c), 0)
-            return (c.name, f"Link {i + 1} (joint {i + 1})", "link")
+            return (c.name, self.tr("Link %1 (joint %1)").replace("%1", str(i + 1)), "link")
         if isinstance(c, Joint):
             link = self._link_of(c)
-            return (f"Joint of {link.name}" if link else "Joint", f"{c.type.capitalize()} joint", "joint")
+            kind = self.tr("Revolute joint") if c.type == "revolute" else self.tr("Prismatic joint")
+            return (self.tr("Joint of %1").replace("%1", link.name) if link else self.tr("Joint"), kind, "joint")
         if isinstance(c, Drive):
             link = self._link_of(c)
-            return (f"Drive of {link.name}" if link else "Drive", "Drive", "drive")
+            return (self.tr("Drive of %1").replace("%1", link.name) if link else self.tr("Drive"), self.tr("Drive"),
+                    "drive")
         if isinstance(c, Shape):
             link = self._link_of(c)
-            kind = "Visual shape (display only)" if link and any(c is v for v in link.visual_shapes) else "Link shape"
-            return (f"{c.type.capitalize()} of {link.name}" if link else c.type.capitalize(), kind, c.type)
+            visual = link and any(c is v for v in link.visual_shapes)
+            kind = self.tr("Visual shape (display only)") if visual else self.tr("Link shape")
+            name = _capital(kind_name(c.type))
+            return (self.tr("%1 of %2").replace("%1", name).replace("%2", link.name) if link else name, kind, c.type)
         if isinstance(c, EnvironmentObject):
-            return (c.name, "Environment object", c.shape.type if c.shape.type in SHAPE_TYPES else "box")
+            return (c.name, self.tr("Environment object"), c.shape.type if c.shape.type in SHAPE_TYPES else "box")
         if isinstance(c, Load):
-            return (c.name, f"Load ({c.type})", "moment" if c.type == "moment" else "force")
+            return (c.name, self.tr("Load (%1)").replace("%1", kind_name(c.type)),
+                    "moment" if c.type == "moment" else "force")
         if c is doc.scene.environment:
-            return ("Environment", f"{len(c)} fixed object{'s' if len(c) != 1 else ''}", "environment")
+            return (self.tr("Environment"), self.tr("%n fixed object(s)", "", len(c)), "environment")
         if c is doc.scene.loads:
-            return ("Loads", f"{len(c)} external load{'s' if len(c) != 1 else ''}", "loads")
+            return (self.tr("Loads"), self.tr("%n external load(s)", "", len(c)), "loads")
         return (type(c).__name__, "", "info")
 
     def _link_of(self, comp) -> Optional[Link]:
@@ -364,24 +376,25 @@ class PropertyEditor(QWidget, FieldForm):
         return self._register(form, label, FieldRow([e]), tip)
 
     def _unit(self, unit: str, angle: bool) -> str:
+        """The unit shown after a field, in the installed language (``unit`` as the scene's: "m", "/s")."""
         if angle:
-            return ("°" if self.degrees else "rad") + unit
-        return unit
+            return unit_text(("°" if self.degrees else "rad") + unit)
+        return unit_text(unit)
 
     def _pose(self, title: str, pose: Pose, tip: str = "") -> QFormLayout:
         form = self._section(title)
-        self.vector(form, "Position", pose, "xyz", "m", tip=tip or "Translation (m)")
-        self.vector(form, "Rotation", pose, "rpy", angle=True, labels=("r", "p", "y"),
-                    tip="Roll, pitch, yaw: R = Rz(yaw)·Ry(pitch)·Rx(roll)")
+        self.vector(form, self.tr("Position"), pose, "xyz", "m", tip=tip or self.tr("Translation (m)"))
+        self.vector(form, self.tr("Rotation"), pose, "rpy", angle=True, labels=("r", "p", "y"),
+                    tip=self.tr("Roll, pitch, yaw: R = Rz(yaw)·Ry(pitch)·Rx(roll)"))
         return form
 
     # ------------------------------------------------------------------ per component
     def _build_for(self, c) -> None:
         doc = self.document
         if c is None:
-            hint = QLabel("Select a component in the tree to edit its properties.\n\n"
-                          "Every edit can be undone (Ctrl+Z); values the scene cannot take are refused "
-                          "with the reason.")
+            hint = QLabel(self.tr("Select a component in the tree to edit its properties.\n\n"
+                                  "Every edit can be undone (Ctrl+Z); values the scene cannot take are refused "
+                                  "with the reason."))
             hint.setWordWrap(True)
             hint.setStyleSheet("color: #6b7780; padding: 8px;")
             self._layout.addWidget(hint)
@@ -396,91 +409,100 @@ class PropertyEditor(QWidget, FieldForm):
         elif isinstance(c, Drive):
             self._build_drive(c, self._link_of(c))
         elif isinstance(c, Shape):
-            self._build_shape(c, "Shape")
-            self._pose("Placement in the link frame", c.origin)
+            self._build_shape(c, self.tr("Shape"))
+            self._pose(self.tr("Placement in the link frame"), c.origin)
         elif isinstance(c, EnvironmentObject):
-            form = self._section("Object")
-            self.text(form, "Name", c, "name")
-            self._pose("Pose in the world", c.pose)
-            self._build_shape(c.shape, "Shape")
-            self._pose("Shape origin in the object frame", c.shape.origin)
+            form = self._section(self.tr("Object"))
+            self.text(form, self.tr("Name"), c, "name")
+            self._pose(self.tr("Pose in the world"), c.pose)
+            self._build_shape(c.shape, self.tr("Shape"))
+            self._pose(self.tr("Shape origin in the object frame"), c.shape.origin)
         elif isinstance(c, Load):
             self._build_load(c)
         elif c is doc.scene.environment or c is doc.scene.loads:
             self._build_group(c)
 
     def _build_scene(self, s: Scene) -> None:
-        form = self._section("Scene")
-        self.text(form, "Name", s, "name")
-        self.vector(form, "Gravity", s, "gravity", "m/s²", tip="Gravity vector in the world frame")
+        form = self._section(self.tr("Scene"))
+        self.text(form, self.tr("Name"), s, "name")
+        self.vector(form, self.tr("Gravity"), s, "gravity", "m/s²", tip=self.tr("Gravity vector in the world frame"))
         m = s.manipulator
-        info = self._section("Contents")
-        for label, value in (("Manipulator", f"{m.name} · {m.n} joints"),
-                             ("Environment", f"{len(s.environment)} objects"),
-                             ("Loads", f"{len(s.loads)}"),
-                             ("Motion", s.motion.type if s.motion else "none"),
-                             ("Simulation", f"{s.simulation.integrator}, {format_number(s.simulation.duration)} s"
-                              if s.simulation else "none")):
+        info = self._section(self.tr("Contents"))
+        none = self.tr("none")
+        for label, value in ((self.tr("Manipulator"), self.tr("%1 · %n joint(s)", "", m.n).replace("%1", m.name)),
+                             (self.tr("Environment"), self.tr("%n object(s)", "", len(s.environment))),
+                             (self.tr("Loads"), f"{len(s.loads)}"),
+                             (self.tr("Motion"), s.motion.type if s.motion else none),
+                             (self.tr("Simulation"), self.tr("%1, %2 s").replace("%1", s.simulation.integrator).replace(
+                                 "%2", number(s.simulation.duration)) if s.simulation else none)):
             lab = QLabel(value)
             lab.setWordWrap(True)
             lab.setStyleSheet("color: #455a64;")
             info.addRow(QLabel(label), lab)
 
     def _build_manipulator(self, m: Manipulator) -> None:
-        form = self._section("Manipulator")
-        self.text(form, "Name", m, "name")
-        self.choice(form, "DH convention", m, "dh_convention",
-                    [("standard", "Standard (Fu–Gonzalez–Lee, Corke)"), ("modified", "Modified (Craig)")],
-                    tip="How the DH parameters of the joints are read")
-        self._pose("Base frame (in the world)", m.base)
-        self._pose("Tool point (in the last link frame)", m.tool)
+        form = self._section(self.tr("Manipulator"))
+        self.text(form, self.tr("Name"), m, "name")
+        self.choice(form, self.tr("DH convention"), m, "dh_convention",
+                    [("standard", self.tr("Standard (Fu–Gonzalez–Lee, Corke)")), ("modified",
+                                                                                  self.tr("Modified (Craig)"))],
+                    tip=self.tr("How the DH parameters of the joints are read"))
+        self._pose(self.tr("Base frame (in the world)"), m.base)
+        self._pose(self.tr("Tool point (in the last link frame)"), m.tool)
 
     def _build_link(self, link: Link) -> None:
-        form = self._section("Link")
-        self.text(form, "Name", link, "name",
+        form = self._section(self.tr("Link"))
+        self.text(form, self.tr("Name"), link, "name",
                   changes_fn=lambda name: rename_link_changes(self.document.scene, link, name),
-                  tip="Loads acting on the link follow a rename")
-        self.number(form, "Mass", link, "mass", "kg")
-        self.vector(form, "Centre of mass", link, "com", "m", tip="In the link frame")
-        form = self._section("Inertia about the centre of mass")
+                  tip=self.tr("Loads acting on the link follow a rename"))
+        self.number(form, self.tr("Mass"), link, "mass", "kg")
+        self.vector(form, self.tr("Centre of mass"), link, "com", "m", tip=self.tr("In the link frame"))
+        form = self._section(self.tr("Inertia about the centre of mass"))
         I = link.inertia
-        self.numbers(form, "Moments", [(I, "ixx", None), (I, "iyy", None), (I, "izz", None)], "kg·m²",
-                     labels=("xx", "yy", "zz"), tip="Principal entries of the inertia tensor, link frame axes")
-        self.numbers(form, "Products", [(I, "ixy", None), (I, "ixz", None), (I, "iyz", None)], "kg·m²",
-                     labels=("xy", "xz", "yz"), tip="Off-diagonal entries of the inertia tensor")
+        self.numbers(form, self.tr("Moments"), [(I, "ixx", None), (I, "iyy", None), (I, "izz", None)], "kg·m²",
+                     labels=("xx", "yy", "zz"), tip=self.tr("Principal entries of the inertia tensor, link frame axes"))
+        self.numbers(form, self.tr("Products"), [(I, "ixy", None), (I, "ixz", None), (I, "iyz", None)], "kg·m²",
+                     labels=("xy", "xz", "yz"), tip=self.tr("Off-diagonal entries of the inertia tensor"))
         self._build_joint(link.joint, link)
         self._build_drive(link.drive, link)
 
     def _build_joint(self, j: Joint, link: Optional[Link]) -> None:
         rev = j.type == "revolute"
-        form = self._section("Joint")
-        self.choice(form, "Type", j, "type", [(t, t.capitalize()) for t in JOINT_TYPES])
-        self.choice(form, "Given by", j, "dh", [("dh", "DH parameters"), ("origin", "Origin and axis (URDF)")],
+        form = self._section(self.tr("Joint"))
+        self.choice(form, self.tr("Type"), j, "type", [(t, _capital(kind_name(t))) for t in JOINT_TYPES])
+        self.choice(form, self.tr("Given by"), j, "dh",
+                    [("dh", self.tr("DH parameters")), ("origin", self.tr("Origin and axis (URDF)"))],
                     getter=lambda: "dh" if j.dh is not None else "origin",
                     changes_fn=lambda rep: self._representation_changes(j, rep), name=self._name(Binding(j, "kind")))
         conv = self.document.scene.manipulator.dh_convention
         if j.dh is not None:
-            form = self._section(f"DH parameters ({conv})")
+            form = self._section(self.tr("DH parameters (standard)") if conv == "standard" else
+                                 self.tr("DH parameters (modified)"))
             dh = j.dh
-            self.number(form, "a", dh, "a", "m", tip="Link length")
-            self.number(form, "α", dh, "alpha", angle=True, tip="Link twist")
-            self.number(form, "d" + (" (+ q)" if not rev else ""), dh, "d", "m",
-                        tip="Link offset" + ("; the joint variable adds to it" if not rev else ""))
-            self.number(form, "θ" + (" (+ q)" if rev else ""), dh, "theta", angle=True,
-                        tip="Joint angle offset" + ("; the joint variable adds to it" if rev else ""))
+            self.number(form, "a", dh, "a", "m", tip=self.tr("Link length"))
+            self.number(form, "α", dh, "alpha", angle=True, tip=self.tr("Link twist"))
+            self.number(form, "d" if rev else "d (+ q)", dh, "d", "m",
+                        tip=self.tr("Link offset") if rev else self.tr("Link offset; the joint variable adds to it"))
+            self.number(form, "θ (+ q)" if rev else "θ", dh, "theta", angle=True,
+                        tip=self.tr("Joint angle offset; the joint variable adds to it") if rev else
+                        self.tr("Joint angle offset"))
         else:
-            form = self._section("Joint frame")
+            form = self._section(self.tr("Joint frame"))
             if j.origin is not None:
-                self.vector(form, "Origin", j.origin, "xyz", "m", tip="Parent link frame → joint frame")
-                self.vector(form, "Origin rpy", j.origin, "rpy", angle=True, labels=("r", "p", "y"))
-            self.vector(form, "Axis", j, "axis", tip="Unit vector in the joint frame")
-        form = self._section("Limits")
+                self.vector(form, self.tr("Origin"), j.origin, "xyz", "m",
+                            tip=self.tr("Parent link frame → joint frame"))
+                self.vector(form, self.tr("Origin rpy"), j.origin, "rpy", angle=True, labels=("r", "p", "y"))
+            self.vector(form, self.tr("Axis"), j, "axis", tip=self.tr("Unit vector in the joint frame"))
+        form = self._section(self.tr("Limits"))
         pos_unit = "" if rev else "m"
-        self.number(form, "Lower", j.limits, "lower", pos_unit, angle=rev, optional=True, placeholder="none")
-        self.number(form, "Upper", j.limits, "upper", pos_unit, angle=rev, optional=True, placeholder="none")
-        self.number(form, "Velocity", j.limits, "velocity", "/s" if rev else "m/s", angle=rev, optional=True,
-                    placeholder="unlimited")
-        self.number(form, "Effort", j.limits, "effort", "N·m" if rev else "N", optional=True, placeholder="unlimited")
+        self.number(form, self.tr("Lower"), j.limits, "lower", pos_unit, angle=rev, optional=True,
+                    placeholder=self.tr("none"))
+        self.number(form, self.tr("Upper"), j.limits, "upper", pos_unit, angle=rev, optional=True,
+                    placeholder=self.tr("none"))
+        self.number(form, self.tr("Velocity"), j.limits, "velocity", "/s" if rev else "m/s", angle=rev, optional=True,
+                    placeholder=self.tr("unlimited"))
+        self.number(form, self.tr("Effort"), j.limits, "effort", "N·m" if rev else "N", optional=True,
+                    placeholder=self.tr("unlimited"))
 
     def _representation_changes(self, j: Joint, rep: str):
         if rep == "dh":
@@ -491,71 +513,79 @@ class PropertyEditor(QWidget, FieldForm):
             T = dh_modified(j.dh.a, j.dh.alpha, j.dh.d, j.dh.theta)
             origin = Pose(tuple(float(v) for v in T[:3, 3]), tuple(float(v) for v in matrix_to_rpy(T[:3, :3])))
         else:
-            self.statusMessage.emit("The joint frame starts at the parent frame: set its origin and axis")
+            self.statusMessage.emit(self.tr("The joint frame starts at the parent frame: set its origin and axis"))
         return [AttrChange(j, "dh", None), AttrChange(j, "origin", origin), AttrChange(j, "axis", axis)]
 
     def _build_drive(self, d: Drive, link: Optional[Link]) -> None:
         rev = link is None or link.joint.type == "revolute"
-        form = self._section("Drive")
-        self.number(form, "Gear ratio", d, "gear_ratio", "", tip="Motor turns per joint turn")
-        self.number(form, "Rotor inertia", d, "rotor_inertia", "kg·m²", tip="Motor side; reflected as G²·Jm")
-        self.number(form, "Viscous friction", d, "viscous_friction", "N·m·s/rad" if rev else "N·s/m", tip="Joint side")
+        form = self._section(self.tr("Drive"))
+        self.number(form, self.tr("Gear ratio"), d, "gear_ratio", "", tip=self.tr("Motor turns per joint turn"))
+        self.number(form, self.tr("Rotor inertia"), d, "rotor_inertia", "kg·m²",
+                    tip=self.tr("Motor side; reflected as G²·Jm"))
+        self.number(form, self.tr("Viscous friction"), d, "viscous_friction", "N·m·s/rad" if rev else "N·s/m",
+                    tip=self.tr("Joint side"))
         self._coulomb(form, d, "N·m" if rev else "N")
-        self.number(form, "Torque limit", d, "torque_limit", "N·m" if rev else "N", optional=True,
-                    placeholder="unlimited", tip="Joint side")
-        self.number(form, "Velocity limit", d, "velocity_limit", "/s" if rev else "m/s", angle=rev, optional=True,
-                    placeholder="unlimited", tip="Joint side")
+        self.number(form, self.tr("Torque limit"), d, "torque_limit", "N·m" if rev else "N", optional=True,
+                    placeholder=self.tr("unlimited"), tip=self.tr("Joint side"))
+        self.number(form, self.tr("Velocity limit"), d, "velocity_limit", "/s" if rev else "m/s", angle=rev,
+                    optional=True,
+                    placeholder=self.tr("unlimited"), tip=self.tr("Joint side"))
 
     def _coulomb(self, form, d: Drive, unit: str) -> None:
         """Coulomb friction: one magnitude for both directions, or one per direction of the
         joint velocity (the scene's number or pair [c_pos, c_neg]); the choice converts."""
-        self.choice(form, "Coulomb friction", d, "coulomb_friction",
-                    [("symmetric", "The same both ways"), ("asymmetric", "Per direction of motion")],
+        self.choice(form, self.tr("Coulomb friction"), d, "coulomb_friction",
+                    [("symmetric", self.tr("The same both ways")), ("asymmetric", self.tr("Per direction of motion"))],
                     getter=lambda: "asymmetric" if d.coulomb_asymmetric else "symmetric",
                     changes_fn=lambda kind: self._coulomb_kind_changes(d, kind),
                     name=self._name(Binding(d, "coulomb_kind")), tag="kind",
-                    tip="Asymmetric friction (as in Corke's PUMA 560 data) has one magnitude for each direction")
+                    tip=self.tr("Asymmetric friction (as in Corke's PUMA 560 data) has one magnitude for each "
+                                "direction"))
         if d.coulomb_asymmetric:
             row = self.numbers(form, "", [(d, "coulomb_friction", 0), (d, "coulomb_friction", 1)], unit,
-                               labels=("+q̇", "−q̇"), tip="Joint side, magnitudes ≥ 0: the drive adds +c while the "
-                                                           "joint moves forwards, −c while it moves backwards")
+                               labels=("+q̇", "−q̇"),
+                               tip=self.tr("Joint side, magnitudes ≥ 0: the drive adds +c while the "
+                                                           "joint moves forwards, −c while it moves backwards"))
             for f, side in zip(row.fields, ("q̇ > 0", "q̇ < 0")):
-                f.label_text = f"coulomb friction ({side})"
+                f.label_text = self.tr("coulomb friction (%1)").replace("%1", side)
         else:
-            row = self.number(form, "", d, "coulomb_friction", unit, tip="Joint side: +c while q̇ > 0, −c while q̇ < 0")
-            row.fields[0].label_text = "coulomb friction"
+            row = self.number(form, "", d, "coulomb_friction", unit,
+                              tip=self.tr("Joint side: +c while q̇ > 0, −c while q̇ < 0"))
+            row.fields[0].label_text = self.tr("coulomb friction")
 
     def _coulomb_kind_changes(self, d: Drive, kind: str):
         c_pos, c_neg = d.coulomb_pair
         if kind == "asymmetric":
             return [AttrChange(d, "coulomb_friction", (c_pos, c_neg))]
         if c_pos != c_neg:
-            self.statusMessage.emit("Coulomb friction: the mean of the two directions")
+            self.statusMessage.emit(self.tr("Coulomb friction: the mean of the two directions"))
         return [AttrChange(d, "coulomb_friction", 0.5 * (c_pos + c_neg))]
 
     def _build_shape(self, s: Shape, title: str) -> None:
         form = self._section(title)
-        self.choice(form, "Type", s, "type", [(t, t.capitalize()) for t in SHAPE_TYPES],
+        self.choice(form, self.tr("Type"), s, "type", [(t, _capital(kind_name(t))) for t in SHAPE_TYPES],
                     changes_fn=lambda t: self._shape_type_changes(s, t))
         if s.type == "box":
-            self.vector(form, "Size", s, "size", "m", labels=("x", "y", "z"), tip="Edge lengths, centred")
+            self.vector(form, self.tr("Size"), s, "size", "m", labels=("x", "y", "z"),
+                        tip=self.tr("Edge lengths, centred"))
         elif s.type == "sphere":
-            self.number(form, "Radius", s, "radius", "m")
+            self.number(form, self.tr("Radius"), s, "radius", "m")
         elif s.type in ("cylinder", "capsule"):
-            self.number(form, "Radius", s, "radius", "m")
-            self.number(form, "Length", s, "length", "m",
-                        tip="Along z, centred" + ("; without the end caps" if s.type == "capsule" else ""))
+            self.number(form, self.tr("Radius"), s, "radius", "m")
+            self.number(form, self.tr("Length"), s, "length", "m",
+                        tip=self.tr("Along z, centred; without the end caps") if s.type == "capsule" else
+                        self.tr("Along z, centred"))
         elif s.type == "mesh":
             b = Binding(s, "file")
             e = TextEdit(self, b, name=self._name(b))
             browse = QToolButton()
             browse.setIcon(icon("browse"))
-            browse.setToolTip("Choose the mesh file")
+            browse.setToolTip(self.tr("Choose the mesh file"))
             browse.setObjectName("browseMesh")
             browse.clicked.connect(lambda: self._browse_mesh(s, e))
             row = FieldRow([e], extra=browse)
-            self._register(form, "File", row, "Relative to the scene file's folder")
-            self.vector(form, "Scale", s, "scale", "", labels=("x", "y", "z"))
+            self._register(form, self.tr("File"), row, self.tr("Relative to the scene file's folder"))
+            self.vector(form, self.tr("Scale"), s, "scale", "", labels=("x", "y", "z"))
 
     def _mesh_path(self) -> Optional[str]:
         from .component_tree import mesh_reference
@@ -592,25 +622,25 @@ class PropertyEditor(QWidget, FieldForm):
         return changes
 
     def _build_load(self, l: Load) -> None:
-        form = self._section("Load")
-        self.text(form, "Name", l, "name")
-        self.choice(form, "Type", l, "type", [(t, t.capitalize()) for t in LOAD_TYPES])
+        form = self._section(self.tr("Load"))
+        self.text(form, self.tr("Name"), l, "name")
+        self.choice(form, self.tr("Type"), l, "type", [(t, _capital(kind_name(t))) for t in LOAD_TYPES])
         names = [k.name for k in self.document.scene.manipulator.links]
-        self.choice(form, "Acts on link", l, "link", [(n, n) for n in names])
+        self.choice(form, self.tr("Acts on link"), l, "link", [(n, n) for n in names])
         force = l.type == "force"
-        self.vector(form, "Force" if force else "Moment", l, "vector", "N" if force else "N·m")
+        self.vector(form, self.tr("Force") if force else self.tr("Moment"), l, "vector", "N" if force else "N·m")
         if force:
-            self.vector(form, "Point", l, "point", "m", tip="Application point, in the link frame")
-        self.choice(form, "Vector frame", l, "frame", [("world", "World"), ("link", "Link")],
-                    tip="The frame the vector is given in")
-        form = self._section("Active")
-        self.number(form, "From", l, "start", "s", optional=True, placeholder="the start")
-        self.number(form, "Until", l, "end", "s", optional=True, placeholder="the end")
+            self.vector(form, self.tr("Point"), l, "point", "m", tip=self.tr("Application point, in the link frame"))
+        self.choice(form, self.tr("Vector frame"), l, "frame", [("world", self.tr("World")), ("link", self.tr("Link"))],
+                    tip=self.tr("The frame the vector is given in"))
+        form = self._section(self.tr("Active"))
+        self.number(form, self.tr("From"), l, "start", "s", optional=True, placeholder=self.tr("the start"))
+        self.number(form, self.tr("Until"), l, "end", "s", optional=True, placeholder=self.tr("the end"))
 
     def _build_group(self, lst) -> None:
         doc = self.document
         key = "environment" if lst is doc.scene.environment else "loads"
-        form = self._section("Add")
+        form = self._section(self.tr("Add"))
         box = QWidget()
         grid = QVBoxLayout(box)
         grid.setContentsMargins(0, 0, 0, 0)
@@ -622,16 +652,20 @@ class PropertyEditor(QWidget, FieldForm):
             b.clicked.connect(a.trigger)
             grid.addWidget(b)
         form.addRow(box)
-        items = self._section("Contents")
+        items = self._section(self.tr("Contents"))
         if not lst:
-            items.addRow(QLabel("(none)"))
+            items.addRow(QLabel(self.tr("(none)")))
         for item in lst:
             if isinstance(item, EnvironmentObject):
-                from .component_tree import shape_summary
-
                 items.addRow(QLabel(item.name), ElidedLabel(shape_summary(item.shape)))
             else:
-                items.addRow(QLabel(item.name), ElidedLabel(f"{item.type} on {item.link}"))
+                items.addRow(QLabel(item.name), ElidedLabel(self.tr("%1 on %2").replace(
+                    "%1", kind_name(item.type)).replace("%2", item.link)))
+
+
+def _capital(s: str) -> str:
+    """``s`` with its first letter in upper case (the rest as it is)."""
+    return s[:1].upper() + s[1:]
 
 
 def _html(s: str) -> str:

@@ -93,7 +93,7 @@ class Viewport3D(QWidget):
         lay = QVBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
         lay.setSpacing(0)
-        self.toolbar = QToolBar("3D view", self)
+        self.toolbar = QToolBar(self.tr("3D view"), self)
         self.toolbar.setObjectName("viewportToolbar")
         self.toolbar.setIconSize(self.toolbar.iconSize() * 0.75)
         lay.addWidget(self.toolbar)
@@ -105,18 +105,18 @@ class Viewport3D(QWidget):
             except Exception as exc:  # no usable OpenGL after all
                 self.gl = False
                 self.view = self.gl_widget = None
-                self.warnings.append(f"OpenGL view unavailable: {exc}")
+                self.warnings.append(self.tr("OpenGL view unavailable: %1").replace("%1", str(exc)))
         self._camera_touched = False
         self._press = None  # where the left button went down in the GL view
         if self.view is not None:
             self.view.installEventFilter(self)
             lay.addWidget(self.gl_widget, 1)
         else:
-            self.placeholder = QLabel(
-                "The 3D view needs OpenGL, which this display does not provide\n"
-                f"(Qt platform “{QGuiApplication.platformName()}”).\n\n"
-                "Run the application on a desktop, or under Xvfb with Mesa\n"
-                "(QT_QPA_PLATFORM=xcb xvfb-run …), to see the scene.", self)
+            text = self.tr("The 3D view needs OpenGL, which this display does not provide\n"
+                           "(Qt platform “%1”).\n\n"
+                           "Run the application on a desktop, or under Xvfb with Mesa\n"
+                           "(QT_QPA_PLATFORM=xcb xvfb-run …), to see the scene.")
+            self.placeholder = QLabel(text.replace("%1", QGuiApplication.platformName()), self)
             self.placeholder.setObjectName("viewport3dPlaceholder")
             self.placeholder.setAlignment(Qt.AlignmentFlag.AlignCenter)
             self.placeholder.setWordWrap(True)
@@ -163,21 +163,29 @@ class Viewport3D(QWidget):
             tb.addAction(a)
             return a
 
-        self.action_fit = act("Fit", "Fit the scene in the view", lambda: self.fit_to_scene(), "viewFit")
+        self.action_fit = act(self.tr("Fit"), self.tr("Fit the scene in the view"), lambda: self.fit_to_scene(),
+                              "viewFit")
         tb.addSeparator()
-        self.action_front = act("Front", "View from the front (−y)", lambda: self.set_view("front"), "viewFront")
-        self.action_side = act("Side", "View from the side (+x)", lambda: self.set_view("side"), "viewSide")
-        self.action_top = act("Top", "View from above", lambda: self.set_view("top"), "viewTop")
-        self.action_iso = act("Iso", "Isometric view", lambda: self.set_view("iso"), "viewIso")
+        self.action_front = act(self.tr("Front"), self.tr("View from the front (−y)"), lambda: self.set_view("front"),
+                                "viewFront")
+        self.action_side = act(self.tr("Side"), self.tr("View from the side (+x)"), lambda: self.set_view("side"),
+                               "viewSide")
+        self.action_top = act(self.tr("Top"), self.tr("View from above"), lambda: self.set_view("top"), "viewTop")
+        self.action_iso = act(self.tr("Iso"), self.tr("Isometric view"), lambda: self.set_view("iso"), "viewIso")
         tb.addSeparator()
-        self.action_axes = act("Axes", "Show the joint axes", self.set_show_joint_axes, "viewJointAxes", True, True)
-        self.action_frames = act("Frames", "Show the link frames (x red, y green, z blue)",
+        self.action_axes = act(self.tr("Axes"), self.tr("Show the joint axes"), self.set_show_joint_axes,
+                               "viewJointAxes",
+                                True, True)
+        self.action_frames = act(self.tr("Frames"), self.tr("Show the link frames (x red, y green, z blue)"),
                                  self.set_show_link_frames, "viewLinkFrames", True, False)
-        self.action_loads = act("Loads", "Show the loads (forces and moments)", self.set_show_loads, "viewLoads", True, True)
-        self.action_grid = act("Grid", "Show the ground grid", self.set_show_grid, "viewGrid", True, True)
-        self.action_collision = act("Collision", "Draw the collision shapes (what the collision checks see) "
-                                    "instead of the links' visual shapes", self.set_show_collision,
-                                    "viewCollisionShapes", True, False)
+        self.action_loads = act(self.tr("Loads"), self.tr("Show the loads (forces and moments)"), self.set_show_loads,
+                                "viewLoads", True, True)
+        self.action_grid = act(self.tr("Grid"), self.tr("Show the ground grid"), self.set_show_grid, "viewGrid",
+                               True, True)
+        self.action_collision = act(self.tr("Collision"),
+                                    self.tr("Draw the collision shapes (what the collision checks see) "
+                                            "instead of the links' visual shapes"),
+                                    self.set_show_collision, "viewCollisionShapes", True, False)
 
     def _clear_items(self):
         self.link_items: list = []  # one container item per link (tree: parent = previous link)
@@ -242,7 +250,8 @@ class Viewport3D(QWidget):
         if self._q is None or len(self._q) != n:
             self._q = self.home_configuration(n)
         if model is None and scene.manipulator.links:
-            self.status.setText("The scene has errors: the manipulator is not drawn (see the property editor).")
+            self.status.setText(self.tr("The scene has errors: the manipulator is not drawn "
+                                        "(see the property editor)."))
             self.status.setVisible(True)
         else:
             self.status.setVisible(False)
@@ -346,7 +355,8 @@ class Viewport3D(QWidget):
         """Add the item of ``shape`` with ``geometry`` ((V, F), or an error message: a magenta
         box then) under ``parent`` and register it for ``owner``."""
         if isinstance(geometry, str):
-            self.warnings.append(f"shape {shape.type} ({getattr(shape, 'file', '') or ''}): {geometry}")
+            self.warnings.append(self.tr("shape %1 (%2): %3").replace("%1", shape.type).replace(
+                "%2", getattr(shape, "file", "") or "").replace("%3", geometry))
             r = self._radius
             geometry = primitive("box", 2 * r, 2 * r, 2 * r)
             color = (0.9, 0.2, 0.6, 1.0)
@@ -408,7 +418,7 @@ class Viewport3D(QWidget):
 
     def _show_loading(self):
         n = len(self._waiting)
-        self.loading.setText(f"Reading {n} mesh file{'s' if n != 1 else ''}…" if n else "")
+        self.loading.setText(self.tr("Reading %n mesh file(s)…", "", n) if n else "")
         self.loading.setVisible(bool(n))
 
     def _build_robot(self, model, scene):

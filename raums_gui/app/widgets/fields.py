@@ -20,12 +20,13 @@ from __future__ import annotations
 import math
 from typing import Optional
 
-from PySide6.QtCore import QEvent, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QEvent, QLocale, Qt
 from PySide6.QtWidgets import (
     QCheckBox, QComboBox, QFormLayout, QHBoxLayout, QLabel, QLineEdit, QMenu, QVBoxLayout, QWidget,
 )
 
 from ...model.expressions import format_number, format_vector, parse_number, parse_vector
+from ..i18n import finding_text, problem_text
 
 AXIS_COLORS = ("#d32f2f", "#388e3c", "#1976d2")
 _MENU_HOOKS: list = []
@@ -37,6 +38,13 @@ def add_field_menu_hook(hook):
     ``field.binding``. Returns the function that removes the hook again."""
     _MENU_HOOKS.append(hook)
     return lambda: _MENU_HOOKS.remove(hook)
+
+
+def field_number(v) -> str:
+    """The text a field shows for the number ``v``: :func:`format_number`'s with the installed
+    locale's decimal sign ("0,5" in Russian; the parser reads a decimal comma back as the same
+    number)."""
+    return format_number(v).replace(".", QLocale().decimalPoint())
 
 
 class FieldForm:
@@ -51,7 +59,7 @@ class FieldForm:
 
     def edit_text(self, field) -> str:
         """The undo step's text of an edit of ``field``."""
-        return f"Set {field.label_text}"
+        return QCoreApplication.translate("Fields", "Set %1").replace("%1", field.label_text)
 
     def edit_component(self, field):
         """The component an edit of ``field`` reports as changed (None: "anything")."""
@@ -61,7 +69,7 @@ class FieldForm:
         """Refuse what ``field`` holds, for ``message`` (``base``: the scene's value meanwhile)."""
         field.set_error(message, base)
         self.refused.emit(message)
-        self.statusMessage.emit(f"Refused: {message}")
+        self.statusMessage.emit(QCoreApplication.translate("Fields", "Refused: %1").replace("%1", message))
         return False
 
     def commit(self, field, changes) -> bool:
@@ -77,17 +85,19 @@ class FieldForm:
             near = [f for f in refused if f.place == place or f.place.startswith(place + ".")
                     or f.place.startswith(place + "[") or place.startswith(f.place)]
             shown = near or refused
-            message = "; ".join(f.problem if f.place == place else f"{self.relative_place(f.place)}: {f.problem}"
-                                for f in shown)
+            message = "; ".join(problem_text(f) if f.place == place else
+                                f"{self.relative_place(f.place)}: {problem_text(f)}" for f in shown)
             field.set_error(message, b.get())
             self.refused.emit(message)
-            self.statusMessage.emit(f"Refused: {'; '.join(str(f) for f in shown)}")
+            self.statusMessage.emit(QCoreApplication.translate("Fields", "Refused: %1").replace(
+                "%1", "; ".join(finding_text(f) for f in shown)))
             return False
         field.set_error(None)
         field.load()  # the canonical text of the stored value ("17.40" -> "17.4"; noop edits too)
         new_warnings = [f for f in doc.findings() if f.severity == "warning" and (f.place, f.problem) not in before]
         if new_warnings:
-            self.statusMessage.emit(f"Warning: {new_warnings[0]}")
+            self.statusMessage.emit(QCoreApplication.translate("Fields", "Warning: %1").replace(
+                "%1", finding_text(new_warnings[0])))
         return True
 
     def relative_place(self, place: str) -> str:
@@ -151,7 +161,7 @@ class _LineField(QLineEdit, _FieldMixin):
     """A one-line field: shows the scene's value (:meth:`text_of`), commits on Enter / focus
     out (:meth:`value_of` reads the text); Esc puts the scene's value back."""
 
-    empty_message = "a value is needed"
+    empty_message = QT_TRANSLATE_NOOP("Fields", "a value is needed")  # translated where shown
 
     def __init__(self, form: FieldForm, binding, name="", *, optional=False, placeholder="", changes_fn=None):
         super().__init__()
@@ -209,7 +219,8 @@ class _LineField(QLineEdit, _FieldMixin):
             return True
         if not text.strip():
             if not self.optional:
-                return self.form.refuse(self, self.empty_message, self.binding.get())
+                return self.form.refuse(self, QCoreApplication.translate("Fields", self.empty_message),
+                                        self.binding.get())
             value = None
         else:
             try:
@@ -222,7 +233,7 @@ class _LineField(QLineEdit, _FieldMixin):
 class NumberEdit(_LineField):
     """A number (in the scene's unit; an ``angle`` in degrees while the form shows degrees)."""
 
-    empty_message = "expected a number, got nothing"
+    empty_message = QT_TRANSLATE_NOOP("Fields", "expected a number, got nothing")
 
     def __init__(self, form: FieldForm, binding, *, angle=False, optional=False, placeholder="", name="",
                  changes_fn=None):
@@ -238,7 +249,7 @@ class NumberEdit(_LineField):
 
     def text_of(self, value) -> str:
         try:
-            return format_number(None if value is None else float(value) / self._scale())
+            return field_number(None if value is None else float(value) / self._scale())
         except (TypeError, ValueError):
             return str(value)
 
@@ -260,7 +271,8 @@ class VectorEdit(_LineField):
     and empty)."""
 
     def __init__(self, form: FieldForm, binding, *, optional=True, name="", changes_fn=None):
-        super().__init__(form, binding, name, optional=optional, placeholder="e.g. 0, pi/2, -90deg",
+        super().__init__(form, binding, name, optional=optional,
+                         placeholder=QCoreApplication.translate("Fields", "e.g. 0, pi/2, -90deg"),
                          changes_fn=changes_fn)
         self.setMinimumWidth(60)
         self.load()
@@ -435,5 +447,5 @@ def add_row(form: QFormLayout, label: str, row: FieldRow, tip: str = "") -> Fiel
     return row
 
 
-__all__ = ["FieldForm", "NumberEdit", "VectorEdit", "TextEdit", "ChoiceEdit", "CheckEdit", "FieldRow", "add_row",
-           "add_field_menu_hook", "error_label", "AXIS_COLORS"]
+__all__ = ["field_number", "FieldForm", "NumberEdit", "VectorEdit", "TextEdit", "ChoiceEdit", "CheckEdit", "FieldRow",
+           "add_row", "add_field_menu_hook", "error_label", "AXIS_COLORS"]

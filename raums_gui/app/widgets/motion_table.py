@@ -31,6 +31,7 @@ from ...model.motion_grid import (
 )
 from ...model.validation import SceneError
 from ..dialogs.service import dialogs
+from ..i18n import finding_text, problem_text
 from .fields import error_label
 
 INVALID_CELL = QColor("#ffcdd2")
@@ -236,8 +237,8 @@ class MotionTableEditor(QWidget):
         in_grid = [(cell, f) for cell, f in located if cell is not None] or [(None, f) for f in refused]
         cell, first = in_grid[0]
         if cell is None:
-            return self._show_error(str(first))
-        return self._show_error(self._located(*cell, first.problem), cell)
+            return self._show_error(finding_text(first))
+        return self._show_error(self._located(*cell, problem_text(first)), cell)
 
     def _current_row(self) -> int:
         row = self.table.currentRow()

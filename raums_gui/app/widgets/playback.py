@@ -13,8 +13,10 @@ import time
 from typing import Optional
 
 import numpy as np
-from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtCore import QLocale, Qt, QTimer, Signal
 from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QSlider, QToolButton, QWidget
+
+from ..i18n import number
 
 SPEEDS = (0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0)
 FRAME_MS = 33
@@ -46,7 +48,7 @@ class PlaybackBar(QWidget):
         self.play_button = QToolButton(self)
         self.play_button.setObjectName("playButton")
         self.play_button.setCheckable(True)
-        self.play_button.setToolTip("Play / pause the motion of the last run")
+        self.play_button.setToolTip(self.tr("Play / pause the motion of the last run"))
         self.play_button.toggled.connect(self._on_play_toggled)
         lay.addWidget(self.play_button)
         self.slider = QSlider(Qt.Orientation.Horizontal, self)
@@ -61,9 +63,9 @@ class PlaybackBar(QWidget):
         self.speed = QComboBox(self)
         self.speed.setObjectName("playbackSpeed")
         for s in SPEEDS:
-            self.speed.addItem(f"{s:g}×", s)
+            self.speed.addItem(self.tr("%1×").replace("%1", number(s)), s)
         self.speed.setCurrentIndex(SPEEDS.index(1.0))
-        self.speed.setToolTip("Playback speed (times real time)")
+        self.speed.setToolTip(self.tr("Playback speed (times real time)"))
         self.speed.currentIndexChanged.connect(self._restart_clock)
         lay.addWidget(self.speed)
         self._timer = QTimer(self)
@@ -255,11 +257,13 @@ class PlaybackBar(QWidget):
 
     def _update_label(self):
         if self._table is None or self._rows == 0:
-            self.time_label.setText("t = — s")
+            self.time_label.setText(self.tr("t = — s"))
             return
         t = self.time_at(self._row)
         t_end = self.time_at(self._rows - 1)
-        self.time_label.setText(f"t = {t:.4f} s / {t_end:.4f} s")
+        loc = QLocale()
+        self.time_label.setText(self.tr("t = %1 s / %2 s").replace("%1", loc.toString(float(t), "f", 4)).replace(
+            "%2", loc.toString(float(t_end), "f", 4)))
 
 
 __all__ = ["PlaybackBar"]

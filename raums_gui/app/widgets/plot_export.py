@@ -19,7 +19,7 @@ import re
 from typing import Optional
 
 import pyqtgraph as pg
-from PySide6.QtCore import QRectF, Qt
+from PySide6.QtCore import QCoreApplication, QRectF, Qt
 from PySide6.QtGui import QImage, QPainter
 from PySide6.QtWidgets import QGraphicsItem
 
@@ -170,7 +170,7 @@ def export_plots_as(parent, plots, stem: str, path=None, ext: str = "png") -> Op
     try:
         export_plots(plots, path)
     except (OSError, ValueError) as e:
-        dialogs.error(parent, "Cannot export the plot", f"{path}: {e}")
+        dialogs.error(parent, QCoreApplication.translate("PlotExport", "Cannot export the plot"), f"{path}: {e}")
         return None
     _EXPORT_DIR["last"] = os.path.dirname(os.path.abspath(path))
     return path
