@@ -865,7 +865,7 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
     <message>
         <source>Replace the rows by those of a CSV file (t, q1 … qn)</source>
-        <translation>Заменить строки строками файла CSV (t, q1 … qn)</translation>
+        <translation>Заменить строки строками файла CSV (t, q1 … qₙ)</translation>
     </message>
     <message>
         <source>t (s)</source>

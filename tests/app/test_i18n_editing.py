@@ -13,8 +13,10 @@ from raums_gui.model.components import Motion, Simulation
 from arms import planar_2r, scene_of
 from untranslated import english_words, leftovers, menu_texts, widget_texts
 
-# robot and component names of the test scene (conftest.build_scene), and the PUMA 560 of a tip
-NAMES = {"Test", "arm", "upper", "fore", "hand", "table", "payload", "PUMA"}
+# robot and component names of the test scene (conftest.build_scene), the PUMA 560 of a tip, the
+# inertia entries' subscripts (xx … yz) and the places "environment" and "loads" of the scene file
+NAMES = {"Test", "arm", "upper", "fore", "hand", "table", "payload", "PUMA", "xx", "yy", "zz", "xy", "xz", "yz",
+         "environment", "loads"}
 
 
 def _walk(node):
@@ -42,7 +44,7 @@ def test_the_tree_context_menus_and_actions_are_russian(russian, window):
     for node in [None, *_walk(model._root)]:
         doc.select(node.obj if node is not None else None)  # the actions' enabled state follows the selection
         items += menu_texts(panel.context_menu_for(node), f"/{node.kind if node else 'none'}")
-    assert ("/link/actionAddLink.text", "Добавить &звено") in items
+    assert ("actionAddLink.text", "Добавить &звено") in [(w.split("/")[-1], t) for w, t in items]
     assert not leftovers(items, NAMES)
 
 
@@ -60,8 +62,9 @@ def test_the_tree_context_menus_and_actions_are_russian(russian, window):
 def test_the_property_editor_is_russian(russian, window, select):
     window.document.select(select(window.document.scene))
     editor = window.property_editor
-    assert not leftovers(widget_texts(editor) + [("title", editor.title.full_text()),
-                                                 ("subtitle", editor.subtitle.full_text())], NAMES)
+    items = [(w, t) for w, t in widget_texts(editor) if not w.endswith("itle.text")]  # elided: their tips are full
+    assert not leftovers(items + [("title", editor.title.full_text()), ("subtitle", editor.subtitle.full_text())],
+                         NAMES)
 
 
 def test_property_labels_and_units_follow_the_glossary(russian, window):
@@ -84,7 +87,7 @@ def test_the_undo_text_in_the_edit_menu_is_russian(russian, window, qtbot):
     assert doc.undo_stack.undoText().startswith("Добавить звено «")
     undo = [(w, t) for w, t in menu_texts(window.menus["editMenu"]) if "Undo" in w and w.endswith(".text")]
     assert undo and all("Добавить звено" in t for _, t in undo)
-    assert not leftovers(undo, {doc.scene.manipulator.links[1].name})
+    assert not leftovers(undo, {"link"})  # the new link's name: link4
 
 
 def test_a_refused_value_says_why_in_russian_at_the_field(russian, window, qtbot):
@@ -142,9 +145,9 @@ def test_the_motion_table_is_russian(russian, qtbot):
     panel.motionType.choose("table")
     editor = panel.motionTable
     items = widget_texts(editor)
-    assert ("header", "t (с)") in items and ("header", "q1 (рад)") in items
+    assert {"t (с)", "q1 (рад)", "q2 (рад)"} <= {t for w, t in items if w.endswith(".header")}
     assert not leftovers(items)
-    assert document.undo_stack.undoText() != "" and not english_words(document.undo_stack.undoText())
+    assert editor.add_row() and document.undo_stack.undoText() == "Добавить строку в движение"
 
 
 def test_the_playback_bar_is_russian(russian, qtbot):
@@ -182,7 +185,7 @@ def test_the_3d_view_toolbar_is_russian(russian, window):
     items = widget_texts(view.toolbar) + [("placeholder", view.placeholder.text())
                                           if getattr(view, "placeholder", None) is not None else ("", "")]
     assert ("viewFit.text", "Вписать") in [(w.split("/")[-1], t) for w, t in items]
-    assert not leftovers(items, {"Xvfb", "Mesa", "offscreen", "minimal", "xcb", "wayland"})
+    assert not leftovers(items, {"Xvfb", "Mesa", "xvfb", "run", "offscreen", "xcb"})  # programs, Qt platforms
 
 
 def test_recovery_texts_are_russian(russian, tmp_path):

@@ -13,8 +13,8 @@ import re
 
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import (
-    QAbstractButton, QAbstractItemView, QComboBox, QDockWidget, QGroupBox, QLabel, QLineEdit, QMenu, QTabWidget,
-    QToolButton, QWidget,
+    QAbstractButton, QAbstractItemView, QComboBox, QDockWidget, QGroupBox, QLabel, QLineEdit, QMenu, QTableView,
+    QTabWidget, QToolButton, QTreeView, QWidget,
 )
 
 # words that stay as they are in a Russian interface
@@ -118,7 +118,7 @@ def widget_texts(root: QWidget) -> list:
             texts += [(f"tab{k}", w.tabText(k)) for k in range(w.count())]
         if isinstance(w, QComboBox):
             texts += [(f"item{k}", w.itemText(k)) for k in range(w.count())]
-        if isinstance(w, QAbstractItemView):
+        if isinstance(w, (QTableView, QTreeView)):  # the views with column headers
             texts += [("header", h) for h in _model_headers(w)]
         out += [(f"{where}.{kind}", t) for kind, t in texts if t]
         for action in w.actions():

@@ -276,8 +276,8 @@ class UrdfImportDialog(QDialog):
         text = self.tr("“%1”: %2, %3, %4; %5").replace("%1", scene.name).replace(
             "%2", self.tr("%n joint(s)", "", n)).replace(
             "%3", self.tr("%n base object(s)", "", len(scene.environment))).replace(
-            "%4", self.tr("%n mesh shape(s)", "", len(meshes))).replace("%5", self.tr("%n warning(s)", "",
-                                                                                      len(warnings)))
+            "%4", self.tr("%n mesh shape(s)", "", len(meshes))).replace(
+            "%5", self.tr("%n warning(s)", "", len(warnings)))
         if missing:
             text = self.tr("%1 — %n mesh file(s) not found: add the package folder", "", missing).replace("%1", text)
         self._show(self.result_import, text, warnings, error=False, attention=bool(missing))

@@ -26,22 +26,23 @@ ComponentRole = Qt.ItemDataRole.UserRole + 1
 KindRole = Qt.ItemDataRole.UserRole + 2
 PlaceRole = Qt.ItemDataRole.UserRole + 3
 
-SHAPE_LABELS = {"box": QT_TRANSLATE_NOOP("ComponentTree", "Box"), "sphere": QT_TRANSLATE_NOOP("ComponentTree",
-                                                                                              "Sphere"),
+SHAPE_LABELS = {"box": QT_TRANSLATE_NOOP("ComponentTree", "Box"),
+                "sphere": QT_TRANSLATE_NOOP("ComponentTree", "Sphere"),
                 "cylinder": QT_TRANSLATE_NOOP("ComponentTree", "Cylinder"),
-                "capsule": QT_TRANSLATE_NOOP("ComponentTree", "Capsule"), "mesh": QT_TRANSLATE_NOOP("ComponentTree",
-                                                                                                    "Mesh…")}
-# the kinds' names in running text ("Add a sphere to the environment"): the scene file's words stay English
-SHAPE_NAMES = {"box": QT_TRANSLATE_NOOP("ComponentTree", "box"), "sphere": QT_TRANSLATE_NOOP("ComponentTree", "sphere"),
+                "capsule": QT_TRANSLATE_NOOP("ComponentTree", "Capsule"),
+                "mesh": QT_TRANSLATE_NOOP("ComponentTree", "Mesh…")}
+# the kinds' names in running text ("Add a sphere to the environment"), translated where shown
+SHAPE_NAMES = {"box": QT_TRANSLATE_NOOP("ComponentTree", "box"),
+               "sphere": QT_TRANSLATE_NOOP("ComponentTree", "sphere"),
                "cylinder": QT_TRANSLATE_NOOP("ComponentTree", "cylinder"),
-               "capsule": QT_TRANSLATE_NOOP("ComponentTree", "capsule"), "mesh": QT_TRANSLATE_NOOP("ComponentTree",
-                                                                                                   "mesh")}
+               "capsule": QT_TRANSLATE_NOOP("ComponentTree", "capsule"),
+               "mesh": QT_TRANSLATE_NOOP("ComponentTree", "mesh")}
 KIND_NAMES = {"revolute": QT_TRANSLATE_NOOP("ComponentTree", "revolute"),
               "prismatic": QT_TRANSLATE_NOOP("ComponentTree", "prismatic"),
-              "force": QT_TRANSLATE_NOOP("ComponentTree", "force"), "moment": QT_TRANSLATE_NOOP("ComponentTree",
-                                                                                                "moment"),
-              "object": QT_TRANSLATE_NOOP("ComponentTree", "object"), "load": QT_TRANSLATE_NOOP("ComponentTree",
-                                                                                                "load")}
+              "force": QT_TRANSLATE_NOOP("ComponentTree", "force"),
+              "moment": QT_TRANSLATE_NOOP("ComponentTree", "moment"),
+              "object": QT_TRANSLATE_NOOP("ComponentTree", "object"),
+              "load": QT_TRANSLATE_NOOP("ComponentTree", "load")}
 _ids = itertools.count(1)
 
 
@@ -678,8 +679,8 @@ class ComponentTreePanel(QWidget):
             return None
         doc, obj = self.document, node.obj
         if node.kind == "link":
-            return self._apply(edits.duplicate_link(doc.scene, obj), self.tr("Duplicate link '%1'").replace("%1",
-                                                                                                            obj.name))
+            text = self.tr("Duplicate link '%1'").replace("%1", obj.name)
+            return self._apply(edits.duplicate_link(doc.scene, obj), text)
         if node.kind == "shape":
             text = (self.tr("Duplicate visual %1 of link '%2'") if is_visual(node) else
                     self.tr("Duplicate %1 of link '%2'"))

@@ -444,8 +444,8 @@ class PropertyEditor(QWidget, FieldForm):
         form = self._section(self.tr("Manipulator"))
         self.text(form, self.tr("Name"), m, "name")
         self.choice(form, self.tr("DH convention"), m, "dh_convention",
-                    [("standard", self.tr("Standard (Fu–Gonzalez–Lee, Corke)")), ("modified",
-                                                                                  self.tr("Modified (Craig)"))],
+                    [("standard", self.tr("Standard (Fu–Gonzalez–Lee, Corke)")),
+                     ("modified", self.tr("Modified (Craig)"))],
                     tip=self.tr("How the DH parameters of the joints are read"))
         self._pose(self.tr("Base frame (in the world)"), m.base)
         self._pose(self.tr("Tool point (in the last link frame)"), m.tool)
