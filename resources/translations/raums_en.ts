@@ -133,6 +133,44 @@
     </message>
 </context>
 <context>
+    <name>StudyPanel</name>
+    <message numerus="yes">
+        <source>Running %n variants on %1…</source>
+        <translation>
+            <numerusform>Running %n variant on %1…</numerusform>
+            <numerusform>Running %n variants on %1…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n variants (%1 ok, %2 failed) in %3 s</source>
+        <translation>
+            <numerusform>Done: %n variant (%1 ok, %2 failed) in %3 s</numerusform>
+            <numerusform>Done: %n variants (%1 ok, %2 failed) in %3 s</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The choice settled after %n rounds.</source>
+        <translation>
+            <numerusform>The choice settled after %n round.</numerusform>
+            <numerusform>The choice settled after %n rounds.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The choice did not settle in %n rounds.</source>
+        <translation>
+            <numerusform>The choice did not settle in %n round.</numerusform>
+            <numerusform>The choice did not settle in %n rounds.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Applied the drive choice (%n changes; Undo takes it back).</source>
+        <translation>
+            <numerusform>Applied the drive choice (%n change; Undo takes it back).</numerusform>
+            <numerusform>Applied the drive choice (%n changes; Undo takes it back).</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>UrdfImportDialog</name>
     <message numerus="yes">
         <source>%n joint(s)</source>

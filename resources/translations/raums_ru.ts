@@ -765,12 +765,28 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
 <context>
     <name>Dialogs</name>
     <message>
+        <source>JSON files (*.json);;All files (*)</source>
+        <translation>Файлы JSON (*.json);;Все файлы (*)</translation>
+    </message>
+    <message>
         <source>Import the motion&apos;s rows</source>
         <translation>Импорт строк движения</translation>
     </message>
     <message>
         <source>Tables (*.csv *.tsv *.txt);;All files (*)</source>
         <translation>Таблицы (*.csv *.tsv *.txt);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>Load study</source>
+        <translation>Открыть исследование</translation>
+    </message>
+    <message>
+        <source>Save study as</source>
+        <translation>Сохранить исследование как</translation>
+    </message>
+    <message>
+        <source>Drive catalog</source>
+        <translation>Каталог приводов</translation>
     </message>
 </context>
 <context>
@@ -831,6 +847,13 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>Language</source>
         <translation>Язык</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>Study</source>
+        <translation>Исследование</translation>
     </message>
 </context>
 <context>
@@ -1552,6 +1575,98 @@ Every edit can be undone (Ctrl+Z); values the scene cannot take are refused with
     </message>
 </context>
 <context>
+    <name>SelectionView</name>
+    <message>
+        <source>Apply</source>
+        <translation>Применить</translation>
+    </message>
+    <message>
+        <source>Write the chosen motors and gears into the scene&apos;s drives (gear ratio, rotor inertia, torque and speed limits) as one undoable edit</source>
+        <translation>Записать выбранные двигатели и редукторы в приводы сцены (передаточное число, момент инерции ротора, пределы момента и скорости) одной отменяемой правкой</translation>
+    </message>
+    <message>
+        <source>Re-select with Drive Masses</source>
+        <translation>Подобрать заново с массами приводов</translation>
+    </message>
+    <message>
+        <source>Put each chosen drive&apos;s mass on the link that carries it, run the study again and choose again, until the choice holds</source>
+        <translation>Добавить массу каждого выбранного привода к несущему его звену, повторить исследование и подбор, пока выбор не перестанет меняться</translation>
+    </message>
+</context>
+<context>
+    <name>SpecEditor</name>
+    <message>
+        <source>Path</source>
+        <translation>Путь</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Вид</translation>
+    </message>
+    <message>
+        <source>Numbers</source>
+        <translation>Числа</translation>
+    </message>
+    <message>
+        <source>Right-click a number in Properties or Dynamics → Vary in Study… adds it.
+values: a, b, c …  range: start, stop, count  uniform: low, high  normal: mean, std</source>
+        <translation>Число добавляется правым щелчком в «Свойствах» или «Динамике» → «Варьировать в исследовании…».
+values: a, b, c …  range: начало, конец, количество  uniform: нижняя, верхняя граница  normal: среднее, СКО</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Удалить</translation>
+    </message>
+    <message>
+        <source>Grid (every combination)</source>
+        <translation>Сетка (все сочетания)</translation>
+    </message>
+    <message>
+        <source>Random (drawn samples)</source>
+        <translation>Случайный (выборка)</translation>
+    </message>
+    <message>
+        <source>Inverse dynamics (torques of the motion)</source>
+        <translation>Обратная задача динамики (моменты по движению)</translation>
+    </message>
+    <message>
+        <source>Forward dynamics (the simulation)</source>
+        <translation>Прямая задача динамики (моделирование движения)</translation>
+    </message>
+    <message>
+        <source>Newton–Euler</source>
+        <translation>Ньютона–Эйлера</translation>
+    </message>
+    <message>
+        <source>Lagrange–Euler</source>
+        <translation>Лагранжа–Эйлера</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Режим</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Число вариантов</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Зерно генератора</translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation>Задача</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Метод</translation>
+    </message>
+    <message>
+        <source>Varied numbers</source>
+        <translation>Варьируемые величины</translation>
+    </message>
+</context>
+<context>
     <name>StatusBar</name>
     <message numerus="yes">
         <source>Run complete: %n sample(s)</source>
@@ -1656,6 +1771,200 @@ Every edit can be undone (Ctrl+Z); values the scene cannot take are refused with
             <numerusform>Расчёт (%1): %n отсчёта</numerusform>
             <numerusform>Расчёт (%1): %n отсчётов</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>StudyPanel</name>
+    <message>
+        <source>Load…</source>
+        <translation>Открыть…</translation>
+    </message>
+    <message>
+        <source>Load a study (raums-study JSON)</source>
+        <translation>Открыть исследование (JSON raums-study)</translation>
+    </message>
+    <message>
+        <source>Save…</source>
+        <translation>Сохранить…</translation>
+    </message>
+    <message>
+        <source>Save the study as raums-study JSON (for raums study --spec)</source>
+        <translation>Сохранить исследование в JSON raums-study (для raums study --spec)</translation>
+    </message>
+    <message>
+        <source>This machine</source>
+        <translation>Этот компьютер</translation>
+    </message>
+    <message>
+        <source>Dask scheduler</source>
+        <translation>Планировщик Dask</translation>
+    </message>
+    <message>
+        <source>Worker processes on this machine (1: in this process)</source>
+        <translation>Рабочие процессы на этом компьютере (1 — в этом процессе)</translation>
+    </message>
+    <message>
+        <source>Drive catalog (raums-drives JSON); empty: no drive choice</source>
+        <translation>Каталог приводов (JSON raums-drives); пусто — без подбора приводов</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
+    </message>
+    <message>
+        <source>Run on</source>
+        <translation>Где считать</translation>
+    </message>
+    <message>
+        <source>Workers</source>
+        <translation>Процессов</translation>
+    </message>
+    <message>
+        <source>Scheduler</source>
+        <translation>Планировщик</translation>
+    </message>
+    <message>
+        <source>Catalog</source>
+        <translation>Каталог</translation>
+    </message>
+    <message>
+        <source>Run Study</source>
+        <translation>Запустить исследование</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Отмена</translation>
+    </message>
+    <message>
+        <source>Variants</source>
+        <translation>Варианты</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Графики</translation>
+    </message>
+    <message>
+        <source>Drive Choice</source>
+        <translation>Подбор приводов</translation>
+    </message>
+    <message>
+        <source>Saved the study to %1</source>
+        <translation>Исследование сохранено в %1</translation>
+    </message>
+    <message>
+        <source>Loaded the study from %1</source>
+        <translation>Исследование загружено из %1</translation>
+    </message>
+    <message>
+        <source>expected an address such as tcp://HOST:PORT, got %1</source>
+        <translation>нужен адрес вида tcp://ХОСТ:ПОРТ, а задано %1</translation>
+    </message>
+    <message>
+        <source>this machine</source>
+        <translation>этом компьютере</translation>
+    </message>
+    <message numerus="yes">
+        <source>Running %n variants on %1…</source>
+        <translation>
+            <numerusform>Расчёт %n варианта на %1…</numerusform>
+            <numerusform>Расчёт %n вариантов на %1…</numerusform>
+            <numerusform>Расчёт %n вариантов на %1…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Re-selecting with the drives&apos; masses: round %1…</source>
+        <translation>Повторный подбор с массами приводов: итерация %1…</translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n variants (%1 ok, %2 failed) in %3 s</source>
+        <translation>
+            <numerusform>Готово: %n вариант (%1 успешно, %2 с ошибкой) за %3 с</numerusform>
+            <numerusform>Готово: %n варианта (%1 успешно, %2 с ошибкой) за %3 с</numerusform>
+            <numerusform>Готово: %n вариантов (%1 успешно, %2 с ошибкой) за %3 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The choice settled after %n rounds.</source>
+        <translation>
+            <numerusform>Выбор установился за %n итерацию.</numerusform>
+            <numerusform>Выбор установился за %n итерации.</numerusform>
+            <numerusform>Выбор установился за %n итераций.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The choice did not settle in %n rounds.</source>
+        <translation>
+            <numerusform>Выбор не установился за %n итерацию.</numerusform>
+            <numerusform>Выбор не установился за %n итерации.</numerusform>
+            <numerusform>Выбор не установился за %n итераций.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No drive catalog: no drive choice.</source>
+        <translation>Каталог приводов не задан: подбора нет.</translation>
+    </message>
+    <message>
+        <source>Cancelled: %1 of %2 variants came back (shown); no drive choice.</source>
+        <translation>Прервано: получено %1 из %2 вариантов (показаны); подбора приводов нет.</translation>
+    </message>
+    <message>
+        <source>The study failed: %1</source>
+        <translation>Исследование не выполнено: %1</translation>
+    </message>
+    <message>
+        <source>Not applied: the arm has %1 joints now, the study had %2; run it again.</source>
+        <translation>Не применено: у манипулятора теперь сочленений: %1, а в исследовании было %2; повторите исследование.</translation>
+    </message>
+    <message>
+        <source>Apply the study&apos;s drive choice</source>
+        <translation>Применить подбор приводов из исследования</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Не применено: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Applied the drive choice (%n changes; Undo takes it back).</source>
+        <translation>
+            <numerusform>Подбор приводов применён (%n изменение; «Отменить» вернёт прежнее).</numerusform>
+            <numerusform>Подбор приводов применён (%n изменения; «Отменить» вернёт прежнее).</numerusform>
+            <numerusform>Подбор приводов применён (%n изменений; «Отменить» вернёт прежнее).</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>StudyPlots</name>
+    <message>
+        <source>peak |τ| [N·m]</source>
+        <translation>пиковый |τ| [Н·м]</translation>
+    </message>
+    <message>
+        <source>varied value</source>
+        <translation>варьируемая величина</translation>
+    </message>
+    <message>
+        <source>envelope of peak |τ| [N·m]</source>
+        <translation>огибающая пикового |τ| [Н·м]</translation>
+    </message>
+    <message>
+        <source>joint</source>
+        <translation>сочленение</translation>
+    </message>
+    <message>
+        <source>Peak torque against</source>
+        <translation>Пиковый момент в зависимости от</translation>
+    </message>
+    <message>
+        <source>joint %1</source>
+        <translation>сочленение %1</translation>
+    </message>
+    <message>
+        <source>envelope</source>
+        <translation>огибающая</translation>
+    </message>
+    <message>
+        <source>drive torque limit</source>
+        <translation>предельный момент привода</translation>
     </message>
 </context>
 <context>
@@ -2033,6 +2342,25 @@ Every edit can be undone (Ctrl+Z); values the scene cannot take are refused with
     <message>
         <source>ends (%1 s) before it starts (%2 s)</source>
         <translation>заканчивается (%1 с) раньше, чем начинается (%2 с)</translation>
+    </message>
+</context>
+<context>
+    <name>VaryEntries</name>
+    <message>
+        <source>Vary in Study…</source>
+        <translation>Варьировать в исследовании…</translation>
+    </message>
+    <message>
+        <source>Vary %1 in the Study panel</source>
+        <translation>Варьировать %1 на панели «Исследование»</translation>
+    </message>
+    <message>
+        <source>Vary in Study</source>
+        <translation>Варьировать в исследовании</translation>
+    </message>
+    <message>
+        <source>%1 (now %2)</source>
+        <translation>%1 (сейчас %2)</translation>
     </message>
 </context>
 <context>
