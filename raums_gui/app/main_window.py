@@ -11,7 +11,7 @@ from __future__ import annotations
 from typing import Optional
 
 from PySide6.QtCore import QEvent, QObject, Qt
-from PySide6.QtGui import QAction
+from PySide6.QtGui import QAction, QGuiApplication
 from PySide6.QtWidgets import QAbstractButton, QDockWidget, QMainWindow, QTabWidget, QWidget
 
 from . import icon, threads
@@ -29,11 +29,13 @@ from .panels.results_plot import ResultsPlot
 from .panels.results_table import ResultsTableView
 from .settings import as_bool, restore_window, save_window, settings
 from .viewport.view3d import Viewport3D
+from .widgets.dock_tabs import DockTabs
 from .window_status import RunStatus, fill_status_bar, path_text, window_title
 
 STATE_VERSION = 2  # 2: the analysis docks
 DOCK_FEATURES = (QDockWidget.DockWidgetFeature.DockWidgetMovable | QDockWidget.DockWidgetFeature.DockWidgetFloatable
                  | QDockWidget.DockWidgetFeature.DockWidgetClosable)
+SMALL_SCREEN_HEIGHT = 900  # px of screen height below which the Results Table joins the bottom tabs
 CORNERS = ((Qt.Corner.TopLeftCorner, Qt.DockWidgetArea.LeftDockWidgetArea),  # the side docks take the corners
            (Qt.Corner.BottomLeftCorner, Qt.DockWidgetArea.LeftDockWidgetArea),
            (Qt.Corner.TopRightCorner, Qt.DockWidgetArea.RightDockWidgetArea),
@@ -54,6 +56,11 @@ class _EnabledMirror(QObject):
         if event.type() == QEvent.Type.EnabledChange:
             self.action.setEnabled(self.button.isEnabled())
         return False
+
+
+def _small_screen() -> bool:
+    screen = QGuiApplication.primaryScreen()
+    return screen is not None and screen.availableGeometry().height() < SMALL_SCREEN_HEIGHT
 
 
 def _dock(window, name: str, title: str, widget: QWidget) -> QDockWidget:
@@ -132,19 +139,25 @@ class MainWindow(QMainWindow):
         self.analysis_docks = self.analysis.make_docks(lambda name, title, widget: _dock(self, name, title, widget))
         self.docks = [self.tree_dock, self.property_dock, self.dynamics_dock, self.table_dock, self.plot_dock]
         self.docks += self.analysis_docks
+        self.dock_tabs = DockTabs(self, self.docks)
         self.setTabPosition(Qt.DockWidgetArea.BottomDockWidgetArea, QTabWidget.TabPosition.North)
         self.apply_default_layout()
 
     def apply_default_layout(self) -> None:
-        """Components over Properties on the left, Dynamics over the Results Table on the right,
-        the Results Plot under the 3D view, the analysis views tabbed with it."""
+        """Components over Properties on the left, Dynamics over the Results Table on the right, the
+        Results Plot under the 3D view, the analysis views tabbed with it. On a screen under
+        :data:`SMALL_SCREEN_HEIGHT` px the Results Table is a tab beside the Results Plot, so that
+        Dynamics has the right side's height for its inputs."""
         for d in self.docks:
             d.setFloating(False)
         self.addDockWidget(Qt.DockWidgetArea.LeftDockWidgetArea, self.tree_dock)
         self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.dynamics_dock)
         self.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, self.plot_dock)
         self.splitDockWidget(self.tree_dock, self.property_dock, Qt.Orientation.Vertical)
-        self.splitDockWidget(self.dynamics_dock, self.table_dock, Qt.Orientation.Vertical)
+        if _small_screen():
+            self.tabifyDockWidget(self.plot_dock, self.table_dock)
+        else:
+            self.splitDockWidget(self.dynamics_dock, self.table_dock, Qt.Orientation.Vertical)
         for d in self.analysis_docks:
             self.tabifyDockWidget(self.plot_dock, d)
         for d in self.docks:

@@ -76,7 +76,11 @@ def _add_to_menu(window, menu: QMenu, item, actions: dict) -> None:
     elif isinstance(item, Submenu):
         sub = menu.addMenu(icon(item.icon), item.text)
         sub.setObjectName(item.id)
-        sub.aboutToShow.connect(lambda: resolve(window, item.fill)(sub))
+        fill = item.fill
+        if isinstance(fill, str):
+            sub.aboutToShow.connect(lambda: resolve(window, fill)(sub))
+        else:
+            sub.aboutToShow.connect(lambda: fill(window, sub))
         setattr(window, item.attr, sub)
     else:
         thing = _entry(window, item, actions)

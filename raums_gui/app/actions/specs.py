@@ -37,12 +37,13 @@ class Action:
 @dataclass(frozen=True)
 class Submenu:
     """A submenu the window owns (objectName ``id``, the window's attribute ``attr``), filled by
-    ``fill`` (a dotted attribute of the window, called with the menu) each time it opens."""
+    ``fill`` (a dotted attribute of the window, called with the menu, or f(window, menu)) each
+    time it opens."""
 
     id: str
     attr: str
     text: str
-    fill: str
+    fill: Union[str, Callable]
     icon: str = ""
 
 

@@ -11,6 +11,8 @@ from PySide6.QtGui import QAction
 
 from ..analysis.controller import VIEWS
 from ..dialogs import dialogs
+from ..dialogs.examples import fill_examples_menu
+from ..dialogs.user_guide import show_user_guide
 from .builder import menu_shortcuts
 from .specs import Action, Menu, MenuButton, Submenu, Toolbar
 
@@ -92,6 +94,8 @@ ANALYSIS_ACTIONS = tuple(
 )
 
 HELP_ACTIONS = (
+    Action("actionUserGuide", "User &Guide", show_user_guide, icon="guide",
+           tip="Open the user guide in a window of its own"),
     Action("actionShortcuts", "&Keyboard Shortcuts", show_shortcuts, ("F1",), tip="The keyboard shortcuts"),
     Action("actionAbout", "&About RAUMS", show_about, icon="raums", role=QAction.MenuRole.AboutRole),
 )
@@ -112,7 +116,9 @@ MENUS = (
     Menu("runMenu", "&Run", ("actionRun", "actionCancel", None, "actionCheckScene")),
     Menu("analysisMenu", "&Analysis", tuple(a.id for a in ANALYSIS_ACTIONS[:len(VIEWS)]) + (
         None, "actionCompareIntegrators", "actionRoundTrip", None, "actionWriteReport")),
-    Menu("helpMenu", "&Help", ("actionShortcuts", "actionAbout")),
+    Menu("helpMenu", "&Help", (
+        "actionUserGuide", Submenu("examplesMenu", "examples_menu", "&Examples", fill_examples_menu, "examples"),
+        None, "actionShortcuts", "actionAbout")),
 )
 
 TOOLBAR = Toolbar("mainToolbar", "toolbar", "Main Toolbar", (

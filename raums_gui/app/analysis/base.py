@@ -17,6 +17,7 @@ from PySide6.QtWidgets import (
     QToolButton, QVBoxLayout, QWidget,
 )
 
+from ...analysis.numbers import format_number
 from ..threads import Job
 from ..widgets.plot_export import export_plots_as
 
@@ -67,22 +68,10 @@ def analysis_rows(table, n: int, max_rows: Optional[int] = None):
     return (k, t, *blocks)
 
 
-def num(v, digits: int = 4) -> str:
-    """A number for a table cell: ``digits`` significant digits, "—" for nan/None."""
-    if v is None:
-        return "—"
-    try:
-        v = float(v)
-    except (TypeError, ValueError):
-        return str(v)
-    if not np.isfinite(v):
-        return "—" if v != v else ("∞" if v > 0 else "−∞")
-    if v == 0:
-        return "0"
-    a = abs(v)
-    if a >= 10 ** (digits + 1) or a < 1e-3:
-        return f"{v:.{digits - 1}e}".replace("e-0", "e-").replace("e+0", "e").replace("e+", "e").replace("-", "−")
-    return f"{v:.{digits}g}".replace("-", "−")
+def num(v, digits: int = 4, scale: float = 0.0) -> str:
+    """A number for a table cell or a text: :func:`raums_gui.analysis.numbers.format_number` (the one
+    formatting of displayed numbers: ``digits`` significant digits, noise beside ``scale`` as 0, "—" for nan/None)."""
+    return format_number(v, digits, scale)
 
 
 def pct(v) -> str:

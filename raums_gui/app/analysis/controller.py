@@ -168,9 +168,8 @@ class AnalysisController(QObject):
             return False
         doc = self.document
         if folder is None:
-            base = os.path.dirname(doc.path) if doc.path else os.path.expanduser("~")
             stem = os.path.splitext(os.path.basename(doc.path))[0] if doc.path else "scene"
-            folder = dialogs.choose_report_folder(self.window, os.path.join(base, f"{stem}_report"))
+            folder = dialogs.choose_report_folder(self.window, dialogs.start_path(self.window, f"{stem}_report"))
             if not folder:
                 return False
         folder = os.fspath(folder)

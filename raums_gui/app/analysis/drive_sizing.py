@@ -11,6 +11,7 @@ import pyqtgraph as pg
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import QComboBox, QPushButton, QWidget
 
+from ...analysis.numbers import column_scale
 from .base import (
     FAIL_FG, MUTED, RunView, Segmented, caption, cell, export_button, hbox, joint_items, make_plot,
     make_table, num, pct, rich_label, sample_indices, set_banner, set_legend_columns, splitter, vbox,
@@ -217,15 +218,17 @@ class DriveSizingView(RunView):
         head[C["slim"]] = f"{slabel} limit" + (f" [{su[0]}]" if same_s else "")
         self.table.setHorizontalHeaderLabels(head)
         self.table.setRowCount(len(joints))
+        side = ((lambda j: (j.motor_peak_torque, j.motor_rms_torque, j.motor_peak_speed)) if motor
+                else (lambda j: (j.peak_torque, j.rms_torque, j.peak_speed)))
+        ts = column_scale(v for j in joints for v in side(j)[:2])  # per column: noise beside it shows as 0
+        ss = column_scale(side(j)[2] for j in joints)
+        ps = column_scale(v for j in joints for v in (j.peak_power, j.mean_power, j.peak_regen_power))
+        es = column_scale(v for j in joints for v in (j.energy_abs, j.energy_net))
         for r, j in enumerate(joints):
             t_u = "" if same_t else f" {'N·m' if motor else j.torque_unit}"
             s_u = "" if same_s else f" {'rad/s' if motor else j.speed_unit}"
-            if motor:
-                pk, rms, spd = j.motor_peak_torque, j.motor_rms_torque, j.motor_peak_speed
-                tlim, slim = j.motor_torque_limit, j.motor_speed_limit
-            else:
-                pk, rms, spd = j.peak_torque, j.rms_torque, j.peak_speed
-                tlim, slim = j.torque_limit, j.speed_limit
+            pk, rms, spd = side(j)
+            tlim, slim = (j.motor_torque_limit, j.motor_speed_limit) if motor else (j.torque_limit, j.speed_limit)
 
             def put(key, item):
                 self.table.setItem(r, C[key], item)
@@ -240,17 +243,17 @@ class DriveSizingView(RunView):
             text, kind = _badge(j.envelope_ok, None, j.envelope_utilization if j.envelope_ok is not None else None)
             put("envelope_ok", cell(text, f"{s.envelope} envelope: largest utilization {num(j.envelope_utilization)} "
                                     "(fits when ≤ 1)", badge=kind))
-            put("peak", cell(num(pk) + t_u, f"at t = {j.t_peak_torque:.4g} s", value=pk))
-            put("rms", cell(num(rms) + t_u, value=rms))
+            put("peak", cell(num(pk, scale=ts) + t_u, f"at t = {j.t_peak_torque:.4g} s", value=pk))
+            put("rms", cell(num(rms, scale=ts) + t_u, value=rms))
             put("tlim", cell(num(tlim) + (t_u if np.isfinite(tlim) else ""), j.torque_limit_source or "no limit given",
                              value=tlim))
-            put("speed", cell(num(spd) + s_u, f"at t = {j.t_peak_speed:.4g} s", value=spd))
+            put("speed", cell(num(spd, scale=ss) + s_u, f"at t = {j.t_peak_speed:.4g} s", value=spd))
             put("slim", cell(num(slim) + (s_u if np.isfinite(slim) else ""), j.speed_limit_source or "no limit given",
                              value=slim))
-            put("power", cell(num(j.peak_power), f"peak braking (regenerative) power: {num(j.peak_regen_power)} W",
+            put("power", cell(num(j.peak_power, scale=ps), f"peak braking (regenerative) power: {num(j.peak_regen_power, scale=ps)} W",
                               value=j.peak_power))
-            put("mean", cell(num(j.mean_power), "time average of the motoring power max(p, 0)", value=j.mean_power))
-            put("energy", cell(num(j.energy_abs), f"∫|p| dt; net ∫p dt = {num(j.energy_net)} J", value=j.energy_abs))
+            put("mean", cell(num(j.mean_power, scale=ps), "time average of the motoring power max(p, 0)", value=j.mean_power))
+            put("energy", cell(num(j.energy_abs, scale=es), f"∫|p| dt; net ∫p dt = {num(j.energy_net, scale=es)} J", value=j.energy_abs))
             put("gear", cell(num(j.gear_ratio), "gear ratio G (motor turns per joint turn)", value=j.gear_ratio))
         self._fit_table()
 

@@ -28,10 +28,11 @@ from .base import (
     MUTED, VIEW_SIZE_HINT, CancellableJob, Page, analysis_rows, caption, group_box, header_label, hbox,
     mono_font, num, rich_label, splitter, vbox,
 )
+from ...analysis.numbers import NOISE, is_noise
 from ...dynamics import DEFAULT_METHOD
 from ..threads import Job
+from ..widgets.scrolling import vertical_scroll
 
-ZERO_TOL = 1e-12  # entries below this share of a matrix's largest show as 0 (rounding noise)
 GROUP_TITLES = {
     "A0": ("⁰Aᵢ", "link frames in the world"),
     "U": ("Uᵢⱼ", "∂⁰Aᵢ/∂qⱼ"),
@@ -43,12 +44,6 @@ GROUP_TITLES = {
     "tau": ("τ", "D·qdd + h + c"),
 }
 _KEY = Qt.ItemDataRole.UserRole
-
-
-def _cell_text(v: float, scale: float) -> str:
-    if v == 0 or abs(v) <= ZERO_TOL * scale:
-        return "0"
-    return f"{v:.6g}".replace("-", "−")
 
 
 class MatrixView(QWidget):
@@ -215,11 +210,11 @@ class MatrixView(QWidget):
         for i in range(rows):
             for k in range(cols):
                 v = float(a[i, k])
-                it = QTableWidgetItem(_cell_text(v, scale))
+                it = QTableWidgetItem(num(v, 6, scale))
                 it.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
                 it.setToolTip(repr(v))
                 it.setData(_KEY, v)
-                if v == 0 or abs(v) <= ZERO_TOL * scale:
+                if is_noise(v, scale):
                     it.setForeground(grey)
                 g.setItem(i, k, it)
         sym, what = GROUP_TITLES.get(m.group, (m.group, ""))
@@ -247,9 +242,9 @@ class MatrixView(QWidget):
         if not mats:
             return ""
         if kind == "latex":
-            text = "\n\n".join(f"{m.latex} = {format_latex(m.value, 6, ZERO_TOL)}" for m in mats)
+            text = "\n\n".join(f"{m.latex} = {format_latex(m.value, 6, NOISE)}" for m in mats)
         else:
-            text = "\n\n".join(f"{m.label} =\n{format_text(m.value, 6, ZERO_TOL)}" for m in mats)
+            text = "\n\n".join(f"{m.label} =\n{format_text(m.value, 6, NOISE)}" for m in mats)
         QGuiApplication.clipboard().setText(text)
         self.copied.emit(text)
         return text
@@ -352,8 +347,7 @@ class InnerWorkingsView(QWidget):
         cl.addWidget(group_box("Round trip: motion → τ → motion", self.rt_label,
                                hbox(None, self.rt_cancel_button, self.rt_button)))
         cl.addStretch(1)
-        checks.setMinimumWidth(170)
-        body.addWidget(splitter(self.matrices, checks, stretch=(3, 1), sizes=(900, 340)), 1)
+        body.addWidget(splitter(self.matrices, vertical_scroll(checks), stretch=(3, 1), sizes=(900, 340)), 1)
         self.matrices.copied.connect(lambda text: self.header.setToolTip("Copied to the clipboard"))
 
     def sizeHint(self):

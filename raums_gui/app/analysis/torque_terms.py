@@ -14,6 +14,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtGui import QBrush, QColor
 from PySide6.QtWidgets import QComboBox, QWidget
 
+from ...analysis.numbers import is_noise
 from ...dynamics import DEFAULT_METHOD
 from .base import (
     MUTED, RunView, Segmented, analysis_rows, caption, cell, export_button, hbox, joint_items, make_plot,
@@ -119,8 +120,8 @@ class TorqueTermsView(RunView):
             return []
         j = self.joint
         peaks = {k: float(np.max(np.abs(r.terms[k][:, j]), initial=0.0)) for k in TERM_NAMES}
-        noise = 1e-12 * max(max(peaks.values()), float(np.max(np.abs(r.tau[:, j]), initial=0.0)))
-        return [k for k in TERM_NAMES if peaks[k] > noise]
+        scale = max(max(peaks.values()), float(np.max(np.abs(r.tau[:, j]), initial=0.0)))
+        return [k for k in TERM_NAMES if not is_noise(peaks[k], scale)]
 
     def _fill_peaks(self, r: TermsResult):
         n = len(r.names)
@@ -132,16 +133,16 @@ class TorqueTermsView(RunView):
         for c, k in enumerate(TERM_NAMES):
             self.peaks.horizontalHeaderItem(c + 2).setToolTip(TERM_DISPLAY[k])
             self.peaks.horizontalHeaderItem(c + 2).setForeground(QBrush(QColor(TERM_COLORS[k])))
-        noise = 1e-12 * max(float(np.max(np.abs(r.tau), initial=0.0)), 1e-300)  # rounding noise shows as 0
+        scale = float(np.max(np.abs(r.tau), initial=0.0))  # rounding noise beside it shows as 0
         for j in range(n):
             u = r.units[j]
             self.peaks.setItem(j, 0, cell(f"{j + 1} · {r.names[j]}", align_left=True))
             tau = np.abs(r.tau[:, j])
             pk = float(tau.max()) if len(tau) else float("nan")
-            self.peaks.setItem(j, 1, cell(num(pk if not pk <= noise else 0.0), f"max |τ{j + 1}| in {u}", bold=True,
+            self.peaks.setItem(j, 1, cell(num(pk, scale=scale), f"max |τ{j + 1}| in {u}", bold=True,
                                           value=pk))
             peaks = {k: float(np.max(np.abs(r.terms[k][:, j]))) if len(tau) else 0.0 for k in TERM_NAMES}
-            peaks = {k: (v if v > noise else 0.0) for k, v in peaks.items()}
+            peaks = {k: (0.0 if is_noise(v, scale) else v) for k, v in peaks.items()}
             top = max(peaks, key=peaks.get)
             for c, k in enumerate(TERM_NAMES):
                 v = peaks[k]

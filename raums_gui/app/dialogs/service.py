@@ -21,8 +21,28 @@ RESULT_FILTERS = {
 }
 
 
+def start_folder(parent) -> str:
+    """The folder a file dialog opened over ``parent`` starts in: the folder of the scene of the
+    window ``parent`` belongs to (the first widget up its parent chain with a ``document``), else
+    the folder last used, else the home folder."""
+    from ..settings import settings
+
+    widget = parent
+    while widget is not None:
+        path = getattr(getattr(widget, "document", None), "path", None)
+        if path:
+            return os.path.dirname(os.path.abspath(path))
+        widget = widget.parentWidget() if hasattr(widget, "parentWidget") else None
+    last = settings().value("files/lastDir")
+    return str(last) if last and os.path.isdir(str(last)) else os.path.expanduser("~")
+
+
 class Dialogs:
     """The real dialogs (Qt file dialogs and message boxes)."""
+
+    def start_path(self, parent, name: str) -> str:
+        """``name`` in the folder every file dialog over ``parent`` starts in (:func:`start_folder`)."""
+        return os.path.join(start_folder(parent), name)
 
     def open_scene(self, parent, directory: str = "") -> Optional[str]:
         path, _ = QFileDialog.getOpenFileName(parent, "Open scene", directory, SCENE_FILTER)

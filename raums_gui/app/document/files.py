@@ -21,6 +21,7 @@ from ...io.scene_json import load_scene, save_scene
 from ...model.validation import SceneError
 from .. import SCENES, plural
 from ..dialogs import dialogs
+from ..dialogs.service import start_folder
 from ..settings import as_list, settings
 from ...model.edits import new_scene
 
@@ -74,10 +75,7 @@ class FileController(QObject):
     # ------------------------------------------------------------------ folders, recent files
     def last_dir(self) -> str:
         """The folder a file dialog starts in: the scene's, else the last one used, else home."""
-        if self.document.path:
-            return os.path.dirname(self.document.path)
-        d = settings().value("files/lastDir")
-        return str(d) if d else os.path.expanduser("~")
+        return start_folder(self.window)
 
     def recent_files(self) -> list:
         return as_list(settings().value("files/recent"))
@@ -291,8 +289,8 @@ class FileController(QObject):
         """Export the results to ``path`` (.csv, .xlsx: the table; .png, .svg: the plot), asked
         for when None. False when nothing was written (the error shown in a dialog)."""
         if path is None:
-            base = self.document.path or os.path.join(self.last_dir(), "results")
-            path = dialogs.export_results(self.window, os.path.splitext(base)[0] + "_results.csv")
+            stem = os.path.splitext(os.path.basename(self.document.path or "results"))[0]
+            path = dialogs.export_results(self.window, dialogs.start_path(self.window, stem + "_results.csv"))
             if not path:
                 return False
         path = os.fspath(path)

@@ -52,6 +52,21 @@ def joint_color(j: int):
     return pg.intColor(j, hues=12)
 
 
+def _legend_above(pi) -> None:
+    """``pi``'s legend in the row above its graph (the title's row), right-aligned, so that it never
+    covers a curve; named curves go into it (PlotItem.addItem)."""
+    legend = pg.LegendItem(offset=None, labelTextSize="8pt", horSpacing=12, verSpacing=-6)
+    legend.mouseDragEvent = lambda ev: ev.ignore()  # it sits in the layout, not on the graph
+    legend.setSizePolicy(QSizePolicy.Policy.Maximum, QSizePolicy.Policy.Maximum)
+    grid = pi.layout
+    grid.removeItem(pi.titleLabel)  # the results plot shows no titles
+    grid.addItem(legend, 0, 1)
+    grid.setAlignment(legend, Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+    grid.setRowMaximumHeight(0, 10_000)
+    grid.setRowStretchFactor(0, 0)
+    pi.legend = legend
+
+
 class Envelope:
     """A min/max envelope of all columns of a growing table, kept up to date incrementally:
     each update reads only the rows that arrived since the last one (so a live plot of 2,000,000
@@ -246,9 +261,9 @@ class ResultsPlot(QWidget):
             pw.setBackground("w")
             pi = pw.getPlotItem()
             pi.showGrid(x=True, y=True, alpha=0.25)
-            pi.addLegend(offset=(-6, 6), labelTextSize="8pt", brush=pg.mkBrush(255, 255, 255, 200),
-                         pen=pg.mkPen(200, 200, 200))
-            pi.getAxis("bottom").enableAutoSIPrefix(False)
+            _legend_above(pi)
+            for side in ("left", "bottom"):  # plain ticks in the label's unit: rad stays rad, never "(x0.001)"
+                pi.getAxis(side).enableAutoSIPrefix(False)
             pi.setLabel("left", QUANTITY_TITLES[key])
             cursor = pg.InfiniteLine(angle=90, movable=True, pen=pg.mkPen((200, 40, 40), width=1.5),
                                      hoverPen=pg.mkPen((255, 0, 0), width=3))
@@ -413,7 +428,7 @@ class ResultsPlot(QWidget):
             legend = self.plots[s.quantity].getPlotItem().legend
             if legend is not None:
                 count = sum(1 for x in self._series.values() if x.quantity == s.quantity)
-                cols = 1 if count <= 3 else min(count, 6)  # one row: short plots keep their curves
+                cols = min(count, 6)  # rows of up to six above the graph
                 if legend.columnCount != cols:
                     legend.setColumnCount(cols)
             if s.quantity == "energy":

@@ -28,7 +28,6 @@ from ..dialogs.service import dialogs
 
 EXPORT_MIN_SIZE = (900, 380)  # logical px: a plot smaller on the screen is laid out this large for a file
 EXPORT_SCALE = 2  # device pixels of an exported PNG per logical pixel (as on a high-density screen)
-_EXPORT_DIR: dict = {"last": None}  # the folder of the last export (the next one starts there)
 
 
 def _root(plot):
@@ -144,26 +143,13 @@ def export_plots(plots, path, scale: float = EXPORT_SCALE) -> str:
     return path
 
 
-def _export_folder(widget) -> str:
-    """Where the file dialog starts: the last export's folder, else the scene's, else home."""
-    if _EXPORT_DIR["last"] and os.path.isdir(_EXPORT_DIR["last"]):
-        return _EXPORT_DIR["last"]
-    while widget is not None:
-        scene = getattr(getattr(widget, "record", None), "scene", None)
-        src = getattr(scene, "source_path", None)
-        if src:
-            return os.path.dirname(os.path.abspath(src))
-        widget = widget.parentWidget()
-    return os.path.expanduser("~")
-
-
 def export_plots_as(parent, plots, stem: str, path=None, ext: str = "png") -> Optional[str]:
     """Write ``plots`` (a list, or a callable giving one) to ``path``, asked for with
     :meth:`~raums_gui.app.dialogs.service.Dialogs.export_plot` when None (suggested name ``stem``.``ext``);
     a failure is shown with ``dialogs.error``. The path written, or None."""
     plots = plots() if callable(plots) else plots
     if path is None:
-        path = dialogs.export_plot(parent, os.path.join(_export_folder(parent), f"{stem}.{ext}"))
+        path = dialogs.export_plot(parent, dialogs.start_path(parent, f"{stem}.{ext}"))
         if not path:
             return None
     path = os.fspath(path)
@@ -172,7 +158,6 @@ def export_plots_as(parent, plots, stem: str, path=None, ext: str = "png") -> Op
     except (OSError, ValueError) as e:
         dialogs.error(parent, "Cannot export the plot", f"{path}: {e}")
         return None
-    _EXPORT_DIR["last"] = os.path.dirname(os.path.abspath(path))
     return path
 
 

@@ -1,0 +1,186 @@
+"""The main window on a 1366×768 screen, as a user with a laptop sees it: the bottom tabs with
+icons and short titles that are not cut (the full title in the tab's tool tip and the View menu),
+the dynamics inputs without scrolling, the round trip's button whole, legends beside the graphs
+(never over a curve), radians as radians on the axes, numbers rounded alike in every view, and
+every export dialog starting in the scene's folder.
+
+Offscreen: Qt's offscreen screen is smaller than 900 px, so the window lays itself out for a
+small screen, as on a 1366×768 one.
+"""
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pytestqt")
+
+from PySide6.QtCore import QEvent, QPoint  # noqa: E402
+from PySide6.QtGui import QHelpEvent  # noqa: E402
+from PySide6.QtWidgets import QApplication, QScrollArea, QTabBar, QToolTip  # noqa: E402
+
+from raums_gui.io import save_scene  # noqa: E402
+from raums_gui.problems.results import ResultTable  # noqa: E402
+
+
+TIMEOUT = 90000  # ms: the first use of a kernel may compile it
+FULL_TITLES = {"resultsPlotDock": "Results Plot", "resultsTableDock": "Results Table", "torqueTermsDock": "Torque Terms",
+               "jointReactionsDock": "Joint Reactions", "driveSizingDock": "Drive Sizing",
+               "energyDock": "Energy and Integrators", "innerWorkingsDock": "Inner Workings",
+               "runHistoryDock": "Run History"}
+
+
+@pytest.fixture
+def laptop(make_window, scene_file, qtbot):
+    """The main window on the test arm at 1366×768, shown."""
+    w = make_window(scene_file)
+    w.resize(1366, 768)
+    w.show()
+    qtbot.waitExposed(w)
+    QApplication.processEvents()
+    return w
+
+
+def bottom_tabs(window) -> QTabBar:
+    bars = [b for b in window.findChildren(QTabBar) if b.isVisible()
+            and any(b.tabText(i) == window.plot_dock.windowTitle() for i in range(b.count()))]
+    assert len(bars) == 1, [[b.tabText(i) for i in range(b.count())] for b in bars]
+    return bars[0]
+
+
+def run(window, qtbot, problem):
+    panel, a = window.dynamics_panel, window.analysis
+    errors = []
+    panel.show_error = errors.append
+    panel.set_problem(problem)
+    before = len(a.history)
+    assert panel.run()
+    qtbot.waitUntil(lambda: len(a.history) > before, timeout=TIMEOUT)
+    qtbot.waitUntil(lambda: not a.busy(), timeout=TIMEOUT)
+    assert not errors, errors
+
+
+def test_tabs_show_short_titles_whole_with_icons_and_the_full_title_as_tool_tip(laptop):
+    bar = bottom_tabs(laptop)
+    docks = {d.windowTitle(): d for d in laptop.docks}
+    assert bar.count() == len(FULL_TITLES)  # on a small screen the Results Table is a tab here too
+    fm = bar.fontMetrics()
+    for i in range(bar.count()):
+        text, rect = bar.tabText(i), bar.tabRect(i)
+        dock = docks[text]
+        assert len(text) <= 9 and not bar.tabIcon(i).isNull()
+        assert rect.width() >= fm.horizontalAdvance(text) + bar.iconSize().width(), text  # not elided
+        assert rect.right() <= bar.width(), text  # every tab in sight, no scrolling
+        # hovering a tab shows the dock's full title
+        QApplication.sendEvent(bar, QHelpEvent(QEvent.Type.ToolTip, rect.center(), bar.mapToGlobal(rect.center())))
+        assert QToolTip.text() == FULL_TITLES[dock.objectName()]
+        QToolTip.hideText()
+    # the View menu names the docks in full
+    toggles = {a.objectName(): a.text() for a in laptop.view_toggles}
+    assert toggles["actionShow_torqueTermsDock"] == "Torque Terms"
+    assert toggles["actionShow_energyDock"] == "Energy and Integrators"
+
+
+def test_dynamics_inputs_fit_without_scrolling(laptop):
+    scroll = laptop.dynamics_panel.findChild(QScrollArea)
+    assert scroll.isVisible() and scroll.verticalScrollBar().maximum() == 0
+    assert laptop.dynamics_panel.runButton.isVisible()
+    # and the left side still shows components over properties
+    assert laptop.tree_dock.isVisible() and laptop.property_dock.isVisible()
+
+
+def _scroll_area_of(widget) -> QScrollArea:
+    while not isinstance(widget, QScrollArea):
+        widget = widget.parentWidget()
+    return widget
+
+
+def test_the_round_trip_button_is_whole(laptop, qtbot):
+    run(laptop, qtbot, "inverse-dynamics")
+    laptop.actionShowInnerWorkings.trigger()
+    QApplication.processEvents()
+    b = laptop.analysis.inner.rt_button
+    assert b.isVisible() and b.isEnabled() and b.text() == "Compute round trip"
+    assert b.width() >= b.sizeHint().width()
+    viewport = _scroll_area_of(b).viewport()
+    left = b.mapTo(viewport, QPoint(0, 0)).x()
+    assert 0 <= left and left + b.width() <= viewport.width()  # no part of it outside the visible area
+
+
+def test_legends_sit_beside_the_graphs(laptop, qtbot):
+    run(laptop, qtbot, "inverse-dynamics")
+    plot = laptop.results_plot
+    plot.set_quantities(["q", "tau"])
+    laptop.actionShowTorqueTerms.trigger()
+    QApplication.processEvents()
+    pis = [plot.plots[k].getPlotItem() for k in ("q", "tau")] + [laptop.analysis.terms.plot.getPlotItem()]
+    for pi in pis:
+        assert pi.legend is not None and pi.legend.items  # it lists the curves
+        legend, graph = pi.legend.sceneBoundingRect(), pi.vb.sceneBoundingRect()
+        assert legend.height() > 0 and not legend.intersects(graph)
+
+
+def small_angle_table(scene):
+    """A run of ``scene``'s arm whose joint angles stay within a milliradian."""
+    from raums_gui.model.robot import compile_manipulator
+
+    model = compile_manipulator(scene.manipulator)
+    t = np.linspace(0.0, 1.0, 101)
+    q = 6e-4 * np.sin(math.pi * t)[:, None] * np.ones((1, model.n))
+    table = ResultTable.for_model(model, len(t), problem="inverse-dynamics")
+    table.append({"t": t, "q": q, "qd": np.gradient(q, t, axis=0), "qdd": np.zeros_like(q), "tau": 10 * q})
+    return table
+
+
+def test_small_angles_show_as_radians(scene, qtbot):
+    from raums_gui.app.panels.results_plot import ResultsPlot
+
+    plot = ResultsPlot()
+    qtbot.addWidget(plot)
+    plot.resize(700, 500)
+    plot.show()
+    plot.set_table(small_angle_table(scene))
+    plot.set_quantities(["q"])
+    QApplication.processEvents()
+    axis = plot.plots["q"].getPlotItem().getAxis("left")
+    label = axis.labelString()
+    assert "q [rad]" in label and "(x" not in label and "mrad" not in label
+    assert axis.autoSIPrefixScale == 1.0
+    lo, hi = axis.range
+    assert 0 < hi < 1e-3
+    ticks = [s for _level, spots in axis.tickValues(lo, hi, axis.height()) for s in
+             axis.tickStrings(spots, axis.autoSIPrefixScale, spots[1] - spots[0] if len(spots) > 1 else 1.0)]
+    assert ticks and all(abs(float(s.replace("−", "-"))) < 1e-3 for s in ticks)  # 0.0006, not 600
+
+
+def test_noise_reads_zero_alike_in_drive_sizing_and_torque_terms(make_window, scene, tmp_path, qtbot):
+    """Joint 1 turns about the vertical and stands still while the others swing in a vertical
+    plane through it: its torque is zero, up to rounding noise, and every view says 0."""
+    scene.motion.start = [0.0, 0.1, 0.2]
+    scene.motion.goal = [0.0, 1.1, 1.2]
+    scene.loads = []
+    path = tmp_path / "still_base.json"
+    save_scene(scene, path)
+    w = make_window(path)
+    run(w, qtbot, "inverse-dynamics")
+    terms, drives = w.analysis.terms, w.analysis.drives
+    peak_terms = [terms.peaks.item(j, 1).text() for j in range(3)]
+    peak_drives = [drives.table.item(j, drives.COL["peak"]).text() for j in range(3)]
+    assert peak_terms == peak_drives  # one formatting, one rounding
+    assert peak_terms[0] == "0" and peak_terms[1] != "0"
+
+
+def test_every_export_dialog_starts_in_the_scene_folder(window, scene_file, fake_dialogs, qtbot):
+    folder = str(scene_file.parent)
+    window.results_plot._export_dialog("png")
+    window.analysis.terms.plot.export_action.trigger()
+    window.files.export_results()
+    window.files.export_urdf()
+    window.analysis.write_report()
+    asked = {c[0]: c[1] for c in fake_dialogs.calls
+             if c[0] in ("export_plot", "export_results", "save_urdf", "choose_report_folder")}
+    assert set(asked) == {"export_plot", "export_results", "save_urdf", "choose_report_folder"}
+    for name, suggested in asked.items():
+        assert os.path.dirname(suggested) == folder, (name, suggested)
