@@ -184,3 +184,11 @@ def test_every_export_dialog_starts_in_the_scene_folder(window, scene_file, fake
     assert set(asked) == {"export_plot", "export_results", "save_urdf", "choose_report_folder"}
     for name, suggested in asked.items():
         assert os.path.dirname(suggested) == folder, (name, suggested)
+    # after an export elsewhere, the scene's next export starts there
+    elsewhere = scene_file.parent.parent / "exports"
+    elsewhere.mkdir()
+    fake_dialogs.export_plot_path = elsewhere / "terms.png"
+    window.analysis.terms.plot.export_action.trigger()
+    assert fake_dialogs.export_plot_path.exists()
+    window.results_plot._export_dialog("svg")
+    assert os.path.dirname(fake_dialogs.calls[-1][1]) == str(elsewhere)

@@ -4,30 +4,41 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from PySide6.QtCore import QCoreApplication
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
 
 from .. import SCENES, icon
 
 
 def _tr(text: str) -> str:
+    """``text`` (marked with QT_TRANSLATE_NOOP in the context "Examples") in the application's language."""
     return QCoreApplication.translate("Examples", text)
 
 
 # file name: (title, what the scene shows), translated when the menu is filled
 ABOUT = {
-    "puma560.json": lambda: (_tr("PUMA 560"), _tr(
-        "The PUMA 560 with its published masses and inertias: a six-joint industrial arm for inverse "
-        "and forward dynamics.")),
-    "planar_2link.json": lambda: (_tr("Planar two-link arm"), _tr(
-        "Two uniform rods in a vertical plane: small enough to check the torques by hand.")),
-    "scara.json": lambda: (_tr("SCARA"), _tr(
-        "A SCARA arm of the Adept Cobra 600 class: revolute and prismatic joints in one chain.")),
-    "stanford.json": lambda: (_tr("Stanford arm"), _tr(
-        "The Stanford arm: a six-joint arm with a prismatic third joint.")),
-    "environment_demo.json": lambda: (_tr("Arm sweeping into a wall"), _tr(
-        "A planar three-joint arm sweeping into a wall: contacts and clearance along a motion.")),
-    "payload_cell.json": lambda: (_tr("Payload cell"), _tr(
-        "A UR5-like arm with a 2 kg gripper load in a work cell: loads, obstacles and drive sizing.")),
+    "puma560.json": (
+        QT_TRANSLATE_NOOP("Examples", "PUMA 560"),
+        QT_TRANSLATE_NOOP("Examples", "The PUMA 560 with its published masses and inertias: a six-joint industrial "
+                                      "arm for inverse and forward dynamics.")),
+    "planar_2link.json": (
+        QT_TRANSLATE_NOOP("Examples", "Planar two-link arm"),
+        QT_TRANSLATE_NOOP("Examples", "Two uniform rods in a vertical plane: small enough to check the "
+                                      "torques by hand.")),
+    "scara.json": (
+        QT_TRANSLATE_NOOP("Examples", "SCARA"),
+        QT_TRANSLATE_NOOP("Examples", "A SCARA arm of the Adept Cobra 600 class: revolute and prismatic "
+                                      "joints in one chain.")),
+    "stanford.json": (
+        QT_TRANSLATE_NOOP("Examples", "Stanford arm"),
+        QT_TRANSLATE_NOOP("Examples", "The Stanford arm: a six-joint arm with a prismatic third joint.")),
+    "environment_demo.json": (
+        QT_TRANSLATE_NOOP("Examples", "Arm sweeping into a wall"),
+        QT_TRANSLATE_NOOP("Examples", "A planar three-joint arm sweeping into a wall: contacts and "
+                                      "clearance along a motion.")),
+    "payload_cell.json": (
+        QT_TRANSLATE_NOOP("Examples", "Payload cell"),
+        QT_TRANSLATE_NOOP("Examples", "A UR5-like arm with a 2 kg gripper load in a work cell: loads, obstacles and "
+                                      "drive sizing.")),
 }
 
 
@@ -37,7 +48,7 @@ def example_scenes(folder: Path = SCENES) -> list:
     files = sorted(folder.glob("*.json")) if folder.is_dir() else []
     order = list(ABOUT)
     files.sort(key=lambda p: (order.index(p.name) if p.name in ABOUT else len(order), p.name))
-    return [(p, *(ABOUT[p.name]() if p.name in ABOUT else (p.stem.replace("_", " "), ""))) for p in files]
+    return [(p, *(map(_tr, ABOUT[p.name]) if p.name in ABOUT else (p.stem.replace("_", " "), ""))) for p in files]
 
 
 def fill_examples_menu(window, menu) -> None:
@@ -53,7 +64,8 @@ def fill_examples_menu(window, menu) -> None:
         a.setStatusTip(sentence or str(path))
         a.triggered.connect(lambda _c=False, p=path: window.files.open_file(str(p)))
     if not examples:
-        menu.addAction(_tr("(no example scenes found in %1)").replace("%1", str(SCENES))).setEnabled(False)
+        text = QCoreApplication.translate("Examples", "(no example scenes found in %1)").replace("%1", str(SCENES))
+        menu.addAction(text).setEnabled(False)
 
 
 __all__ = ["ABOUT", "example_scenes", "fill_examples_menu"]

@@ -10,6 +10,8 @@ from typing import Optional
 
 from PySide6.QtWidgets import QFileDialog, QMessageBox
 
+from ..settings import settings
+
 SCENE_FILTER = "RAUMS scenes (*.json);;All files (*)"
 URDF_SAVE_FILTER = "URDF robot descriptions (*.urdf);;All files (*)"
 MESH_FILTER = "Meshes (*.stl *.obj *.ply *.dae *.glb *.gltf *.off);;All files (*)"
@@ -25,8 +27,6 @@ def start_folder(parent) -> str:
     """The folder a file dialog opened over ``parent`` starts in: the folder of the scene of the
     window ``parent`` belongs to (the first widget up its parent chain with a ``document``), else
     the folder last used, else the home folder."""
-    from ..settings import settings
-
     widget = parent
     while widget is not None:
         path = getattr(getattr(widget, "document", None), "path", None)
@@ -40,9 +40,18 @@ def start_folder(parent) -> str:
 class Dialogs:
     """The real dialogs (Qt file dialogs and message boxes)."""
 
+    def __init__(self):
+        self._export_folders: dict = {}  # scene folder -> the folder of the last export of that scene
+
     def start_path(self, parent, name: str) -> str:
-        """``name`` in the folder every file dialog over ``parent`` starts in (:func:`start_folder`)."""
-        return os.path.join(start_folder(parent), name)
+        """``name`` in the folder an export dialog over ``parent`` starts in: the scene's folder
+        (:func:`start_folder`), or where the scene's last export of this session went."""
+        base = start_folder(parent)
+        return os.path.join(self._export_folders.get(base, base), name)
+
+    def remember_export(self, parent, path) -> None:
+        """After an export to ``path`` over ``parent``: the scene's next export dialog starts in its folder."""
+        self._export_folders[start_folder(parent)] = os.path.dirname(os.path.abspath(os.fspath(path)))
 
     def open_scene(self, parent, directory: str = "") -> Optional[str]:
         path, _ = QFileDialog.getOpenFileName(parent, "Open scene", directory, SCENE_FILTER)

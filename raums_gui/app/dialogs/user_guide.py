@@ -19,10 +19,6 @@ from PySide6.QtWidgets import QTextBrowser
 from .. import REPO_ROOT, icon
 
 
-def _tr(text: str) -> str:
-    return QCoreApplication.translate("UserGuide", text)
-
-
 def guide_folders() -> list:
     """The folders the guide is looked for in, in order (see the module docstring)."""
     folders = [Path(os.environ["RAUMS_GUI_DOCS"])] if os.environ.get("RAUMS_GUI_DOCS") else []
@@ -54,18 +50,17 @@ class UserGuideWindow(QTextBrowser):
         super().__init__(parent)
         self.setObjectName("userGuide")
         self.setWindowFlag(Qt.WindowType.Window)
-        self.setWindowTitle(_tr("RAUMS User Guide"))
+        self.setWindowTitle(QCoreApplication.translate("UserGuide", "RAUMS User Guide"))
         self.setWindowIcon(icon("guide"))
         self.setOpenExternalLinks(True)
         self.resize(820, 720)
         self.path = guide_path(lang, folders)
         if self.path is None:
             places = "\n".join(f"- {f}" for f in (guide_folders() if folders is None else folders))
-            self.setMarkdown(_tr("# No user guide\n\nThe user guide (guide.%1.md) was not found. "
-                                 "It was looked for in:\n\n%2").replace("%1", lang or guide_language())
-                             .replace("%2", places))
+            text = QCoreApplication.translate("UserGuide", "# No user guide\n\nThe user guide (guide.%1.md) was "
+                                              "not found. It was looked for in:\n\n%2")
+            self.setMarkdown(text.replace("%1", lang or guide_language()).replace("%2", places))
             return
-        self.setSearchPaths([str(self.path.parent)])
         self.document().setBaseUrl(QUrl.fromLocalFile(str(self.path.parent) + os.sep))
         self.setMarkdown(self.path.read_text(encoding="utf-8"))
 

@@ -299,6 +299,7 @@ class FileController(QObject):
         except (ValueError, OSError) as e:
             dialogs.error(self.window, "Cannot export the results", f"{path}: {e}")
             return False
+        dialogs.remember_export(self.window, path)
         self.message.emit(f"Exported {path}", 6000)
         return True
 

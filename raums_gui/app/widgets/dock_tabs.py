@@ -6,7 +6,7 @@ watches the window for them and answers their tool-tip events with the dock's fu
 """
 from __future__ import annotations
 
-from PySide6.QtCore import QCoreApplication, QEvent, QObject
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QEvent, QObject
 from PySide6.QtWidgets import QDockWidget, QTabBar, QToolTip
 
 from .. import icon
@@ -14,23 +14,19 @@ from .. import icon
 FULL_TITLE = "fullTitle"  # the dock property holding the full title
 
 
-def _short(text: str) -> str:
-    return QCoreApplication.translate("DockTabs", text)
-
-
 # dock objectName: (short title, icon name); the full title stays the one the dock was made with
 SHORT_TITLES = {
-    "componentTreeDock": (lambda: _short("Components"), "scene"),
-    "propertyEditorDock": (lambda: _short("Properties"), "info"),
-    "dynamicsPanelDock": (lambda: _short("Dynamics"), "run"),
-    "resultsTableDock": (lambda: _short("Table"), "table"),
-    "resultsPlotDock": (lambda: _short("Plot"), "plot"),
-    "torqueTermsDock": (lambda: _short("Terms"), "terms"),
-    "jointReactionsDock": (lambda: _short("Reactions"), "reactions"),
-    "driveSizingDock": (lambda: _short("Drives"), "drive"),
-    "energyDock": (lambda: _short("Energy"), "energy"),
-    "innerWorkingsDock": (lambda: _short("Inner"), "matrix"),
-    "runHistoryDock": (lambda: _short("Runs"), "history"),
+    "componentTreeDock": (QT_TRANSLATE_NOOP("DockTabs", "Components"), "scene"),
+    "propertyEditorDock": (QT_TRANSLATE_NOOP("DockTabs", "Properties"), "info"),
+    "dynamicsPanelDock": (QT_TRANSLATE_NOOP("DockTabs", "Dynamics"), "run"),
+    "resultsTableDock": (QT_TRANSLATE_NOOP("DockTabs", "Table"), "table"),
+    "resultsPlotDock": (QT_TRANSLATE_NOOP("DockTabs", "Plot"), "plot"),
+    "torqueTermsDock": (QT_TRANSLATE_NOOP("DockTabs", "Terms"), "terms"),
+    "jointReactionsDock": (QT_TRANSLATE_NOOP("DockTabs", "Reactions"), "reactions"),
+    "driveSizingDock": (QT_TRANSLATE_NOOP("DockTabs", "Drives"), "drive"),
+    "energyDock": (QT_TRANSLATE_NOOP("DockTabs", "Energy"), "energy"),
+    "innerWorkingsDock": (QT_TRANSLATE_NOOP("DockTabs", "Inner"), "matrix"),
+    "runHistoryDock": (QT_TRANSLATE_NOOP("DockTabs", "Runs"), "history"),
 }
 
 
@@ -52,7 +48,7 @@ class DockTabs(QObject):
             if spec is None:
                 continue
             full = d.windowTitle()
-            short, icon_name = spec[0](), spec[1]
+            short, icon_name = QCoreApplication.translate("DockTabs", spec[0]), spec[1]
             d.setProperty(FULL_TITLE, full)
             d.setWindowTitle(short)
             d.setWindowIcon(icon(icon_name))

@@ -158,6 +158,7 @@ def export_plots_as(parent, plots, stem: str, path=None, ext: str = "png") -> Op
     except (OSError, ValueError) as e:
         dialogs.error(parent, "Cannot export the plot", f"{path}: {e}")
         return None
+    dialogs.remember_export(parent, path)
     return path
 
 

@@ -169,7 +169,7 @@ def test_zoomed_view_of_a_large_table_gets_detail(qtbot):
     x, _ = plot.curves("q")[0].getData()
     assert len(x) <= 2 * MAX_BINS + 64
     plot.plots["q"].getPlotItem().vb.setXRange(100.0, 101.0, padding=0)
-    qtbot.wait(200)
+    qtbot.waitUntil(lambda: plot.curves("q")[0].getData()[0][0] >= 99.9, timeout=5000)  # after the first paint
     x, y = plot.curves("q")[0].getData()
     assert x[0] >= 99.9 and x[-1] <= 101.1
     assert len(x) >= 900 and np.diff(x).max() < 1.01e-3  # that second's samples, drawn one by one
