@@ -143,18 +143,20 @@ class MainWindow(QMainWindow):
         self.setTabPosition(Qt.DockWidgetArea.BottomDockWidgetArea, QTabWidget.TabPosition.North)
         self.apply_default_layout()
 
-    def apply_default_layout(self) -> None:
+    def apply_default_layout(self, small: Optional[bool] = None) -> None:
         """Components over Properties on the left, Dynamics over the Results Table on the right, the
         Results Plot under the 3D view, the analysis views tabbed with it. On a screen under
-        :data:`SMALL_SCREEN_HEIGHT` px the Results Table is a tab beside the Results Plot, so that
-        Dynamics has the right side's height for its inputs."""
+        :data:`SMALL_SCREEN_HEIGHT` px (or with ``small``) the Results Table is a tab beside the
+        Results Plot, so that Dynamics has the right side's height for its inputs."""
         for d in self.docks:
             d.setFloating(False)
+            if self.dockWidgetArea(d) != Qt.DockWidgetArea.NoDockWidgetArea:  # a clean slate: a dock left
+                self.removeDockWidget(d)  # in a tab group would keep its old place there
         self.addDockWidget(Qt.DockWidgetArea.LeftDockWidgetArea, self.tree_dock)
         self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.dynamics_dock)
         self.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, self.plot_dock)
         self.splitDockWidget(self.tree_dock, self.property_dock, Qt.Orientation.Vertical)
-        if _small_screen():
+        if _small_screen() if small is None else small:
             self.tabifyDockWidget(self.plot_dock, self.table_dock)
         else:
             self.splitDockWidget(self.dynamics_dock, self.table_dock, Qt.Orientation.Vertical)

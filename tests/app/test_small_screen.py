@@ -4,8 +4,8 @@ the dynamics inputs without scrolling, the round trip's button whole, legends be
 (never over a curve), radians as radians on the axes, numbers rounded alike in every view, and
 every export dialog starting in the scene's folder.
 
-Offscreen: Qt's offscreen screen is smaller than 900 px, so the window lays itself out for a
-small screen, as on a 1366×768 one.
+The window lays itself out for a small screen when the screen is under 900 px high (Qt's
+offscreen screen is); the tests ask for that layout, so that they hold on any display.
 """
 from __future__ import annotations
 
@@ -37,6 +37,7 @@ def laptop(make_window, scene_file, qtbot):
     """The main window on the test arm at 1366×768, shown."""
     w = make_window(scene_file)
     w.resize(1366, 768)
+    w.apply_default_layout(small=True)  # what a 1366×768 screen gets
     w.show()
     qtbot.waitExposed(w)
     QApplication.processEvents()
@@ -81,6 +82,18 @@ def test_tabs_show_short_titles_whole_with_icons_and_the_full_title_as_tool_tip(
     toggles = {a.objectName(): a.text() for a in laptop.view_toggles}
     assert toggles["actionShow_torqueTermsDock"] == "Torque Terms"
     assert toggles["actionShow_energyDock"] == "Energy and Integrators"
+
+
+def test_the_window_picks_its_layout_by_the_screen(window):
+    from PySide6.QtGui import QGuiApplication
+
+    from raums_gui.app.main_window import SMALL_SCREEN_HEIGHT
+
+    small = QGuiApplication.primaryScreen().availableGeometry().height() < SMALL_SCREEN_HEIGHT
+    assert (window.table_dock in window.tabifiedDockWidgets(window.plot_dock)) == small
+    window.apply_default_layout(small=False)  # a tall screen: the table under Dynamics
+    assert window.table_dock not in window.tabifiedDockWidgets(window.plot_dock)
+    assert window.dockWidgetArea(window.table_dock) == window.dockWidgetArea(window.dynamics_dock)
 
 
 def test_dynamics_inputs_fit_without_scrolling(laptop):

@@ -108,7 +108,7 @@ class EnergyView(RunView):
         cl.addWidget(splitter(splitter(self.compare_q_plot, self.compare_residual_plot), self.compare_table,
                               vertical=True, sizes=(3, 2)), 1)
         left = splitter(self.energy_plot, self.residual_plot, vertical=True)
-        self.body.addWidget(splitter(left, self.compare_page, stretch=(2, 3), sizes=(420, 780)), 1)
+        self.body.addWidget(splitter(left, self.compare_page, stretch=(3, 2), sizes=(700, 500)), 1)  # the energy plots first
 
     @property
     def balance(self):
