@@ -13,6 +13,8 @@ from PySide6.QtGui import QAction
 
 from ..analysis.controller import VIEWS
 from ..dialogs import dialogs
+from ..dialogs.examples import fill_examples_menu
+from ..dialogs.user_guide import show_user_guide
 from ..i18n import finding_text, severity_text
 from .builder import menu_shortcuts, translated
 from .language import fill_language_menu
@@ -106,6 +108,8 @@ ANALYSIS_ACTIONS = tuple(
 )
 
 HELP_ACTIONS = (
+    Action("actionUserGuide", QT_TRANSLATE_NOOP("Actions", "User &Guide"), show_user_guide, icon="guide",
+           tip=QT_TRANSLATE_NOOP("Actions", "Open the user guide in a window of its own")),
     Action("actionShortcuts", QT_TRANSLATE_NOOP("Actions", "&Keyboard Shortcuts"), show_shortcuts, ("F1",),
            tip=QT_TRANSLATE_NOOP("Actions", "The keyboard shortcuts")),
     Action("actionAbout", QT_TRANSLATE_NOOP("Actions", "&About RAUMS"), show_about, icon="raums",
@@ -131,7 +135,10 @@ MENUS = (
     Menu("runMenu", QT_TRANSLATE_NOOP("Actions", "&Run"), ("actionRun", "actionCancel", None, "actionCheckScene")),
     Menu("analysisMenu", QT_TRANSLATE_NOOP("Actions", "&Analysis"),
          tuple(a.id for a in ANALYSIS_ACTIONS[:len(VIEWS)]) + (None, "actionCompareIntegrators", "actionRoundTrip", None, "actionWriteReport")),
-    Menu("helpMenu", QT_TRANSLATE_NOOP("Actions", "&Help"), ("actionShortcuts", "actionAbout")),
+    Menu("helpMenu", QT_TRANSLATE_NOOP("Actions", "&Help"), (
+        "actionUserGuide",
+        Submenu("examplesMenu", "examples_menu", QT_TRANSLATE_NOOP("Actions", "&Examples"), fill_examples_menu, "examples"),
+        None, "actionShortcuts", "actionAbout")),
 )
 
 TOOLBAR = Toolbar("mainToolbar", "toolbar", QT_TRANSLATE_NOOP("Actions", "Main Toolbar"), (

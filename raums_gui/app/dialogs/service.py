@@ -12,6 +12,8 @@ from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QUrl
 from PySide6.QtGui import QDesktopServices
 from PySide6.QtWidgets import QDialog, QFileDialog, QMessageBox
 
+from ..settings import settings
+
 SCENE_FILTER = "RAUMS scenes (*.json);;All files (*)"
 URDF_SAVE_FILTER = "URDF robot descriptions (*.urdf);;All files (*)"
 MESH_FILTER = "Meshes (*.stl *.obj *.ply *.dae *.glb *.gltf *.off);;All files (*)"
@@ -24,8 +26,35 @@ RESULT_FILTERS = {
 }
 
 
+def start_folder(parent) -> str:
+    """The folder a file dialog opened over ``parent`` starts in: the folder of the scene of the
+    window ``parent`` belongs to (the first widget up its parent chain with a ``document``), else
+    the folder last used, else the home folder."""
+    widget = parent
+    while widget is not None:
+        path = getattr(getattr(widget, "document", None), "path", None)
+        if path:
+            return os.path.dirname(os.path.abspath(path))
+        widget = widget.parentWidget() if hasattr(widget, "parentWidget") else None
+    last = settings().value("files/lastDir")
+    return str(last) if last and os.path.isdir(str(last)) else os.path.expanduser("~")
+
+
 class Dialogs:
     """The real dialogs (Qt file dialogs and message boxes)."""
+
+    def __init__(self):
+        self._export_folders: dict = {}  # scene folder -> the folder of the last export of that scene
+
+    def start_path(self, parent, name: str) -> str:
+        """``name`` in the folder an export dialog over ``parent`` starts in: the scene's folder
+        (:func:`start_folder`), or where the scene's last export of this session went."""
+        base = start_folder(parent)
+        return os.path.join(self._export_folders.get(base, base), name)
+
+    def remember_export(self, parent, path) -> None:
+        """After an export to ``path`` over ``parent``: the scene's next export dialog starts in its folder."""
+        self._export_folders[start_folder(parent)] = os.path.dirname(os.path.abspath(os.fspath(path)))
 
     def open_scene(self, parent, directory: str = "") -> Optional[str]:
         path, _ = QFileDialog.getOpenFileName(parent, "Open scene", directory, SCENE_FILTER)
