@@ -182,6 +182,14 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
         <translation>Записать в папку инженерный отчёт по сцене (HTML с графиками и таблицы CSV)</translation>
     </message>
     <message>
+        <source>User &amp;Guide</source>
+        <translation>&amp;Руководство пользователя</translation>
+    </message>
+    <message>
+        <source>Open the user guide in a window of its own</source>
+        <translation>Открыть руководство пользователя в отдельном окне</translation>
+    </message>
+    <message>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Сочетания клавиш</translation>
     </message>
@@ -220,6 +228,10 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
+    </message>
+    <message>
+        <source>&amp;Examples</source>
+        <translation>&amp;Примеры</translation>
     </message>
     <message>
         <source>Main Toolbar</source>
@@ -790,6 +802,57 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
 </context>
 <context>
+    <name>DockTabs</name>
+    <message>
+        <source>Components</source>
+        <translation>Компоненты</translation>
+    </message>
+    <message>
+        <source>Properties</source>
+        <translation>Свойства</translation>
+    </message>
+    <message>
+        <source>Dynamics</source>
+        <translation>Динамика</translation>
+    </message>
+    <message>
+        <source>Table</source>
+        <translation>Таблица</translation>
+    </message>
+    <message>
+        <source>Plot</source>
+        <translation>Графики</translation>
+    </message>
+    <message>
+        <source>Terms</source>
+        <translation>Составляющие</translation>
+    </message>
+    <message>
+        <source>Reactions</source>
+        <translation>Реакции</translation>
+    </message>
+    <message>
+        <source>Drives</source>
+        <translation>Приводы</translation>
+    </message>
+    <message>
+        <source>Energy</source>
+        <translation>Энергия</translation>
+    </message>
+    <message>
+        <source>Inner</source>
+        <translation>Матрицы</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Расчёты</translation>
+    </message>
+    <message>
+        <source>Study</source>
+        <translation>Исследование</translation>
+    </message>
+</context>
+<context>
     <name>DynamicsPanel</name>
     <message>
         <source>Choose the problem</source>
@@ -798,6 +861,61 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>Choose the method</source>
         <translation>Выберите метод</translation>
+    </message>
+</context>
+<context>
+    <name>Examples</name>
+    <message>
+        <source>PUMA 560</source>
+        <translation>PUMA 560</translation>
+    </message>
+    <message>
+        <source>The PUMA 560 with its published masses and inertias: a six-joint industrial arm for inverse and forward dynamics.</source>
+        <translation>PUMA 560 с опубликованными массами и моментами инерции: шестизвенный промышленный манипулятор для обратной и прямой задач динамики.</translation>
+    </message>
+    <message>
+        <source>Planar two-link arm</source>
+        <translation>Плоский двухзвенный манипулятор</translation>
+    </message>
+    <message>
+        <source>Two uniform rods in a vertical plane: small enough to check the torques by hand.</source>
+        <translation>Два однородных стержня в вертикальной плоскости: моменты легко проверить вручную.</translation>
+    </message>
+    <message>
+        <source>SCARA</source>
+        <translation>SCARA</translation>
+    </message>
+    <message>
+        <source>A SCARA arm of the Adept Cobra 600 class: revolute and prismatic joints in one chain.</source>
+        <translation>Манипулятор SCARA класса Adept Cobra 600: вращательные и поступательное сочленения в одной цепи.</translation>
+    </message>
+    <message>
+        <source>Stanford arm</source>
+        <translation>Стэнфордский манипулятор</translation>
+    </message>
+    <message>
+        <source>The Stanford arm: a six-joint arm with a prismatic third joint.</source>
+        <translation>Стэнфордский манипулятор: шесть сочленений, третье — поступательное.</translation>
+    </message>
+    <message>
+        <source>Arm sweeping into a wall</source>
+        <translation>Манипулятор, задевающий стену</translation>
+    </message>
+    <message>
+        <source>A planar three-joint arm sweeping into a wall: contacts and clearance along a motion.</source>
+        <translation>Плоский трёхзвенный манипулятор задевает стену: контакты и зазоры вдоль движения.</translation>
+    </message>
+    <message>
+        <source>Payload cell</source>
+        <translation>Ячейка с полезной нагрузкой</translation>
+    </message>
+    <message>
+        <source>A UR5-like arm with a 2 kg gripper load in a work cell: loads, obstacles and drive sizing.</source>
+        <translation>Манипулятор типа UR5 со схватом массой 2 кг в рабочей ячейке: нагрузки, препятствия и подбор приводов.</translation>
+    </message>
+    <message>
+        <source>(no example scenes found in %1)</source>
+        <translation>(в %1 нет сцен-примеров)</translation>
     </message>
 </context>
 <context>
@@ -2167,6 +2285,25 @@ values: a, b, c …  range: начало, конец, количество  unif
             <numerusform>%1 — %n сочленения (не конечное звено)</numerusform>
             <numerusform>%1 — %n сочленений (не конечное звено)</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>UserGuide</name>
+    <message>
+        <source>RAUMS User Guide</source>
+        <translation>Руководство пользователя RAUMS</translation>
+    </message>
+    <message>
+        <source># No user guide
+
+The user guide (guide.%1.md) was not found. It was looked for in:
+
+%2</source>
+        <translation># Руководство не найдено
+
+Файл руководства (guide.%1.md) не найден. Где он искался:
+
+%2</translation>
     </message>
 </context>
 <context>
