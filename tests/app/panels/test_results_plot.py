@@ -15,7 +15,7 @@ import pyqtgraph as pg  # noqa: E402
 
 from raums_gui.app.panels.results_plot import MAX_BINS, Envelope, ResultsPlot, envelope_range  # noqa: E402
 from raums_gui.problems.results import Column  # noqa: E402
-from test_analysis_views import check_svg, rendered_svg  # noqa: E402  (the analysis plots' export checks)
+from plot_checks import check_svg, rendered_svg  # noqa: E402  (the exported plots' checks)
 from test_results_table import make_table  # noqa: E402
 
 
