@@ -17,7 +17,7 @@ from untranslated import english_words, leftovers, menu_texts, widget_texts
 # analysis views' actions from app/analysis/controller.py, the recent-files menu): their texts are
 # translated in the pass over those modules; this list then shrinks to nothing
 MADE_ELSEWHERE = [
-    r"/viewMenu/actionShow_\w+Dock\.",
+    r"/viewMenu/actionShow_(?!studyDock)\w+Dock\.",
     r"/analysisMenu/actionShow(TorqueTerms|JointReactions|DriveSizing|Energy|InnerWorkings|RunHistory)\.",
     r"/fileMenu/recentMenu/Clear Recent Files\.",
 ]

@@ -29,7 +29,7 @@ TIMEOUT = 90000  # ms: the first use of a kernel may compile it
 FULL_TITLES = {"resultsPlotDock": "Results Plot", "resultsTableDock": "Results Table", "torqueTermsDock": "Torque Terms",
                "jointReactionsDock": "Joint Reactions", "driveSizingDock": "Drive Sizing",
                "energyDock": "Energy and Integrators", "innerWorkingsDock": "Inner Workings",
-               "runHistoryDock": "Run History"}
+               "runHistoryDock": "Run History", "studyDock": "Study"}
 
 
 @pytest.fixture

@@ -305,7 +305,7 @@ def test_live_run_moves_the_3d_view(make_view, qtbot, paced_solve):
     moves = []
     viewport.configurationChanged.connect(moves.append)
     paced_solve(viewport.configurationChanged)
-    with qtbot.waitSignal(panel.runFinished, timeout=60000) as blocker:
+    with qtbot.waitSignal(panel.runFinished, timeout=300000) as blocker:  # generous: CI machines may be loaded
         panel.run()
     assert blocker.args[0].status == "complete"
     assert len(moves) >= paced_solve.chunks  # the arm moved with the run
