@@ -22,10 +22,11 @@ def column_scale(values) -> float:
     return max(finite, default=0.0)
 
 
-def format_number(v, digits: int = 4, scale: float = 0.0) -> str:
+def format_number(v, digits: int = 4, scale: float = 0.0, decimal: str = ".") -> str:
     """``v`` with ``digits`` significant digits ("1.234e−5" below 10⁻³ and from 10^(digits+1)),
     "0" for rounding noise beside ``scale`` (see the module docstring), "—" for None or nan,
-    "∞" / "−∞"; text that is no number is returned as it is."""
+    "∞" / "−∞"; text that is no number is returned as it is. ``decimal`` is the decimal
+    separator (the GUI passes its locale's: "," in Russian)."""
     if v is None:
         return "—"
     try:
@@ -45,7 +46,8 @@ def format_number(v, digits: int = 4, scale: float = 0.0) -> str:
         text = f"{mantissa}e{int(exponent)}"
     else:
         text = f"{v:.{digits}g}"
-    return text.replace("-", "−")
+    text = text.replace("-", "−")
+    return text if decimal == "." else text.replace(".", decimal)
 
 
 __all__ = ["NOISE", "column_scale", "format_number", "is_noise"]

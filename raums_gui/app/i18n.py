@@ -15,6 +15,7 @@ from typing import Optional
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QLibraryInfo, QLocale, QTranslator
 
+from ..analysis.numbers import format_number
 from ..model.validation_messages import CONTEXT as VALIDATION, MESSAGES, fill
 from . import RESOURCES
 from .settings import settings
@@ -103,10 +104,11 @@ def language() -> str:
     return _state["language"]
 
 
-def number(value: float, digits: int = 6) -> str:
-    """``value`` for display in the installed language's locale (``digits`` significant digits;
-    "0,25" in Russian)."""
-    return QLocale().toString(float(value), "g", digits)
+def number(value, digits: int = 6, scale: float = 0.0) -> str:
+    """``value`` for display, in the installed language's locale ("0,25" in Russian): the one
+    formatting of shown numbers, :func:`raums_gui.analysis.numbers.format_number` (``digits``
+    significant digits, rounding noise beside ``scale`` as 0, typographic minus, "—" for nan)."""
+    return format_number(value, digits, scale, QLocale().decimalPoint())
 
 
 SEVERITIES = {"error": QT_TRANSLATE_NOOP("Validation", "error"),

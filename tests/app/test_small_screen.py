@@ -183,6 +183,14 @@ def test_noise_reads_zero_alike_in_drive_sizing_and_torque_terms(make_window, sc
     peak_drives = [drives.table.item(j, drives.COL["peak"]).text() for j in range(3)]
     assert peak_terms == peak_drives  # one formatting, one rounding
     assert peak_terms[0] == "0" and peak_terms[1] != "0"
+    # the Results Table's cells: joint 1's torque is noise beside the others' N·m, so every cell reads 0
+    model = w.results_table.results_model()
+    table = model.table
+    tau1, tau2 = table.index("tau1"), table.index("tau2")
+    assert 0 < np.abs(table.data[: table.n_rows, tau1]).max() < 1e-9  # noise there is, and it is small
+    cells = {model.data(model.index(r, tau1)) for r in range(model.rowCount())}
+    assert cells == {"0"}
+    assert model.data(model.index(model.rowCount() // 2, tau2)) not in ("", "0")
 
 
 def test_every_export_dialog_starts_in_the_scene_folder(window, scene_file, fake_dialogs, qtbot):

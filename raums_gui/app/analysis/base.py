@@ -17,7 +17,7 @@ from PySide6.QtWidgets import (
     QToolButton, QVBoxLayout, QWidget,
 )
 
-from ...analysis.numbers import format_number
+from ..i18n import number
 from ..threads import Job
 from ..widgets.plot_export import export_plots_as
 
@@ -69,9 +69,9 @@ def analysis_rows(table, n: int, max_rows: Optional[int] = None):
 
 
 def num(v, digits: int = 4, scale: float = 0.0) -> str:
-    """A number for a table cell or a text: :func:`raums_gui.analysis.numbers.format_number` (the one
-    formatting of displayed numbers: ``digits`` significant digits, noise beside ``scale`` as 0, "—" for nan/None)."""
-    return format_number(v, digits, scale)
+    """A number for a table cell or a text: :func:`raums_gui.app.i18n.number` (the one formatting of
+    displayed numbers, in the locale: ``digits`` significant digits, noise beside ``scale`` as 0, "—" for nan/None)."""
+    return number(v, digits, scale)
 
 
 def pct(v) -> str:

@@ -18,6 +18,8 @@ from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import QCheckBox, QLabel, QMenu, QSizePolicy, QSplitter, QToolButton, QVBoxLayout, QWidget
 
+from ...analysis.numbers import column_scale
+from ..i18n import number
 from ..widgets.flow_layout import FlowLayout
 from ..widgets.plot_export import EXPORT_SCALE, export_plots, export_plots_as
 
@@ -636,10 +638,10 @@ class ResultsPlot(QWidget):
             return ""
         r = self._row_at(t)
         data = self._table.data
-        parts = [f"t = {data[r, 0]:.6g} s"]
-        for s in self._series.values():
-            if s.quantity == key and self._series_visible(s):
-                parts.append(f"{s.name} = {data[r, s.column]:.6g}")
+        shown = [s for s in self._series.values() if s.quantity == key and self._series_visible(s)]
+        scale = column_scale(data[r, s.column] for s in shown)  # noise beside the others reads 0
+        parts = [f"t = {number(data[r, 0])} s"]
+        parts += [f"{s.name} = {number(data[r, s.column], scale=scale)}" for s in shown]
         return "   ".join(parts)
 
     def _on_mouse_moved(self, key, pos):

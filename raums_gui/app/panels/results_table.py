@@ -15,6 +15,8 @@ from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt
 from PySide6.QtGui import QAction, QGuiApplication, QKeySequence
 from PySide6.QtWidgets import QAbstractItemView, QHeaderView, QMenu, QTableView
 
+from ..i18n import number
+
 
 _DISPLAY = Qt.ItemDataRole.DisplayRole.value
 _ALIGN = Qt.ItemDataRole.TextAlignmentRole.value
@@ -47,10 +49,44 @@ def _label(labels, v: float) -> str:
     return labels[k] if 0 <= k < len(labels) else str(k)
 
 
-def _fmt(v: float, digits: int) -> str:
-    if v != v:  # NaN
+class _UnitScales:
+    """The scale a number column is shown against (:func:`raums_gui.app.i18n.number`: rounding
+    noise beside it reads 0): the largest finite magnitude of every column with the same unit
+    (all joint torques in N·m together), over the rows shown; kept up to date as rows stream in."""
+
+    def __init__(self, table, label_cols):
+        self._table = table
+        self._rows = 0
+        units = [] if table is None else [c.unit for c in table.columns]
+        self._groups = {u: [c for c, cu in enumerate(units) if cu == u and c not in label_cols]
+                        for u in dict.fromkeys(units)}
+        self._unit_of = units
+        self._max = {u: 0.0 for u in self._groups}
+
+    def grow(self, rows: int) -> None:
+        """Take rows up to ``rows`` into the scales (a shrink starts over)."""
+        if self._table is None or rows == self._rows:
+            return
+        start = 0 if rows < self._rows else self._rows
+        if start == 0:
+            self._max = {u: 0.0 for u in self._groups}
+        block = np.abs(self._table.data[start:rows])
+        for u, cols in self._groups.items():
+            if cols:
+                part = block[:, cols]
+                finite = part[np.isfinite(part)]
+                if finite.size:
+                    self._max[u] = max(self._max[u], float(finite.max()))
+        self._rows = rows
+
+    def of(self, c: int) -> float:
+        return self._max.get(self._unit_of[c], 0.0)
+
+
+def _fmt(v: float, digits: int, scale: float) -> str:
+    if v != v:  # NaN: a sample not computed (yet)
         return ""
-    return f"{v:.{digits}g}"
+    return number(v, digits, scale)
 
 
 class ResultsTableModel(QAbstractTableModel):
@@ -63,6 +99,7 @@ class ResultsTableModel(QAbstractTableModel):
         self._rows = 0
         self._headers: list[str] = []
         self._labels = _LiveLabels(None)
+        self._scales = _UnitScales(None, self._labels)
         if table is not None:
             self.set_table(table)
 
@@ -80,6 +117,7 @@ class ResultsTableModel(QAbstractTableModel):
                 and table.header(units=True) == self._headers):
             self._table = table
             self._labels = _LiveLabels(table)
+            self._scales = _UnitScales(table, self._labels)
             self.set_row_count(rows_new)
             return
         self.beginResetModel()
@@ -90,6 +128,8 @@ class ResultsTableModel(QAbstractTableModel):
             self._labels = _LiveLabels(table)
         else:
             self._headers, self._labels = [], _LiveLabels(None)
+        self._scales = _UnitScales(table, self._labels)
+        self._scales.grow(self._rows)
         self.endResetModel()
 
     def set_row_count(self, rows: int) -> None:
@@ -100,10 +140,12 @@ class ResultsTableModel(QAbstractTableModel):
         if rows > self._rows:
             self.beginInsertRows(QModelIndex(), self._rows, rows - 1)
             self._rows = rows
+            self._scales.grow(rows)
             self.endInsertRows()
         elif rows < self._rows:
             self.beginRemoveRows(QModelIndex(), rows, self._rows - 1)
             self._rows = rows
+            self._scales.grow(rows)
             self.endRemoveRows()
 
     def clear(self) -> None:
@@ -132,7 +174,7 @@ class ResultsTableModel(QAbstractTableModel):
             labels = self._labels.get(c)
             if labels is not None:
                 return _label(labels, v)
-            return _fmt(v, 10 if c == 0 else 7)
+            return _fmt(v, 10 if c == 0 else 7, self._scales.of(c))
         if role == Qt.ItemDataRole.ToolTipRole:
             v = float(self._table.data[r, c])
             labels = self._labels.get(c)
@@ -161,7 +203,7 @@ class ResultsTableModel(QAbstractTableModel):
                 if labels is not None:
                     rd.setData(_label(labels, v))
                 else:
-                    rd.setData(_fmt(v, 10 if c == 0 else 7))
+                    rd.setData(_fmt(v, 10 if c == 0 else 7, self._scales.of(c)))
             elif role == _ALIGN:
                 rd.setData(_LEFT if c in self._labels else _RIGHT)
             elif role == _USER:

@@ -176,3 +176,40 @@ def test_label_columns_may_gain_labels_during_a_run():
     assert model.data(model.index(3, k)) == "hand/wall"
     table.data[4, k] = 7  # a code without a label yet: shown as the number, never an error
     assert model.data(model.index(4, k)) == "7"
+
+
+def test_cells_round_noise_beside_their_unit_to_zero_and_follow_the_locale():
+    """One formatting for every view (:func:`raums_gui.app.i18n.number`): a torque of 2.776e−17 N·m
+    beside torques of order 1 N·m reads 0, a typographic minus, the locale's decimal comma."""
+    from PySide6.QtCore import QLocale
+
+    table = make_table(50)
+    tau1, tau2 = table.index("tau1"), table.index("tau2")
+    table.data[:50, tau1] = 2.776e-17
+    table.data[:50, tau2] = -1.25
+    model = ResultsTableModel(table)
+    assert model.data(model.index(10, tau1)) == "0"
+    assert model.data(model.index(10, tau2)) == "−1.25"
+    assert model.cell_copy_text(10, tau1) == "2.776e-17"  # copying keeps the full number
+    before = QLocale()
+    try:
+        QLocale.setDefault(QLocale(QLocale.Language.Russian, QLocale.Country.Russia))
+        assert model.data(model.index(10, tau2)) == "−1,25"
+    finally:
+        QLocale.setDefault(before)
+
+
+def test_noise_scale_follows_rows_streaming_in():
+    """While a run streams, the scale is that of the rows shown: a tiny value alone is a number;
+    once torques of order 1 N·m arrive beside it, it reads 0."""
+    table = make_table(100, capacity=100)
+    tau1, tau2 = table.index("tau1"), table.index("tau2")
+    table.data[:100, tau1] = 3e-15
+    table.data[:100, tau2] = 0.0
+    table.data[50:100, tau2] = 2.0
+    model = ResultsTableModel()
+    model.set_table(table, rows=0)
+    model.set_row_count(10)
+    assert model.data(model.index(5, tau1)) == "3.000000e−15"
+    model.set_row_count(100)
+    assert model.data(model.index(5, tau1)) == "0"
