@@ -7,12 +7,41 @@ QApplication, set up once.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Optional
 
 ORGANIZATION = "RAUMS"
 APPLICATION = "RAUMS GUI"
 REPO_ROOT = Path(__file__).resolve().parents[2]
-RESOURCES = REPO_ROOT / "resources"
-SCENES = REPO_ROOT / "scenes"
+SHARE = "share/raums-gui"  # where an installed wheel puts resources/, scenes/ and docs/ (pyproject's data-files)
+
+
+def installed_share() -> Optional[Path]:
+    """``<prefix>/share/raums-gui`` of the installed distribution (wherever its scheme put the data
+    files: a venv, the system, ``--user``), found through its file record; None without one."""
+    from importlib import metadata
+
+    try:
+        files = metadata.distribution("raums-gui").files or ()
+    except metadata.PackageNotFoundError:
+        return None
+    for f in files:
+        if f.as_posix().endswith(f"{SHARE}/resources/style.qss"):
+            return Path(f.locate()).resolve().parents[1]
+    return None
+
+
+def data_root() -> Path:
+    """The folder holding ``resources/``, ``scenes/`` and ``docs/``: the source tree (a checkout or an
+    editable install), else the installed wheel's :func:`installed_share` (the source tree's path
+    when neither has them, so that messages name a place)."""
+    if (REPO_ROOT / "resources").is_dir():
+        return REPO_ROOT
+    return installed_share() or REPO_ROOT
+
+
+DATA_ROOT = data_root()
+RESOURCES = DATA_ROOT / "resources"
+SCENES = DATA_ROOT / "scenes"
 
 _icons: dict = {}
 

@@ -2,8 +2,8 @@
 images and links relative to the guide's folder).
 
 The guide is looked for, in order, in ``$RAUMS_GUI_DOCS``, in the source tree's ``docs/`` (a checkout
-or an editable install) and in ``<prefix>/share/raums-gui/docs`` (where an installation that ships
-the documents puts them); the language is the application's (QLocale's), English when the guide
+or an editable install) and in ``<prefix>/share/raums-gui/docs`` (where an installed wheel puts the
+documents: pyproject's data-files; found through the distribution's file record); the language is the application's (QLocale's), English when the guide
 has no translation into it. Without a guide the window says where it looked.
 """
 from __future__ import annotations
@@ -16,13 +16,14 @@ from typing import Optional
 from PySide6.QtCore import QCoreApplication, QLocale, Qt, QUrl
 from PySide6.QtWidgets import QTextBrowser
 
-from .. import REPO_ROOT, icon
+from .. import REPO_ROOT, SHARE, icon, installed_share
 
 
 def guide_folders() -> list:
     """The folders the guide is looked for in, in order (see the module docstring)."""
     folders = [Path(os.environ["RAUMS_GUI_DOCS"])] if os.environ.get("RAUMS_GUI_DOCS") else []
-    return folders + [REPO_ROOT / "docs", Path(sys.prefix) / "share" / "raums-gui" / "docs"]
+    share = installed_share()
+    return folders + [REPO_ROOT / "docs", (share or Path(sys.prefix) / SHARE) / "docs"]
 
 
 def guide_language() -> str:
