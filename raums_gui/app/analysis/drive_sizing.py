@@ -93,7 +93,8 @@ class DriveSizingView(RunView):
         self.scatter_caption = caption("Torque–speed points of the run over the drive's envelope")
         self.export_button = export_button("drivesExport", lambda: [self.scatter], "drive_sizing_torque_speed",
                                            "Write the torque–speed plot as a PNG image or an SVG drawing")
-        rl.addLayout(hbox(self.scatter_caption, self.joint_box, self.export_button, stretch_at=0))
+        rl.addWidget(self.scatter_caption)  # on a row of its own: beside the box it wrapped a word a line
+        rl.addLayout(hbox(self.joint_box, None, self.export_button))
         self.scatter = make_plot("drivesScatter", "τ [N·m]", bottom="speed [rad/s]", legend_columns=3)
         rl.addWidget(self.scatter, 1)
         self.body.addWidget(splitter(left, right, stretch=(3, 2), sizes=(840, 560)), 1)

@@ -107,8 +107,9 @@ class EnergyView(RunView):
                                                             "Final residual [J]", "Relative", "Verdict", "Time [s]"])
         cl.addWidget(splitter(splitter(self.compare_q_plot, self.compare_residual_plot), self.compare_table,
                               vertical=True, sizes=(3, 2)), 1)
-        left = splitter(self.energy_plot, self.residual_plot, vertical=True)
-        self.body.addWidget(splitter(left, self.compare_page, stretch=(3, 2), sizes=(700, 500)), 1)  # the energy plots first
+        # side by side, not stacked: a bottom dock of a 1366×768 screen leaves each plot ~200 px of height
+        self.body.addWidget(splitter(self.energy_plot, self.residual_plot, self.compare_page, stretch=(1, 1, 1),
+                                     sizes=(450, 450, 450)), 1)
 
     @property
     def balance(self):
