@@ -14,7 +14,7 @@ guide's set (``--guide``), in English or Russian (``--lang``).
 
 Offscreen draws everything but the 3D view (it stays blank); under X (Xvfb) the 3D view is drawn
 too. Settings and recovery files go to fresh temporary folders, so the window starts in its default
-layout. PNGs are made smaller with optipng when it is installed. Prints the path of each PNG written.
+layout. PNGs are made smaller (256 colours with Pillow, optipng, when installed). Prints the path of each PNG written.
 """
 from __future__ import annotations
 
@@ -107,10 +107,24 @@ class Shooter:
         path = self.out / f"{name}.png"
         image = grab_with_gl(self.window) if widget is None else widget.grab()
         image.save(str(path))
-        if shutil.which("optipng"):
-            subprocess.run(["optipng", "-quiet", "-o2", str(path)], check=False)
+        shrink(path)
         print(path)
         return path
+
+
+def shrink(path: Path) -> None:
+    """A smaller PNG: 256 colours (Pillow, when installed; the window's flat colours survive it),
+    then optipng when installed."""
+    try:
+        from PIL import Image
+    except ImportError:
+        Image = None
+    if Image is not None:
+        with Image.open(path) as im:
+            small = im.convert("RGB").quantize(256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+        small.save(path, optimize=True)
+    if shutil.which("optipng"):
+        subprocess.run(["optipng", "-quiet", "-o2", str(path)], check=False)
 
 
 def tab_shots(s: Shooter, args) -> None:
