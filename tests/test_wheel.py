@@ -4,7 +4,8 @@ the example scenes; installed under a prefix of its own, Help → User Guide fin
 
 The wheel is built from a copy of the source tree by pip (its build isolation fetches setuptools
 from the package registry); it is installed with ``--prefix`` into a temporary folder, never into
-the running environment.
+the running environment (``--ignore-installed``: without it pip first uninstalls the running
+environment's own raums_gui).
 """
 from __future__ import annotations
 
@@ -67,7 +68,7 @@ def test_the_wheel_carries_the_guide_resources_and_scenes(wheel):
 def test_help_user_guide_works_from_the_installed_wheel(wheel, tmp_path):
     prefix = tmp_path / "prefix"
     done = subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "--no-compile", "-q",
-                           "--prefix", str(prefix), str(wheel)], capture_output=True, text=True, timeout=300)
+                           "--ignore-installed", "--prefix", str(prefix), str(wheel)], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stdout + done.stderr
     site = Path(sysconfig.get_path("purelib", vars={"base": str(prefix), "platbase": str(prefix)}))
     probe = (
