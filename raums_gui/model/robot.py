@@ -21,6 +21,7 @@ friction is kept as two magnitudes per joint, ``coulomb_pos`` (while q̇ > 0) an
 """
 from __future__ import annotations
 
+import dataclasses
 import weakref
 from dataclasses import dataclass
 
@@ -130,6 +131,43 @@ def _joint_pre_post(link, convention: str):
     return origin @ transform(R_axis), transform(R_axis.T)
 
 
+def _inertials(link, body_T_link: np.ndarray) -> tuple:
+    """(mass, com, inertia, pseudo-inertia) of one link in its body frame."""
+    mass = float(link.mass)
+    R, p = body_T_link[:3, :3], body_T_link[:3, 3]
+    com = R @ np.asarray(link.com, dtype=float) + p
+    inertia = R @ link.inertia.matrix() @ R.T
+    return mass, com, inertia, pseudo_inertia(mass, com, inertia)
+
+
+def _joint_values(link) -> dict:
+    """The per-joint numbers of the model that are not frames or inertials (limits, drive)."""
+    lim, d = link.joint.limits, link.drive
+    return dict(
+        q_lower=-np.inf if lim.lower is None else float(lim.lower),
+        q_upper=np.inf if lim.upper is None else float(lim.upper),
+        gear_ratio=float(d.gear_ratio),
+        rotor_inertia=float(d.rotor_inertia),
+        viscous_friction=float(d.viscous_friction),
+        coulomb_pos=float(d.coulomb_pair[0]),
+        coulomb_neg=float(d.coulomb_pair[1]),
+        torque_limit=_nan_if_none(d.torque_limit),
+        velocity_limit=_nan_if_none(d.velocity_limit),
+    )
+
+
+_INERTIALS = ("mass", "com", "inertia", "pseudo_inertia")
+_JOINT_VALUES = ("q_lower", "q_upper", "gear_ratio", "rotor_inertia", "viscous_friction", "coulomb_pos", "coulomb_neg",
+                 "torque_limit", "velocity_limit")
+
+
+def _set_link(arrays: dict, i: int, link, body_T_link: np.ndarray) -> None:
+    for key, value in zip(_INERTIALS, _inertials(link, body_T_link)):
+        arrays[key][i] = value
+    for key, value in _joint_values(link).items():
+        arrays[key][i] = value
+
+
 def compile_manipulator(manipulator: Manipulator) -> RobotModel:
     """Compile the (validated) manipulator components into a :class:`RobotModel`."""
     links = manipulator.links
@@ -142,43 +180,35 @@ def compile_manipulator(manipulator: Manipulator) -> RobotModel:
         parent_T_joint[i] = link_T_prev @ pre
         body_T_link[i] = post
         link_T_prev = post
-    mass = np.array([float(l.mass) for l in links])
-    com = np.zeros((n, 3))
-    inertia = np.zeros((n, 3, 3))
-    J = np.zeros((n, 4, 4))
-    for i, link in enumerate(links):
-        R, p = body_T_link[i][:3, :3], body_T_link[i][:3, 3]
-        com[i] = R @ np.asarray(link.com, dtype=float) + p
-        inertia[i] = R @ link.inertia.matrix() @ R.T
-        J[i] = pseudo_inertia(mass[i], com[i], inertia[i])
     tool = body_T_link[n - 1] @ manipulator.tool.matrix() if n else manipulator.tool.matrix()
-
-    def limit(i, attr, default):
-        v = getattr(links[i].joint.limits, attr)
-        return default if v is None else float(v)
-
     arrays = dict(
         joint_type=np.array([REVOLUTE if l.joint.type == "revolute" else PRISMATIC for l in links], dtype=np.int64),
         parent_T_joint=parent_T_joint,
         body_T_link=body_T_link,
         body_T_tool=tool,
-        mass=mass,
-        com=com,
-        inertia=inertia,
-        pseudo_inertia=J,
-        q_lower=np.array([limit(i, "lower", -np.inf) for i in range(n)]),
-        q_upper=np.array([limit(i, "upper", np.inf) for i in range(n)]),
-        gear_ratio=np.array([float(l.drive.gear_ratio) for l in links]),
-        rotor_inertia=np.array([float(l.drive.rotor_inertia) for l in links]),
-        viscous_friction=np.array([float(l.drive.viscous_friction) for l in links]),
-        coulomb_pos=np.array([l.drive.coulomb_pair[0] for l in links], dtype=float),
-        coulomb_neg=np.array([l.drive.coulomb_pair[1] for l in links], dtype=float),
-        torque_limit=np.array([_nan_if_none(l.drive.torque_limit) for l in links]),
-        velocity_limit=np.array([_nan_if_none(l.drive.velocity_limit) for l in links]),
+        mass=np.zeros(n), com=np.zeros((n, 3)), inertia=np.zeros((n, 3, 3)), pseudo_inertia=np.zeros((n, 4, 4)),
+        **{key: np.zeros(n) for key in _JOINT_VALUES},
     )
+    for i, link in enumerate(links):
+        _set_link(arrays, i, link, body_T_link[i])
     for a in arrays.values():
         a.setflags(write=False)
     return RobotModel(name=manipulator.name, link_names=tuple(l.name for l in links), **arrays)
+
+
+def recompile_links(model: RobotModel, manipulator: Manipulator, changed) -> RobotModel:
+    """``compile_manipulator(manipulator)`` for a manipulator that differs from the one ``model``
+    was compiled from only in the masses, centres of mass, inertias, joint limits and drives of
+    the links numbered in ``changed`` (its joints, frames, base and tool the same): those links
+    compiled again, the rest of ``model`` copied — the same numbers to the last digit."""
+    if not changed:
+        return model
+    changed_arrays = {key: getattr(model, key).copy() for key in (*_INERTIALS, *_JOINT_VALUES)}
+    for i in changed:
+        _set_link(changed_arrays, i, manipulator.links[i], model.body_T_link[i])
+    for a in changed_arrays.values():
+        a.setflags(write=False)
+    return dataclasses.replace(model, name=manipulator.name, **changed_arrays)
 
 
 # id(manipulator) -> (weak reference to it, edit stamp before compiling, its links, their ids, model)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
+from functools import partial
 from typing import Optional
 
 import numpy as np
@@ -197,9 +198,12 @@ def check_inertia(c: _Collector, place: str, link: Link) -> None:
             break
 
 
-def check_link(c: _Collector, place: str, link: Link, base_dir: Optional[str] = None) -> None:
+def _check_name(c: _Collector, place: str, link: Link) -> None:
     if not isinstance(link.name, str) or not link.name:
         c.error(f"{place}.name", "link-no-name")
+
+
+def _check_joint(c: _Collector, place: str, link: Link) -> None:
     j = link.joint
     c.choice(f"{place}.joint.type", j.type, JOINT_TYPES)
     if j.dh is not None:
@@ -222,13 +226,9 @@ def check_link(c: _Collector, place: str, link: Link, base_dir: Optional[str] = 
                      bound=MAX_LENGTH if k in ("lower", "upper") else MAX_VALUE)
     if lim.lower is not None and lim.upper is not None and _num(lim.lower) and _num(lim.upper) and lim.lower > lim.upper:
         c.error(f"{place}.joint.limits", "limits-reversed", str(lim.lower), str(lim.upper))
-    c.finite(f"{place}.mass", link.mass, nonnegative=True)
-    c.vector(f"{place}.com", link.com, bound=MAX_LENGTH)
-    check_inertia(c, f"{place}.inertia", link)
-    for k, s in enumerate(link.shapes):
-        check_shape(c, f"{place}.shapes[{k}]", s, base_dir)
-    for k, s in enumerate(link.visual_shapes):
-        check_shape(c, f"{place}.visual_shapes[{k}]", s, base_dir)
+
+
+def _check_drive(c: _Collector, place: str, link: Link) -> None:
     d = link.drive
     c.finite(f"{place}.drive.gear_ratio", d.gear_ratio)
     if _num(d.gear_ratio) and d.gear_ratio == 0:
@@ -239,6 +239,33 @@ def check_link(c: _Collector, place: str, link: Link, base_dir: Optional[str] = 
     for k in ("torque_limit", "velocity_limit"):
         if getattr(d, k) is not None:
             c.finite(f"{place}.drive.{k}", getattr(d, k), positive=True)
+
+
+def _link_checks(place: str, link: Link, base_dir: Optional[str], want=None):
+    """check_link's checks in their order, each as (the place it reads, check(collector)); only
+    those whose place ``want(place)`` accepts, when given."""
+    checks = (
+        (f"{place}.name", lambda: partial(_check_name, place=place, link=link)),
+        (f"{place}.joint", lambda: partial(_check_joint, place=place, link=link)),
+        (f"{place}.mass", lambda: lambda c: c.finite(f"{place}.mass", link.mass, nonnegative=True)),
+        (f"{place}.com", lambda: lambda c: c.vector(f"{place}.com", link.com, bound=MAX_LENGTH)),
+        (f"{place}.inertia", lambda: partial(check_inertia, place=f"{place}.inertia", link=link)),
+    )
+    for where, check in checks:
+        if want is None or want(where):
+            yield where, check()
+    for key in ("shapes", "visual_shapes"):
+        for k, s in enumerate(getattr(link, key)):
+            where = f"{place}.{key}[{k}]"
+            if want is None or want(where):
+                yield where, partial(check_shape, place=where, shape=s, base_dir=base_dir)
+    if want is None or want(f"{place}.drive"):
+        yield f"{place}.drive", partial(_check_drive, place=place, link=link)
+
+
+def check_link(c: _Collector, place: str, link: Link, base_dir: Optional[str] = None) -> None:
+    for _, check in _link_checks(place, link, base_dir):
+        check(c)
 
 
 def check_coulomb(c: _Collector, place: str, value) -> None:
@@ -341,67 +368,129 @@ def check_simulation(c: _Collector, place: str, sim, n: int) -> None:
                 c.error(f"{tp}.{k}", "negative-gains")
 
 
-def validate_scene(scene: Scene) -> list[Finding]:
-    """All findings (errors and warnings) of a scene, in file order. Mesh files are looked for
-    next to ``scene.source_path`` when the scene has one."""
-    c = _Collector()
-    base_dir = os.path.dirname(os.path.abspath(scene.source_path)) if scene.source_path else None
-    c.vector("gravity", scene.gravity)
-    m = scene.manipulator
-    c.choice("manipulator.dh_convention", m.dh_convention, DH_CONVENTIONS)
-    _check_pose(c, "manipulator.base", m.base)
-    _check_pose(c, "manipulator.tool", m.tool)
-    if not m.links:
-        c.error("manipulator.links", "no-links")
-    seen = {}
-    for i, link in enumerate(m.links):
-        place = f"manipulator.links[{i}]"
-        check_link(c, place, link, base_dir)
-        if link.name in seen:
-            c.error(f"{place}.name", "duplicate-link", repr(link.name), str(seen[link.name]))
-        seen.setdefault(link.name, i)
-    names = {}
+def _environment_checks(scene: Scene, seen: dict, base_dir: Optional[str], want):
+    """The environment's checks and those of the allowed collisions; ``seen``: each link name's first index."""
+    names = {}  # each object name's first index
     for k, obj in enumerate(scene.environment):
-        place = f"environment[{k}]"
+        names.setdefault(obj.name, k)
+
+    def check(c, place, k, obj):
         if not obj.name:
             c.error(f"{place}.name", "object-no-name")
-        elif obj.name in names:
+        elif names[obj.name] < k:
             c.error(f"{place}.name", "duplicate-object", repr(obj.name), str(names[obj.name]))
         elif obj.name in seen:
             c.error(f"{place}.name", "object-named-like-link", repr(obj.name), str(seen[obj.name]))
-        names.setdefault(obj.name, k)
         check_shape(c, f"{place}.shape", obj.shape, base_dir)
         _check_pose(c, f"{place}.pose", obj.pose)
-    known = set(seen) | set(names)
-    for k, pair in enumerate(m.allowed_collisions):
-        for side, name in enumerate(pair):
-            if name not in known:
-                c.error(f"manipulator.allowed_collisions[{k}][{side}]", "unknown-collision-name", repr(name))
-        if all(name in names for name in pair):
-            c.error(f"manipulator.allowed_collisions[{k}]", "object-pair")
+
+    for k, obj in enumerate(scene.environment):
+        if want(f"environment[{k}]"):
+            yield f"environment[{k}]", partial(check, place=f"environment[{k}]", k=k, obj=obj)
+
+    def allowed(c):
+        known = set(seen) | set(names)
+        for k, pair in enumerate(scene.manipulator.allowed_collisions):
+            for side, name in enumerate(pair):
+                if name not in known:
+                    c.error(f"manipulator.allowed_collisions[{k}][{side}]", "unknown-collision-name", repr(name))
+            if all(name in names for name in pair):
+                c.error(f"manipulator.allowed_collisions[{k}]", "object-pair")
+    if want("manipulator.allowed_collisions"):
+        yield "manipulator.allowed_collisions", allowed
+
+
+def _check_load(c: _Collector, place: str, load, seen: dict) -> None:
+    c.choice(f"{place}.type", load.type, LOAD_TYPES)
+    c.choice(f"{place}.frame", load.frame, LOAD_FRAMES)
+    if load.link not in seen:
+        if seen:
+            c.error(f"{place}.link", "unknown-load-link", repr(load.link), ", ".join(seen))
+        else:
+            c.error(f"{place}.link", "unknown-load-link-no-links", repr(load.link))
+    c.vector(f"{place}.vector", load.vector)
+    c.vector(f"{place}.point", load.point, bound=MAX_LENGTH)
+    for key in ("start", "end"):
+        if getattr(load, key) is not None:
+            c.finite(f"{place}.{key}", getattr(load, key))
+    if _num(load.start) and _num(load.end) and load.start > load.end:
+        c.error(f"{place}.end", "load-ends-before-start", str(load.end), str(load.start))
+
+
+def _scene_checks(scene: Scene, want):
+    """The checks of :func:`validate_scene` in its order, as (the place it reads, check(collector)):
+    those whose place ``want(place)`` accepts (a part is looked into only when it accepts the part)."""
+    base_dir = os.path.dirname(os.path.abspath(scene.source_path)) if scene.source_path else None
+    m = scene.manipulator
+    top = (
+        ("gravity", lambda: lambda c: c.vector("gravity", scene.gravity)),
+        ("manipulator.dh_convention",
+         lambda: lambda c: c.choice("manipulator.dh_convention", m.dh_convention, DH_CONVENTIONS)),
+        ("manipulator.base", lambda: lambda c: _check_pose(c, "manipulator.base", m.base)),
+        ("manipulator.tool", lambda: lambda c: _check_pose(c, "manipulator.tool", m.tool)),
+    )
+    for place, check in top:
+        if want(place):
+            yield place, check()
+    if not m.links and want("manipulator.links"):
+        yield "manipulator.links", lambda c: c.error("manipulator.links", "no-links")
+    seen = {}
+    for i, link in enumerate(m.links):
+        place = f"manipulator.links[{i}]"
+        if want(place):
+            yield from _link_checks(place, link, base_dir, want)
+            if link.name in seen and want(f"{place}.name"):
+                yield f"{place}.name", partial(lambda c, place, name, first: c.error(
+                    f"{place}.name", "duplicate-link", repr(name), str(first)), place=place, name=link.name,
+                    first=seen[link.name])
+        seen.setdefault(link.name, i)
+    yield from _environment_checks(scene, seen, base_dir, want)
     for k, load in enumerate(scene.loads):
-        place = f"loads[{k}]"
-        c.choice(f"{place}.type", load.type, LOAD_TYPES)
-        c.choice(f"{place}.frame", load.frame, LOAD_FRAMES)
-        if load.link not in seen:
-            if seen:
-                c.error(f"{place}.link", "unknown-load-link", repr(load.link), ", ".join(seen))
-            else:
-                c.error(f"{place}.link", "unknown-load-link-no-links", repr(load.link))
-        c.vector(f"{place}.vector", load.vector)
-        c.vector(f"{place}.point", load.point, bound=MAX_LENGTH)
-        for key in ("start", "end"):
-            if getattr(load, key) is not None:
-                c.finite(f"{place}.{key}", getattr(load, key))
-        if _num(load.start) and _num(load.end) and load.start > load.end:
-            c.error(f"{place}.end", "load-ends-before-start", str(load.end), str(load.start))
-    c.choice("problem", scene.problem, PROBLEM_NAMES)
-    c.choice("method", scene.method, METHOD_NAMES)
-    n = m.n
-    if scene.motion is not None:
-        check_motion(c, "motion", scene.motion, n)
-    if scene.simulation is not None:
-        check_simulation(c, "simulation", scene.simulation, n)
+        if want(f"loads[{k}]"):
+            yield f"loads[{k}]", partial(_check_load, place=f"loads[{k}]", load=load, seen=seen)
+    rest = (
+        ("problem", True, lambda: lambda c: c.choice("problem", scene.problem, PROBLEM_NAMES)),
+        ("method", True, lambda: lambda c: c.choice("method", scene.method, METHOD_NAMES)),
+        ("motion", scene.motion is not None, lambda: lambda c: check_motion(c, "motion", scene.motion, m.n)),
+        ("simulation", scene.simulation is not None,
+         lambda: lambda c: check_simulation(c, "simulation", scene.simulation, m.n)),
+    )
+    for place, present, check in rest:
+        if present and want(place):
+            yield place, check()
+
+
+def on_place(path: str, place: str) -> bool:
+    """Whether ``path`` is ``place`` or lies inside it (``motion.goal[1]`` inside ``motion``)."""
+    return path == place or (path.startswith(place) and path[len(place)] in ".[")
+
+
+def check_places(scene: Scene, paths) -> Optional[list]:
+    """The places of the checks that read ``paths`` (see :func:`validate_scene`), in check order;
+    None when a path is in no check's place."""
+    checks = _scene_checks(scene, lambda place: any(on_place(p, place) for p in paths))
+    places = list(dict.fromkeys(place for place, _ in checks))
+    return places if all(any(on_place(p, place) for place in places) for p in paths) else None
+
+
+def validate_scene(scene: Scene, paths=None) -> list[Finding]:
+    """All findings (errors and warnings) of a scene, in file order. Mesh files are looked for
+    next to ``scene.source_path`` when the scene has one.
+
+    With ``paths`` (places as findings name them, ``manipulator.links[2].mass``), only the checks
+    that read those places run, in the same order — for a scene that differs from one known to
+    pass only at those paths, the same errors in the same order as the whole validation (every
+    check reads its own place and names; a path that no check's place holds runs them all)."""
+    checks = None
+    if paths is not None:
+        checks = list(_scene_checks(scene, lambda place: any(on_place(p, place) for p in paths)))
+        if not all(any(on_place(p, place) for place, _ in checks) for p in paths):
+            checks = None
+    if checks is None:
+        checks = _scene_checks(scene, lambda place: True)
+    c = _Collector()
+    for _, check in checks:
+        check(c)
     return c.findings
 
 

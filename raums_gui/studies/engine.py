@@ -12,7 +12,10 @@ A worker parses the scene document once per job and sets each variant's values o
 scene where that gives what parsing the variant's document gives (:mod:`.patch`); when no varied
 path can move the collision geometry it also builds the scene's collision world once, and keeps
 the latest sweeps of it: variants that share the motion too (a grid varying masses and one
-duration) sweep the same configurations, and a sweep is a pure function of them.
+duration) sweep the same configurations, and a sweep is a pure function of them. When the scene
+passes validation and the variants are inverse dynamics, they are solved from its validated,
+compiled parts (:mod:`.incremental`: only the varied places validated, only the changed links
+compiled) — the same numbers as ``solve``, which runs wherever that does not apply.
 """
 from __future__ import annotations
 
@@ -32,6 +35,7 @@ from ..problems import RunError, solve
 from ..problems.contacts import collision_world
 from ..model.loads import compile_loads
 from .catalog import pair_figures
+from .incremental import Plan, Run, Samples, plan_for
 from .patch import can_patch, keeps_geometry, patched
 from .spec import variant_document
 
@@ -94,11 +98,14 @@ class _RememberedSweeps:
 @dataclass
 class _Base:
     """What a worker keeps of a job between its variants: the parsed scene when the variants can
-    be set on it (else None), the scene's collision world when they keep its geometry (else None)."""
+    be set on it (else None), the scene's collision world when they keep its geometry (else None),
+    and the :class:`~.incremental.Plan` of the variants when they can be solved from the scene's
+    validated, compiled parts (else None)."""
 
     job: Job
     scene: object = None
     world: object = None
+    plan: Optional[Plan] = None
 
 
 _LOCAL = threading.local()  # each thread its own _Base (a collision world sweeps under a lock)
@@ -111,12 +118,15 @@ def _base(job: Job) -> _Base:
     base = _LOCAL.base = _Base(job)
     try:
         scene = scene_from_dict(job.document, job.scene_file, validate=False)
-        if keeps_geometry(job.entries) and not any(f.severity == "error" for f in validate_scene(scene)):
-            base.world = _RememberedSweeps(collision_world(scene, compile_manipulator(scene.manipulator)))
+        valid = not any(f.severity == "error" for f in validate_scene(scene))
+        model = compile_manipulator(scene.manipulator) if valid else None
+        if valid and keeps_geometry(job.entries):
+            base.world = _RememberedSweeps(collision_world(scene, model))
     except SceneError:  # every variant then parses its document and meets the error itself
         return base
     if can_patch(job.document, scene, job.entries):
         base.scene = scene
+        base.plan = plan_for(job, scene, model) if valid else None
     return base
 
 
@@ -128,37 +138,53 @@ def _variant(job: Job, values):
     return scene_from_dict(variant_document(job.document, job.entries, values), job.scene_file, validate=False), base.world
 
 
-def _free_drive_torque(scene, table, method: str) -> np.ndarray:
-    """(S, n) rigid-body force plus loads along the table's samples, without drive terms."""
-    model = compile_manipulator(scene.manipulator)
-    n = model.n
-    t = np.ascontiguousarray(table.column("t"))
-    q, qd, qdd = (np.ascontiguousarray(table.block(k, n)) for k in ("q", "qd", "qdd"))
-    out = np.empty_like(q)
-    kernels.batch_drive_torque(method_code(method), model_arrays(model), t, q, qd, qdd,
-                               np.asarray(scene.gravity, dtype=float), compile_loads(scene.loads, model), no_drives(n), out)
+def _free_drive_torque(run: Run, method: str) -> np.ndarray:
+    """(S, n) rigid-body force plus loads along the run's samples, without drive terms."""
+    s = run.samples
+    out = np.empty_like(s.q)
+    kernels.batch_drive_torque(method_code(method), model_arrays(run.model), s.t, s.q, s.qd, s.qdd, run.gravity,
+                               run.loads, no_drives(run.model.n), out)
     return out
+
+
+def _table_run(scene, table) -> Run:
+    """The :class:`~.incremental.Run` of a solved table (its samples as contiguous arrays)."""
+    n = scene.manipulator.n
+    t = np.ascontiguousarray(table.column("t"))
+    q, qd, qdd, tau = (np.ascontiguousarray(table.block(k, n)) for k in ("q", "qd", "qdd", "tau"))
+    names = table.column_names
+    min_distance = float(np.nanmin(table.column("min_distance"))) if "min_distance" in names else float("nan")
+    contact = int(np.any(table.column("contact") == 1)) if "contact" in names else 0
+    model = compile_manipulator(scene.manipulator)
+    return Run(Samples.of(t, q, qd, qdd), tau, model, np.asarray(scene.gravity, dtype=float),
+               compile_loads(scene.loads, model), min_distance, contact)
 
 
 def evaluate(job: Job, values) -> VariantResult:
     """Solve one variant; a variant that the scene validator refuses or whose run fails gets its
     one-line error as ``status``."""
+    table = None
+    base = _base(job)
+    made = []
+
+    def scene_of():  # the variant's scene, made once when needed
+        if not made:
+            made.append(_variant(job, values))
+        return made[0][0]
     try:  # solve validates the scene (parsing it validates nothing, not to do it twice)
-        scene, world = _variant(job, values)
-        table = solve(scene, job.problem, method=job.method, world=world)
+        run = base.plan.run(scene_of, values, base.world) if base.plan is not None else None
+        if run is None:
+            table = solve(scene_of(), job.problem, method=job.method, world=base.world)
+            run = _table_run(scene_of(), table)
     except (SceneError, RunError, DynamicsError) as e:
         return VariantResult(status=(str(e).splitlines() or ["error"])[0])
-    n = scene.manipulator.n
-    tau, qd, qdd = (table.block(k, n) for k in ("tau", "qd", "qdd"))
-    figures = np.array([np.abs(tau).max(axis=0), np.sqrt(np.mean(tau * tau, axis=0)), np.abs(qd).max(axis=0),
-                        np.abs(qdd).max(axis=0), np.abs(tau * qd).max(axis=0)])
-    names = table.column_names
-    min_distance = float(np.nanmin(table.column("min_distance"))) if "min_distance" in names else float("nan")
-    contact = int(np.any(table.column("contact") == 1)) if "contact" in names else 0
+    tau, s = run.tau, run.samples
+    figures = np.array([np.abs(tau).max(axis=0), np.sqrt(np.mean(tau * tau, axis=0)), s.peak_qd, s.peak_qdd,
+                        np.abs(tau * s.qd).max(axis=0)])
     pairs = None
     if job.pairs is not None:
-        pairs = pair_figures(job.pairs, _free_drive_torque(scene, table, job.method), qd, qdd)
-    return VariantResult("ok", figures, min_distance, contact, pairs, table if job.keep_tables else None)
+        pairs = pair_figures(job.pairs, _free_drive_torque(run, job.method), s.qd, s.qdd)
+    return VariantResult("ok", figures, run.min_distance, run.contact, pairs, table if job.keep_tables else None)
 
 
 def evaluate_batch(job: Job, batch) -> list[VariantResult]:
