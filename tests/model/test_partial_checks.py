@@ -12,21 +12,10 @@ from raums_gui.model.robot import compile_manipulator, recompile_links
 from raums_gui.model.validation import check_places, validate_scene
 from raums_gui.studies.patch import patched
 from raums_gui.studies.spec import Entry, parse_path
+from scene_paths import number_paths
 
 SCENES = sorted((Path(__file__).resolve().parents[2] / "scenes").glob("*.json"))
 BAD = (-1.0, 0.0, -0.0, 1e13, 2e6, float("nan"), float("inf"), 0.5, 3.0)  # each refused somewhere
-
-
-def _number_paths(node, prefix=""):
-    if isinstance(node, dict):
-        for k, v in node.items():
-            if not k.startswith("x-") and k not in ("format", "version"):
-                yield from _number_paths(v, f"{prefix}.{k}" if prefix else k)
-    elif isinstance(node, list):
-        for k, v in enumerate(node):
-            yield from _number_paths(v, f"{prefix}[{k}]")
-    elif isinstance(node, (int, float)) and not isinstance(node, bool):
-        yield prefix
 
 
 def _entry(path):
@@ -42,7 +31,7 @@ def test_the_checks_of_the_varied_paths_give_the_errors_of_the_whole_validation(
     doc = json.loads(scene_file.read_text())
     base = scene_from_dict(doc, str(scene_file), validate=False)
     assert not _errors(validate_scene(base))
-    paths = list(_number_paths(doc))
+    paths = [p for p in number_paths(doc) if p != "version"]
     rng = np.random.default_rng(5)
     refused = 0
     for k in range(len(paths) * 2):
@@ -81,7 +70,7 @@ def test_links_compiled_again_equal_the_whole_compile(scene_file):
     model = compile_manipulator(base.manipulator)
     before = {f.name: np.array(getattr(model, f.name)) for f in dataclasses.fields(model) if f.name not in ("name", "link_names")}
     rng = np.random.default_rng(9)
-    free = [p for p in _number_paths(doc) if p.startswith("manipulator.links[")
+    free = [p for p in number_paths(doc) if p.startswith("manipulator.links[")
             and parse_path(p)[3] in ("mass", "com", "inertia", "drive", "joint") and "dh" not in p
             and "origin" not in p and "axis" not in p]
     assert free

@@ -8,21 +8,9 @@ import pytest
 from raums_gui.io import scene_from_dict
 from raums_gui.studies.patch import can_patch, keeps_geometry, patched
 from raums_gui.studies.spec import Entry, parse_path, variant_document
+from scene_paths import number_paths
 
 SCENES = sorted((Path(__file__).resolve().parents[2] / "scenes").glob("*.json"))
-
-
-def _number_paths(node, prefix=""):
-    """Every path of the document that holds a number (extension keys "x-…" left out)."""
-    if isinstance(node, dict):
-        for k, v in node.items():
-            if not k.startswith("x-"):
-                yield from _number_paths(v, f"{prefix}.{k}" if prefix else k)
-    elif isinstance(node, list):
-        for k, v in enumerate(node):
-            yield from _number_paths(v, f"{prefix}[{k}]")
-    elif isinstance(node, (int, float)) and not isinstance(node, bool):
-        yield prefix
 
 
 def _entry(path):
@@ -33,7 +21,7 @@ def _check_every_number(doc, file):
     base = scene_from_dict(doc, file, validate=False)
     before = scene_from_dict(doc, file, validate=False)
     rng = np.random.default_rng(3)
-    entries = [_entry(p) for p in _number_paths(doc) if p != "version"]  # the format's version: no scene field
+    entries = [_entry(p) for p in number_paths(doc) if p != "version"]  # the format's version: no scene field
     assert entries and not can_patch(doc, base, [_entry("version")])
     for e in entries:
         assert can_patch(doc, base, [e]), e.path
