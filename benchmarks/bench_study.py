@@ -4,10 +4,14 @@ and a paper estimate for a large cluster. Prints figures; nothing here is a pass
 1. A 1,000-variant grid study of the PUMA 560 (2 s quintic at 10 ms: 201 samples; payload × upper
    arm mass × duration, 10 values each), run in-process (1 worker), on a local pool of threads and
    of processes (2 workers), against a loop in one process that calls Pinocchio's ``rnea`` per
-   sample for the same variants (rigid body only: no validation, no drives, no contacts).
-2. The per-variant overhead: the variant set on the parsed scene (against parsing its document),
-   the solve (validation, model compile, kernel, energies, contact sweep of the shared world), of
-   which the validation, the compile and the contacts alone.
+   sample for the same variants (rigid body only: no validation, no drives, no contacts). The
+   in-process study and the loop run in turn, three times, and the least CPU time of each counts
+   (the machine is shared: CPU time is what load disturbs least). The same with a random study of
+   the same three paths (no two variants share a model or a motion, so nothing kept is reused).
+2. The per-variant overhead of the incremental path (studies/incremental.py) as the grid meets it
+   (what is kept by value reused): the variant set on the parsed scene, the validation of the
+   varied places, the model, the motion's samples, the kernel, the contact sweep, the figures —
+   and what each part costs when nothing is kept, and the whole-scene path (``solve``) before it.
 3. The same study on a Dask LocalCluster of 1 and 2 single-thread worker processes: speed-up and
    per-task overhead; then the estimate for 1,000,000 variants on 100 workers.
 
@@ -25,8 +29,14 @@ ROOT = Path(__file__).resolve().parents[1]
 PUMA = str(ROOT / "scenes" / "puma560.json")
 
 
-def spec_doc(variants: int) -> dict:
+def spec_doc(variants: int, mode="grid") -> dict:
     k = max(1, round(variants ** (1 / 3)))
+    if mode == "random":
+        return {"format": "raums-study", "version": 1, "problem": "inverse-dynamics", "mode": "random",
+                "samples": variants, "seed": 1,
+                "vary": [{"path": "manipulator.links[5].mass", "uniform": [0.0, 2.5]},
+                         {"path": "manipulator.links[2].mass", "uniform": [4.0, 5.6]},
+                         {"path": "motion.duration", "uniform": [1.5, 2.5]}]}
     return {"format": "raums-study", "version": 1, "problem": "inverse-dynamics", "mode": "grid",
             "vary": [{"path": "manipulator.links[5].mass", "range": [0.0, 2.5, k]},
                      {"path": "manipulator.links[2].mass", "range": [4.0, 5.6, k]},
@@ -66,34 +76,59 @@ def pinocchio_loop(study) -> float:
     return time.perf_counter() - t0
 
 
-def overhead(study, count=40) -> dict:
-    """Mean seconds per variant of each part of a variant's evaluation (studies/engine.py): the
-    variant set on the parsed scene, against parsing its document; the validation and the model
-    compile (both inside the solve); the solve with the worker's shared collision world, and
-    without contacts."""
-    from raums_gui.io import scene_from_dict
-    from raums_gui.model.robot import compile_manipulator
+def cpu(fn, items) -> float:
+    """Mean CPU seconds of ``fn(item)`` over ``items``."""
+    c = time.process_time()
+    for item in items:
+        fn(item)
+    return (time.process_time() - c) / len(items)
+
+
+def overhead(study) -> dict:
+    """Mean CPU seconds a variant of each part (see the module docstring), over the study's variants."""
+    from raums_gui.dynamics import kernels
+    from raums_gui.model.robot import compile_manipulator, recompile_links
     from raums_gui.model.validation import validate_scene
     from raums_gui.problems import solve
+    from raums_gui.problems.contacts import CLEARANCE_CAP
+    from raums_gui.problems.trajectories import Trajectory
     from raums_gui.studies import engine
-    from raums_gui.studies.spec import variant_document
+    from raums_gui.studies.incremental import plan_for
 
     job = study.job()
-    parts = {"variant on the parsed scene": 0.0, "parse the variant's document": 0.0, "validate": 0.0,
-             "compile the model": 0.0, "solve, shared world": 0.0, "solve without contacts": 0.0}
-    engine._variant(job, study.spec.variants()[0])  # the worker's parsed scene and world, built once
-    for values in study.spec.variants()[:count]:
-        t, (scene, world) = timed(lambda: engine._variant(job, values))
-        parts["variant on the parsed scene"] += t
-        parts["parse the variant's document"] += timed(lambda: scene_from_dict(
-            variant_document(study.document, study.spec.entries, values), study.scene_file, validate=False))[0]
-        parts["validate"] += timed(lambda: validate_scene(scene))[0]
-        parts["compile the model"] += timed(lambda: compile_manipulator(scene.manipulator))[0]
-        parts["solve, shared world"] += timed(lambda: solve(scene, "inverse-dynamics", method="newton-euler",
-                                                           world=world))[0]
-        parts["solve without contacts"] += timed(
-            lambda: solve(scene, "inverse-dynamics", method="newton-euler", check_contacts=False))[0]
-    return {k: v / count for k, v in parts.items()}
+    variants = study.spec.variants()
+    base = engine._base(job)
+    scenes = [engine._variant(job, v)[0] for v in variants]
+    pairs = list(zip(scenes, variants))
+    plan = plan_for(job, base.scene, base.plan.base.model)  # a fresh plan: the grid's own reuse
+    parts = {}
+    parts["variant set on the parsed scene"] = cpu(lambda v: engine._variant(job, v), variants)
+    parts["validation of the varied places"] = cpu(lambda sv: plan._validate(lambda: sv[0], sv[1]), pairs)
+    parts["model (links compiled again)"] = cpu(lambda sv: plan._compiled(lambda: sv[0], sv[1]), pairs)
+    parts["motion samples"] = cpu(lambda sv: plan._motion_samples(lambda: sv[0], sv[1]), pairs)
+    runs = [plan.run(lambda: s, v, base.world) for s, v in pairs]
+    g, loads = runs[0].gravity, runs[0].loads
+    compiled = [plan._compiled(lambda: s, v) for s, v in pairs]
+    parts["kernel (drive forces)"] = cpu(lambda k: kernels.batch_drive_torque(
+        plan.code, compiled[k].arrays, runs[k].samples.t, runs[k].samples.q, runs[k].samples.qd,
+        runs[k].samples.qdd, g, loads, compiled[k].drives, np.empty_like(runs[k].tau)), range(len(runs)))
+    parts["contact sweep (kept sweeps)"] = cpu(lambda r: base.world.sweep(r.samples.t, r.samples.q,
+                                                                          distance_cap=CLEARANCE_CAP, min_only=True), runs)
+    parts["whole variant (engine.evaluate)"] = cpu(lambda v: engine.evaluate(job, v), variants)
+    few = pairs[:100]
+    links = plan.links
+    nothing_kept = {
+        "validation of the varied places": cpu(lambda sv: validate_scene(sv[0], [p for _, ps, _ in plan.groups for p in ps]), few),
+        "model (links compiled again)": cpu(lambda sv: recompile_links(plan.base.model, sv[0].manipulator, links), few),
+        "motion samples": cpu(lambda sv: Trajectory(sv[0].motion).evaluate(Trajectory(sv[0].motion).times), few),
+    }
+    before = {
+        "whole validation": cpu(lambda sv: validate_scene(sv[0]), few),
+        "whole compile": cpu(lambda sv: compile_manipulator(sv[0].manipulator), few),
+        "solve (validation, compile, kernels, energies, contacts)": cpu(
+            lambda sv: solve(sv[0], "inverse-dynamics", method="newton-euler", world=base.world), few),
+    }
+    return parts, nothing_kept, before
 
 
 def _noop(x):
@@ -117,48 +152,68 @@ def dask_runs(study, workers: int):
     return t, len(batches(study.spec.variants(), workers)), t_noop / 500 * workers
 
 
-def bench_local(study) -> float:
+def _in_turn(study, rounds=3):
+    """(least CPU s of the in-process study, of the Pinocchio loop or None), run in turn."""
+    from raums_gui.studies import run_study
+
+    best_study = best_pin = np.inf
+    for _ in range(rounds):
+        c = time.process_time()
+        run_study(study, workers=1)
+        best_study = min(best_study, time.process_time() - c)
+        try:
+            c = time.process_time()
+            pinocchio_loop(study)
+            best_pin = min(best_pin, time.process_time() - c)
+        except ImportError:
+            best_pin = None
+    return best_study, best_pin
+
+
+def bench_local(study, random_study) -> float:
     """Seconds a variant in-process (the local pools and the Pinocchio loop printed beside it)."""
     total = study.spec.total
     from raums_gui.studies import run_study
 
-    local = {}
     for label, kw in (("in-process, 1 worker", dict(workers=1)), ("2 threads", dict(workers=2, pool="thread")),
                       ("2 processes (default)", dict(workers=2, pool="process"))):
-        cpu0 = time.process_time()
         t, _ = timed(lambda: run_study(study, **kw))
-        local[label] = t
-        cpu = f"   CPU {time.process_time() - cpu0:6.2f} s" if kw["workers"] == 1 else ""
-        print(f"  {label:24s} {t:7.2f} s   {total / t:7.1f} variants/s{cpu}")
-    try:
-        cpu0 = time.process_time()
-        t_pin = pinocchio_loop(study)
-        print(f"  Pinocchio rnea loop      {t_pin:7.2f} s   {total / t_pin:7.1f} variants/s   "
-              f"CPU {time.process_time() - cpu0:6.2f} s (rigid body only)")
-    except ImportError:
-        print("  Pinocchio not installed (pip install pin): loop skipped")
-    parts = overhead(study)
-    print("per-variant parts (ms): " + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in parts.items()))
-    serial = local["in-process, 1 worker"] / total
-    contacts = parts["solve, shared world"] - parts["solve without contacts"]
-    print(f"  whole variant in-process {serial * 1e3:.2f} ms; contacts (remembered sweeps) {contacts * 1e3:.2f} ms of it")
-    return serial
+        print(f"  {label:24s} {t:7.2f} s wall  {total / t:7.1f} variants/s")
+    for label, s in (("grid", study), ("random", random_study)):
+        c_study, c_pin = _in_turn(s)
+        line = f"  {label:6s} in-process {c_study:6.3f} s CPU  {total / c_study:7.1f} variants/CPU-s"
+        if c_pin is None:
+            print(line + "   (Pinocchio not installed: pip install pin)")
+        else:
+            print(line + f"   Pinocchio rnea loop {c_pin:6.3f} s CPU  {total / c_pin:7.1f} variants/CPU-s   "
+                         f"study / loop speed {c_pin / c_study:.2f}x (loop: rigid body only)")
+    parts, nothing_kept, before = overhead(study)
+    print("per-variant parts, grid (ms of CPU):")
+    for k, v in parts.items():
+        cold = f"   (nothing kept: {nothing_kept[k] * 1e3:.3f})" if k in nothing_kept else ""
+        print(f"    {k:34s} {v * 1e3:7.3f}{cold}")
+    print("  the whole-scene path it replaces: " + ", ".join(f"{k} {v * 1e3:.3f}" for k, v in before.items()))
+    return parts["whole variant (engine.evaluate)"]
 
 
 def bench_dask(study, serial=None) -> None:
     total = study.spec.total
-    dask, overhead_task = {}, {}
+    dask, overhead_task, tasks = {}, {}, {}
     for w in (1, 2):
-        t, tasks, overhead_task[w] = dask_runs(study, w)
+        t, tasks[w], overhead_task[w] = dask_runs(study, w)
         dask[w] = t
         print(f"  Dask LocalCluster {w} worker{'s' if w > 1 else ' '} {t:7.2f} s   {total / t:7.1f} variants/s   "
-              f"{tasks} tasks; a trivial task costs {overhead_task[w] * 1e3:.2f} ms of a worker's time")
+              f"{tasks[w]} tasks; a trivial task costs {overhead_task[w] * 1e3:.2f} ms of a worker's time")
     print(f"  Dask speed-up 1 -> 2 workers: {dask[1] / dask[2]:.2f}")
+    if serial is not None:
+        print(f"  1 worker against in-process: {(dask[1] - total * serial) / tasks[1] * 1e3:.1f} ms more a task "
+              f"({tasks[1]} tasks of {total // tasks[1]} variants; scatter, submit, gather, results included)")
     big, nodes, batch = 1_000_000, 100, 64
     per_variant = min(serial or np.inf, dask[1] / total)
-    est = (big * per_variant + big / batch * overhead_task[2]) / nodes
-    print(f"estimate: {big:,} variants on {nodes} workers ≈ {est / 60:.1f} min ({per_variant * 1e3:.1f} ms a variant, "
-          f"{big // batch:,} tasks of {batch}, {overhead_task[2] * 1e3:.2f} ms overhead a task; perfect scaling assumed)")
+    per_task = max(overhead_task[2], (dask[1] - total * per_variant) / tasks[1])
+    est = (big * per_variant + big / batch * per_task) / nodes
+    print(f"estimate: {big:,} variants on {nodes} workers ≈ {est:.0f} s ({per_variant * 1e3:.2f} ms a variant, "
+          f"{big // batch:,} tasks of {batch}, {per_task * 1e3:.2f} ms overhead a task; perfect scaling assumed)")
 
 
 def main(variants=1000, parts=("local", "dask")):
@@ -167,7 +222,7 @@ def main(variants=1000, parts=("local", "dask")):
     study = prepare(PUMA, parse_spec(spec_doc(variants)))
     print(f"PUMA 560 grid study, {study.spec.total} variants of {len(study.spec.entries)} paths, 201 samples each")
     run_study(prepare(PUMA, parse_spec(spec_doc(8))), workers=1)  # kernels loaded
-    serial = bench_local(study) if "local" in parts else None
+    serial = bench_local(study, prepare(PUMA, parse_spec(spec_doc(study.spec.total, "random")))) if "local" in parts else None
     if "dask" in parts:
         bench_dask(study, serial)
 

@@ -15,6 +15,7 @@ import math
 import multiprocessing
 import os
 import threading
+import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, ThreadPoolExecutor, wait
 from functools import partial
 
@@ -25,6 +26,8 @@ BATCHES_PER_WORKER = 4  # enough batches to balance the load, few enough to keep
 MAX_BATCH = 64
 SERIAL_BATCH = 8  # in the calling process: a cancel is seen after at most this many variants
 POLL_S = 0.2  # how often a pool's or a cluster's wait looks at should_cancel
+START_S = {"fork": 0.3, "spawn": 3.0, "forkserver": 3.0}  # s a pool of processes takes to start (a spawned one
+# imports raums_gui and loads the kernels afresh); an upper estimate on a loaded machine
 
 _JOB: Job | None = None  # the job of a pool worker process, set once by _init_worker
 
@@ -86,11 +89,36 @@ def _collect(futures: dict, parts: list, on_progress, should_cancel, cancel, on_
     return [r for batch in out for r in batch]
 
 
+def pool_pays_off(seconds_a_variant: float, remaining: int, workers: int, context) -> bool:
+    """Whether ``workers`` pool processes finish ``remaining`` variants of ``seconds_a_variant``
+    sooner than this process alone, counting their start (:data:`START_S`, by start method)."""
+    serial = seconds_a_variant * remaining
+    return serial / workers + START_S[context.get_start_method()] < serial
+
+
 def run_local(job: Job, variants: list, workers=None, pool="process", on_progress=None, should_cancel=None,
               on_results=None) -> list:
     """The variants on this machine: in this process for one worker, else a pool of ``workers``
     processes (``pool="process"``, the default: the per-variant scene parsing and validation hold
-    the interpreter lock) or threads (``"thread"``: the kernels release it)."""
+    the interpreter lock) or threads (``"thread"``: the kernels release it). With ``workers``
+    None (all cores) the first two batches run in this process (the second timed), and the rest
+    too unless a process pool pays off at the time measured (:func:`pool_pays_off`)."""
+    probe = []
+    if workers is None and pool == "process" and default_workers() > 1 and len(variants) > 2 * SERIAL_BATCH:
+        probe = _collect_serial(job, variants[:SERIAL_BATCH], None, should_cancel, on_results)  # the worker's setup
+        t0 = time.perf_counter()
+        probe += evaluate_batch(job, variants[SERIAL_BATCH:2 * SERIAL_BATCH])
+        seconds = (time.perf_counter() - t0) / SERIAL_BATCH
+        if on_results is not None:
+            on_results(SERIAL_BATCH, probe[SERIAL_BATCH:])
+        if on_progress is not None:
+            on_progress(len(probe), len(variants))
+        if should_cancel is not None and should_cancel():
+            raise Cancelled(None)
+        if not pool_pays_off(seconds, len(variants) - len(probe), default_workers(), _process_context()):
+            rest = _collect_serial(job, variants[len(probe):], _shifted(on_progress, len(probe), len(variants)),
+                                   should_cancel, _shifted_results(on_results, len(probe)))
+            return probe + rest
     workers = workers or default_workers()
     if workers == 1:
         return _collect_serial(job, variants, on_progress, should_cancel, on_results)
@@ -100,13 +128,28 @@ def run_local(job: Job, variants: list, workers=None, pool="process", on_progres
         executor = ProcessPoolExecutor(workers, mp_context=_process_context(),
                                        initializer=_init_worker, initargs=(job,))
         task = _pool_batch
-    parts = batches(variants, workers)
+    rest = variants[len(probe):]
+    parts = batches(rest, workers)
     try:
         futures = {executor.submit(task, b): k for k, b in enumerate(parts)}
-        return _collect(futures, parts, on_progress, should_cancel,
-                        lambda: executor.shutdown(wait=False, cancel_futures=True), on_results)
+        return probe + _collect(futures, parts, _shifted(on_progress, len(probe), len(variants)), should_cancel,
+                                lambda: executor.shutdown(wait=False, cancel_futures=True),
+                                _shifted_results(on_results, len(probe)))
     finally:  # every future is done, or the study was cancelled: nothing to wait for
         executor.shutdown(wait=False, cancel_futures=True)
+
+
+def _shifted(on_progress, done: int, total: int):
+    """``on_progress`` of the variants after the first ``done`` (of ``total`` in all)."""
+    if on_progress is None or not done:
+        return on_progress
+    return lambda k, _rest: on_progress(done + k, total)
+
+
+def _shifted_results(on_results, start: int):
+    if on_results is None or not start:
+        return on_results
+    return lambda k, results: on_results(start + k, results)
 
 
 def _collect_serial(job, variants, on_progress, should_cancel, on_results) -> list:

@@ -123,12 +123,35 @@ def test_every_local_pool_writes_the_same_files(tmp_path):
                                  "vary": [{"path": "manipulator.links[0].mass", "normal": [2.0, 0.2]},
                                           {"path": "motion.goal[1]", "uniform": [0.5, 2.0]}]})
     texts = []
-    for args in (["--workers", "1"], ["--workers", "2", "--pool", "thread"], ["--workers", "2"]):
+    for args in (["--workers", "1"], ["--workers", "2", "--pool", "thread"], ["--workers", "2"], []):
         out = tmp_path / f"out{len(texts)}"
         assert main(["study", PLANAR, "--spec", str(spec), "--out", str(out), *args]) == 0
         texts.append((out / "variants.csv").read_text())
-    assert texts[0] == texts[1] == texts[2]
+    assert texts[0] == texts[1] == texts[2] == texts[3]
     assert len(texts[0].splitlines()) == 13
+
+
+@pytest.mark.parametrize("start_s", [0.0, 1e9])
+def test_by_default_the_first_batches_decide_whether_a_pool_pays_off(monkeypatch, start_s):
+    """With the default workers the first two batches run here, the second timed; a pool starts
+    for the rest only when it pays off (here: a pool that starts at once, or never in time): the
+    same results, every batch reported once, either way."""
+    from raums_gui.studies import runners
+
+    context = runners._process_context()
+    assert runners.pool_pays_off(1.0, 40, 2, context) and not runners.pool_pays_off(1e-6, 40, 2, context)
+    monkeypatch.setattr(runners, "default_workers", lambda: 2)  # as on a 2-core machine
+    monkeypatch.setitem(runners.START_S, context.get_start_method(), start_s)
+    study = prepare(PLANAR, parse_spec({"format": "raums-study", "version": 1, "problem": "inverse-dynamics",
+                                        "mode": "random", "samples": 40, "seed": 2,
+                                        "vary": [{"path": "manipulator.links[1].mass", "uniform": [0.5, 2.0]}]}))
+    got, progress = {}, []
+    result = run_study(study, on_results=lambda r, start, results: got.update(
+        {start + i: x for i, x in enumerate(results)}), on_progress=lambda done, total: progress.append(done))
+    want = run_study(study, workers=1)
+    assert sorted(got) == list(range(40)) and progress[-1] == 40 and progress == sorted(progress)
+    for a, b in zip(result.results, want.results):
+        assert a.figures.tobytes() == b.figures.tobytes()
 
 
 def test_the_report_gains_a_study_section(tmp_path):
