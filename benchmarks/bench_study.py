@@ -176,9 +176,9 @@ def bench_local(study, random_study) -> float:
     from raums_gui.studies import run_study
 
     for label, kw in (("in-process, 1 worker", dict(workers=1)), ("2 threads", dict(workers=2, pool="thread")),
-                      ("2 processes (default)", dict(workers=2, pool="process"))):
+                      ("2 processes", dict(workers=2, pool="process")), ("default (all cores: measures)", {})):
         t, _ = timed(lambda: run_study(study, **kw))
-        print(f"  {label:24s} {t:7.2f} s wall  {total / t:7.1f} variants/s")
+        print(f"  {label:30s} {t:7.2f} s wall  {total / t:7.1f} variants/s")
     for label, s in (("grid", study), ("random", random_study)):
         c_study, c_pin = _in_turn(s)
         line = f"  {label:6s} in-process {c_study:6.3f} s CPU  {total / c_study:7.1f} variants/CPU-s"

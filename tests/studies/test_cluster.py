@@ -77,18 +77,33 @@ def test_a_study_on_the_cluster_can_be_cancelled(cluster):
     assert len(seen) == 1 and seen[0] < 24
 
 
+def _busy_worker(address, workers):
+    """The worker process that the scheduler has a task running on, or None."""
+    from distributed import Client
+
+    with Client(address, timeout="30s") as client:
+        pids = client.run(os.getpid)
+        busy = {pids.get(a) for a, keys in client.processing().items() if keys}
+    return next((p for p in workers if p.pid in busy and p.poll() is None), None)
+
+
 def test_a_worker_killed_during_a_study_loses_no_variant(tmp_path, cluster):
+    """The worker killed is one the scheduler has a batch running on (50,001-100,001 samples a variant:
+    batches take a while), so that batch is lost with it and must run again on the other."""
     address, workers = cluster
-    local = local_files(tmp_path)
+    spec = dict(SPEC, vary=SPEC["vary"] + [{"path": "motion.dt", "values": [2e-5]}])
+    local = run_study(prepare(PLANAR, parse_spec(spec)), workers=1)
+    write_study(local, tmp_path / "local")
     killed = []
 
-    def kill_one(done, total):
-        if not killed and done < total:
-            os.kill(workers[0].pid, signal.SIGKILL)
-            killed.append(done)
+    def kill_busy(done, total):
+        victim = None if killed or done >= total else _busy_worker(address, workers)
+        if victim is not None:
+            os.kill(victim.pid, signal.SIGKILL)
+            killed.append(victim)
 
-    result = run_study(prepare(PLANAR, parse_spec(SPEC)), scheduler=address, on_progress=kill_one)
-    assert killed and workers[0].wait() == -signal.SIGKILL
+    result = run_study(prepare(PLANAR, parse_spec(spec)), scheduler=address, on_progress=kill_busy)
+    assert killed and killed[0].wait() == -signal.SIGKILL
     assert len(result.results) == 24 and all(r.ok for r in result.results)
     write_study(result, tmp_path / "dask")
     same_files(tmp_path / "local", tmp_path / "dask", ["variants.csv", "study.json"])
