@@ -120,7 +120,10 @@ def overhead(study) -> dict:
     nothing_kept = {
         "validation of the varied places": cpu(lambda sv: validate_scene(sv[0], [p for _, ps, _ in plan.groups for p in ps]), few),
         "model (links compiled again)": cpu(lambda sv: recompile_links(plan.base.model, sv[0].manipulator, links), few),
-        "motion samples": cpu(lambda sv: Trajectory(sv[0].motion).evaluate(Trajectory(sv[0].motion).times), few),
+        "motion samples": cpu(lambda sv: (lambda tr: tr.evaluate(tr.times))(Trajectory(sv[0].motion)), few),
+        "contact sweep (kept sweeps)": cpu(lambda r: base.world.world.sweep(r.samples.t, r.samples.q,
+                                                                            distance_cap=CLEARANCE_CAP, min_only=True),
+                                           runs[:100]),
     }
     before = {
         "whole validation": cpu(lambda sv: validate_scene(sv[0]), few),
@@ -143,7 +146,7 @@ def dask_runs(study, workers: int):
     from raums_gui.studies import run_study
     from raums_gui.studies.runners import batches
 
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster:
         run_study(study, scheduler=cluster.scheduler_address)  # workers load the kernels once
         t, _ = timed(lambda: run_study(study, scheduler=cluster.scheduler_address))
         with Client(cluster.scheduler_address) as client:
@@ -205,15 +208,17 @@ def bench_dask(study, serial=None) -> None:
         print(f"  Dask LocalCluster {w} worker{'s' if w > 1 else ' '} {t:7.2f} s   {total / t:7.1f} variants/s   "
               f"{tasks[w]} tasks; a trivial task costs {overhead_task[w] * 1e3:.2f} ms of a worker's time")
     print(f"  Dask speed-up 1 -> 2 workers: {dask[1] / dask[2]:.2f}")
-    if serial is not None:
-        print(f"  1 worker against in-process: {(dask[1] - total * serial) / tasks[1] * 1e3:.1f} ms more a task "
-              f"({tasks[1]} tasks of {total // tasks[1]} variants; scatter, submit, gather, results included)")
-    big, nodes, batch = 1_000_000, 100, 64
     per_variant = min(serial or np.inf, dask[1] / total)
-    per_task = max(overhead_task[2], (dask[1] - total * per_variant) / tasks[1])
-    est = (big * per_variant + big / batch * per_task) / nodes
+    setup = max(0.0, dask[1] - total * per_variant - tasks[1] * overhead_task[1])
+    print(f"  1 worker against in-process: {dask[1] - total * per_variant:.2f} s more, of which {tasks[1]} tasks × "
+          f"{overhead_task[1] * 1e3:.1f} ms; the rest ({setup:.2f} s) is once a study: the job scattered, each "
+          "worker's parsed scene, collision world and plan, the results gathered")
+    big, nodes, batch = 1_000_000, 100, 64
+    per_task = overhead_task[2]
+    est = setup + (big * per_variant + big / batch * per_task) / nodes
     print(f"estimate: {big:,} variants on {nodes} workers ≈ {est:.0f} s ({per_variant * 1e3:.2f} ms a variant, "
-          f"{big // batch:,} tasks of {batch}, {per_task * 1e3:.2f} ms overhead a task; perfect scaling assumed)")
+          f"{big // batch:,} tasks of {batch}, {per_task * 1e3:.1f} ms overhead a task, {setup:.1f} s once; "
+          "perfect scaling assumed)")
 
 
 def main(variants=1000, parts=("local", "dask")):
