@@ -139,8 +139,8 @@ def _noop(x):
 
 
 def dask_runs(study, workers: int):
-    """(study seconds, tasks, seconds a trivial task) on a LocalCluster of ``workers``
-    single-thread processes."""
+    """(study seconds, tasks, seconds a trivial task, the workers' CPU seconds in the study) on a
+    LocalCluster of ``workers`` single-thread processes."""
     from distributed import Client, LocalCluster
 
     from raums_gui.studies import run_study
@@ -148,11 +148,13 @@ def dask_runs(study, workers: int):
 
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster:
         run_study(study, scheduler=cluster.scheduler_address)  # workers load the kernels once
-        t, _ = timed(lambda: run_study(study, scheduler=cluster.scheduler_address))
         with Client(cluster.scheduler_address) as client:
+            cpu0 = client.run(time.process_time)
+            t, _ = timed(lambda: run_study(study, scheduler=cluster.scheduler_address))
+            cpu1 = client.run(time.process_time)
             client.gather(client.map(_noop, range(20)))
             t_noop, _ = timed(lambda: client.gather(client.map(_noop, range(500), pure=False)))
-    return t, len(batches(study.spec.variants(), workers)), t_noop / 500 * workers
+    return t, len(batches(study.spec.variants(), workers)), t_noop / 500 * workers, sum(cpu1[a] - cpu0[a] for a in cpu1)
 
 
 def _in_turn(study, rounds=3):
@@ -182,8 +184,10 @@ def bench_local(study, random_study) -> float:
                       ("2 processes", dict(workers=2, pool="process")), ("default (all cores: measures)", {})):
         t, _ = timed(lambda: run_study(study, **kw))
         print(f"  {label:30s} {t:7.2f} s wall  {total / t:7.1f} variants/s")
+    c_grid = None
     for label, s in (("grid", study), ("random", random_study)):
         c_study, c_pin = _in_turn(s)
+        c_grid = c_study if c_grid is None else c_grid
         line = f"  {label:6s} in-process {c_study:6.3f} s CPU  {total / c_study:7.1f} variants/CPU-s"
         if c_pin is None:
             print(line + "   (Pinocchio not installed: pip install pin)")
@@ -196,29 +200,29 @@ def bench_local(study, random_study) -> float:
         cold = f"   (nothing kept: {nothing_kept[k] * 1e3:.3f})" if k in nothing_kept else ""
         print(f"    {k:34s} {v * 1e3:7.3f}{cold}")
     print("  the whole-scene path it replaces: " + ", ".join(f"{k} {v * 1e3:.3f}" for k, v in before.items()))
-    return parts["whole variant (engine.evaluate)"]
+    return c_grid / total
 
 
 def bench_dask(study, serial=None) -> None:
+    """Wall time on 1 and 2 workers, and the workers' CPU time against the in-process CPU time
+    (``serial``, s a variant): on a loaded machine the CPU time shows the overhead that wall time hides."""
     total = study.spec.total
-    dask, overhead_task, tasks = {}, {}, {}
+    dask, trivial, tasks, cpu_s = {}, {}, {}, {}
     for w in (1, 2):
-        t, tasks[w], overhead_task[w] = dask_runs(study, w)
-        dask[w] = t
-        print(f"  Dask LocalCluster {w} worker{'s' if w > 1 else ' '} {t:7.2f} s   {total / t:7.1f} variants/s   "
-              f"{tasks[w]} tasks; a trivial task costs {overhead_task[w] * 1e3:.2f} ms of a worker's time")
-    print(f"  Dask speed-up 1 -> 2 workers: {dask[1] / dask[2]:.2f}")
-    per_variant = min(serial or np.inf, dask[1] / total)
-    setup = max(0.0, dask[1] - total * per_variant - tasks[1] * overhead_task[1])
-    print(f"  1 worker against in-process: {dask[1] - total * per_variant:.2f} s more, of which {tasks[1]} tasks × "
-          f"{overhead_task[1] * 1e3:.1f} ms; the rest ({setup:.2f} s) is once a study: the job scattered, each "
-          "worker's parsed scene, collision world and plan, the results gathered")
+        dask[w], tasks[w], trivial[w], cpu_s[w] = dask_runs(study, w)
+        print(f"  Dask LocalCluster {w} worker{'s' if w > 1 else ' '} {dask[w]:7.2f} s wall  {total / dask[w]:7.1f} variants/s"
+              f"   workers' CPU {cpu_s[w]:6.2f} s; {tasks[w]} tasks; a trivial task {trivial[w] * 1e3:.1f} ms wall")
+    print(f"  Dask speed-up 1 -> 2 workers (wall): {dask[1] / dask[2]:.2f}")
+    per_variant = serial if serial is not None else cpu_s[1] / total
+    per_task = {w: max(0.0, (cpu_s[w] - total * per_variant) / tasks[w]) for w in (1, 2)}
+    print(f"  per-task overhead in the workers' CPU time (against {per_variant * 1e3:.2f} ms a variant in-process): "
+          f"1 worker {per_task[1] * 1e3:.1f} ms, 2 workers {per_task[2] * 1e3:.1f} ms a task")
     big, nodes, batch = 1_000_000, 100, 64
-    per_task = overhead_task[2]
-    est = setup + (big * per_variant + big / batch * per_task) / nodes
-    print(f"estimate: {big:,} variants on {nodes} workers ≈ {est:.0f} s ({per_variant * 1e3:.2f} ms a variant, "
-          f"{big // batch:,} tasks of {batch}, {per_task * 1e3:.1f} ms overhead a task, {setup:.1f} s once; "
-          "perfect scaling assumed)")
+    overhead = max(per_task[2], trivial[2])
+    est = (big * per_variant + big / batch * overhead) / nodes
+    print(f"estimate: {big:,} variants on {nodes} workers ≈ {est:.0f} s of computing ({per_variant * 1e3:.2f} ms a "
+          f"variant, {big // batch:,} tasks of {batch}, {overhead * 1e3:.1f} ms overhead a task; perfect scaling, "
+          "one free core a worker)")
 
 
 def main(variants=1000, parts=("local", "dask")):
@@ -229,6 +233,10 @@ def main(variants=1000, parts=("local", "dask")):
     run_study(prepare(PUMA, parse_spec(spec_doc(8))), workers=1)  # kernels loaded
     serial = bench_local(study, prepare(PUMA, parse_spec(spec_doc(study.spec.total, "random")))) if "local" in parts else None
     if "dask" in parts:
+        if serial is None:  # the in-process CPU time a variant, to compare the workers' with
+            c = time.process_time()
+            run_study(study, workers=1)
+            serial = (time.process_time() - c) / study.spec.total
         bench_dask(study, serial)
 
 

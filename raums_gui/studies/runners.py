@@ -101,20 +101,24 @@ def run_local(job: Job, variants: list, workers=None, pool="process", on_progres
     """The variants on this machine: in this process for one worker, else a pool of ``workers``
     processes (``pool="process"``, the default: the per-variant scene parsing and validation hold
     the interpreter lock) or threads (``"thread"``: the kernels release it). With ``workers``
-    None (all cores) the first two batches run in this process (the second timed, in CPU time),
-    and the rest too unless a process pool pays off at the time measured (:func:`pool_pays_off`)."""
+    None (all cores) the first variant (the worker's setup) and the next batch (timed, in CPU
+    time) run in this process, and the rest too unless a process pool pays off at the time
+    measured (:func:`pool_pays_off`)."""
     probe = []
-    if workers is None and pool == "process" and default_workers() > 1 and len(variants) > 2 * SERIAL_BATCH:
-        probe = _collect_serial(job, variants[:SERIAL_BATCH], None, should_cancel, on_results)  # the worker's setup
+    if workers is None and pool == "process" and default_workers() > 1 and len(variants) > 1:
+        probe = _collect_serial(job, variants[:1], None, should_cancel, on_results)
+        timed = variants[1:1 + SERIAL_BATCH]
         t0 = time.thread_time()  # CPU time: what a variant costs whatever else loads the machine
-        probe += evaluate_batch(job, variants[SERIAL_BATCH:2 * SERIAL_BATCH])
-        seconds = (time.thread_time() - t0) / SERIAL_BATCH
+        probe += evaluate_batch(job, timed)
+        seconds = (time.thread_time() - t0) / len(timed)
         if on_results is not None:
-            on_results(SERIAL_BATCH, probe[SERIAL_BATCH:])
+            on_results(1, probe[1:])
         if on_progress is not None:
             on_progress(len(probe), len(variants))
         if should_cancel is not None and should_cancel():
             raise Cancelled(None)
+        if len(probe) == len(variants):
+            return probe
         if not pool_pays_off(seconds, len(variants) - len(probe), default_workers(), _process_context()):
             rest = _collect_serial(job, variants[len(probe):], _shifted(on_progress, len(probe), len(variants)),
                                    should_cancel, _shifted_results(on_results, len(probe)))

@@ -132,8 +132,8 @@ def test_every_local_pool_writes_the_same_files(tmp_path):
 
 
 @pytest.mark.parametrize("start_s", [0.0, 1e9])
-def test_by_default_the_first_batches_decide_whether_a_pool_pays_off(monkeypatch, start_s):
-    """With the default workers the first two batches run here, the second timed; a pool starts
+def test_by_default_the_first_variants_decide_whether_a_pool_pays_off(monkeypatch, start_s):
+    """With the default workers the first variant and the next batch run here, the batch timed; a pool starts
     for the rest only when it pays off (here: a pool that starts at once, or never in time): the
     same results, every batch reported once, either way."""
     from raums_gui.studies import runners
