@@ -115,17 +115,18 @@ def test_a_bad_entry_is_named_inline_and_nothing_runs(window, panel):
 
 
 def run_and_cancel(qtbot, panel) -> None:
-    """Run a 400-variant study of the entry in the table, cancel it once rows show, wait for the
+    """Run a 4,000-variant study of the entry in the table (a variant takes well under a
+    millisecond: enough that it still runs when the cancel comes), cancel it once rows show, wait for the
     end: the rows shown are the batches that came back before the cancel, and no more."""
-    panel.editor.set_numbers(0, "0.1, 5, 400")
+    panel.editor.set_numbers(0, "0.1, 5, 4000")
     assert panel.run()
     qtbot.waitUntil(lambda: panel.model.rowCount() > 0, timeout=RUN_TIMEOUT_MS)
     assert panel.cancel()
     wait_idle(qtbot, panel)
     assert panel.worker.state == "cancelled"
     shown = panel.model.rowCount()
-    assert 0 < shown < 400
-    assert panel.status.text() == f"Cancelled: {shown} of 400 variants came back (shown); no drive choice."
+    assert 0 < shown < 4000
+    assert panel.status.text() == f"Cancelled: {shown} of 4000 variants came back (shown); no drive choice."
 
 
 def test_cancel_ends_the_job_and_leaves_the_rows_that_came_back(qtbot, window, panel):
@@ -225,7 +226,7 @@ def test_closing_the_window_cancels_a_running_study(qtbot, window, panel):
     from raums_gui.app.threads import registry
 
     vary_from_property_editor(window, 2, "mass")
-    panel.editor.set_numbers(0, "0.1, 5, 400")
+    panel.editor.set_numbers(0, "0.1, 5, 4000")
     assert panel.run()
     assert panel.worker in registry.running()
     qtbot.waitUntil(lambda: panel.model.rowCount() > 0, timeout=RUN_TIMEOUT_MS)
@@ -234,7 +235,7 @@ def test_closing_the_window_cancels_a_running_study(qtbot, window, panel):
     assert panel.worker.token.should_cancel()
     assert panel.worker.wait(0)  # its thread has ended: closing waited for it
     qtbot.waitUntil(lambda: panel.worker not in registry.running(), timeout=RUN_TIMEOUT_MS)
-    assert panel.model.rowCount() < 400
+    assert panel.model.rowCount() < 4000
 
 
 def test_a_name_field_has_no_vary_entry(window):
