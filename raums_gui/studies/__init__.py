@@ -3,6 +3,7 @@ from a catalog (Qt-free).
 
 - :mod:`.spec` — the ``raums-study`` spec, its variants, paths into a scene document;
 - :mod:`.engine` — one variant: the scene with its values set, solved, reduced to figures;
+- :mod:`.incremental` — a variant of a valid scene solved from its validated, compiled parts;
 - :mod:`.runners` — a local pool of workers or a Dask distributed cluster, batched;
 - :mod:`.catalog` — the ``raums-drives`` catalog and the selection rule;
 - :mod:`.apply` — a choice written into a scene; the chosen drives' masses on their links;
