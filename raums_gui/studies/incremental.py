@@ -121,6 +121,9 @@ class _Kept:
         self._kept = OrderedDict()
         self._held = 0
 
+    def __contains__(self, key) -> bool:
+        return key in self._kept
+
     def get(self, key, make):
         value = self._kept.get(key, _MISSING)
         if value is _MISSING:
@@ -180,11 +183,21 @@ class Plan:
         self._gravity = _Kept(MODELS_KEPT)
         self._loads = _Kept(MODELS_KEPT)
 
+    def _first_errors(self, scene, groups) -> dict:
+        """The first error (or None) of each of ``groups`` (indices), from one validation of their paths."""
+        paths = [p for k in groups for p in self.groups[k][1]]
+        errors = [f for f in validate_scene(scene, paths) if f.severity == "error"]
+        if any(not any(on_place(f.place, self.groups[k][0]) for k in groups) for f in errors):
+            raise_on_errors(errors, self.source_path)  # an error outside its check's place: not kept
+        return {k: next((f for f in errors if on_place(f.place, self.groups[k][0])), None) for k in groups}
+
     def _validate(self, scene_of, values) -> None:
         """Raise the first error of the variant's validation (as ``solve`` raises it), if any."""
-        for k, (_, paths, entries) in enumerate(self.groups):
-            error = self._errors.get((k, _bits(values, entries)), lambda: next(
-                (f for f in validate_scene(scene_of(), paths) if f.severity == "error"), None))
+        keys = [(k, _bits(values, entries)) for k, (_, _, entries) in enumerate(self.groups)]
+        missing = [k for k, key in enumerate(keys) if key not in self._errors]
+        firsts = self._first_errors(scene_of(), missing) if missing else {}
+        for k, key in enumerate(keys):
+            error = self._errors.get(key, lambda: firsts[k] if k in firsts else self._first_errors(scene_of(), [k])[k])
             if error is not None:
                 raise_on_errors([error], self.source_path)
 
