@@ -56,6 +56,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--no-compare", action="store_true", help="skip the integrator comparison")
     r.add_argument("--quiet", action="store_true", help="no warnings on stderr")
     r.add_argument("--study", help="a study folder (raums study --out): adds its section to the report")
+    r.add_argument("--lang", default="en", choices=["en", "ru"],
+                   help="the language of report.html (default: en; the CSV files stay English)")
     add_study_parser(sub)
     return p
 
@@ -179,7 +181,8 @@ def _cmd_report(a) -> int:
             study = load_study_folder(a.study)
         except ValueError as e:
             return _fail(str(e))
-    report = build_report(load_scene(a.scene), method=a.method, compare=not a.no_compare, envelope=a.envelope)
+    report = build_report(load_scene(a.scene), method=a.method, compare=not a.no_compare, envelope=a.envelope,
+                          language=a.lang)
     report.study = study
     report.write(a.out)
     _warn(report.warnings, a.quiet)

@@ -26,6 +26,7 @@ from .drives import DriveSizing, drive_sizing
 from .energy import EnergyBalance, IntegratorComparison, add_energy_columns, compare_integrators, energy_balance
 from .inner import CrossCheck, InnerWorkings, RoundTrip, inner_workings_at, method_cross_check_of, round_trip
 from .reactions import JointReactions, add_reaction_columns
+from .report_text import Words
 from .terms import TERM_LABELS, TERM_NAMES, add_torque_term_columns
 
 TERM_COLORS = {"inertial": "#1f77b4", "coupling": "#ff7f0e", "gravity": "#2ca02c", "friction": "#8c564b",
@@ -64,6 +65,12 @@ class Report:
     units: list = field(default_factory=list)  # (torque unit, speed unit) per joint
     created: str = ""
     study: object = None  # a studies.output.StudyFolder shown as the study section, or None
+    language: str = "en"  # of the HTML page: "en" or "ru" (the CSV files stay English)
+
+    @property
+    def words(self) -> Words:
+        """The page's messages in :attr:`language`."""
+        return Words(self.language)
 
     def html(self) -> str:
         return render_html(self)
@@ -84,13 +91,16 @@ class Report:
 
 
 def build_report(scene, method="lagrange-euler", compare=True, envelope="rectangle", on_progress=None,
-                 should_cancel=None) -> Report:
+                 should_cancel=None, language="en") -> Report:
     """Run the analyses on ``scene``: inverse dynamics along its motion (drive sizing, terms,
     reactions, cross-check, round trip) and, with a simulation, the forward run (energy balance,
     integrator comparison when ``compare``). Without a motion the drives are sized on the
     simulation. Raises SceneError when the scene has neither. ``should_cancel()`` is polled
-    between the stages and inside the long ones (:class:`~raums_gui.problems.runner.Cancelled`)."""
+    between the stages and inside the long ones (:class:`~raums_gui.problems.runner.Cancelled`).
+    ``language``: of the HTML page, "en" or "ru" (a ValueError for another)."""
     from ..problems.runner import Cancelled, RunError, forward_dynamics_run, inverse_dynamics_run
+
+    Words(language)  # a ValueError before any work
 
     def progress(msg):
         if should_cancel is not None and should_cancel():
@@ -155,7 +165,7 @@ def build_report(scene, method="lagrange-euler", compare=True, envelope="rectang
         integrator=scene.simulation.integrator if scene.simulation else "",
         sim_dt=float(scene.simulation.dt) if scene.simulation else float("nan"), warnings=warnings,
         units=[(torque_unit(model, j), speed_unit(model, j)) for j in range(model.n)],
-        created=_dt.datetime.now().strftime("%Y-%m-%d %H:%M"))
+        created=_dt.datetime.now().strftime("%Y-%m-%d %H:%M"), language=language)
 
 
 # --------------------------------------------------------------------------- HTML
@@ -194,8 +204,8 @@ def _vec(v) -> str:
     return escape("[" + ", ".join(f"{x:.4g}" for x in np.round(np.asarray(v, dtype=float), 12) + 0.0) + "]")
 
 
-def _source(src: str) -> str:
-    short = {"drive torque_limit": "drive", "drive velocity_limit": "drive", "joint limits.effort": "URDF",
+def _source(src: str, t) -> str:
+    short = {"drive torque_limit": t("drive"), "drive velocity_limit": t("drive"), "joint limits.effort": "URDF",
              "joint limits.velocity": "URDF"}
     if not src:
         return ""
@@ -209,10 +219,10 @@ def _pct(v) -> str:
     return f"{100 * v:.1f} %"
 
 
-def _badge(ok) -> str:
+def _badge(ok, t) -> str:
     if ok is None:
-        return '<span class="badge na">no limit</span>'
-    return '<span class="badge pass">pass</span>' if ok else '<span class="badge fail">fail</span>'
+        return f'<span class="badge na">{t("no limit")}</span>'
+    return f'<span class="badge pass">{t("pass")}</span>' if ok else f'<span class="badge fail">{t("fail")}</span>'
 
 
 def _table(head, rows, cls="", left=(0,)) -> str:
@@ -271,45 +281,51 @@ footer{color:#7a8492;font-size:12px;padding:8px 0 30px}
 
 
 def _summary_cards(r: Report) -> str:
+    t, u = r.words, r.words.unit
     cards = []
     ok = r.sizing.ok
     fails = sum(1 for j in r.sizing.joints if j.ok is False)
     limited = sum(1 for j in r.sizing.joints if j.ok is not None)
     if ok is None:
-        cards.append(("neutral", "Drive check", "no limits", "no torque or speed limits are given"))
+        cards.append(("neutral", t("Drive check"), t("no limits"), t("no torque or speed limits are given")))
     else:
-        cards.append(("good" if ok else "bad", "Drive check", "all pass" if ok else f"{fails} of {limited} fail",
-                      f"{limited} of {r.n} joints have limits"))
+        cards.append(("good" if ok else "bad", t("Drive check"), t("all pass") if ok else t("%1 of %2 fail", fails, limited),
+                      t("%1 of %2 joints have limits", limited, r.n)))
     limited_t = [x for x in r.sizing.joints if np.isfinite(x.torque_margin)]
     j = min(limited_t, key=lambda x: x.torque_margin) if limited_t else None
     if j is not None:
-        cards.append(("bad" if j.torque_margin < 0 else "warn" if j.torque_margin < 0.2 else "good", "Least torque margin",
-                      _pct(j.torque_margin), f"joint {j.joint} ({escape(j.name)}): {_f(j.peak_torque)} of {_f(j.torque_limit)} {j.torque_unit}"))
+        cards.append(("bad" if j.torque_margin < 0 else "warn" if j.torque_margin < 0.2 else "good",
+                      t("Least torque margin"), _pct(j.torque_margin),
+                      t("joint %1 (%2): %3 of %4 %5", j.joint, escape(j.name), _f(j.peak_torque), _f(j.torque_limit),
+                        u(j.torque_unit))))
     else:
         jm = max(r.sizing.joints, key=lambda x: x.peak_torque)
-        cards.append(("neutral", "Largest peak torque", f"{_f(jm.peak_torque)} {jm.torque_unit}", f"joint {jm.joint} ({escape(jm.name)})"))
-    cards.append(("neutral", "Peak total power", f"{_f(r.sizing.peak_total_power)} W",
-                  f"energy ∫|p|dt {_f(r.sizing.energy_total_abs)} J over {_f(r.sizing.duration)} s"))
+        cards.append(("neutral", t("Largest peak torque"), f"{_f(jm.peak_torque)} {u(jm.torque_unit)}",
+                      t("joint %1 (%2)", jm.joint, escape(jm.name))))
+    cards.append(("neutral", t("Peak total power"), f"{_f(r.sizing.peak_total_power)} {u('W')}",
+                  t("energy ∫|p|dt %1 J over %2 s", _f(r.sizing.energy_total_abs), _f(r.sizing.duration))))
     c = r.cross_check
-    cards.append(("good" if c.max_rel < 1e-9 else "bad", "Lagrange–Euler vs Newton–Euler", f"{_f(c.max_abs, 2)}",
-                  f"max |Δτ| (relative {_f(c.max_rel, 2)})"))
+    cards.append(("good" if c.max_rel < 1e-9 else "bad", t("Lagrange–Euler vs Newton–Euler"), f"{_f(c.max_abs, 2)}",
+                  t("max |Δτ| (relative %1)", _f(c.max_rel, 2))))
     if r.round_trip is not None:
         rt = r.round_trip
-        detail = f"max |q_sim − q_motion|, joint {rt.joint}, dt = {rt.dt:g} s"
+        detail = t("max |q_sim − q_motion|, joint %1, dt = %2 s", rt.joint, f"{rt.dt:g}")
         if r.round_trip_smooth is not None:
-            detail += f"; {_f(r.round_trip_smooth.max_error, 2)} without Coulomb friction"
-        cards.append(("good" if rt.status == "complete" and rt.max_error < 1e-3 else "warn", "Round trip (RK4)",
+            detail += t("; %1 without Coulomb friction", _f(r.round_trip_smooth.max_error, 2))
+        cards.append(("good" if rt.status == "complete" and rt.max_error < 1e-3 else "warn", t("Round trip (RK4)"),
                       f"{_f(rt.max_error, 3)}", detail))
     if r.balance is not None:
         b = r.balance
-        cards.append(("good" if b.verdict == "balanced" else "bad", "Energy balance",
-                      b.verdict, f"{escape(r.integrator)}, dt = {r.sim_dt:g} s: relative residual {_f(b.relative_residual, 2)}"))
+        cards.append(("good" if b.verdict == "balanced" else "bad", t("Energy balance"), t(b.verdict),
+                      t("%1, dt = %2 s: relative residual %3", escape(r.integrator), f"{r.sim_dt:g}",
+                        _f(b.relative_residual, 2))))
     return '<div class="cards">' + "".join(
-        f'<div class="card {k}"><div class="k">{t}</div><div class="v">{v}</div><div class="d">{d}</div></div>'
-        for k, t, v, d in cards) + "</div>"
+        f'<div class="card {k}"><div class="k">{title}</div><div class="v">{v}</div><div class="d">{d}</div></div>'
+        for k, title, v, d in cards) + "</div>"
 
 
 def _sizing_section(r: Report) -> str:
+    t, u = r.words, r.words.unit
     s = r.sizing
     T = max((j.peak_torque for j in s.joints), default=0.0)
     W = max((j.peak_speed for j in s.joints), default=0.0)
@@ -323,11 +339,11 @@ def _sizing_section(r: Report) -> str:
     for j in s.joints:
         rows.append([
             f"{j.joint}", f'{escape(j.name)}', ft(j.peak_torque), ft(j.rms_torque),
-            _f(j.torque_limit) + _source(j.torque_limit_source), _pct(j.torque_margin), _badge(j.torque_ok),
-            _f(_clean(j.peak_speed, W)), _f(j.speed_limit) + _source(j.speed_limit_source), _pct(j.speed_margin),
-            _badge(j.speed_ok), j.torque_unit + ", " + j.speed_unit])
-    head = ["Joint", "Link", "Peak |τ|", "RMS τ", "Limit", "Margin", "Torque", "Peak |q̇|",
-            "Limit", "Margin", "Speed", "Units"]
+            _f(j.torque_limit) + _source(j.torque_limit_source, t), _pct(j.torque_margin), _badge(j.torque_ok, t),
+            _f(_clean(j.peak_speed, W)), _f(j.speed_limit) + _source(j.speed_limit_source, t), _pct(j.speed_margin),
+            _badge(j.speed_ok, t), u(j.torque_unit) + ", " + u(j.speed_unit)])
+    head = [t("Joint"), t("Link"), t("Peak |τ|"), t("RMS τ"), t("Limit"), t("Margin"), t("Torque"), t("Peak |q̇|"),
+            t("Limit"), t("Margin"), t("Speed"), t("Units")]
     t1 = _table(head, rows, left=(0, 1))
     rows2 = []
     for j in s.joints:
@@ -338,71 +354,79 @@ def _sizing_section(r: Report) -> str:
                       _f(wm * 60 / (2 * np.pi)), _f(j.motor_speed_limit), _f(_clean(j.peak_power, P)),
                       _f(_clean(j.peak_regen_power, P)), _f(_clean(j.mean_power, P)),
                       _f(_clean(j.energy_abs, E)), _f(_clean(j.energy_net, E)),
-                      _f(j.envelope_utilization, 3), _badge(j.envelope_ok)])
-    head2 = ["Joint", "Gear G", "Peak |τ<sub>m</sub>|", "RMS τ<sub>m</sub>", "Limit τ<sub>m</sub>", "Peak |ω<sub>m</sub>|",
-             "(rpm)", "Limit ω<sub>m</sub>", "Peak power W", "Peak regen W", "Mean power W", "∫|p|dt J", "∫p dt J",
-             "Envelope use", "Envelope"]
+                      _f(j.envelope_utilization, 3), _badge(j.envelope_ok, t)])
+    head2 = [t("Joint"), t("Gear G"), t("Peak |τ<sub>m</sub>|"), t("RMS τ<sub>m</sub>"), t("Limit τ<sub>m</sub>"),
+             t("Peak |ω<sub>m</sub>|"), t("(rpm)"), t("Limit ω<sub>m</sub>"), t("Peak power %1", u("W")),
+             t("Peak regen %1", u("W")), t("Mean power %1", u("W")), f"∫|p|dt {u('J')}", f"∫p dt {u('J')}",
+             t("Envelope use"), t("Envelope")]
     t2 = _table(head2, rows2, "compact")
-    run = "inverse dynamics along the motion" if r.sized_problem == "inverse-dynamics" else "the forward simulation"
-    return (f'<section id="sizing"><h2>Drive sizing</h2>'
-            f'<p class="note">Sized on {run} ({r.results.n_rows} samples, {_f(s.duration)} s, method {escape(r.method)}). '
-            f'Link side = at the joint. Limits: the drive\'s torque/velocity limits and the joint\'s URDF effort/velocity '
-            f'limits, the smaller where both are given. Margin = 1 − peak / limit.</p>{t1}'
-            f'<h3>Motor side and power</h3><p class="note">Motor torque τ<sub>m</sub> = τ / G and speed ω<sub>m</sub> = G·q̇ '
-            f'through an ideal gear (rotor inertia already in τ; N·m and rad/s). Power p = τ·q̇: peak motoring, peak '
-            f'braking (regenerative), mean of the positive part over the run. Envelope use: largest '
-            f'{"max(|τ|/τ_max, |q̇|/q̇_max)" if s.envelope == "rectangle" else "|τ|/τ_max + |q̇|/q̇_max"} '
-            f'({escape(s.envelope)} envelope); ≤ 1 fits.</p>{t2}</section>')
+    run = t("inverse dynamics along the motion") if r.sized_problem == "inverse-dynamics" else t("the forward simulation")
+    use = "max(|τ|/τ_max, |q̇|/q̇_max)" if s.envelope == "rectangle" else "|τ|/τ_max + |q̇|/q̇_max"
+    return (f'<section id="sizing"><h2>{t("Drive sizing")}</h2><p class="note">'
+            + t("Sized on %1 (%2, %3 s, method %4). Link side = at the joint. Limits: the drive's torque/velocity "
+                "limits and the joint's URDF effort/velocity limits, the smaller where both are given. "
+                "Margin = 1 − peak / limit.", run, t.count(r.results.n_rows, "%n sample(s)"), _f(s.duration),
+                escape(t(r.method)))
+            + f'</p>{t1}<h3>{t("Motor side and power")}</h3><p class="note">'
+            + t("Motor torque τ<sub>m</sub> = τ / G and speed ω<sub>m</sub> = G·q̇ through an ideal gear (rotor inertia "
+                "already in τ; N·m and rad/s). Power p = τ·q̇: peak motoring, peak braking (regenerative), mean of the "
+                "positive part over the run. Envelope use: largest %1 (%2); ≤ 1 fits.", use,
+                t("%1 envelope", t(s.envelope)))
+            + f'</p>{t2}</section>')
 
 
 def _torque_speed_section(r: Report) -> str:
+    t, u = r.words, r.words.unit
     charts = []
     T = max((j.peak_torque for j in r.sizing.joints), default=0.0)
     W = max((j.peak_speed for j in r.sizing.joints), default=0.0)
     for ts, j in zip(r.sizing.torque_speed, r.sizing.joints):
         charts.append(svg.torque_speed_chart(
             _dn(ts.speed, W), _dn(ts.torque, T), polygon=ts.polygon, torque_limit=ts.torque_limit, speed_limit=ts.speed_limit,
-            title=f"Joint {j.joint} — {j.name}", xlabel=f"q̇ [{j.speed_unit}]", ylabel=f"τ [{j.torque_unit}]",
-            envelope_label=f"{r.sizing.envelope} envelope"))
-    return (f'<section id="torque-speed"><h2>Torque–speed operating points</h2>'
-            f'<p class="note">Every sample of the run (link side) and the drive\'s limit envelope; all four quadrants '
-            f'(τ·q̇ &lt; 0: the drive brakes).</p><div class="grid3">{"".join(charts)}</div></section>')
+            title=t("Joint %1 — %2", j.joint, j.name), xlabel=f"q̇ [{u(j.speed_unit)}]", ylabel=f"τ [{u(j.torque_unit)}]",
+            envelope_label=t("%1 envelope", t(r.sizing.envelope)), run_label=t("run")))
+    return (f'<section id="torque-speed"><h2>{t("Torque–speed operating points")}</h2><p class="note">'
+            + t("Every sample of the run (link side) and the drive's limit envelope; all four quadrants "
+                "(τ·q̇ &lt; 0: the drive brakes).")
+            + f'</p><div class="grid3">{"".join(charts)}</div></section>')
 
 
 def _terms_section(r: Report) -> str:
-    t = r.results.column("t")
+    t, u = r.words, r.words.unit
+    time = r.results.column("t")
     tau = r.results.block("tau", r.n)
     T = float(np.max(np.abs(tau), initial=0.0))
     terms = {k: _dn(v, T) for k, v in r.terms.items()}
     tau = _dn(tau, T)
     charts = []
     for j in range(r.n):
-        series = [{"label": k, "x": t, "y": terms[k][:, j],
-                   "color": TERM_COLORS[k], "width": 1.3}
+        series = [{"label": t(k), "x": time, "y": terms[k][:, j], "color": TERM_COLORS[k], "width": 1.3}
                   for k in TERM_NAMES if np.any(terms[k][:, j] != 0)]
-        series.append({"label": "τ total", "x": t, "y": tau[:, j], "color": "#1d2430", "width": 2.2})
-        charts.append(svg.line_chart(series, title=f"Joint {j + 1} — {r.joint_names[j]}", xlabel="t [s]",
-                                     ylabel=f"τ [{r.units[j][0]}]", width=540, height=270))
+        series.append({"label": t("τ total"), "x": time, "y": tau[:, j], "color": "#1d2430", "width": 2.2})
+        charts.append(svg.line_chart(series, title=t("Joint %1 — %2", j + 1, r.joint_names[j]), xlabel=t.time_axis(),
+                                     ylabel=f"τ [{u(r.units[j][0])}]", width=540, height=270))
     rms = {k: np.sqrt(np.mean(v**2, axis=0)) if len(v) else np.zeros(r.n) for k, v in terms.items()}
-    share = svg.share_chart([f"joint {j + 1}" for j in range(r.n)],
-                            [(TERM_LABELS[k], rms[k], TERM_COLORS[k]) for k in TERM_NAMES],
-                            title="Share of each term (RMS over the run)", width=1080)
+    share = svg.share_chart([t("joint %1", j + 1) for j in range(r.n)],
+                            [(t(TERM_LABELS[k]), rms[k], TERM_COLORS[k]) for k in TERM_NAMES],
+                            title=t("Share of each term (RMS over the run)"), width=1080)
     peak_rows = []
     for j in range(r.n):
         peak_rows.append([f"{j + 1}", f'{escape(r.joint_names[j])}']
                          + [_f(np.max(np.abs(terms[k][:, j]))) for k in TERM_NAMES]
-                         + [_f(np.max(np.abs(tau[:, j]))), r.units[j][0]])
-    tab = _table(["Joint", "Link"] + [TERM_LABELS[k] for k in TERM_NAMES] + ["τ", "Unit"],
+                         + [_f(np.max(np.abs(tau[:, j]))), u(r.units[j][0])])
+    tab = _table([t("Joint"), t("Link")] + [t(TERM_LABELS[k]) for k in TERM_NAMES] + ["τ", t("Unit")],
                  peak_rows, "compact", left=(0, 1))
-    return (f'<section id="terms"><h2>Torque terms</h2><p class="note">τ = D·q̈ + h + c + friction − JᵀF + G²J<sub>m</sub>q̈ '
-            f'(the paper\'s eq. (2) plus the drive and the loads); the terms sum to τ exactly. Peak |term| per joint:</p>'
-            f'{tab}<div class="full">{share}</div><div class="grid2">{"".join(charts)}</div></section>')
+    return (f'<section id="terms"><h2>{t("Torque terms")}</h2><p class="note">'
+            + t("τ = D·q̈ + h + c + friction − JᵀF + G²J<sub>m</sub>q̈ (the paper's eq. (2) plus the drive and the loads); "
+                "the terms sum to τ exactly. Peak |term| per joint:")
+            + f'</p>{tab}<div class="full">{share}</div><div class="grid2">{"".join(charts)}</div></section>')
 
 
 def _reactions_section(r: Report) -> str:
+    t, u = r.words, r.words.unit
     rx = r.reactions
     b = rx.bearing_loads()
-    t = rx.t
+    time = rx.t
     Fs = float(np.max(b["force_magnitude"], initial=0.0))
     Ms = float(np.max(b["moment_magnitude"], initial=0.0))
     b = {k: _dn(v, Ms if ("moment" in k or k == "torsion") else Fs) for k, v in b.items()}
@@ -416,116 +440,142 @@ def _reactions_section(r: Report) -> str:
         rows.append([f"{j}", f'{escape(r.joint_names[j - 1])}',
                      ff("force_magnitude", Fs), ff("axial_force", Fs) if jt == 0 else "—", ff("radial_force", Fs),
                      ff("moment_magnitude", Ms), ff("bending_moment", Ms), ff("torsion", Ms) if jt != 0 else "—"])
-    tab = _table(["Joint", "Link", "Peak |F| N", "Axial |F<sub>z</sub>| N", "Radial N",
-                  "Peak |M| N·m", "Bending N·m", "Torsion N·m"], rows, "compact", left=(0, 1))
-    force = svg.line_chart([{"label": f"joint {j + 1}", "x": t, "y": b["radial_force"][:, j]} for j in range(r.n)],
-                           title="Radial (bearing) force", xlabel="t [s]", ylabel="N", width=540, height=270)
-    bend = svg.line_chart([{"label": f"joint {j + 1}", "x": t, "y": b["bending_moment"][:, j]} for j in range(r.n)],
-                          title="Bending moment on the bearing", xlabel="t [s]", ylabel="N·m", width=540, height=270)
+    n, nm = u("N"), u("N·m")
+    tab = _table([t("Joint"), t("Link"), t("Peak |F| %1", n), t("Axial |F<sub>z</sub>| %1", n), t("Radial %1", n),
+                  t("Peak |M| %1", nm), t("Bending %1", nm), t("Torsion %1", nm)], rows, "compact", left=(0, 1))
+
+    def chart(series, title, ylabel):
+        return svg.line_chart(series, title=title, xlabel=t.time_axis(), ylabel=ylabel, width=540, height=270)
+
+    force = chart([{"label": t("joint %1", j + 1), "x": time, "y": b["radial_force"][:, j]} for j in range(r.n)],
+                  t("Radial (bearing) force"), n)
+    bend = chart([{"label": t("joint %1", j + 1), "x": time, "y": b["bending_moment"][:, j]} for j in range(r.n)],
+                 t("Bending moment on the bearing"), nm)
     w = rx.wrench_world()[:, 0, :]
     w = np.concatenate([_dn(w[:, :3], Fs), _dn(w[:, 3:], Ms)], axis=1)
-    base_f = svg.line_chart([{"label": c, "x": t, "y": w[:, k]} for k, c in enumerate(("Fx", "Fy", "Fz"))],
-                            title="Base reaction force (joint 1, world axes)", xlabel="t [s]", ylabel="N", width=540, height=270)
-    base_m = svg.line_chart([{"label": c, "x": t, "y": w[:, k + 3]} for k, c in enumerate(("Mx", "My", "Mz"))],
-                            title="Base reaction moment (about the joint-1 origin)", xlabel="t [s]", ylabel="N·m",
-                            width=540, height=270)
-    return (f'<section id="reactions"><h2>Joint reactions</h2><p class="note">The wrench link i−1 exerts on link i at the '
-            f'joint-i origin (rigid links, gravity and loads included; drive friction and rotor inertia stay inside the '
-            f'drive). In the joint frame z is the joint axis: for a revolute joint M<sub>z</sub> is the drive\'s share, '
-            f'F<sub>z</sub> the axial and F<sub>x,y</sub> the radial bearing load, M<sub>x,y</sub> the bending moment. '
-            f'Columns Fx1…Mz{r.n} (joint frames) and Fx1_world… in results.csv.</p>{tab}'
-            f'<div class="grid2">{force}{bend}{base_f}{base_m}</div></section>')
+    base_f = chart([{"label": c, "x": time, "y": w[:, k]} for k, c in enumerate(("Fx", "Fy", "Fz"))],
+                   t("Base reaction force (joint 1, world axes)"), n)
+    base_m = chart([{"label": c, "x": time, "y": w[:, k + 3]} for k, c in enumerate(("Mx", "My", "Mz"))],
+                   t("Base reaction moment (about the joint-1 origin)"), nm)
+    return (f'<section id="reactions"><h2>{t("Joint reactions")}</h2><p class="note">'
+            + t("The wrench link i−1 exerts on link i at the joint-i origin (rigid links, gravity and loads included; "
+                "drive friction and rotor inertia stay inside the drive). In the joint frame z is the joint axis: for a "
+                "revolute joint M<sub>z</sub> is the drive's share, F<sub>z</sub> the axial and F<sub>x,y</sub> the "
+                "radial bearing load, M<sub>x,y</sub> the bending moment. Columns Fx1…Mz%1 (joint frames) and "
+                "Fx1_world… in results.csv.", r.n)
+            + f'</p>{tab}<div class="grid2">{force}{bend}{base_f}{base_m}</div></section>')
 
 
-def _energy_section(r: Report) -> str:
-    parts = ['<section id="energy"><h2>Energy and integrator quality</h2>']
+def _energy_charts(r: Report) -> list:
+    """The energy section's charts: along the motion, the forward run's balance, its residual and the
+    residual by integrator (those the report has the runs for)."""
+    t, J = r.words, r.words.unit("J")
+    out = []
+
+    def chart(series, title):
+        return svg.line_chart(series, title=title, xlabel=t.time_axis(), ylabel=J, width=540, height=270)
+
     inv = r.results if r.sized_problem == "inverse-dynamics" else None
     if inv is not None:
-        t = inv.column("t")
-        parts.append('<div class="grid2">' + svg.line_chart(
-            [{"label": "kinetic", "x": t, "y": inv.column("kinetic_energy")},
-             {"label": "potential", "x": t, "y": inv.column("potential_energy")},
-             {"label": "total", "x": t, "y": inv.column("total_energy"), "color": "#1d2430", "width": 2}],
-            title="Energy along the motion (inverse dynamics)", xlabel="t [s]", ylabel="J", width=540, height=270))
-    else:
-        parts.append('<div class="grid2">')
+        time = inv.column("t")
+        out.append(chart([{"label": t("kinetic"), "x": time, "y": inv.column("kinetic_energy")},
+                          {"label": t("potential"), "x": time, "y": inv.column("potential_energy")},
+                          {"label": t("total"), "x": time, "y": inv.column("total_energy"), "color": "#1d2430",
+                           "width": 2}], t("Energy along the motion (inverse dynamics)")))
     b = r.balance
     if b is None:
-        parts.append("</div><p class=\"note\">The scene has no simulation: no forward run to check.</p></section>")
-        return "".join(parts)
-    parts.append(svg.line_chart(
+        return out
+    out.append(chart(
         [{"label": "E − E(0)", "x": b.t, "y": b.total - b.total[0], "color": "#1d2430", "width": 2},
-         {"label": "∫(q̇·τ − friction + loads) dt", "x": b.t, "y": b.work, "color": "#2ca02c", "dash": "6,3", "width": 2},
-         {"label": "kinetic", "x": b.t, "y": b.kinetic, "color": "#1f77b4", "width": 1.2}],
-        title=f"Forward simulation ({r.integrator}, dt = {r.sim_dt:g} s)", xlabel="t [s]", ylabel="J", width=540, height=270))
-    parts.append(svg.line_chart([{"label": "residual", "x": b.t, "y": b.residual, "color": "#d62728", "width": 1.8}],
-                                title="Energy residual E − E(0) − ∫(q̇·τ − P_friction + P_loads) dt", xlabel="t [s]",
-                                ylabel="J", width=540, height=270))
+         {"label": t("∫(q̇·τ − friction + loads) dt"), "x": b.t, "y": b.work, "color": "#2ca02c", "dash": "6,3",
+          "width": 2},
+         {"label": t("kinetic"), "x": b.t, "y": b.kinetic, "color": "#1f77b4", "width": 1.2}],
+        t("Forward simulation (%1, dt = %2 s)", r.integrator, f"{r.sim_dt:g}")))
+    out.append(chart([{"label": t("residual"), "x": b.t, "y": b.residual, "color": "#d62728", "width": 1.8}],
+                     t("Energy residual E − E(0) − ∫(q̇·τ − P_friction + P_loads) dt")))
     c = r.comparison
     if c is not None:
         ok = [x for x in c.runs if x.table is not None and x.table.n_rows > 1 and x.balance is not None]
-        parts.append(svg.line_chart([{"label": x.label, "x": x.balance.t, "y": x.balance.residual} for x in ok],
-                                    title="Energy residual by integrator and step", xlabel="t [s]", ylabel="J",
-                                    width=540, height=270))
-    parts.append("</div>")
-    parts.append(f'<p class="note">Residual = E(t) − E(0) − ∫₀ᵗ(q̇·τ − P<sub>friction</sub> + P<sub>loads</sub>)dt '
-                 f'(trapezoid rule); zero for exact dynamics. Largest |residual| {_f(b.max_abs_residual)} J = '
-                 f'{_f(b.relative_residual, 2)} of the energy scale {_f(b.scale)} J: <b>{escape(b.verdict)}</b>.</p>')
+        out.append(chart([{"label": t.run_label(x.label), "x": x.balance.t, "y": x.balance.residual} for x in ok],
+                         t("Energy residual by integrator and step")))
+    return out
+
+
+def _energy_section(r: Report) -> str:
+    t, J = r.words, r.words.unit("J")
+    parts = [f'<section id="energy"><h2>{t("Energy and integrator quality")}</h2>',
+             '<div class="grid2">' + "".join(_energy_charts(r)) + "</div>"]
+    b = r.balance
+    if b is None:
+        parts.append(f'<p class="note">{t("The scene has no simulation: no forward run to check.")}</p></section>')
+        return "".join(parts)
+    c = r.comparison
+    parts.append('<p class="note">' + t(
+        "Residual = E(t) − E(0) − ∫₀ᵗ(q̇·τ − P<sub>friction</sub> + P<sub>loads</sub>)dt (trapezoid rule); zero for "
+        "exact dynamics. Largest |residual| %1 J = %2 of the energy scale %3 J: <b>%4</b>.",
+        _f(b.max_abs_residual), _f(b.relative_residual, 2), _f(b.scale), escape(t(b.verdict))) + "</p>")
     if c is not None:
         rows = []
         for s in c.summary():
-            rows.append([f'{escape(s["label"])}' + (" (reference)" if s["label"] == c.reference else ""),
-                         escape(s["status"]), str(s["samples"]), _f(s["max_dq"], 3),
+            rows.append([escape(t.run_label(s["label"])) + (t(" (reference)") if s["label"] == c.reference else ""),
+                         escape(t(s["status"])), str(s["samples"]), _f(s["max_dq"], 3),
                          str(s["max_dq_joint"] or "—"), _f(s["final_residual"], 3), _f(s["max_abs_residual"], 3),
-                         _f(s["relative_residual"], 2), escape(s["verdict"]), f'{s["seconds"] * 1e3:.0f}'])
-        parts.append("<h3>Integrator comparison</h3>" + _table(
-            ["Run", "Status", "Samples", "max |Δq| vs reference", "at joint", "Final residual J",
-             "Max |residual| J", "Relative", "Verdict", "Time ms"], rows, "compact", left=(0, 1, 8)))
-        parts.append('<p class="note">Δq: rad (m for prismatic joints), the reference interpolated onto each run\'s '
-                     'samples. "euler" is the seed paper\'s explicit scheme (8)–(9).</p>')
+                         _f(s["relative_residual"], 2), escape(t(s["verdict"])), f'{s["seconds"] * 1e3:.0f}'])
+        parts.append(f"<h3>{t('Integrator comparison')}</h3>" + _table(
+            [t("Run"), t("Status"), t("Samples"), t("max |Δq| vs reference"), t("at joint"), t("Final residual %1", J),
+             t("Max |residual| %1", J), t("Relative"), t("Verdict"), t("Time %1", t.unit("ms"))], rows, "compact",
+            left=(0, 1, 8)))
+        parts.append('<p class="note">' + t("Δq: rad (m for prismatic joints), the reference interpolated onto each "
+                                            "run's samples. \"euler\" is the seed paper's explicit scheme (8)–(9).")
+                     + "</p>")
     parts.append("</section>")
     return "".join(parts)
 
 
 def _verification_section(r: Report) -> str:
+    t = r.words
     c = r.cross_check
-    rows = [["Lagrange–Euler vs Newton–Euler, max |Δτ|", f"{_f(c.max_abs, 3)}",
-             f"joint {c.joint} at t = {_f(c.t)} s; relative {_f(c.max_rel, 2)}"],
-            ["Lagrange–Euler vs Newton–Euler, max |ΔD|", f"{_f(c.max_abs_mass, 3)} kg·m²", "mass matrices"]]
+    rows = [[t("Lagrange–Euler vs Newton–Euler, max |Δτ|"), f"{_f(c.max_abs, 3)}",
+             t("joint %1 at t = %2 s; relative %3", c.joint, _f(c.t), _f(c.max_rel, 2))],
+            [t("Lagrange–Euler vs Newton–Euler, max |ΔD|"), f"{_f(c.max_abs_mass, 3)} {t.unit('kg·m²')}",
+             t("mass matrices")]]
     if r.round_trip is not None:
         rt = r.round_trip
-        rows.append(["Round trip: motion → τ → RK4 simulation, max |Δq|", _f(rt.max_error, 3),
-                     f"joint {rt.joint} at t = {_f(rt.t_max)} s, dt = {rt.dt:g} s ({escape(rt.status)})"])
+        rows.append([t("Round trip: motion → τ → RK4 simulation, max |Δq|"), _f(rt.max_error, 3),
+                     t("joint %1 at t = %2 s, dt = %3 s (%4)", rt.joint, _f(rt.t_max), f"{rt.dt:g}",
+                       escape(t(rt.status)))])
         rs = r.round_trip_smooth
         if rs is not None:
-            rows.append(["Round trip without Coulomb friction, max |Δq|", _f(rs.max_error, 3),
-                         f"joint {rs.joint}: the rest of the error is friction switching at q̇ = 0 (open-loop replay)"])
-    tab = _table(["Check", "Value", "Where"], rows, left=(0, 2))
+            rows.append([t("Round trip without Coulomb friction, max |Δq|"), _f(rs.max_error, 3),
+                         t("joint %1: the rest of the error is friction switching at q̇ = 0 (open-loop replay)",
+                           rs.joint)])
+    tab = _table([t("Check"), t("Value"), t("Where")], rows, left=(0, 2))
     inner = ""
     if r.inner is not None:
         iw = r.inner
-        inner = (f'<h3>Lagrange–Euler matrices at the most loaded sample (row {r.inner_row}, t = {_f(iw.t)} s)</h3>'
-                 f'<p class="note">q = {_vec(iw.q)}, q̇ = {_vec(iw.qd)}, q̈ = {_vec(iw.qdd)} (the sample with the largest '
-                 f'Σᵢ |τᵢ| / max|τᵢ|)</p>'
-                 f'<p class="note">τ here is the rigid-body τ of the paper\'s eq. (2); the drive terms and the loads '
-                 f'come on top of it in the result table.</p>'
-                 f'<pre>{escape(iw.text(["D", "h", "c", "tau"], precision=5))}</pre>'
-                 f'<details><summary>All matrices (⁰Aᵢ, Uᵢⱼ, Jⱼ) as text</summary><pre>'
+        inner = (f'<h3>{t("Lagrange–Euler matrices at the most loaded sample (row %1, t = %2 s)", r.inner_row, _f(iw.t))}'
+                 f'</h3><p class="note">q = {_vec(iw.q)}, q̇ = {_vec(iw.qd)}, q̈ = {_vec(iw.qdd)} '
+                 + t("(the sample with the largest Σᵢ |τᵢ| / max|τᵢ|)") + '</p><p class="note">'
+                 + t("τ here is the rigid-body τ of the paper's eq. (2); the drive terms and the loads come on top of "
+                     "it in the result table.")
+                 + f'</p><pre>{escape(iw.text(["D", "h", "c", "tau"], precision=5))}</pre>'
+                 f'<details><summary>{t("All matrices (⁰Aᵢ, Uᵢⱼ, Jⱼ) as text")}</summary><pre>'
                  f'{escape(iw.text(["A0", "U", "J"], precision=5))}</pre></details>'
-                 f'<details><summary>LaTeX (bmatrix) for copying</summary><pre class="mono">'
+                 f'<details><summary>{t("LaTeX (bmatrix) for copying")}</summary><pre class="mono">'
                  f'{escape(iw.latex(["D", "h", "c", "tau"], precision=5))}</pre></details>')
-    return f'<section id="verification"><h2>Verification and inner workings</h2>{tab}{inner}</section>'
+    return f'<section id="verification"><h2>{t("Verification and inner workings")}</h2>{tab}{inner}</section>'
 
 
-def _conventions() -> str:
-    return ('<section id="conventions"><h2>Conventions</h2><p class="note">SI units: N·m and rad/s for revolute joints, '
-            'N and m/s for prismatic joints; power W, energy J. τ is the generalized force the drive delivers at the '
-            'joint (rigid body + rotor inertia G²J<sub>m</sub>q̈ + viscous and Coulomb friction − the loads\' JᵀF). '
-            'Motor side through an ideal gear: τ<sub>m</sub> = τ/G, ω<sub>m</sub> = G·q̇. RMS and energies by the trapezoid '
-            'rule over the samples; mean power is the time average of the positive (motoring) part of τ·q̇. Joint '
-            'reactions: the wrench of link i−1 on link i about the joint-i origin, in the joint frame (z = axis) and in '
-            'world axes. The paper\'s "direct problem" is inverse dynamics, its "inverse problem" forward dynamics.</p>'
-            '</section>')
+def _conventions(t) -> str:
+    return (f'<section id="conventions"><h2>{t("Conventions")}</h2><p class="note">'
+            + t("SI units: N·m and rad/s for revolute joints, N and m/s for prismatic joints; power W, energy J. τ is the "
+                "generalized force the drive delivers at the joint (rigid body + rotor inertia G²J<sub>m</sub>q̈ + "
+                "viscous and Coulomb friction − the loads' JᵀF). Motor side through an ideal gear: τ<sub>m</sub> = τ/G, "
+                "ω<sub>m</sub> = G·q̇. RMS and energies by the trapezoid rule over the samples; mean power is the time "
+                "average of the positive (motoring) part of τ·q̇. Joint reactions: the wrench of link i−1 on link i "
+                "about the joint-i origin, in the joint frame (z = axis) and in world axes. The paper's \"direct "
+                "problem\" is inverse dynamics, its \"inverse problem\" forward dynamics.")
+            + "</p></section>")
 
 
 def _study_section(r: Report) -> str:
@@ -533,29 +583,33 @@ def _study_section(r: Report) -> str:
         return ""
     from .study_section import study_html
 
-    return study_html(r.study)
+    return study_html(r.study, r.words)
 
 
 def render_html(r: Report) -> str:
-    """The self-contained HTML page of a report."""
-    title = f"Engineering analysis — {r.scene_name}"
-    sub = (f"{escape(r.scene_path or '')} · {r.n} joints · method {escape(r.method)} · sized on "
-           f"{'inverse dynamics (RAUMS: direct problem)' if r.sized_problem == 'inverse-dynamics' else 'forward dynamics (RAUMS: inverse problem)'}")
+    """The self-contained HTML page of a report (in ``r.language``)."""
+    t = r.words
+    title = t("Engineering analysis — %1", r.scene_name)
+    sized = (t("inverse dynamics (RAUMS: direct problem)") if r.sized_problem == "inverse-dynamics"
+             else t("forward dynamics (RAUMS: inverse problem)"))
+    sub = t("%1 · %2 · method %3 · sized on %4", escape(r.scene_path or ""), t.count(r.n, "%n joint(s)"),
+            escape(t(r.method)), sized)
     warn = ""
     if r.warnings:
-        warn = ('<div class="warnings"><h2>Warnings</h2><ul>' + "".join(f"<li>{escape(w)}</li>" for w in r.warnings)
-                + "</ul></div>")
-    nav = "".join(f'<a href="#{a}">{b}</a>' for a, b in (
+        warn = (f'<div class="warnings"><h2>{t("Warnings")}</h2><ul>'
+                + "".join(f"<li>{escape(w)}</li>" for w in r.warnings) + "</ul></div>")
+    nav = "".join(f'<a href="#{a}">{t(b)}</a>' for a, b in (
         ("sizing", "Drive sizing"), ("torque-speed", "Torque–speed"), ("terms", "Torque terms"),
         ("reactions", "Joint reactions"), ("energy", "Energy"), ("verification", "Verification"),
         ("conventions", "Conventions"), *((("study", "Study"),) if r.study is not None else ())))
     body = (_summary_cards(r) + warn + _sizing_section(r) + _torque_speed_section(r) + _terms_section(r)
             + _reactions_section(r) + _energy_section(r) + _verification_section(r) + _study_section(r)
-            + _conventions())
-    return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{escape(title)}</title>'
+            + _conventions(t))
+    files = "report.html, drive_sizing.csv, results.csv" + (
+        ", simulation.csv" if r.simulation is not None and r.simulation is not r.results else "")
+    footer = t("RAUMS (raums_gui %1) · generated %2 · files: %3", escape(__version__), escape(r.created), files)
+    return (f'<!DOCTYPE html><html lang="{r.language}"><head><meta charset="utf-8"><title>{escape(title)}</title>'
             f'<meta name="viewport" content="width=device-width, initial-scale=1"><style>{_CSS}</style></head><body>'
             f'<header><div class="wrap"><h1>{escape(title)}</h1><div class="sub">{sub}</div></div></header>'
             f'<nav><div class="wrap">{nav}</div></nav><div class="wrap">{body}'
-            f'<footer>RAUMS (raums_gui {escape(__version__)}) · generated {escape(r.created)} · files: report.html, '
-            f'drive_sizing.csv, results.csv{", simulation.csv" if r.simulation is not None and r.simulation is not r.results else ""}'
-            f'</footer></div></body></html>')
+            f'<footer>{footer}</footer></div></body></html>')

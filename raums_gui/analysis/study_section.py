@@ -9,6 +9,7 @@ from html import escape
 from ..studies.engine import FIGURES
 from ..studies.output import USED, read_study
 from .report import _f, _pct, _table
+from .report_text import Words
 
 FIGURE_TITLES = {"peak_tau": "peak |τ|", "rms_tau": "rms τ", "peak_qd": "peak |q̇|", "peak_qdd": "peak |q̈|",
                  "peak_power": "peak |τq̇|"}
@@ -22,11 +23,11 @@ def load_study_folder(path):
         raise ValueError(f"{path}: not a study folder (raums study --out): {e}") from None
 
 
-def _vary_rows(spec: dict) -> list:
+def _vary_rows(spec: dict, t: Words) -> list:
     rows = []
     for e in spec.get("vary", []):
         kind = next(k for k in ("values", "range", "uniform", "normal") if k in e)
-        rows.append([f'<span class="mono">{escape(e["path"])}</span>', kind, escape(json.dumps(e[kind]))])
+        rows.append([f'<span class="mono">{escape(e["path"])}</span>', t(kind), escape(json.dumps(e[kind]))])
     return rows
 
 
@@ -41,30 +42,36 @@ def _envelope_rows(envelope: dict, n: int) -> list:
     return rows
 
 
-def study_html(folder) -> str:
-    """The ``<section>`` of a study folder (:class:`~raums_gui.studies.output.StudyFolder`)."""
+def study_html(folder, t: Words = None) -> str:
+    """The ``<section>`` of a study folder (:class:`~raums_gui.studies.output.StudyFolder`), in
+    ``t``'s language (English by default)."""
+    t = t or Words()
     s = folder.study
     spec = s.get("spec", {})
     v = s.get("variants", {})
     n = sum(1 for key in s.get("envelope", {}) if key.startswith("peak_tau"))
-    head = (f'<p class="note">{escape(str(folder.path))} · {v.get("total", 0)} variants ({v.get("ok", 0)} ok, '
-            f'{v.get("failed", 0)} failed) · {escape(spec.get("mode", ""))} mode · {escape(spec.get("problem", ""))} · '
-            f'ran on {escape(str(s.get("ran_on", "")))} in {_f(s.get("wall_time_s"))} s</p>')
-    body = head + "<h3>Varied</h3>" + _table(["path", "as", "given"], _vary_rows(spec), left=(0, 1, 2))
-    body += "<h3>Envelope (worst ok variant, its number after #)</h3>"
-    body += _table(["joint", *(FIGURE_TITLES[f] for f in FIGURES)], _envelope_rows(s.get("envelope", {}), n))
+    head = ('<p class="note">' + t("%1 · %2 (%3 ok, %4 failed) · %5 mode · %6 · ran on %7 in %8 s",
+                                   escape(str(folder.path)), t.count(v.get("total", 0), "%n variant(s)"),
+                                   v.get("ok", 0), v.get("failed", 0), escape(t(spec.get("mode", ""))),
+                                   escape(t(spec.get("problem", ""))), escape(t(str(s.get("ran_on", "")))),
+                                   _f(s.get("wall_time_s"))) + "</p>")
+    body = head + f"<h3>{t('Varied')}</h3>" + _table([t("path"), t("as"), t("given")], _vary_rows(spec, t),
+                                                     left=(0, 1, 2))
+    body += f"<h3>{t('Envelope (worst ok variant, its number after #)')}</h3>"
+    body += _table([t("joint"), *(t(FIGURE_TITLES[f]) for f in FIGURES)], _envelope_rows(s.get("envelope", {}), n))
     dist = s.get("envelope", {}).get("min_distance")
     if dist is not None:
-        body += f'<p class="note">least clearance {_f(dist["value"])} m in variant #{dist["variant"]}</p>'
+        body += f'<p class="note">{t("least clearance %1 m in variant #%2", _f(dist["value"]), dist["variant"])}</p>'
     if folder.selection is not None:
         rows = [[r["joint"], escape(r["motor"]), escape(r["gear"]), _f(r["ratio"] or None), _f(r["mass"] or None),
                  *(_pct(float(r[f"{u}_used"])) if r[f"{u}_used"] else "—" for u in USED), escape(r["reason"])]
                 for r in folder.selection]
-        body += "<h3>Drives chosen from the catalog (fraction of each limit the worst variant uses)</h3>"
-        body += _table(["joint", "motor", "gear", "G", "mass kg", *(u.replace("_", " ") for u in USED), "reason"],
-                       rows, left=(1, 2, 12))
+        body += f"<h3>{t('Drives chosen from the catalog (fraction of each limit the worst variant uses)')}</h3>"
+        body += _table([t("joint"), t("motor"), t("gear"), "G", t("mass %1", t.unit("kg")),
+                        *(t(u.replace("_", " ")) for u in USED), t("reason")], rows, left=(1, 2, 12))
         masses = s.get("drive_masses")
         if masses:
-            body += (f'<p class="note">re-selected with the chosen drives\' masses on their links: '
-                     f'{masses["rounds"]} rounds, {"settled" if masses["converged"] else "not settled"}</p>')
-    return f'<section id="study"><h2>Study</h2>{body}</section>'
+            body += ('<p class="note">' + t("re-selected with the chosen drives' masses on their links: %1, %2",
+                                            t.count(masses["rounds"], "%n round(s)"),
+                                            t("settled") if masses["converged"] else t("not settled")) + "</p>")
+    return f'<section id="study"><h2>{t("Study")}</h2>{body}</section>'

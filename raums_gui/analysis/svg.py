@@ -247,7 +247,7 @@ def line_chart(series, *, title="", xlabel="", ylabel="", width=560, height=300,
 
 def torque_speed_chart(speed, torque, *, polygon=None, torque_limit=float("nan"), speed_limit=float("nan"),
                        title="", xlabel="speed", ylabel="torque", width=360, height=300, max_points=1500,
-                       color=PALETTE[0], envelope_label="drive envelope") -> str:
+                       color=PALETTE[0], envelope_label="drive envelope", run_label="run") -> str:
     """The run's (speed, torque) samples as a trace with markers and the drive's envelope:
     ``polygon`` (k, 2) or, without one, dashed lines at ± the limits that exist."""
     x, y = decimate(speed, torque, max_points)
@@ -258,7 +258,7 @@ def torque_speed_chart(speed, torque, *, polygon=None, torque_limit=float("nan")
     lim_y = [v for v in (torque_limit, -torque_limit) if np.isfinite(v)]
     xr = _finite_range([x, np.array(lim_x)] + ([polygon[:, 0]] if polygon is not None else []), pad=0.08)
     yr = _finite_range([y, np.array(lim_y)] + ([polygon[:, 1]] if polygon is not None else []), pad=0.08)
-    items = [("run", color, None, "marker")]
+    items = [(run_label, color, None, "marker")]
     if polygon is not None or lim_x or lim_y:
         items.append((envelope_label, "#2ca02c", None, "area" if polygon is not None else "line"))
     rows = _legend_layout([i[0] for i in items], width)
