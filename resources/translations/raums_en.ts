@@ -2,6 +2,16 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>AnalysisController</name>
+    <message numerus="yes">
+        <source>%n warning(s) in it</source>
+        <translation>
+            <numerusform>%n warning in it</numerusform>
+            <numerusform>%n warnings in it</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ComponentTreeModel</name>
     <message numerus="yes">
         <source>%n joint(s) · %1</source>
@@ -32,6 +42,67 @@
         <translation>
             <numerusform>Remove link &apos;%1&apos; and %n load on it</numerusform>
             <numerusform>Remove link &apos;%1&apos; and %n loads on it</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>DriveSizingView</name>
+    <message numerus="yes">
+        <source>✗ %n check(s) fail:</source>
+        <translation>
+            <numerusform>✗ %n check fails:</numerusform>
+            <numerusform>✗ %n checks fail:</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>EnergyView</name>
+    <message numerus="yes">
+        <source>; %n sample(s) at a joint limit</source>
+        <translation>
+            <numerusform>; %n sample at a joint limit</numerusform>
+            <numerusform>; %n samples at a joint limit</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;%n run(s)&lt;/b&gt; against the reference &lt;b&gt;%1&lt;/b&gt;</source>
+        <translation>
+            <numerusform>&lt;b&gt;%n run&lt;/b&gt; against the reference &lt;b&gt;%1&lt;/b&gt;</numerusform>
+            <numerusform>&lt;b&gt;%n runs&lt;/b&gt; against the reference &lt;b&gt;%1&lt;/b&gt;</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n failed</source>
+        <translation>
+            <numerusform>%n failed</numerusform>
+            <numerusform>%n failed</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>InnerWorkingsView</name>
+    <message numerus="yes">
+        <source>%1 to &lt;b&gt;%2&lt;/b&gt; (largest |τ&lt;sub&gt;LE&lt;/sub&gt; − τ&lt;sub&gt;NE&lt;/sub&gt;|, joint %3 at t = %4 s%5) over all %n sample(s). Mass matrices: max |D&lt;sub&gt;LE&lt;/sub&gt; − D&lt;sub&gt;NE&lt;/sub&gt;| = %6.</source>
+        <translation>
+            <numerusform>%1 to &lt;b&gt;%2&lt;/b&gt; (largest |τ&lt;sub&gt;LE&lt;/sub&gt; − τ&lt;sub&gt;NE&lt;/sub&gt;|, joint %3 at t = %4 s%5) over all %n sample. Mass matrices: max |D&lt;sub&gt;LE&lt;/sub&gt; − D&lt;sub&gt;NE&lt;/sub&gt;| = %6.</numerusform>
+            <numerusform>%1 to &lt;b&gt;%2&lt;/b&gt; (largest |τ&lt;sub&gt;LE&lt;/sub&gt; − τ&lt;sub&gt;NE&lt;/sub&gt;|, joint %3 at t = %4 s%5) over all %n samples. Mass matrices: max |D&lt;sub&gt;LE&lt;/sub&gt; − D&lt;sub&gt;NE&lt;/sub&gt;| = %6.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>(joint %1 at t = %2 s) — %n sample(s), rk4, dt = %3 s, %4.</source>
+        <translation>
+            <numerusform>(joint %1 at t = %2 s) — %n sample, rk4, dt = %3 s, %4.</numerusform>
+            <numerusform>(joint %1 at t = %2 s) — %n samples, rk4, dt = %3 s, %4.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>MatrixView</name>
+    <message numerus="yes">
+        <source>%n matrices (pick one to see it; Copy takes them all)</source>
+        <translation>
+            <numerusform>%n matrix (pick one to see it; Copy takes them all)</numerusform>
+            <numerusform>%n matrices (pick one to see it; Copy takes them all)</numerusform>
         </translation>
     </message>
 </context>
@@ -70,6 +141,33 @@
         <translation>
             <numerusform>%n object</numerusform>
             <numerusform>%n objects</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>RunHistoryView</name>
+    <message numerus="yes">
+        <source>%n row(s)</source>
+        <translation>
+            <numerusform>%n row</numerusform>
+            <numerusform>%n rows</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;B − A&lt;/b&gt;: %1 minus %2 — %n sample(s), %3.</source>
+        <translation>
+            <numerusform>&lt;b&gt;B − A&lt;/b&gt;: %1 minus %2 — %n sample, %3.</numerusform>
+            <numerusform>&lt;b&gt;B − A&lt;/b&gt;: %1 minus %2 — %n samples, %3.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>RunRecord</name>
+    <message numerus="yes">
+        <source>%n sample(s)</source>
+        <translation>
+            <numerusform>%n sample</numerusform>
+            <numerusform>%n samples</numerusform>
         </translation>
     </message>
 </context>

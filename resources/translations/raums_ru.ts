@@ -245,9 +245,109 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
         <source>Add a load</source>
         <translation>Добавить нагрузку</translation>
     </message>
+    <message>
+        <source>&amp;Torque Terms</source>
+        <translation>&amp;Составляющие моментов</translation>
+    </message>
+    <message>
+        <source>Show the Torque Terms view</source>
+        <translation>Показать вид «Составляющие моментов»</translation>
+    </message>
+    <message>
+        <source>Joint &amp;Reactions</source>
+        <translation>&amp;Реакции в сочленениях</translation>
+    </message>
+    <message>
+        <source>Show the Joint Reactions view</source>
+        <translation>Показать вид «Реакции в сочленениях»</translation>
+    </message>
+    <message>
+        <source>&amp;Drive Sizing</source>
+        <translation>&amp;Подбор приводов</translation>
+    </message>
+    <message>
+        <source>Show the Drive Sizing view</source>
+        <translation>Показать вид «Подбор приводов»</translation>
+    </message>
+    <message>
+        <source>&amp;Energy and Integrators</source>
+        <translation>&amp;Энергия и методы интегрирования</translation>
+    </message>
+    <message>
+        <source>Show the Energy and Integrators view</source>
+        <translation>Показать вид «Энергия и методы интегрирования»</translation>
+    </message>
+    <message>
+        <source>&amp;Inner Workings</source>
+        <translation>&amp;Внутренние величины</translation>
+    </message>
+    <message>
+        <source>Show the Inner Workings view</source>
+        <translation>Показать вид «Внутренние величины»</translation>
+    </message>
+    <message>
+        <source>Run &amp;History</source>
+        <translation>&amp;История расчётов</translation>
+    </message>
+    <message>
+        <source>Show the Run History view</source>
+        <translation>Показать вид «История расчётов»</translation>
+    </message>
 </context>
 <context>
     <name>AnalysisController</name>
+    <message>
+        <source>inverse dynamics</source>
+        <translation>обратная задача динамики</translation>
+    </message>
+    <message>
+        <source>forward dynamics</source>
+        <translation>прямая задача динамики</translation>
+    </message>
+    <message>
+        <source>integrator comparison</source>
+        <translation>сравнение методов интегрирования</translation>
+    </message>
+    <message>
+        <source>torque terms and reactions</source>
+        <translation>составляющие моментов и реакции</translation>
+    </message>
+    <message>
+        <source>cross-check</source>
+        <translation>перекрёстная проверка</translation>
+    </message>
+    <message>
+        <source>round trip</source>
+        <translation>восстановление движения</translation>
+    </message>
+    <message>
+        <source>writing the files</source>
+        <translation>запись файлов</translation>
+    </message>
+    <message>
+        <source>The round trip needs a run of a scene with a motion: run inverse dynamics first</source>
+        <translation>Для восстановления движения нужен расчёт сцены с заданным движением: сначала решите обратную задачу динамики</translation>
+    </message>
+    <message>
+        <source>A report is being written already</source>
+        <translation>Отчёт уже составляется</translation>
+    </message>
+    <message>
+        <source>Cannot write the report</source>
+        <translation>Не удаётся составить отчёт</translation>
+    </message>
+    <message>
+        <source>%1: exists and is not a folder</source>
+        <translation>%1: уже существует и не является папкой</translation>
+    </message>
+    <message>
+        <source>The scene has errors:</source>
+        <translation>В сцене есть ошибки:</translation>
+    </message>
+    <message>
+        <source>The report needs a motion (inverse dynamics) or a simulation (forward dynamics).</source>
+        <translation>Для отчёта нужно движение (обратная задача динамики) или моделирование (прямая задача динамики).</translation>
+    </message>
     <message>
         <source>starting</source>
         <translation>запуск</translation>
@@ -255,6 +355,130 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>Writing the report into %1: %2…</source>
         <translation>Запись отчёта в %1: %2…</translation>
+    </message>
+    <message>
+        <source>Report written: %1</source>
+        <translation>Отчёт составлен: %1</translation>
+    </message>
+    <message>
+        <source>with %1</source>
+        <translation>и %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s) in it</source>
+        <translation>
+            <numerusform>в нём %n предупреждение</numerusform>
+            <numerusform>в нём %n предупреждения</numerusform>
+            <numerusform>в нём %n предупреждений</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The report was cancelled.</source>
+        <translation>Составление отчёта прервано.</translation>
+    </message>
+    <message>
+        <source>the report failed</source>
+        <translation>отчёт не составлен</translation>
+    </message>
+    <message>
+        <source>The report failed: %1</source>
+        <translation>Отчёт не составлен: %1</translation>
+    </message>
+</context>
+<context>
+    <name>AnalysisPlot</name>
+    <message>
+        <source>Export…</source>
+        <translation>Экспорт…</translation>
+    </message>
+    <message>
+        <source>Write this plot as a PNG image or an SVG drawing</source>
+        <translation>Сохранить этот график как изображение PNG или рисунок SVG</translation>
+    </message>
+    <message>
+        <source>t [%1]</source>
+        <translation>t [%1]</translation>
+    </message>
+    <message>
+        <source>Write the plots of this view as a PNG image or an SVG drawing</source>
+        <translation>Сохранить графики этого вида как изображение PNG или рисунок SVG</translation>
+    </message>
+</context>
+<context>
+    <name>AnalysisViews</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Прервать</translation>
+    </message>
+    <message>
+        <source>Joint %1 · %2</source>
+        <translation>Сочленение %1 · %2</translation>
+    </message>
+    <message>
+        <source>(1 sample in %1)</source>
+        <translation>(каждый %1-й отсчёт)</translation>
+    </message>
+    <message>
+        <source>Run a problem (F5) to see this analysis.</source>
+        <translation>Выполните расчёт (F5), чтобы увидеть этот анализ.</translation>
+    </message>
+    <message>
+        <source>— computing…</source>
+        <translation>— вычисляется…</translation>
+    </message>
+    <message>
+        <source>Computing the analysis of run #%1…</source>
+        <translation>Вычисляется анализ расчёта № %1…</translation>
+    </message>
+    <message>
+        <source>The analysis failed:
+%1</source>
+        <translation>Анализ не выполнен:
+%1</translation>
+    </message>
+    <message>
+        <source>Torque Terms</source>
+        <translation>Составляющие моментов</translation>
+    </message>
+    <message>
+        <source>Joint Reactions</source>
+        <translation>Реакции в сочленениях</translation>
+    </message>
+    <message>
+        <source>Drive Sizing</source>
+        <translation>Подбор приводов</translation>
+    </message>
+    <message>
+        <source>Energy and Integrators</source>
+        <translation>Энергия и методы интегрирования</translation>
+    </message>
+    <message>
+        <source>Inner Workings</source>
+        <translation>Внутренние величины</translation>
+    </message>
+    <message>
+        <source>Run History</source>
+        <translation>История расчётов</translation>
+    </message>
+    <message>
+        <source>Run inverse dynamics (F5) to size the drives: peak and RMS torque, speed, power and energy per joint, checked against the torque and speed limits.</source>
+        <translation>Решите обратную задачу динамики (F5), чтобы подобрать приводы: пиковый и среднеквадратичный момент, скорость, мощность и энергия по каждому сочленению в сравнении с предельными моментом и скоростью.</translation>
+    </message>
+    <message>
+        <source>Run forward dynamics (F5) to see the energy of the simulation: kinetic, potential, total, and how well the integrator keeps the balance.</source>
+        <translation>Решите прямую задачу динамики (F5), чтобы увидеть энергию при моделировании: кинетическую, потенциальную, полную — и насколько точно метод интегрирования соблюдает энергетический баланс.</translation>
+    </message>
+    <message>
+        <source>Run a problem (F5) to look inside the Lagrange–Euler formulation at any sample: the link transforms ⁰Aᵢ, their derivatives Uᵢⱼ, the pseudo-inertias Jᵢ, D, h and c.</source>
+        <translation>Выполните расчёт (F5), чтобы заглянуть внутрь уравнений Лагранжа–Эйлера в любом отсчёте: матрицы преобразования звеньев ⁰Aᵢ, их производные Uᵢⱼ, матрицы псевдоинерции Jᵢ, D, h и c.</translation>
+    </message>
+    <message>
+        <source>Run a problem (F5) to see the forces and moments the joints and the base carry.</source>
+        <translation>Выполните расчёт (F5), чтобы увидеть силы и моменты, которые воспринимают сочленения и основание.</translation>
+    </message>
+    <message>
+        <source>Run inverse dynamics (F5) to see what the drive torques are for: inertia, velocity coupling, gravity, friction, loads and the motor rotors.</source>
+        <translation>Решите обратную задачу динамики (F5), чтобы увидеть, на что расходуются моменты приводов: инерцию, скоростные составляющие, силу тяжести, трение, нагрузки и роторы двигателей.</translation>
     </message>
 </context>
 <context>
@@ -853,6 +1077,261 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
 </context>
 <context>
+    <name>DriveSizingView</name>
+    <message>
+        <source>no limit</source>
+        <translation>нет предела</translation>
+    </message>
+    <message>
+        <source>pass  %1</source>
+        <translation>норма  %1</translation>
+    </message>
+    <message>
+        <source>fail  %1</source>
+        <translation>превышен  %1</translation>
+    </message>
+    <message>
+        <source>rectangle envelope</source>
+        <translation>прямоугольная характеристика</translation>
+    </message>
+    <message>
+        <source>linear envelope</source>
+        <translation>линейная характеристика</translation>
+    </message>
+    <message>
+        <source>drive %1</source>
+        <translation>привод: %1</translation>
+    </message>
+    <message>
+        <source>joint %1</source>
+        <translation>сочленение: %1</translation>
+    </message>
+    <message>
+        <source>linear envelope: torque_limit read as stall torque, velocity_limit as no-load speed</source>
+        <translation>линейная характеристика: torque_limit понимается как пусковой момент, velocity_limit — как скорость холостого хода</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Сочленение</translation>
+    </message>
+    <message>
+        <source>Torque</source>
+        <translation>Момент</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Скорость</translation>
+    </message>
+    <message>
+        <source>Envelope</source>
+        <translation>Характеристика</translation>
+    </message>
+    <message>
+        <source>Peak power [%1]</source>
+        <translation>Пиковая мощность [%1]</translation>
+    </message>
+    <message>
+        <source>Mean power [%1]</source>
+        <translation>Средняя мощность [%1]</translation>
+    </message>
+    <message>
+        <source>Energy [%1]</source>
+        <translation>Энергия [%1]</translation>
+    </message>
+    <message>
+        <source>Gear G</source>
+        <translation>Редуктор G</translation>
+    </message>
+    <message>
+        <source>Link side</source>
+        <translation>Со стороны звена</translation>
+    </message>
+    <message>
+        <source>At the joint: τ and the joint speed (rad/s or m/s)</source>
+        <translation>В сочленении: τ и скорость сочленения (рад/с или м/с)</translation>
+    </message>
+    <message>
+        <source>Motor side</source>
+        <translation>Со стороны двигателя</translation>
+    </message>
+    <message>
+        <source>At the motor, through the gear G: τ/G and G·speed</source>
+        <translation>На валу двигателя, через редуктор G: τ/G и G·скорость</translation>
+    </message>
+    <message>
+        <source>Rectangle</source>
+        <translation>Прямоугольная</translation>
+    </message>
+    <message>
+        <source>Motor line</source>
+        <translation>Линейная (двигатель)</translation>
+    </message>
+    <message>
+        <source>The torque–speed envelope of the drives:
+Rectangle: |τ| ≤ τmax and |speed| ≤ speed max (the limits as given)
+Motor line: |τ| ≤ τmax·(1 − |speed|/speed max), a DC motor at constant voltage</source>
+        <translation>Механическая характеристика приводов (момент–скорость):
+Прямоугольная: |τ| ≤ τmax и |скорость| ≤ предельная скорость (пределы как заданы)
+Линейная: |τ| ≤ τmax·(1 − |скорость|/предельная скорость), двигатель постоянного тока при постоянном напряжении</translation>
+    </message>
+    <message>
+        <source>Report…</source>
+        <translation>Отчёт…</translation>
+    </message>
+    <message>
+        <source>Write the engineering report of the scene (HTML and CSV) into a folder</source>
+        <translation>Составить инженерный отчёт по сцене (HTML и CSV) в папку</translation>
+    </message>
+    <message>
+        <source>Torque–speed points of the run over the drive&apos;s envelope</source>
+        <translation>Точки «момент–скорость» расчёта на фоне характеристики привода</translation>
+    </message>
+    <message>
+        <source>Write the torque–speed plot as a PNG image or an SVG drawing</source>
+        <translation>Сохранить график «момент–скорость» как изображение PNG или рисунок SVG</translation>
+    </message>
+    <message>
+        <source>speed [%1]</source>
+        <translation>скорость [%1]</translation>
+    </message>
+    <message>
+        <source>joint %1 torque %2 &amp;gt; %3 %4</source>
+        <translation>сочленение %1: момент %2 &amp;gt; %3 %4</translation>
+    </message>
+    <message>
+        <source>joint %1 speed %2 &amp;gt; %3 %4</source>
+        <translation>сочленение %1: скорость %2 &amp;gt; %3 %4</translation>
+    </message>
+    <message>
+        <source>joint %1 leaves the envelope</source>
+        <translation>сочленение %1 выходит за характеристику</translation>
+    </message>
+    <message>
+        <source>No torque or speed limits in the scene&apos;s drives or joints: nothing to check.</source>
+        <translation>Для приводов и сочленений сцены не заданы предельные моменты и скорости: проверять нечего.</translation>
+    </message>
+    <message>
+        <source>✓ Every drive is within its limits</source>
+        <translation>✓ Все приводы в пределах допустимого</translation>
+    </message>
+    <message numerus="yes">
+        <source>✗ %n check(s) fail:</source>
+        <translation>
+            <numerusform>✗ не пройдена %n проверка:</numerusform>
+            <numerusform>✗ не пройдены %n проверки:</numerusform>
+            <numerusform>✗ не пройдено %n проверок:</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Whole arm: peak supply power %1 W, energy ∫|p| %2 J in %3 s.</source>
+        <translation>Манипулятор в целом: пиковая мощность питания %1 Вт, энергия ∫|p| %2 Дж за %3 с.</translation>
+    </message>
+    <message>
+        <source>none given</source>
+        <translation>не задан</translation>
+    </message>
+    <message>
+        <source>at the motor %1 %2</source>
+        <translation>на валу двигателя %1 %2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Joint %1 · %2&lt;/b&gt; &amp;nbsp; gear ratio G = %3</source>
+        <translation>&lt;b&gt;Сочленение %1 · %2&lt;/b&gt; &amp;nbsp; передаточное число G = %3</translation>
+    </message>
+    <message>
+        <source>torque limit: %1</source>
+        <translation>предельный момент: %1</translation>
+    </message>
+    <message>
+        <source>speed limit: %1</source>
+        <translation>предельная скорость: %1</translation>
+    </message>
+    <message>
+        <source>peak |τ| %1 %2 at t = %3 s; peak |speed| %4 %5 at t = %6 s</source>
+        <translation>пиковый |τ| %1 %2 при t = %3 с; пиковая |скорость| %4 %5 при t = %6 с</translation>
+    </message>
+    <message>
+        <source>power: peak motoring %1 W, peak braking %2 W, mean motoring %3 W; energy ∫|p| %4 J, net %5 J</source>
+        <translation>мощность: пиковая двигательная %1 Вт, пиковая тормозная %2 Вт, средняя двигательная %3 Вт; энергия ∫|p| %4 Дж, итоговая %5 Дж</translation>
+    </message>
+    <message>
+        <source>Peak %1</source>
+        <translation>Пиковый %1</translation>
+    </message>
+    <message>
+        <source>RMS %1</source>
+        <translation>СКЗ %1</translation>
+    </message>
+    <message>
+        <source>%1 limit</source>
+        <translation>Предельный %1</translation>
+    </message>
+    <message>
+        <source>Peak speed</source>
+        <translation>Пиковая скорость</translation>
+    </message>
+    <message>
+        <source>Speed limit</source>
+        <translation>Предельная скорость</translation>
+    </message>
+    <message>
+        <source>peak |τ| against the limit: %1 of the limit left</source>
+        <translation>пиковый |τ| в сравнении с пределом: запас %1 от предела</translation>
+    </message>
+    <message>
+        <source>no torque limit</source>
+        <translation>предельный момент не задан</translation>
+    </message>
+    <message>
+        <source>peak |speed| against the limit: %1 of the limit left</source>
+        <translation>пиковая |скорость| в сравнении с пределом: запас %1 от предела</translation>
+    </message>
+    <message>
+        <source>no speed limit</source>
+        <translation>предельная скорость не задана</translation>
+    </message>
+    <message>
+        <source>%1: largest utilization %2 (fits when ≤ 1)</source>
+        <translation>%1: наибольшая загрузка %2 (допустимо при ≤ 1)</translation>
+    </message>
+    <message>
+        <source>at t = %1 s</source>
+        <translation>при t = %1 с</translation>
+    </message>
+    <message>
+        <source>no limit given</source>
+        <translation>предел не задан</translation>
+    </message>
+    <message>
+        <source>peak braking (regenerative) power: %1 W</source>
+        <translation>пиковая тормозная (рекуперативная) мощность: %1 Вт</translation>
+    </message>
+    <message>
+        <source>time average of the motoring power max(p, 0)</source>
+        <translation>среднее по времени значение двигательной мощности max(p, 0)</translation>
+    </message>
+    <message>
+        <source>∫|p| dt; net ∫p dt = %1 J</source>
+        <translation>∫|p| dt; итоговая ∫p dt = %1 Дж</translation>
+    </message>
+    <message>
+        <source>gear ratio G (motor turns per joint turn)</source>
+        <translation>передаточное число G (оборотов двигателя на оборот сочленения)</translation>
+    </message>
+    <message>
+        <source>speed%1</source>
+        <translation>скорость%1</translation>
+    </message>
+    <message>
+        <source>run (within)</source>
+        <translation>расчёт (в пределах)</translation>
+    </message>
+    <message>
+        <source>run (outside)</source>
+        <translation>расчёт (за пределами)</translation>
+    </message>
+</context>
+<context>
     <name>DynamicsPanel</name>
     <message>
         <source>Choose the problem</source>
@@ -861,6 +1340,203 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>Choose the method</source>
         <translation>Выберите метод</translation>
+    </message>
+</context>
+<context>
+    <name>EnergyView</name>
+    <message>
+        <source>balanced</source>
+        <translation>баланс соблюдён</translation>
+    </message>
+    <message>
+        <source>gains energy</source>
+        <translation>энергия растёт</translation>
+    </message>
+    <message>
+        <source>loses energy</source>
+        <translation>энергия теряется</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>сбой</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>завершён</translation>
+    </message>
+    <message>
+        <source>Stop the integrator comparison</source>
+        <translation>Остановить сравнение методов интегрирования</translation>
+    </message>
+    <message>
+        <source>Cancelling the comparison…</source>
+        <translation>Сравнение прерывается…</translation>
+    </message>
+    <message>
+        <source>Compare integrators</source>
+        <translation>Сравнить методы интегрирования</translation>
+    </message>
+    <message>
+        <source>Rerun the simulation with euler, semi-implicit Euler and rk4, at dt and dt/2, against a fine rk4 reference (in the background)</source>
+        <translation>Повторить моделирование явным и полунеявным методами Эйлера и методом Рунге–Кутты 4-го порядка (rk4) с шагом dt и dt/2 и сравнить с эталоном — rk4 с мелким шагом (в фоновом режиме)</translation>
+    </message>
+    <message>
+        <source>Write the energy and residual plots as a PNG image or an SVG drawing</source>
+        <translation>Сохранить графики энергии и невязки как изображение PNG или рисунок SVG</translation>
+    </message>
+    <message>
+        <source>residual [%1]</source>
+        <translation>невязка [%1]</translation>
+    </message>
+    <message>
+        <source>“Compare integrators” reruns this simulation with the other integrators and a halved step, against a fine rk4 reference, and overlays the motions here.</source>
+        <translation>«Сравнить методы интегрирования» повторяет это моделирование другими методами и с вдвое меньшим шагом, сравнивает с эталоном (rk4 с мелким шагом) и накладывает здесь полученные движения.</translation>
+    </message>
+    <message>
+        <source>Write the comparison&apos;s motion and residual plots as a PNG image or an SVG drawing</source>
+        <translation>Сохранить графики движения и невязки сравнения как изображение PNG или рисунок SVG</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Расчёт</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Состояние</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Отсчёты</translation>
+    </message>
+    <message>
+        <source>max |Δq| vs ref.</source>
+        <translation>max |Δq| от эталона</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Сочленение</translation>
+    </message>
+    <message>
+        <source>Final residual [%1]</source>
+        <translation>Итоговая невязка [%1]</translation>
+    </message>
+    <message>
+        <source>Relative</source>
+        <translation>Относительная</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Вывод</translation>
+    </message>
+    <message>
+        <source>Time [%1]</source>
+        <translation>Время [%1]</translation>
+    </message>
+    <message>
+        <source>the %1 integrator</source>
+        <translation>метод интегрирования %1</translation>
+    </message>
+    <message>
+        <source>the integrator</source>
+        <translation>метод интегрирования</translation>
+    </message>
+    <message>
+        <source> at dt = %1 s</source>
+        <translation> с шагом dt = %1 с</translation>
+    </message>
+    <message>
+        <source>%1 J by t = %2 s, %3 % of the energy scale %4 J</source>
+        <translation>%1 Дж к t = %2 с, %3 % от масштаба энергии %4 Дж</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;⚠ Energy gain: %1%2 creates energy&lt;/b&gt; (%3). The motion is not to be trusted: use a smaller step (halve dt and compare) or the &lt;b&gt;rk4&lt;/b&gt; integrator — “Compare integrators” shows both.</source>
+        <translation>&lt;b&gt;⚠ Рост энергии: %1%2 создаёт энергию&lt;/b&gt; (%3). Полученному движению доверять нельзя: уменьшите шаг (вдвое — и сравните) или выберите метод &lt;b&gt;rk4&lt;/b&gt;; «Сравнить методы интегрирования» покажет оба варианта.</translation>
+    </message>
+    <message>
+        <source> — the joint-limit stops take energy</source>
+        <translation> — энергию поглощают упоры сочленений</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;⚠ Energy loss: %1%2 loses energy&lt;/b&gt; (%3)%4. If unexpected, use a smaller step or the &lt;b&gt;rk4&lt;/b&gt; integrator.</source>
+        <translation>&lt;b&gt;⚠ Потеря энергии: %1%2 теряет энергию&lt;/b&gt; (%3)%4. Если это неожиданно, уменьшите шаг или выберите метод &lt;b&gt;rk4&lt;/b&gt;.</translation>
+    </message>
+    <message>
+        <source>max |residual| = &lt;b&gt;%1 J&lt;/b&gt; at t = %2 s, %3 % of the energy scale %4 J (tolerance %5 %); final residual %6 J</source>
+        <translation>max |невязки| = &lt;b&gt;%1 Дж&lt;/b&gt; при t = %2 с, %3 % от масштаба энергии %4 Дж (допуск %5 %); итоговая невязка %6 Дж</translation>
+    </message>
+    <message numerus="yes">
+        <source>; %n sample(s) at a joint limit</source>
+        <translation>
+            <numerusform>; %n отсчёт на упоре</numerusform>
+            <numerusform>; %n отсчёта на упоре</numerusform>
+            <numerusform>; %n отсчётов на упоре</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>kinetic</source>
+        <translation>кинетическая</translation>
+    </message>
+    <message>
+        <source>potential</source>
+        <translation>потенциальная</translation>
+    </message>
+    <message>
+        <source>total E</source>
+        <translation>полная E</translation>
+    </message>
+    <message>
+        <source>E(0) + work in</source>
+        <translation>E(0) + подведённая работа</translation>
+    </message>
+    <message>
+        <source>E − E(0) − ∫(qd·τ − friction + loads) dt</source>
+        <translation>E − E(0) − ∫(qd·τ − трение + нагрузки) dt</translation>
+    </message>
+    <message>
+        <source>Comparing integrators needs a scene with a simulation: run forward dynamics first.</source>
+        <translation>Для сравнения методов интегрирования нужна сцена с моделированием: сначала решите прямую задачу динамики.</translation>
+    </message>
+    <message>
+        <source>Comparing integrators… (reruns of the simulation in the background)</source>
+        <translation>Сравнение методов интегрирования… (повторное моделирование в фоновом режиме)</translation>
+    </message>
+    <message>
+        <source>Comparing integrators… %1 % — running %2 (in the background)</source>
+        <translation>Сравнение методов интегрирования… %1 % — считается %2 (в фоновом режиме)</translation>
+    </message>
+    <message>
+        <source>Comparison cancelled. “Compare integrators” starts it again.</source>
+        <translation>Сравнение прервано. «Сравнить методы интегрирования» запустит его снова.</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;%n run(s)&lt;/b&gt; against the reference &lt;b&gt;%1&lt;/b&gt;</source>
+        <translation>
+            <numerusform>&lt;b&gt;%n расчёт&lt;/b&gt; в сравнении с эталоном &lt;b&gt;%1&lt;/b&gt;</numerusform>
+            <numerusform>&lt;b&gt;%n расчёта&lt;/b&gt; в сравнении с эталоном &lt;b&gt;%1&lt;/b&gt;</numerusform>
+            <numerusform>&lt;b&gt;%n расчётов&lt;/b&gt; в сравнении с эталоном &lt;b&gt;%1&lt;/b&gt;</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n failed</source>
+        <translation>
+            <numerusform>%n со сбоем</numerusform>
+            <numerusform>%n со сбоем</numerusform>
+            <numerusform>%n со сбоем</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1  (reference)</source>
+        <translation>%1  (эталон)</translation>
+    </message>
+    <message>
+        <source>%1 or %2</source>
+        <translation>%1 или %2</translation>
+    </message>
+    <message>
+        <source>The comparison failed:
+%1</source>
+        <translation>Сравнение не выполнено:
+%1</translation>
     </message>
 </context>
 <context>
@@ -953,6 +1629,222 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
 </context>
 <context>
+    <name>InnerWorkingsView</name>
+    <message>
+        <source>with the drives&apos; friction</source>
+        <translation>с трением в приводах</translation>
+    </message>
+    <message>
+        <source>without Coulomb friction</source>
+        <translation>без кулонова трения</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>завершён</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>сбой</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>прерван</translation>
+    </message>
+    <message>
+        <source>Cross-check failed: %1</source>
+        <translation>Перекрёстная проверка не выполнена: %1</translation>
+    </message>
+    <message>
+        <source>Stop the round trip&apos;s simulation</source>
+        <translation>Остановить моделирование для восстановления движения</translation>
+    </message>
+    <message>
+        <source>cancelling the round trip…</source>
+        <translation>восстановление движения прерывается…</translation>
+    </message>
+    <message>
+        <source>include hᵢₖₘ</source>
+        <translation>с hᵢₖₘ</translation>
+    </message>
+    <message>
+        <source>Also compute the coupling coefficients hᵢₖₘ (n matrices n×n)</source>
+        <translation>Вычислить также коэффициенты скоростных составляющих hᵢₖₘ (n матриц n×n)</translation>
+    </message>
+    <message>
+        <source>Lagrange–Euler vs Newton–Euler</source>
+        <translation>Лагранж–Эйлер и Ньютон–Эйлер</translation>
+    </message>
+    <message>
+        <source>Simulate the motion&apos;s own torques (rk4, the motion&apos;s dt) and compare with the motion.</source>
+        <translation>Промоделировать движение под действием его собственных моментов (rk4, шаг dt движения) и сравнить с заданным движением.</translation>
+    </message>
+    <message>
+        <source>Compute round trip</source>
+        <translation>Восстановить движение по τ</translation>
+    </message>
+    <message>
+        <source>Round trip: motion → τ → motion</source>
+        <translation>Восстановление: движение → τ → движение</translation>
+    </message>
+    <message>
+        <source>Copied to the clipboard</source>
+        <translation>Скопировано в буфер обмена</translation>
+    </message>
+    <message>
+        <source>Simulate the motion&apos;s own torques (rk4, the motion&apos;s dt) from its start and compare with the motion.</source>
+        <translation>Промоделировать движение под действием его собственных моментов (rk4, шаг dt движения) от начального состояния и сравнить с заданным движением.</translation>
+    </message>
+    <message>
+        <source>The scene has no motion: nothing to recover.</source>
+        <translation>В сцене не задано движение: восстанавливать нечего.</translation>
+    </message>
+    <message>
+        <source>checking the whole run…</source>
+        <translation>проверяется весь расчёт…</translation>
+    </message>
+    <message>
+        <source>Sample &lt;b&gt;%1&lt;/b&gt; of %2 · &lt;b&gt;t = %3 s&lt;/b&gt; · %4</source>
+        <translation>Отсчёт &lt;b&gt;%1&lt;/b&gt; из %2 · &lt;b&gt;t = %3 с&lt;/b&gt; · %4</translation>
+    </message>
+    <message>
+        <source>(follows the results table and the playback)</source>
+        <translation>(следует за таблицей результатов и воспроизведением)</translation>
+    </message>
+    <message>
+        <source>The matrices could not be computed:
+%1</source>
+        <translation>Не удалось вычислить матрицы:
+%1</translation>
+    </message>
+    <message>
+        <source>✓ agree</source>
+        <translation>✓ совпадают</translation>
+    </message>
+    <message>
+        <source>✗ differ</source>
+        <translation>✗ расходятся</translation>
+    </message>
+    <message>
+        <source>; %1 of max |τ|</source>
+        <translation>; %1 от max |τ|</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 to &lt;b&gt;%2&lt;/b&gt; (largest |τ&lt;sub&gt;LE&lt;/sub&gt; − τ&lt;sub&gt;NE&lt;/sub&gt;|, joint %3 at t = %4 s%5) over all %n sample(s). Mass matrices: max |D&lt;sub&gt;LE&lt;/sub&gt; − D&lt;sub&gt;NE&lt;/sub&gt;| = %6.</source>
+        <translation>
+            <numerusform>%1 с точностью до &lt;b&gt;%2&lt;/b&gt; (наибольшая |τ&lt;sub&gt;LE&lt;/sub&gt; − τ&lt;sub&gt;NE&lt;/sub&gt;|, сочленение %3 при t = %4 с%5) по всем отсчётам расчёта (%n). Матрицы инерции: max |D&lt;sub&gt;LE&lt;/sub&gt; − D&lt;sub&gt;NE&lt;/sub&gt;| = %6.</numerusform>
+            <numerusform>%1 с точностью до &lt;b&gt;%2&lt;/b&gt; (наибольшая |τ&lt;sub&gt;LE&lt;/sub&gt; − τ&lt;sub&gt;NE&lt;/sub&gt;|, сочленение %3 при t = %4 с%5) по всем отсчётам расчёта (%n). Матрицы инерции: max |D&lt;sub&gt;LE&lt;/sub&gt; − D&lt;sub&gt;NE&lt;/sub&gt;| = %6.</numerusform>
+            <numerusform>%1 с точностью до &lt;b&gt;%2&lt;/b&gt; (наибольшая |τ&lt;sub&gt;LE&lt;/sub&gt; − τ&lt;sub&gt;NE&lt;/sub&gt;|, сочленение %3 при t = %4 с%5) по всем отсчётам расчёта (%n). Матрицы инерции: max |D&lt;sub&gt;LE&lt;/sub&gt; − D&lt;sub&gt;NE&lt;/sub&gt;| = %6.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>simulating the motion&apos;s torques…</source>
+        <translation>моделируется движение под действием его моментов…</translation>
+    </message>
+    <message>
+        <source>Round trip cancelled. “Compute round trip” starts it again.</source>
+        <translation>Восстановление движения прервано. «Восстановить движение по τ» запустит его снова.</translation>
+    </message>
+    <message>
+        <source>max |q&lt;sub&gt;sim&lt;/sub&gt; − q&lt;sub&gt;motion&lt;/sub&gt;| = %1 %2</source>
+        <translation>max |q&lt;sub&gt;мод&lt;/sub&gt; − q&lt;sub&gt;зад&lt;/sub&gt;| = %1 %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>(joint %1 at t = %2 s) — %n sample(s), rk4, dt = %3 s, %4.</source>
+        <translation>
+            <numerusform>(сочленение %1 при t = %2 с) — %n отсчёт, rk4, dt = %3 с, %4.</numerusform>
+            <numerusform>(сочленение %1 при t = %2 с) — %n отсчёта, rk4, dt = %3 с, %4.</numerusform>
+            <numerusform>(сочленение %1 при t = %2 с) — %n отсчётов, rk4, dt = %3 с, %4.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>per joint: %1</source>
+        <translation>по сочленениям: %1</translation>
+    </message>
+    <message>
+        <source>Without the drives&apos; Coulomb friction: &lt;b&gt;%1 %2&lt;/b&gt; (joint %3) — the rest is friction&apos;s switch at qd = 0, where the open-loop replay chatters, not the integration.</source>
+        <translation>Без кулонова трения в приводах: &lt;b&gt;%1 %2&lt;/b&gt; (сочленение %3) — остаток даёт переключение трения при qd = 0, где разомкнутое воспроизведение дребезжит; метод интегрирования здесь ни при чём.</translation>
+    </message>
+    <message>
+        <source>The round trip failed: %1</source>
+        <translation>Восстановление движения не выполнено: %1</translation>
+    </message>
+</context>
+<context>
+    <name>JointReactionsView</name>
+    <message>
+        <source>Joint frame</source>
+        <translation>Система сочленения</translation>
+    </message>
+    <message>
+        <source>Components in the joint&apos;s own frame (z = joint axis)</source>
+        <translation>Составляющие в собственной системе координат сочленения (z — ось сочленения)</translation>
+    </message>
+    <message>
+        <source>World frame</source>
+        <translation>Мировая система</translation>
+    </message>
+    <message>
+        <source>Components in world axes</source>
+        <translation>Составляющие в осях мировой системы координат</translation>
+    </message>
+    <message>
+        <source>Write the force and moment plots as a PNG image or an SVG drawing</source>
+        <translation>Сохранить графики силы и момента как изображение PNG или рисунок SVG</translation>
+    </message>
+    <message>
+        <source>Peak bearing loads per joint (joint frame)</source>
+        <translation>Пиковые нагрузки на опоры по сочленениям (система сочленения)</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Сочленение</translation>
+    </message>
+    <message>
+        <source>axial F [%1]</source>
+        <translation>осевая F [%1]</translation>
+    </message>
+    <message>
+        <source>radial F [%1]</source>
+        <translation>радиальная F [%1]</translation>
+    </message>
+    <message>
+        <source>bending M [%1]</source>
+        <translation>изгибающий M [%1]</translation>
+    </message>
+    <message>
+        <source>Base (what it exerts on link 1, world axes)</source>
+        <translation>Основание (действие на звено 1, мировые оси)</translation>
+    </message>
+    <message>
+        <source>at t = %1 s</source>
+        <translation>при t = %1 с</translation>
+    </message>
+    <message>
+        <source>zero</source>
+        <translation>ноль</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Base reaction&lt;/b&gt; (base → link 1, world axes, about joint 1&apos;s origin; the mount carries the opposite): peak |F| = &lt;b&gt;%1 N&lt;/b&gt; at t = %2 s, peak |M| = &lt;b&gt;%3 N·m&lt;/b&gt; at t = %4 s; F at t = 0: [%5] N</source>
+        <translation>&lt;b&gt;Реакция основания&lt;/b&gt; (основание → звено 1, мировые оси, относительно начала системы сочленения 1; крепление воспринимает противоположную): пиковая |F| = &lt;b&gt;%1 Н&lt;/b&gt; при t = %2 с, пиковый |M| = &lt;b&gt;%3 Н·м&lt;/b&gt; при t = %4 с; F при t = 0: [%5] Н</translation>
+    </message>
+    <message>
+        <source>%1 (joint axis: the drive)</source>
+        <translation>%1 (ось сочленения: привод)</translation>
+    </message>
+    <message>
+        <source>Force and moment through base → link 1, in world axes (moments about the joint&apos;s origin)</source>
+        <translation>Сила и момент, передаваемые основанием звену 1, в мировых осях (моменты относительно начала системы сочленения)</translation>
+    </message>
+    <message>
+        <source>Force and moment through joint %1, in world axes (moments about the joint&apos;s origin)</source>
+        <translation>Сила и момент в сочленении %1, в мировых осях (моменты относительно начала системы сочленения)</translation>
+    </message>
+    <message>
+        <source>Force and moment through joint %1, in joint %1&apos;s frame (moments about the joint&apos;s origin)</source>
+        <translation>Сила и момент в сочленении %1, в системе координат сочленения %1 (моменты относительно её начала)</translation>
+    </message>
+</context>
+<context>
     <name>Language</name>
     <message>
         <source>The interface will be in %1 from the next start of RAUMS.</source>
@@ -972,6 +1864,81 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>Study</source>
         <translation>Исследование</translation>
+    </message>
+</context>
+<context>
+    <name>MatrixView</name>
+    <message>
+        <source>link frames in the world</source>
+        <translation>системы координат звеньев в мировой системе</translation>
+    </message>
+    <message>
+        <source>pseudo-inertias</source>
+        <translation>матрицы псевдоинерции</translation>
+    </message>
+    <message>
+        <source>inertia matrix</source>
+        <translation>матрица инерции</translation>
+    </message>
+    <message>
+        <source>coupling coefficients, per i (n×n)</source>
+        <translation>коэффициенты скоростных составляющих, для каждого i (n×n)</translation>
+    </message>
+    <message>
+        <source>velocity coupling Σ hᵢₖₘ qdₖ qdₘ</source>
+        <translation>скоростные составляющие Σ hᵢₖₘ qdₖ qdₘ</translation>
+    </message>
+    <message>
+        <source>gravity</source>
+        <translation>гравитационная составляющая</translation>
+    </message>
+    <message>
+        <source>Jᵢ = ∫ r rᵀ dm about link frame i: the upper 3×3 in kg·m², the last column m·com in kg·m, the corner m in kg.</source>
+        <translation>Jᵢ = ∫ r rᵀ dm в системе координат звена i: верхний блок 3×3 в кг·м², последний столбец m·r_c в кг·м, угловой элемент m в кг.</translation>
+    </message>
+    <message>
+        <source>Homogeneous transform of link frame i in the world: rotation (3×3) and origin (m).</source>
+        <translation>Однородное преобразование системы координат звена i в мировую: поворот (3×3) и начало (м).</translation>
+    </message>
+    <message>
+        <source>Uᵢⱼ = ∂⁰Aᵢ/∂qⱼ: how link frame i moves with joint j (j ≤ i).</source>
+        <translation>Uᵢⱼ = ∂⁰Aᵢ/∂qⱼ: как система координат звена i смещается при движении сочленения j (j ≤ i).</translation>
+    </message>
+    <message>
+        <source>Dᵢₖ = Σⱼ tr(Uⱼₖ Jⱼ Uⱼᵢᵀ): rigid links only (the rotors&apos; G²Jm is added to the diagonal in τ).</source>
+        <translation>Dᵢₖ = Σⱼ tr(Uⱼₖ Jⱼ Uⱼᵢᵀ): только жёсткие звенья (инерция роторов G²Jm добавляется к диагонали при расчёте τ).</translation>
+    </message>
+    <message>
+        <source>Matrix</source>
+        <translation>Матрица</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Размер</translation>
+    </message>
+    <message>
+        <source>Copy as text</source>
+        <translation>Копировать как текст</translation>
+    </message>
+    <message>
+        <source>The selected matrix (or group) as aligned text</source>
+        <translation>Выбранная матрица (или группа) в виде выровненного текста</translation>
+    </message>
+    <message>
+        <source>Copy as LaTeX</source>
+        <translation>Копировать в LaTeX</translation>
+    </message>
+    <message>
+        <source>The selected matrix (or group) as LaTeX bmatrix</source>
+        <translation>Выбранная матрица (или группа) в виде LaTeX bmatrix</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n matrices (pick one to see it; Copy takes them all)</source>
+        <translation>
+            <numerusform>%n матрица (выберите одну, чтобы увидеть её; копируются все)</numerusform>
+            <numerusform>%n матрицы (выберите одну, чтобы увидеть её; копируются все)</numerusform>
+            <numerusform>%n матриц (выберите одну, чтобы увидеть её; копируются все)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1681,15 +2648,151 @@ Every edit can be undone (Ctrl+Z); values the scene cannot take are refused with
 <context>
     <name>RunHistoryView</name>
     <message>
+        <source>Runs of this session — pick two to compare (Ctrl+click)</source>
+        <translation>Расчёты этого сеанса — выберите два для сравнения (Ctrl+щелчок)</translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation>Задача</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Метод</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Завершён</translation>
+    </message>
+    <message>
+        <source>Rows</source>
+        <translation>Строки</translation>
+    </message>
+    <message>
         <source>Scene</source>
         <translation>Сцена</translation>
     </message>
+    <message>
+        <source>Status</source>
+        <translation>Состояние</translation>
+    </message>
+    <message>
+        <source>Write the overlay and the difference plots as a PNG image or an SVG drawing</source>
+        <translation>Сохранить графики наложения и разности как изображение PNG или рисунок SVG</translation>
+    </message>
+    <message>
+        <source>Column</source>
+        <translation>Столбец</translation>
+    </message>
+    <message>
+        <source>Run a problem twice (F5) to compare two runs: the graphs overlay them and the table lists the largest differences of every column.</source>
+        <translation>Выполните расчёт дважды (F5), чтобы сравнить два расчёта: графики наложат их друг на друга, а таблица покажет наибольшие расхождения по каждому столбцу.</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>значение</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Единица</translation>
+    </message>
+    <message>
+        <source>RMS Δ</source>
+        <translation>СКЗ Δ</translation>
+    </message>
+    <message>
+        <source>relative</source>
+        <translation>относительная</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n row(s)</source>
+        <translation>
+            <numerusform>%n строка</numerusform>
+            <numerusform>%n строки</numerusform>
+            <numerusform>%n строк</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>A and B are the same run: choose another one to compare.</source>
+        <translation>A и B — один и тот же расчёт: выберите для сравнения другой.</translation>
+    </message>
+    <message>
+        <source>Comparing %1 (A) with %2 (B)…</source>
+        <translation>Сравнение %1 (A) с %2 (B)…</translation>
+    </message>
+    <message>
+        <source>interpolated onto a common grid</source>
+        <translation>интерполировано на общую сетку</translation>
+    </message>
+    <message>
+        <source>same time grid</source>
+        <translation>одна и та же сетка по времени</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;B − A&lt;/b&gt;: %1 minus %2 — %n sample(s), %3.</source>
+        <translation>
+            <numerusform>&lt;b&gt;B − A&lt;/b&gt;: %1 минус %2 — %n отсчёт, %3.</numerusform>
+            <numerusform>&lt;b&gt;B − A&lt;/b&gt;: %1 минус %2 — %n отсчёта, %3.</numerusform>
+            <numerusform>&lt;b&gt;B − A&lt;/b&gt;: %1 минус %2 — %n отсчётов, %3.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>time grids differ (%1 and %2 samples): compared on %3 samples in %4–%5 s by linear interpolation</source>
+        <translation>сетки по времени различаются (число отсчётов — %1 и %2): сравнение на общей сетке (число отсчётов — %3) на отрезке %4–%5 с с линейной интерполяцией</translation>
+    </message>
+    <message>
+        <source>no common samples</source>
+        <translation>общих отсчётов нет</translation>
+    </message>
+    <message>
+        <source>columns only in a: %1; only in b: %2</source>
+        <translation>столбцы только в A: %1; только в B: %2</translation>
+    </message>
+    <message>
+        <source>Cannot compare: %1</source>
+        <translation>Сравнение невозможно: %1</translation>
+    </message>
 </context>
 <context>
-    <name>RunView</name>
+    <name>RunRecord</name>
     <message>
-        <source>Computing the analysis of run #%1…</source>
-        <translation>Вычисляется анализ расчёта № %1…</translation>
+        <source>inverse dynamics</source>
+        <translation>обратная задача динамики</translation>
+    </message>
+    <message>
+        <source>forward dynamics</source>
+        <translation>прямая задача динамики</translation>
+    </message>
+    <message>
+        <source>inverse</source>
+        <translation>обратная</translation>
+    </message>
+    <message>
+        <source>forward</source>
+        <translation>прямая</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>завершён</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>прерван</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>сбой</translation>
+    </message>
+    <message>
+        <source>Run #%1</source>
+        <translation>Расчёт № %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s)</source>
+        <translation>
+            <numerusform>%n отсчёт</numerusform>
+            <numerusform>%n отсчёта</numerusform>
+            <numerusform>%n отсчётов</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1710,9 +2813,69 @@ Every edit can be undone (Ctrl+Z); values the scene cannot take are refused with
         <source>Put each chosen drive&apos;s mass on the link that carries it, run the study again and choose again, until the choice holds</source>
         <translation>Добавить массу каждого выбранного привода к несущему его звену, повторить исследование и подбор, пока выбор не перестанет меняться</translation>
     </message>
+    <message>
+        <source>Joint</source>
+        <translation>Сочленение</translation>
+    </message>
+    <message>
+        <source>Motor</source>
+        <translation>Двигатель</translation>
+    </message>
+    <message>
+        <source>Gear</source>
+        <translation>Редуктор</translation>
+    </message>
+    <message>
+        <source>Mass [%1]</source>
+        <translation>Масса [%1]</translation>
+    </message>
+    <message>
+        <source>Motor: peak</source>
+        <translation>Двигатель: пик</translation>
+    </message>
+    <message>
+        <source>Motor: RMS</source>
+        <translation>Двигатель: СКЗ</translation>
+    </message>
+    <message>
+        <source>Motor: speed</source>
+        <translation>Двигатель: скорость</translation>
+    </message>
+    <message>
+        <source>Gear: peak</source>
+        <translation>Редуктор: пик</translation>
+    </message>
+    <message>
+        <source>Gear: RMS</source>
+        <translation>Редуктор: СКЗ</translation>
+    </message>
+    <message>
+        <source>Gear: speed</source>
+        <translation>Редуктор: скорость</translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation>Обоснование</translation>
+    </message>
 </context>
 <context>
     <name>SpecEditor</name>
+    <message>
+        <source>values</source>
+        <translation>значения</translation>
+    </message>
+    <message>
+        <source>range</source>
+        <translation>диапазон</translation>
+    </message>
+    <message>
+        <source>uniform</source>
+        <translation>равномерное</translation>
+    </message>
+    <message>
+        <source>normal</source>
+        <translation>нормальное</translation>
+    </message>
     <message>
         <source>Path</source>
         <translation>Путь</translation>
@@ -1729,7 +2892,7 @@ Every edit can be undone (Ctrl+Z); values the scene cannot take are refused with
         <source>Right-click a number in Properties or Dynamics → Vary in Study… adds it.
 values: a, b, c …  range: start, stop, count  uniform: low, high  normal: mean, std</source>
         <translation>Число добавляется правым щелчком в «Свойствах» или «Динамике» → «Варьировать в исследовании…».
-values: a, b, c …  range: начало, конец, количество  uniform: нижняя, верхняя граница  normal: среднее, СКО</translation>
+значения: a, b, c …  диапазон: начало, конец, количество  равномерное: нижняя и верхняя границы  нормальное: среднее, СКО</translation>
     </message>
     <message>
         <source>Remove</source>
@@ -2083,6 +3246,104 @@ values: a, b, c …  range: начало, конец, количество  unif
     <message>
         <source>drive torque limit</source>
         <translation>предельный момент привода</translation>
+    </message>
+</context>
+<context>
+    <name>TorqueTerms</name>
+    <message>
+        <source>inertial D·qdd</source>
+        <translation>инерционная D·qdd</translation>
+    </message>
+    <message>
+        <source>velocity coupling h</source>
+        <translation>скоростная составляющая h</translation>
+    </message>
+    <message>
+        <source>gravity c</source>
+        <translation>гравитационная составляющая c</translation>
+    </message>
+    <message>
+        <source>friction</source>
+        <translation>трение</translation>
+    </message>
+    <message>
+        <source>external loads −JᵀF</source>
+        <translation>внешние нагрузки −JᵀF</translation>
+    </message>
+    <message>
+        <source>rotor inertia G²Jm·qdd</source>
+        <translation>инерция роторов G²Jm·qdd</translation>
+    </message>
+    <message>
+        <source>inertial</source>
+        <translation>инерционная</translation>
+    </message>
+    <message>
+        <source>coupling</source>
+        <translation>скоростная</translation>
+    </message>
+    <message>
+        <source>gravity</source>
+        <translation>гравитационная</translation>
+    </message>
+    <message>
+        <source>loads</source>
+        <translation>нагрузки</translation>
+    </message>
+    <message>
+        <source>rotor</source>
+        <translation>роторы</translation>
+    </message>
+</context>
+<context>
+    <name>TorqueTermsView</name>
+    <message>
+        <source>Overlaid</source>
+        <translation>Наложением</translation>
+    </message>
+    <message>
+        <source>Each term as its own curve, with τ</source>
+        <translation>Каждая составляющая — отдельной кривой, вместе с τ</translation>
+    </message>
+    <message>
+        <source>Stacked</source>
+        <translation>Накоплением</translation>
+    </message>
+    <message>
+        <source>The terms stacked on each other: the stack ends on τ</source>
+        <translation>Составляющие складываются одна над другой: сумма доходит до τ</translation>
+    </message>
+    <message>
+        <source>Write the torque-terms plot as a PNG image or an SVG drawing</source>
+        <translation>Сохранить график составляющих моментов как изображение PNG или рисунок SVG</translation>
+    </message>
+    <message>
+        <source>Peak |term| per joint (largest in bold)</source>
+        <translation>Пиковая |составляющая| по сочленениям (наибольшая выделена)</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Сочленение</translation>
+    </message>
+    <message>
+        <source>max |τ%1| in %2</source>
+        <translation>max |τ%1| в %2</translation>
+    </message>
+    <message>
+        <source>%1: max %2 %3 at t = %4 s</source>
+        <translation>%1: max %2 %3 при t = %4 с</translation>
+    </message>
+    <message>
+        <source>%1: zero</source>
+        <translation>%1: ноль</translation>
+    </message>
+    <message>
+        <source>Zero all along (the scene has no data for them): %1.</source>
+        <translation>Равны нулю на всём движении (в сцене нет для них данных): %1.</translation>
+    </message>
+    <message>
+        <source>τ%1 (drive)</source>
+        <translation>τ%1 (привод)</translation>
     </message>
 </context>
 <context>
@@ -2479,6 +3740,17 @@ The user guide (guide.%1.md) was not found. It was looked for in:
     <message>
         <source>ends (%1 s) before it starts (%2 s)</source>
         <translation>заканчивается (%1 с) раньше, чем начинается (%2 с)</translation>
+    </message>
+</context>
+<context>
+    <name>VariantsModel</name>
+    <message>
+        <source>variant</source>
+        <translation>вариант</translation>
+    </message>
+    <message>
+        <source>status</source>
+        <translation>состояние</translation>
     </message>
 </context>
 <context>

@@ -14,11 +14,11 @@ from raums_gui.model.components import Inertia
 from untranslated import english_words, leftovers, menu_texts, widget_texts
 
 # entries of the menus and the toolbar that other modules make (the docks' show/hide actions, the
-# analysis views' actions from app/analysis/controller.py, the recent-files menu): their texts are
+# recent-files menu): their texts are
 # translated in the pass over those modules; this list then shrinks to nothing
 MADE_ELSEWHERE = [
-    r"/viewMenu/actionShow_\w+Dock\.",
-    r"/analysisMenu/actionShow(TorqueTerms|JointReactions|DriveSizing|Energy|InnerWorkings|RunHistory)\.",
+    r"/viewMenu/actionShow_(?!studyDock|torqueTermsDock|jointReactionsDock|driveSizingDock|energyDock|innerWorkingsDock"
+    r"|runHistoryDock)\w+Dock\.",
     r"/fileMenu/recentMenu/Clear Recent Files\.",
 ]
 

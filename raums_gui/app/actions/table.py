@@ -93,8 +93,8 @@ RUN_ACTIONS = (
 )
 
 ANALYSIS_ACTIONS = tuple(
-    Action(action_name, text, _show_view(attr), (shortcut,), tip=f"Show the {title} view")
-    for attr, _dock, title, action_name, text, shortcut in VIEWS
+    Action(action_name, text, _show_view(attr), (shortcut,), tip=tip)
+    for attr, _dock, _title, action_name, text, shortcut, tip in VIEWS
 ) + (
     Action("actionCompareIntegrators", QT_TRANSLATE_NOOP("Actions", "&Compare Integrators"),
            "analysis.compare_integrators", tip=QT_TRANSLATE_NOOP(

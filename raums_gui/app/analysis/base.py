@@ -9,7 +9,7 @@ from typing import Optional
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QRectF, QSize, Qt, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QRectF, QSize, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QColor, QFont, QFontDatabase, QPainter, QPen
 from PySide6.QtWidgets import (
     QAbstractItemView, QButtonGroup, QComboBox, QFrame, QGroupBox, QHBoxLayout, QHeaderView, QLabel, QLayout, QMenu,
@@ -20,6 +20,7 @@ from PySide6.QtWidgets import (
 from ...analysis.numbers import format_number
 from ..threads import Job
 from ..widgets.plot_export import export_plots_as
+from ..widgets.units import unit_text
 
 MAX_PLOT_POINTS = 5000  # curves of the analysis views show at most this many samples
 MAX_ANALYSIS_ROWS = 100_000  # per-sample analyses (terms, reactions, cross-check) of longer runs take every k-th row
@@ -86,8 +87,10 @@ class AnalysisPlot(pg.GraphicsLayoutWidget):
     :meth:`clear`, :meth:`getPlotItem` and :meth:`setXLink`; add other items with
     ``getPlotItem().addItem``."""
 
-    def __init__(self, name: str, left: str, bottom: str = "t [s]", legend: bool = True, legend_columns: int = 4):
+    def __init__(self, name: str, left: str, bottom: Optional[str] = None, legend: bool = True, legend_columns: int = 4):
         super().__init__()
+        if bottom is None:
+            bottom = time_axis()
         self.setObjectName(name)
         self.setBackground("w")
         self.setMinimumSize(160, 80)
@@ -119,9 +122,10 @@ class AnalysisPlot(pg.GraphicsLayoutWidget):
         self.clear = self.clear_plot  # GraphicsLayoutWidget binds clear() to the layout's, per instance
         # "Export…" in the plot's context menu: this plot, legend included, as PNG or SVG
         self.export_stem = re.sub(r"(?<!^)(?=[A-Z])", "_", name).lower()  # "termsPlot" -> "terms_plot"
-        self.export_action = QAction("Export…", self)
+        self.export_action = QAction(QCoreApplication.translate("AnalysisPlot", "Export…"), self)
         self.export_action.setObjectName(f"{name}Export")
-        self.export_action.setStatusTip("Write this plot as a PNG image or an SVG drawing")
+        self.export_action.setStatusTip(QCoreApplication.translate("AnalysisPlot",
+                                                                   "Write this plot as a PNG image or an SVG drawing"))
         self.export_action.triggered.connect(lambda _c=False: export_plots_as(self, [self], self.export_stem))
         self.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
         self.customContextMenuRequested.connect(self._show_context_menu)
@@ -173,7 +177,13 @@ class AnalysisPlot(pg.GraphicsLayoutWidget):
             self.fit_legend()
 
 
-def make_plot(name: str, left: str, bottom: str = "t [s]", legend: bool = True, legend_columns: int = 4) -> AnalysisPlot:
+def time_axis() -> str:
+    """The time axis's label, "t [s]" in the installed language."""
+    return QCoreApplication.translate("AnalysisPlot", "t [%1]").replace("%1", unit_text("s"))
+
+
+def make_plot(name: str, left: str, bottom: Optional[str] = None, legend: bool = True,
+              legend_columns: int = 4) -> AnalysisPlot:
     return AnalysisPlot(name, left, bottom, legend, legend_columns)
 
 
@@ -461,13 +471,14 @@ def splitter(*widgets, vertical: bool = False, stretch=(), sizes=None) -> QSplit
 # --------------------------------------------------------------------------------------------
 # exporting plots
 
-def export_button(name: str, plots, stem: str, tip: str = "Write the plots of this view as a PNG image or an SVG drawing"):
+def export_button(name: str, plots, stem: str, tip: Optional[str] = None):
     """An "Export…" button (objectName ``name``) writing ``plots`` (a callable giving the plots the
-    view shows) through :func:`export_plots_as`."""
+    view shows) through :func:`export_plots_as`; ``tip``: its tool tip, translated by the caller."""
     b = QToolButton()
     b.setObjectName(name)
-    b.setText("Export…")
-    b.setToolTip(tip)
+    b.setText(QCoreApplication.translate("AnalysisPlot", "Export…"))
+    b.setToolTip(tip or QCoreApplication.translate("AnalysisPlot",
+                                                   "Write the plots of this view as a PNG image or an SVG drawing"))
     b.clicked.connect(lambda _c=False: export_plots_as(b, plots, stem))
     return b
 
@@ -486,7 +497,7 @@ class CancellableJob(Job):
 
     def __init__(self, name: str, button_name: str, tip: str, parent=None):
         super().__init__(name, parent)
-        self.button = QPushButton("Cancel")
+        self.button = QPushButton(QCoreApplication.translate("AnalysisViews", "Cancel"))
         self.button.setObjectName(button_name)
         self.button.setToolTip(tip)
         self.button.setEnabled(False)
@@ -521,17 +532,28 @@ class CancellableJob(Job):
 # the views of a run
 
 
+def joint_label(j: int, name: str) -> str:
+    """"Joint 2 · elbow" (``j`` from 0) in the installed language."""
+    return QCoreApplication.translate("AnalysisViews", "Joint %1 · %2").replace("%1", str(j + 1)).replace("%2", name)
+
+
 def joint_items(combo: QComboBox, names, extra=()) -> None:
     """Fill a joint selector ("1 · waist", …), keeping the chosen index where it still exists."""
     old = combo.currentIndex()
     combo.blockSignals(True)
     combo.clear()
     for j, name in enumerate(names):
-        combo.addItem(f"Joint {j + 1} · {name}", j)
+        combo.addItem(joint_label(j, name), j)
     for text, data in extra:
         combo.addItem(text, data)
     combo.setCurrentIndex(old if 0 <= old < combo.count() else 0)
     combo.blockSignals(False)
+
+
+def stride_note(stride: int) -> str:
+    """The header's note that a long run is analysed at every ``stride``-th sample."""
+    return (f" <span style='color:{MUTED}'>"
+            + QCoreApplication.translate("AnalysisViews", "(1 sample in %1)").replace("%1", str(stride)) + "</span>")
 
 
 PROGRESS_TICK_MS = 100  # how often a view shows its job's progress
@@ -545,7 +567,7 @@ class RunView(QWidget):
     GUI thread. ``result`` is the last result applied. While the job works the view says
     "Computing…" over a progress bar (the share done when the job reports it, else busy)."""
 
-    placeholder_text = "Run a problem (F5) to see this analysis."
+    placeholder_text = QT_TRANSLATE_NOOP("AnalysisViews", "Run a problem (F5) to see this analysis.")
     polls_cancel = False  # the job function takes should_cancel= and on_progress= (and uses them)
     computed = Signal()
 
@@ -559,7 +581,7 @@ class RunView(QWidget):
         self.runner.finished.connect(self._on_result)
         self.runner.failed.connect(self._on_failed)
         outer = vbox(self, margins=(4, 4, 4, 4), spacing=4)
-        self.page = Page(self.placeholder_text)
+        self.page = Page(self.placeholder())
         outer.addWidget(self.page, 1)
         self.body = vbox(self.page.content, margins=(0, 0, 0, 0), spacing=4)
         self.header = header_label(f"{name}Header")
@@ -570,6 +592,10 @@ class RunView(QWidget):
     def sizeHint(self):
         return VIEW_SIZE_HINT
 
+    def placeholder(self) -> str:
+        """:attr:`placeholder_text` in the installed language."""
+        return QCoreApplication.translate("AnalysisViews", self.placeholder_text)
+
     def set_record(self, record) -> None:
         """Show the analysis of ``record`` (None: the placeholder)."""
         self.record = record
@@ -577,9 +603,10 @@ class RunView(QWidget):
             self.result = None
             self.runner.forget()
             self._progress_tick.stop()
-            self.page.show_placeholder(self.placeholder_text)
+            self.page.show_placeholder(self.placeholder())
             return
-        self.header.setText(record.describe() + f" <span style='color:{MUTED}'>— computing…</span>")
+        self.header.setText(record.describe() + f" <span style='color:{MUTED}'>"
+                            + QCoreApplication.translate("AnalysisViews", "— computing…") + "</span>")
         self._submit()
 
     def _submit(self):
@@ -597,7 +624,8 @@ class RunView(QWidget):
             self._progress_tick.stop()
             return
         fraction = self.runner.token.fraction if self.polls_cancel else None
-        text = self.tr("Computing the analysis of run #%1…").replace("%1", str(self.record.number))
+        text = QCoreApplication.translate("AnalysisViews", "Computing the analysis of run #%1…").replace(
+            "%1", str(self.record.number))
         self.page.show_progress(text, fraction)
 
     def _job_args(self) -> tuple:
@@ -620,7 +648,8 @@ class RunView(QWidget):
         self._progress_tick.stop()
         self.error = message
         self.result = None
-        self.page.show_placeholder(f"The analysis failed:\n{message.strip().splitlines()[0]}")
+        self.page.show_placeholder(QCoreApplication.translate("AnalysisViews", "The analysis failed:\n%1").replace(
+            "%1", message.strip().splitlines()[0]))
         self.computed.emit()
 
     def _apply(self, result) -> None:

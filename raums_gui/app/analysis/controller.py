@@ -32,9 +32,10 @@ import os
 from html import escape
 from typing import Optional
 
-from PySide6.QtCore import QObject, QTimer, QUrl, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QObject, QTimer, QUrl, Signal
 
 from ...dynamics import DEFAULT_METHOD
+from .. import i18n
 from ..dialogs.service import dialogs
 from ..threads import Job
 from .drive_sizing import DriveSizingView
@@ -44,28 +45,45 @@ from .joint_reactions import JointReactionsView
 from .run_history import RunHistory, RunHistoryView
 from .torque_terms import TorqueTermsView
 
-# (attribute, dock objectName, title, action objectName, menu text, shortcut)
+# (attribute, dock objectName, title, action objectName, menu text, shortcut, the action's tip); the
+# title in the context "AnalysisViews", the menu text and the tip in "Actions" (actions/builder.py)
 VIEWS = (
-    ("terms", "torqueTermsDock", "Torque Terms", "actionShowTorqueTerms", "&Torque Terms", "Ctrl+1"),
-    ("reactions", "jointReactionsDock", "Joint Reactions", "actionShowJointReactions", "Joint &Reactions", "Ctrl+2"),
-    ("drives", "driveSizingDock", "Drive Sizing", "actionShowDriveSizing", "&Drive Sizing", "Ctrl+3"),
-    ("energy", "energyDock", "Energy and Integrators", "actionShowEnergy", "&Energy and Integrators", "Ctrl+4"),
-    ("inner", "innerWorkingsDock", "Inner Workings", "actionShowInnerWorkings", "&Inner Workings", "Ctrl+5"),
-    ("runs", "runHistoryDock", "Run History", "actionShowRunHistory", "Run &History", "Ctrl+6"),
+    ("terms", "torqueTermsDock", QT_TRANSLATE_NOOP("AnalysisViews", "Torque Terms"), "actionShowTorqueTerms",
+     QT_TRANSLATE_NOOP("Actions", "&Torque Terms"), "Ctrl+1", QT_TRANSLATE_NOOP("Actions", "Show the Torque Terms view")),
+    ("reactions", "jointReactionsDock", QT_TRANSLATE_NOOP("AnalysisViews", "Joint Reactions"), "actionShowJointReactions",
+     QT_TRANSLATE_NOOP("Actions", "Joint &Reactions"), "Ctrl+2",
+     QT_TRANSLATE_NOOP("Actions", "Show the Joint Reactions view")),
+    ("drives", "driveSizingDock", QT_TRANSLATE_NOOP("AnalysisViews", "Drive Sizing"), "actionShowDriveSizing",
+     QT_TRANSLATE_NOOP("Actions", "&Drive Sizing"), "Ctrl+3", QT_TRANSLATE_NOOP("Actions", "Show the Drive Sizing view")),
+    ("energy", "energyDock", QT_TRANSLATE_NOOP("AnalysisViews", "Energy and Integrators"), "actionShowEnergy",
+     QT_TRANSLATE_NOOP("Actions", "&Energy and Integrators"), "Ctrl+4",
+     QT_TRANSLATE_NOOP("Actions", "Show the Energy and Integrators view")),
+    ("inner", "innerWorkingsDock", QT_TRANSLATE_NOOP("AnalysisViews", "Inner Workings"), "actionShowInnerWorkings",
+     QT_TRANSLATE_NOOP("Actions", "&Inner Workings"), "Ctrl+5",
+     QT_TRANSLATE_NOOP("Actions", "Show the Inner Workings view")),
+    ("runs", "runHistoryDock", QT_TRANSLATE_NOOP("AnalysisViews", "Run History"), "actionShowRunHistory",
+     QT_TRANSLATE_NOOP("Actions", "Run &History"), "Ctrl+6", QT_TRANSLATE_NOOP("Actions", "Show the Run History view")),
 )
 
 
 REPORT_TICK_MS = 200  # how often the report's stage is shown while it is written
+# the stages build_report names as it goes, as the GUI shows them
+STAGES = {"inverse dynamics": QT_TRANSLATE_NOOP("AnalysisController", "inverse dynamics"),
+          "forward dynamics": QT_TRANSLATE_NOOP("AnalysisController", "forward dynamics"),
+          "integrator comparison": QT_TRANSLATE_NOOP("AnalysisController", "integrator comparison"),
+          "torque terms and reactions": QT_TRANSLATE_NOOP("AnalysisController", "torque terms and reactions"),
+          "cross-check": QT_TRANSLATE_NOOP("AnalysisController", "cross-check"),
+          "round trip": QT_TRANSLATE_NOOP("AnalysisController", "round trip")}
 
 
-def _report_job(scene, folder, method, envelope, token):
-    """The report of ``scene`` written into ``folder``: (paths, warnings). The stage under way is
-    left in ``token.text``."""
+def _report_job(scene, folder, method, envelope, language, token):
+    """The report of ``scene`` in ``language`` written into ``folder``: (paths, warnings). The stage
+    under way is left in ``token.text``."""
     from ...analysis import build_report
 
     report = build_report(scene, method=method, envelope=envelope, should_cancel=token.should_cancel,
-                          on_progress=lambda stage: token.on_progress(0.0, stage))
-    token.on_progress(0.0, "writing the files")
+                          on_progress=lambda stage: token.on_progress(0.0, stage), language=language)
+    token.on_progress(0.0, QCoreApplication.translate("AnalysisController", "writing the files"))
     paths = report.write(folder)
     return paths, list(report.warnings)
 
@@ -114,7 +132,7 @@ class AnalysisController(QObject):
     def make_docks(self, make_dock) -> list:
         """The views as dock widgets (``make_dock(name, title, widget)`` of the main window)."""
         for attr, name, title, *_ in VIEWS:
-            self.docks[attr] = make_dock(name, title, getattr(self, attr))
+            self.docks[attr] = make_dock(name, QCoreApplication.translate("AnalysisViews", title), getattr(self, attr))
         return list(self.docks.values())
 
     def show_view(self, attr: str) -> None:
@@ -173,7 +191,7 @@ class AnalysisController(QObject):
     def compute_round_trip(self) -> bool:
         self.show_view("inner")
         if not self.inner.compute_round_trip():
-            self._message("The round trip needs a run of a scene with a motion: run inverse dynamics first")
+            self._message(self.tr("The round trip needs a run of a scene with a motion: run inverse dynamics first"))
             return False
         return True
 
@@ -189,7 +207,7 @@ class AnalysisController(QObject):
     def write_report(self, folder: Optional[str] = None) -> bool:
         """Write report.html and its CSV tables for the open scene into ``folder`` (asked for when None)."""
         if self.report_runner.is_busy():
-            self._message("A report is being written already")
+            self._message(self.tr("A report is being written already"))
             return False
         doc = self.document
         if folder is None:
@@ -197,28 +215,30 @@ class AnalysisController(QObject):
             if not folder:
                 return False
         folder = os.fspath(folder)
+        cannot = self.tr("Cannot write the report")
         if os.path.exists(folder) and not os.path.isdir(folder):
-            dialogs.error(self.window, "Cannot write the report", f"{folder}: exists and is not a folder")
+            dialogs.error(self.window, cannot, self.tr("%1: exists and is not a folder").replace("%1", folder))
             return False
         errors = doc.errors()
         if errors:
-            dialogs.error(self.window, "Cannot write the report", "The scene has errors:\n"
-                          + "\n".join(str(f) for f in errors[:10]))
+            dialogs.error(self.window, cannot, self.tr("The scene has errors:") + "\n"
+                          + "\n".join(i18n.finding_text(f) for f in errors[:10]))
             return False
         scene = doc.snapshot()
         if scene.motion is None and scene.simulation is None:
-            dialogs.error(self.window, "Cannot write the report",
-                          "The report needs a motion (inverse dynamics) or a simulation (forward dynamics).")
+            dialogs.error(self.window, cannot,
+                          self.tr("The report needs a motion (inverse dynamics) or a simulation (forward dynamics)."))
             return False
         try:
             os.makedirs(folder, exist_ok=True)  # a new folder is made now: a refusal shows before the work
         except OSError as e:
-            dialogs.error(self.window, "Cannot write the report", f"{folder}: {e.strerror or e}")
+            dialogs.error(self.window, cannot, f"{folder}: {e.strerror or e}")
             return False
         self.report_paths, self.report_error, self.report_folder = [], None, folder
         self._report_enabled(False)
         method, envelope = self._method(), self.drives.envelope
-        self.report_runner.start(lambda token: _report_job(scene, folder, method, envelope, token))
+        language = i18n.language()  # the report speaks the interface's language
+        self.report_runner.start(lambda token: _report_job(scene, folder, method, envelope, language, token))
         self._show_report_stage()
         self._report_timer.start()
         return True
@@ -235,6 +255,7 @@ class AnalysisController(QObject):
         """The report's progress: the stage under way, in the drive view and the status bar."""
         token = self.report_runner.token
         stage = token.text if token is not None and token.text else self.tr("starting")
+        stage = self.tr(STAGES[stage]) if stage in STAGES else stage
         text = self.tr("Writing the report into %1: %2…").replace("%1", self.report_folder or "").replace("%2", stage)
         self.drives.set_report_status(escape(text), "info")
         self._message(text, 0)
@@ -258,25 +279,29 @@ class AnalysisController(QObject):
         html = next((p for p in paths if p.endswith(".html")), paths[-1] if paths else "")
         url = QUrl.fromLocalFile(html).toString()
         others = ", ".join(os.path.basename(p) for p in paths if p != html)
-        text = (f"Report written: <a href='{url}'>{escape(html)}</a>" + (f" with {escape(others)}" if others else "")
-                + (f" — {len(warnings)} warning{'s' if len(warnings) != 1 else ''} in it" if warnings else ""))
+        text = self.tr("Report written: %1").replace("%1", f"<a href='{url}'>{escape(html)}</a>")
+        if others:
+            text += " " + self.tr("with %1").replace("%1", escape(others))
+        if warnings:
+            text += " — " + self.tr("%n warning(s) in it", "", len(warnings))
         self.drives.set_report_status(text, "ok")
-        self._message(f"Report written: {html}", 10000)
+        self._message(self.tr("Report written: %1").replace("%1", html), 10000)
         if html:
             dialogs.open_document(self.window, html)
         self.reportWritten.emit(paths)
 
     def _on_report_cancelled(self, _partial=None):
         self._report_done()
-        self.drives.set_report_status("The report was cancelled.", "info")
+        self.drives.set_report_status(self.tr("The report was cancelled."), "info")
 
     def _on_report_failed(self, message):
         self._report_done()
         self.report_error = message
-        first = message.strip().splitlines()[0] if message.strip() else "the report failed"
-        self.drives.set_report_status(f"The report failed: {escape(first)}", "error")
-        self._message(f"The report failed: {first}", 10000)
-        dialogs.error(self.window, "Cannot write the report", message)
+        first = message.strip().splitlines()[0] if message.strip() else self.tr("the report failed")
+        failed = self.tr("The report failed: %1")
+        self.drives.set_report_status(failed.replace("%1", escape(first)), "error")
+        self._message(failed.replace("%1", first), 10000)
+        dialogs.error(self.window, self.tr("Cannot write the report"), message)
         self.reportFailed.emit(message)
 
     # ---------------------------------------------------------------- jobs

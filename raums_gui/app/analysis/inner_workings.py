@@ -17,7 +17,7 @@ from __future__ import annotations
 from typing import Optional
 
 import numpy as np
-from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, QTimer, Signal
 from PySide6.QtGui import QBrush, QColor, QGuiApplication
 from PySide6.QtWidgets import (
     QAbstractItemView, QCheckBox, QHeaderView, QPushButton, QTableWidget, QTableWidgetItem, QTreeWidget,
@@ -32,17 +32,31 @@ from ...analysis.numbers import NOISE, is_noise
 from ...dynamics import DEFAULT_METHOD
 from ..threads import Job
 from ..widgets.scrolling import vertical_scroll
+from ..widgets.units import unit_text
 
 GROUP_TITLES = {
-    "A0": ("⁰Aᵢ", "link frames in the world"),
+    "A0": ("⁰Aᵢ", QT_TRANSLATE_NOOP("MatrixView", "link frames in the world")),
     "U": ("Uᵢⱼ", "∂⁰Aᵢ/∂qⱼ"),
-    "J": ("Jᵢ", "pseudo-inertias"),
-    "D": ("D", "inertia matrix"),
-    "h_ikm": ("hᵢₖₘ", "coupling coefficients, per i (n×n)"),
-    "h": ("h", "velocity coupling Σ hᵢₖₘ qdₖ qdₘ"),
-    "c": ("c", "gravity"),
+    "J": ("Jᵢ", QT_TRANSLATE_NOOP("MatrixView", "pseudo-inertias")),
+    "D": ("D", QT_TRANSLATE_NOOP("MatrixView", "inertia matrix")),
+    "h_ikm": ("hᵢₖₘ", QT_TRANSLATE_NOOP("MatrixView", "coupling coefficients, per i (n×n)")),
+    "h": ("h", QT_TRANSLATE_NOOP("MatrixView", "velocity coupling Σ hᵢₖₘ qdₖ qdₘ")),
+    "c": ("c", QT_TRANSLATE_NOOP("MatrixView", "gravity")),
     "tau": ("τ", "D·qdd + h + c"),
 }
+NOTES = {"J": QT_TRANSLATE_NOOP("MatrixView", "Jᵢ = ∫ r rᵀ dm about link frame i: the upper 3×3 in kg·m², the last "
+                                              "column m·com in kg·m, the corner m in kg."),
+         "A0": QT_TRANSLATE_NOOP("MatrixView", "Homogeneous transform of link frame i in the world: rotation (3×3) "
+                                               "and origin (m)."),
+         "U": QT_TRANSLATE_NOOP("MatrixView", "Uᵢⱼ = ∂⁰Aᵢ/∂qⱼ: how link frame i moves with joint j (j ≤ i)."),
+         "D": QT_TRANSLATE_NOOP("MatrixView", "Dᵢₖ = Σⱼ tr(Uⱼₖ Jⱼ Uⱼᵢᵀ): rigid links only (the rotors' G²Jm is added "
+                                              "to the diagonal in τ).")}
+
+
+def group_title(group: str) -> tuple:
+    """(symbol, what it is) of a group of matrices, in the installed language."""
+    sym, what = GROUP_TITLES.get(group, (group, ""))
+    return sym, QCoreApplication.translate("MatrixView", what) if what else what
 _KEY = Qt.ItemDataRole.UserRole
 
 
@@ -58,7 +72,7 @@ class MatrixView(QWidget):
         self._key: Optional[str] = "D"
         self.tree = QTreeWidget()
         self.tree.setObjectName("matrixTree")
-        self.tree.setHeaderLabels(["Matrix", "Size"])
+        self.tree.setHeaderLabels([self.tr("Matrix"), self.tr("Size")])
         self.tree.setUniformRowHeights(True)
         self.tree.setAlternatingRowColors(True)
         self.tree.header().setSectionResizeMode(0, QHeaderView.ResizeMode.Stretch)
@@ -69,13 +83,13 @@ class MatrixView(QWidget):
         right = QWidget()
         rl = vbox(right, margins=(4, 0, 0, 0), spacing=4)
         self.title = header_label("matrixTitle")
-        self.copy_text = QPushButton("Copy as text")
+        self.copy_text = QPushButton(self.tr("Copy as text"))
         self.copy_text.setObjectName("copyMatrixText")
-        self.copy_text.setToolTip("The selected matrix (or group) as aligned text")
+        self.copy_text.setToolTip(self.tr("The selected matrix (or group) as aligned text"))
         self.copy_text.clicked.connect(lambda: self.copy("text"))
-        self.copy_latex = QPushButton("Copy as LaTeX")
+        self.copy_latex = QPushButton(self.tr("Copy as LaTeX"))
         self.copy_latex.setObjectName("copyMatrixLatex")
-        self.copy_latex.setToolTip("The selected matrix (or group) as LaTeX bmatrix")
+        self.copy_latex.setToolTip(self.tr("The selected matrix (or group) as LaTeX bmatrix"))
         self.copy_latex.clicked.connect(lambda: self.copy("latex"))
         rl.addLayout(hbox(self.title, self.copy_text, self.copy_latex, stretch_at=0))
         self.grid = QTableWidget(0, 0)
@@ -107,7 +121,7 @@ class MatrixView(QWidget):
         if inner is not None:
             for group in inner.groups():
                 mats = inner.select([group])
-                sym, what = GROUP_TITLES.get(group, (group, ""))
+                sym, what = group_title(group)
                 if len(mats) == 1:
                     m = mats[0]
                     it = QTreeWidgetItem([f"{m.label} — {what}" if m.label == sym else f"{sym} — {what}",
@@ -190,8 +204,9 @@ class MatrixView(QWidget):
             self.note.setText("")
             return
         if len(mats) > 1:
-            sym, what = GROUP_TITLES.get(mats[0].group, (mats[0].group, ""))
-            self.title.setText(f"<b>{sym}</b> — {what}: {len(mats)} matrices (pick one to see it; Copy takes them all)")
+            sym, what = group_title(mats[0].group)
+            self.title.setText(f"<b>{sym}</b> — {what}: "
+                               + self.tr("%n matrices (pick one to see it; Copy takes them all)", "", len(mats)))
             g.setRowCount(0)
             g.setColumnCount(0)
             self.note.setText("")
@@ -217,14 +232,10 @@ class MatrixView(QWidget):
                 if is_noise(v, scale):
                     it.setForeground(grey)
                 g.setItem(i, k, it)
-        sym, what = GROUP_TITLES.get(m.group, (m.group, ""))
-        unit = f" [{m.unit}]" if m.unit else ""
+        sym, what = group_title(m.group)
+        unit = f" [{' / '.join(unit_text(u) for u in m.unit.split(' / '))}]" if m.unit else ""
         self.title.setText(f"<b>{m.label}</b>{unit} — {what} <span style='color:{MUTED}'>({rows}×{cols})</span>")
-        notes = {"J": "Jᵢ = ∫ r rᵀ dm about link frame i: the upper 3×3 in kg·m², the last column m·com in kg·m, the corner m in kg.",
-                 "A0": "Homogeneous transform of link frame i in the world: rotation (3×3) and origin (m).",
-                 "U": "Uᵢⱼ = ∂⁰Aᵢ/∂qⱼ: how link frame i moves with joint j (j ≤ i).",
-                 "D": "Dᵢₖ = Σⱼ tr(Uⱼₖ Jⱼ Uⱼᵢᵀ): rigid links only (the rotors' G²Jm is added to the diagonal in τ)."}
-        self.note.setText(notes.get(m.group, ""))
+        self.note.setText(self.tr(NOTES[m.group]) if m.group in NOTES else "")
 
     def values(self) -> Optional[np.ndarray]:
         """The grid's numbers (what is shown, as floats)."""
@@ -278,19 +289,31 @@ def _round_trips(scene, method, should_cancel=None, on_progress=None):
     report = on_progress or (lambda fraction, text="": None)
     share = 0.5 if coulomb else 1.0  # of the whole, per simulation
     rt = round_trip(scene, method=method, should_cancel=should_cancel,
-                    on_progress=lambda f: report(share * f, "with the drives' friction"))
+                    on_progress=lambda f: report(share * f, QCoreApplication.translate("InnerWorkingsView",
+                                                                                       "with the drives' friction")))
     smooth = None
     if coulomb:
         smooth = round_trip(scene, method=method, coulomb=False, should_cancel=should_cancel,
-                            on_progress=lambda f: report(0.5 + 0.5 * f, "without Coulomb friction"))
+                            on_progress=lambda f: report(0.5 + 0.5 * f, QCoreApplication.translate(
+                                "InnerWorkingsView", "without Coulomb friction")))
     return rt, smooth
+
+
+STATUSES = {"complete": QT_TRANSLATE_NOOP("InnerWorkingsView", "complete"),
+            "failed": QT_TRANSLATE_NOOP("InnerWorkingsView", "failed"),
+            "cancelled": QT_TRANSLATE_NOOP("InnerWorkingsView", "cancelled")}
+
+
+def _status_text(status: str) -> str:
+    return QCoreApplication.translate("InnerWorkingsView", STATUSES[status]) if status in STATUSES else status
 
 
 class InnerWorkingsView(QWidget):
     """Lagrange–Euler matrices at the selected sample, and the method checks (module docstring)."""
 
-    placeholder_text = ("Run a problem (F5) to look inside the Lagrange–Euler formulation at any sample: "
-                        "the link transforms ⁰Aᵢ, their derivatives Uᵢⱼ, the pseudo-inertias Jᵢ, D, h and c.")
+    placeholder_text = QT_TRANSLATE_NOOP("AnalysisViews", "Run a problem (F5) to look inside the Lagrange–Euler "
+                                         "formulation at any sample: the link transforms ⁰Aᵢ, their derivatives Uᵢⱼ, "
+                                         "the pseudo-inertias Jᵢ, D, h and c.")
     computed = Signal()
 
     def __init__(self, parent=None):
@@ -311,13 +334,16 @@ class InnerWorkingsView(QWidget):
         self.runner.failed.connect(self._on_inner_failed)
         self.cross_runner = Job("cross-check", self)
         self.cross_runner.finished.connect(self._on_cross)
-        self.cross_runner.failed.connect(lambda m: self.cross_label.setText(f"Cross-check failed: {m.splitlines()[0]}"))
-        self.rt_job = CancellableJob("round-trip", "roundTripCancelButton", "Stop the round trip's simulation", self)
+        self.cross_runner.failed.connect(
+            lambda m: self.cross_label.setText(self.tr("Cross-check failed: %1").replace("%1", m.splitlines()[0])))
+        self.rt_job = CancellableJob("round-trip", "roundTripCancelButton", self.tr("Stop the round trip's simulation"),
+                                     self)
         self.rt_cancel_button = self.rt_job.button
         self.rt_job.finished.connect(self._on_round_trip)
         self.rt_job.failed.connect(self._on_round_trip_failed)
         self.rt_job.cancelling.connect(
-            lambda: self.rt_label.setText(f"<span style='color:{MUTED}'>cancelling the round trip…</span>"))
+            lambda: self.rt_label.setText(f"<span style='color:{MUTED}'>" + self.tr("cancelling the round trip…")
+                                          + "</span>"))
         self.rt_job.cancelled.connect(self._on_round_trip_cancelled)
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
@@ -325,33 +351,37 @@ class InnerWorkingsView(QWidget):
         self._timer.timeout.connect(self._compute)
 
         outer = vbox(self, margins=(4, 4, 4, 4), spacing=4)
-        self.page = Page(self.placeholder_text)
+        self.page = Page(self.placeholder())
         outer.addWidget(self.page, 1)
         body = vbox(self.page.content, margins=(0, 0, 0, 0), spacing=4)
         self.header = header_label("innerHeader")
-        self.h_ikm = QCheckBox("include hᵢₖₘ")
+        self.h_ikm = QCheckBox(self.tr("include hᵢₖₘ"))
         self.h_ikm.setObjectName("innerHikm")
-        self.h_ikm.setToolTip("Also compute the coupling coefficients hᵢₖₘ (n matrices n×n)")
+        self.h_ikm.setToolTip(self.tr("Also compute the coupling coefficients hᵢₖₘ (n matrices n×n)"))
         self.h_ikm.toggled.connect(lambda _on: self._schedule(now=True))
         body.addLayout(hbox(self.header, self.h_ikm, stretch_at=0))
         self.matrices = MatrixView()
         checks = QWidget()
         cl = vbox(checks, margins=(4, 0, 0, 0), spacing=6)
         self.cross_label = rich_label("crossCheckLabel")
-        cl.addWidget(group_box("Lagrange–Euler vs Newton–Euler", self.cross_label))
-        self.rt_label = rich_label("roundTripLabel", "Simulate the motion's own torques (rk4, the motion's dt) and "
-                                   "compare with the motion.")
-        self.rt_button = QPushButton("Compute round trip")
+        cl.addWidget(group_box(self.tr("Lagrange–Euler vs Newton–Euler"), self.cross_label))
+        self.rt_label = rich_label("roundTripLabel", self.tr("Simulate the motion's own torques (rk4, the motion's dt) "
+                                                             "and compare with the motion."))
+        self.rt_button = QPushButton(self.tr("Compute round trip"))
         self.rt_button.setObjectName("roundTripButton")
         self.rt_button.clicked.connect(lambda: self.compute_round_trip())
-        cl.addWidget(group_box("Round trip: motion → τ → motion", self.rt_label,
+        cl.addWidget(group_box(self.tr("Round trip: motion → τ → motion"), self.rt_label,
                                hbox(None, self.rt_cancel_button, self.rt_button)))
         cl.addStretch(1)
         body.addWidget(splitter(self.matrices, vertical_scroll(checks), stretch=(3, 1), sizes=(900, 340)), 1)
-        self.matrices.copied.connect(lambda text: self.header.setToolTip("Copied to the clipboard"))
+        self.matrices.copied.connect(lambda text: self.header.setToolTip(self.tr("Copied to the clipboard")))
 
     def sizeHint(self):
         return VIEW_SIZE_HINT
+
+    def placeholder(self) -> str:
+        """:attr:`placeholder_text` in the installed language."""
+        return QCoreApplication.translate("AnalysisViews", self.placeholder_text)
 
     # ---------------------------------------------------------------- feeding
     def set_record(self, record, row: Optional[int] = None) -> None:
@@ -363,18 +393,18 @@ class InnerWorkingsView(QWidget):
             self.cross_runner.forget()
             self.rt_job.forget()
             self.rt_button.setEnabled(record is not None and getattr(record.scene, "motion", None) is not None)
-            self.rt_label.setText("Simulate the motion's own torques (rk4, the motion's dt) from its start and compare "
-                                  "with the motion." if self.rt_button.isEnabled() else
-                                  "The scene has no motion: nothing to recover.")
+            self.rt_label.setText(self.tr("Simulate the motion's own torques (rk4, the motion's dt) from its start and "
+                                          "compare with the motion.") if self.rt_button.isEnabled() else
+                                  self.tr("The scene has no motion: nothing to recover."))
         self.record = record
         self.inner = None
         self.inner_row = None
         if record is None or record.rows == 0 or record.scene is None:
             self.runner.forget()
-            self.page.show_placeholder(self.placeholder_text)
+            self.page.show_placeholder(self.placeholder())
             return
         self.row = record.rows - 1 if row is None else int(np.clip(row, 0, record.rows - 1))
-        self.cross_label.setText(f"<span style='color:{MUTED}'>checking the whole run…</span>")
+        self.cross_label.setText(f"<span style='color:{MUTED}'>" + self.tr("checking the whole run…") + "</span>")
         self._cross_pending = True
         if self.isVisible():
             self._start_cross()
@@ -426,31 +456,35 @@ class InnerWorkingsView(QWidget):
         row, inner = result
         self.inner, self.inner_row = inner, row
         rec = self.record
-        self.header.setText(f"Sample <b>{row + 1}</b> of {rec.rows} · <b>t = {inner.t:.5g} s</b> · {rec.short()}"
-                            f" <span style='color:{MUTED}'>(follows the results table and the playback)</span>")
+        self.header.setText(self.tr("Sample <b>%1</b> of %2 · <b>t = %3 s</b> · %4").replace("%1", str(row + 1))
+                            .replace("%2", str(rec.rows)).replace("%3", f"{inner.t:.5g}").replace("%4", rec.short())
+                            + f" <span style='color:{MUTED}'>"
+                            + self.tr("(follows the results table and the playback)") + "</span>")
         self.matrices.set_inner(inner)
         self.page.show_content()
         self.computed.emit()
 
     def _on_inner_failed(self, message):
-        self.page.show_placeholder(f"The matrices could not be computed:\n{message.strip().splitlines()[0]}")
+        self.page.show_placeholder(self.tr("The matrices could not be computed:\n%1").replace(
+            "%1", message.strip().splitlines()[0]))
         self.computed.emit()
 
     def _on_cross(self, c):
         self.cross = c
         scale = float(np.max(np.abs(c.tau_ne), initial=0.0))
         ok = c.max_abs <= 1e-8 * max(scale, 1.0)  # N·m or N: rounding, not a difference of the methods
-        verdict = ("<span style='color:#17692f'><b>✓ agree</b></span>" if ok else
-                   "<span style='color:#a31d1d'><b>✗ differ</b></span>")
+        verdict = ("<span style='color:#17692f'><b>" + self.tr("✓ agree") + "</b></span>" if ok else
+                   "<span style='color:#a31d1d'><b>" + self.tr("✗ differ") + "</b></span>")
         unit = ""
         if self.record is not None:
             units = sorted({col.unit for col in self.record.table.columns if col.name.startswith("tau") and col.unit})
-            unit = " " + " / ".join(units) if units else ""
+            unit = " " + " / ".join(unit_text(u) for u in units) if units else ""
+        rel = self.tr("; %1 of max |τ|").replace("%1", num(c.max_rel, 2)) if scale > 1e-6 else ""
         self.cross_label.setText(
-            f"{verdict} to <b>{num(c.max_abs, 3)}{unit}</b> (largest |τ<sub>LE</sub> − τ<sub>NE</sub>|, joint {c.joint} at "
-            f"t = {c.t:.4g} s" + (f"; {num(c.max_rel, 2)} of max |τ|" if scale > 1e-6 else "")
-            + f") over all {len(c.tau_le)} samples. "
-            f"Mass matrices: max |D<sub>LE</sub> − D<sub>NE</sub>| = {num(c.max_abs_mass, 3)}.")
+            self.tr("%1 to <b>%2</b> (largest |τ<sub>LE</sub> − τ<sub>NE</sub>|, joint %3 at t = %4 s%5) over all "
+                    "%n sample(s). Mass matrices: max |D<sub>LE</sub> − D<sub>NE</sub>| = %6.", "", len(c.tau_le))
+            .replace("%1", verdict).replace("%2", num(c.max_abs, 3) + unit).replace("%3", str(c.joint))
+            .replace("%4", f"{c.t:.4g}").replace("%5", rel).replace("%6", num(c.max_abs_mass, 3)))
 
     # ---------------------------------------------------------------- round trip
     def compute_round_trip(self) -> bool:
@@ -460,7 +494,7 @@ class InnerWorkingsView(QWidget):
         self.round_trip = None
         self.round_trip_error = None
         self.rt_button.setEnabled(False)
-        self.rt_label.setText(f"<span style='color:{MUTED}'>simulating the motion's torques…</span>")
+        self.rt_label.setText(f"<span style='color:{MUTED}'>" + self.tr("simulating the motion's torques…") + "</span>")
         self.rt_job.submit_cancellable(_round_trips, rec.scene, rec.method or DEFAULT_METHOD)  # one still going is cancelled
         return True
 
@@ -471,7 +505,7 @@ class InnerWorkingsView(QWidget):
 
     def _on_round_trip_cancelled(self, _partial=None) -> None:
         self.rt_button.setEnabled(True)
-        self.rt_label.setText("Round trip cancelled. “Compute round trip” starts it again.")
+        self.rt_label.setText(self.tr("Round trip cancelled. “Compute round trip” starts it again."))
 
     def _on_round_trip(self, result):
         rt, smooth = result
@@ -488,19 +522,26 @@ class InnerWorkingsView(QWidget):
         smooth_good = smooth is not None and smooth.status == "complete" and smooth.max_error < 1e-3
         colour = "#17692f" if good else ("#8a5a00" if smooth_good else "#a31d1d")
         per = ", ".join(num(v, 2) for v in rt.per_joint)
-        self.rt_label.setText(
-            f"<span style='color:{colour}'><b>max |q<sub>sim</sub> − q<sub>motion</sub>| = {num(rt.max_error, 3)} {unit}</b></span>"
-            f" (joint {rt.joint} at t = {rt.t_max:.4g} s) — {rt.table.n_rows if rt.table is not None else 0} samples, "
-            f"rk4, dt = {rt.dt:g} s, {rt.status}.<br><span style='color:{MUTED}'>per joint: {per}</span>"
-            + (f"<br>{rt.message}" if rt.message else "")
-            + (f"<br>Without the drives' Coulomb friction: <b>{num(smooth.max_error, 3)} {unit}</b> (joint {smooth.joint})"
-               " — the rest is friction's switch at qd = 0, where the open-loop replay chatters, not the integration."
-               if smooth is not None else ""))
+        unit = unit_text(unit)
+        samples = rt.table.n_rows if rt.table is not None else 0
+        error = self.tr("max |q<sub>sim</sub> − q<sub>motion</sub>| = %1 %2").replace("%1", num(rt.max_error, 3))
+        text = (f"<span style='color:{colour}'><b>{error.replace('%2', unit)}</b></span> " + self.tr("(joint %1 at t = %2 s) — %n sample(s), rk4, dt = %3 s, %4.", "", samples)
+                .replace("%1", str(rt.joint)).replace("%2", f"{rt.t_max:.4g}").replace("%3", f"{rt.dt:g}")
+                .replace("%4", _status_text(rt.status))
+                + f"<br><span style='color:{MUTED}'>" + self.tr("per joint: %1").replace("%1", per) + "</span>"
+                + (f"<br>{rt.message}" if rt.message else ""))
+        if smooth is not None:
+            text += "<br>" + (self.tr("Without the drives' Coulomb friction: <b>%1 %2</b> (joint %3) — the rest is "
+                                      "friction's switch at qd = 0, where the open-loop replay chatters, not the "
+                                      "integration.").replace("%1", num(smooth.max_error, 3)).replace("%2", unit)
+                              .replace("%3", str(smooth.joint)))
+        self.rt_label.setText(text)
 
     def _on_round_trip_failed(self, message):
         self.round_trip_error = message
         self.rt_button.setEnabled(True)
-        self.rt_label.setText(f"<span style='color:#a31d1d'>The round trip failed: {message.splitlines()[0]}</span>")
+        self.rt_label.setText("<span style='color:#a31d1d'>" + self.tr("The round trip failed: %1").replace(
+            "%1", message.splitlines()[0]) + "</span>")
 
 
 __all__ = ["MatrixView", "InnerWorkingsView"]

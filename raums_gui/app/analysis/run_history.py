@@ -17,7 +17,7 @@ from typing import Optional
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QObject, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QObject, Qt, Signal
 from PySide6.QtWidgets import QAbstractItemView, QComboBox, QHeaderView, QLabel, QTreeWidget, QTreeWidgetItem, QWidget
 
 from ...dynamics import METHOD_LABELS
@@ -26,10 +26,21 @@ from .base import (
     pct, sample_indices, splitter, vbox,
 )
 from ..threads import Job
+from ..widgets.units import unit_text
 
 MAX_RUNS = 20
-PROBLEM_SHORT = {"inverse-dynamics": "inverse dynamics", "forward-dynamics": "forward dynamics"}
-PROBLEM_TINY = {"inverse-dynamics": "inverse", "forward-dynamics": "forward"}
+PROBLEM_SHORT = {"inverse-dynamics": QT_TRANSLATE_NOOP("RunRecord", "inverse dynamics"),
+                 "forward-dynamics": QT_TRANSLATE_NOOP("RunRecord", "forward dynamics")}
+PROBLEM_TINY = {"inverse-dynamics": QT_TRANSLATE_NOOP("RunRecord", "inverse"),
+                "forward-dynamics": QT_TRANSLATE_NOOP("RunRecord", "forward")}
+STATUSES = {"complete": QT_TRANSLATE_NOOP("RunRecord", "complete"),
+            "cancelled": QT_TRANSLATE_NOOP("RunRecord", "cancelled"),
+            "failed": QT_TRANSLATE_NOOP("RunRecord", "failed")}
+
+
+def _shown(names: dict, key: str) -> str:
+    """``names[key]`` in the installed language (``key`` itself when it has none)."""
+    return QCoreApplication.translate("RunRecord", names[key]) if key in names else key
 
 
 def _abbreviation(method: str) -> str:
@@ -76,17 +87,17 @@ class RunRecord:
 
     def short(self) -> str:
         """"#3 inverse dynamics · LE" """
-        return f"#{self.number} {PROBLEM_SHORT.get(self.problem, self.problem)} · {_abbreviation(self.method)}"
+        return f"#{self.number} {_shown(PROBLEM_SHORT, self.problem)} · {_abbreviation(self.method)}"
 
     def describe(self) -> str:
         """One line for a view's header."""
-        parts = [f"<b>Run #{self.number}</b>", PROBLEM_SHORT.get(self.problem, self.problem),
-                 _abbreviation(self.method)]
+        parts = ["<b>" + QCoreApplication.translate("RunRecord", "Run #%1").replace("%1", str(self.number)) + "</b>",
+                 _shown(PROBLEM_SHORT, self.problem), _abbreviation(self.method)]
         if self.integrator:
-            parts.append(f"{self.integrator}, dt = {self.dt:g} s")
-        parts.append(f"{self.rows} samples")
+            parts.append(f"{self.integrator}, dt = {self.dt:g} {unit_text('s')}")
+        parts.append(QCoreApplication.translate("RunRecord", "%n sample(s)", None, self.rows))
         if self.status and self.status != "complete":
-            parts.append(f"<span style='color:#a31d1d'>{self.status}</span>")
+            parts.append(f"<span style='color:#a31d1d'>{_shown(STATUSES, self.status)}</span>")
         if self.scene_name:
             parts.append(f"<span style='color:{MUTED}'>{self.scene_name}</span>")
         return " · ".join(parts)
@@ -157,10 +168,11 @@ class RunHistoryView(QWidget):
         # the list
         left = QWidget()
         ll = vbox(left, margins=(0, 0, 0, 0), spacing=4)
-        ll.addWidget(caption("Runs of this session — pick two to compare (Ctrl+click)"))
+        ll.addWidget(caption(self.tr("Runs of this session — pick two to compare (Ctrl+click)")))
         self.list = QTreeWidget()
         self.list.setObjectName("runHistory")
-        self.list.setHeaderLabels(["#", "Problem", "Method", "Finished", "Rows", "Status", self.tr("Scene")])
+        self.list.setHeaderLabels(["#", self.tr("Problem"), self.tr("Method"), self.tr("Finished"), self.tr("Rows"),
+                                   self.tr("Status"), self.tr("Scene")])
         self.list.setRootIsDecorated(False)
         self.list.setAlternatingRowColors(True)
         self.list.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
@@ -189,19 +201,21 @@ class RunHistoryView(QWidget):
             combo.currentIndexChanged.connect(self._on_pair_changed)
         self.column.currentIndexChanged.connect(self._draw_column)
         self.export_button = export_button("runExport", lambda: [self.overlay, self.delta_plot], "run_comparison",
-                                           "Write the overlay and the difference plots as a PNG image or an SVG drawing")
-        rl.addLayout(hbox(QLabel("A"), self.runA, QLabel("B"), self.runB, 8, QLabel("Column"), self.column, None,
-                          self.export_button))
-        self.body = Page("Run a problem twice (F5) to compare two runs: the graphs overlay them and the table "
-                         "lists the largest differences of every column.")
+                                           self.tr("Write the overlay and the difference plots as a PNG image or an SVG "
+                                                   "drawing"))
+        rl.addLayout(hbox(QLabel("A"), self.runA, QLabel("B"), self.runB, 8, QLabel(self.tr("Column")), self.column,
+                          None, self.export_button))
+        self.body = Page(self.tr("Run a problem twice (F5) to compare two runs: the graphs overlay them and the table "
+                                 "lists the largest differences of every column."))
         bl = vbox(self.body.content, margins=(0, 0, 0, 0), spacing=4)
         self.status = header_label("runCompareStatus")
         self.status.setWordWrap(True)
         bl.addWidget(self.status)
-        self.overlay = make_plot("runOverlay", "value")
+        self.overlay = make_plot("runOverlay", self.tr("value"))
         self.delta_plot = make_plot("runDeltaPlot", "Δ = B − A")
         self.delta_plot.setXLink(self.overlay)
-        self.table = make_table("runDiffTable", ["Column", "Unit", "max |Δ|", "RMS Δ", "t max [s]", "max |A|", "relative"])
+        self.table = make_table("runDiffTable", [self.tr("Column"), self.tr("Unit"), "max |Δ|", self.tr("RMS Δ"),
+                                                 f"t max [{unit_text('s')}]", "max |A|", self.tr("relative")])
         self.table.setSortingEnabled(False)
         self.table.itemSelectionChanged.connect(self._on_table_pick)
         plots = splitter(self.overlay, self.delta_plot, vertical=True, sizes=(3, 2))
@@ -226,9 +240,9 @@ class RunHistoryView(QWidget):
         try:
             self.list.clear()
             for r in reversed(recs):
-                it = QTreeWidgetItem([str(r.number), PROBLEM_TINY.get(r.problem, r.problem),
+                it = QTreeWidgetItem([str(r.number), _shown(PROBLEM_TINY, r.problem),
                                       _abbreviation(r.method), r.finished.strftime("%H:%M:%S"),
-                                      str(r.rows), r.status, r.scene_name])
+                                      str(r.rows), _shown(STATUSES, r.status), r.scene_name])
                 it.setData(0, Qt.ItemDataRole.UserRole, r.number)
                 it.setToolTip(1, f"{r.scene_name}\n{r.integrator + ', dt = ' + format(r.dt, 'g') + ' s' if r.integrator else ''}")
                 for c in (0, 4):
@@ -238,8 +252,8 @@ class RunHistoryView(QWidget):
             for combo in (self.runA, self.runB):
                 combo.clear()
                 for r in reversed(recs):
-                    combo.addItem(f"#{r.number} {PROBLEM_TINY.get(r.problem, r.problem)} · "
-                                  f"{_abbreviation(r.method)} · {r.rows} rows", r.number)
+                    combo.addItem(f"#{r.number} {_shown(PROBLEM_TINY, r.problem)} · {_abbreviation(r.method)} · "
+                                  + self.tr("%n row(s)", "", r.rows), r.number)
                     combo.setItemData(combo.count() - 1, f"{r.short()}, {r.finished.strftime('%H:%M:%S')}, {r.scene_name}",
                                       Qt.ItemDataRole.ToolTipRole)
             newest = [r.number for r in reversed(recs) if r.rows > 0]
@@ -304,14 +318,14 @@ class RunHistoryView(QWidget):
             self.difference = None
             self._pair = (a, b)
             self._fill_columns(a, b)
-            self.body.show_placeholder("A and B are the same run: choose another one to compare.")
+            self.body.show_placeholder(self.tr("A and B are the same run: choose another one to compare."))
             return
         if self._pair == (a, b) and self.difference is not None:
             return
         self._pair = (a, b)
         self.difference = None
         self._fill_columns(a, b)
-        self.status.setText(f"Comparing {a.short()} (A) with {b.short()} (B)…")
+        self.status.setText(self.tr("Comparing %1 (A) with %2 (B)…").replace("%1", a.short()).replace("%2", b.short()))
         self.body.show_content()
         self.table.setRowCount(0)
         self._draw_column()
@@ -333,9 +347,10 @@ class RunHistoryView(QWidget):
     def _on_difference(self, diff):
         a, b = self._pair if self._pair else (None, None)
         self.difference = diff
-        grid = "interpolated onto a common grid" if diff.interpolated else "same time grid"
-        self.status.setText(f"<b>B − A</b>: {b.short() if b else ''} minus {a.short() if a else ''} — {len(diff.t)} samples, "
-                            f"{grid}." + (f" <span style='color:{MUTED}'>{' '.join(diff.notes)}</span>" if diff.notes else ""))
+        grid = self.tr("interpolated onto a common grid") if diff.interpolated else self.tr("same time grid")
+        self.status.setText(self.tr("<b>B − A</b>: %1 minus %2 — %n sample(s), %3.", "", len(diff.t))
+                            .replace("%1", b.short() if b else "").replace("%2", a.short() if a else "")
+                            .replace("%3", grid) + self._notes(diff, a, b))
         cols = [c for c in diff.columns if np.isnan(c.mismatch)]
         # largest relative difference first; a column that is (nearly) zero in A is measured against
         # the largest of its unit, so rounding noise (1e-17 against 1e-17) does not come first
@@ -353,7 +368,7 @@ class RunHistoryView(QWidget):
         self.table.setRowCount(len(cols))
         for k, c in enumerate(cols):
             self.table.setItem(k, 0, cell(c.name, align_left=True, value=c.name))
-            self.table.setItem(k, 1, cell(c.unit, align_left=True))
+            self.table.setItem(k, 1, cell(unit_text(c.unit), align_left=True))
             self.table.setItem(k, 2, cell(num(c.max_abs), value=c.max_abs))
             self.table.setItem(k, 3, cell(num(c.rms), value=c.rms))
             self.table.setItem(k, 4, cell(num(c.t_max), value=c.t_max))
@@ -363,9 +378,24 @@ class RunHistoryView(QWidget):
                                           "max |Δ| / max |A|", value=c.relative))
         self._draw_column()
 
+    def _notes(self, diff, a, b) -> str:
+        """What the comparison had to do (the core's notes, in the installed language)."""
+        notes = []
+        if diff.interpolated:
+            t = diff.t
+            notes.append(self.tr("time grids differ (%1 and %2 samples): compared on %3 samples in %4–%5 s by linear "
+                                 "interpolation").replace("%1", str(a.rows if a else 0)).replace("%2", str(b.rows if b else 0))
+                         .replace("%3", str(len(t))).replace("%4", f"{t[0]:g}").replace("%5", f"{t[-1]:g}")
+                         if len(t) else self.tr("no common samples"))
+        if diff.only_a or diff.only_b:
+            notes.append(self.tr("columns only in a: %1; only in b: %2").replace("%1", ", ".join(diff.only_a) or "—")
+                         .replace("%2", ", ".join(diff.only_b) or "—"))
+        return f" <span style='color:{MUTED}'>{' '.join(notes)}</span>" if notes else ""
+
     def _on_failed(self, message):
         self.difference = None
-        self.status.setText(f"<span style='color:#a31d1d'>Cannot compare: {message.splitlines()[0]}</span>")
+        self.status.setText("<span style='color:#a31d1d'>" + self.tr("Cannot compare: %1").replace(
+            "%1", message.splitlines()[0]) + "</span>")
         self.table.setRowCount(0)
 
     def _on_table_pick(self):
@@ -393,6 +423,7 @@ class RunHistoryView(QWidget):
             pen = pg.mkPen(color(0 if k == 0 else 3), width=1.6, style=Qt.PenStyle.SolidLine if k == 0 else Qt.PenStyle.DashLine)
             self.overlay.plot(t[idx], y[idx], pen=pen, name=f"{label}: {r.short()}")
         unit = next((c.unit for c in a.table.columns if c.name == name), "")
+        unit = unit_text(unit)
         self.overlay.getPlotItem().setLabel("left", f"{name} [{unit}]" if unit else name)
         d = self.difference
         if d is not None and name in d.names:

@@ -10,13 +10,14 @@ from __future__ import annotations
 import csv
 from dataclasses import fields
 
-from PySide6.QtCore import Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Signal
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QVBoxLayout, QWidget
 
 from ...model.edits import AttrChange
 from ...studies.apply import apply_selection
 from ...studies.output import SELECTION_COLUMNS, selection_csv
 from ..analysis.base import cell, make_table
+from ..widgets.units import unit_text
 
 
 def drive_changes(scene, selection, catalog) -> list:
@@ -41,7 +42,8 @@ class SelectionView(QWidget):
     def __init__(self, parent=None):
         super().__init__(parent)
         self.selection = None
-        self.table = make_table("studySelection", SELECTION_COLUMNS)
+        self.table = make_table("studySelection", [
+            QCoreApplication.translate("SelectionView", HEADERS[c]).replace("%1", unit_text("kg")) for c in SELECTION_COLUMNS])
         self.apply_button = QPushButton(self.tr("Apply"))
         self.apply_button.setObjectName("studyApply")
         self.apply_button.setToolTip(self.tr("Write the chosen motors and gears into the scene's drives "
@@ -82,6 +84,19 @@ class SelectionView(QWidget):
         chosen = bool(self.selection) and any(c.chosen for c in self.selection)
         self.apply_button.setEnabled(idle and chosen)
         self.reselect_button.setEnabled(idle and chosen)
+
+
+# the headers of the columns of selection.csv (which keeps its names)
+HEADERS = {"joint": QT_TRANSLATE_NOOP("SelectionView", "Joint"), "motor": QT_TRANSLATE_NOOP("SelectionView", "Motor"),
+           "gear": QT_TRANSLATE_NOOP("SelectionView", "Gear"), "ratio": "G",
+           "mass": QT_TRANSLATE_NOOP("SelectionView", "Mass [%1]"),
+           "motor_peak_used": QT_TRANSLATE_NOOP("SelectionView", "Motor: peak"),
+           "motor_rms_used": QT_TRANSLATE_NOOP("SelectionView", "Motor: RMS"),
+           "motor_speed_used": QT_TRANSLATE_NOOP("SelectionView", "Motor: speed"),
+           "gear_peak_used": QT_TRANSLATE_NOOP("SelectionView", "Gear: peak"),
+           "gear_rms_used": QT_TRANSLATE_NOOP("SelectionView", "Gear: RMS"),
+           "gear_speed_used": QT_TRANSLATE_NOOP("SelectionView", "Gear: speed"),
+           "reason": QT_TRANSLATE_NOOP("SelectionView", "Reason")}
 
 
 def _cells(choice) -> list[str]:

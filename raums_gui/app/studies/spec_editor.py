@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from typing import Optional
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtGui import QBrush, QColor
 from PySide6.QtWidgets import (
     QAbstractItemView, QComboBox, QFormLayout, QHBoxLayout, QHeaderView, QLabel, QPushButton, QSpinBox,
@@ -20,6 +20,10 @@ from PySide6.QtWidgets import (
 
 from ...model.expressions import format_number, parse_vector
 from ...studies.spec import FORMAT, KINDS, METHODS, PROBLEMS, SpecError
+
+# the kinds of a varied entry as the kind selector shows them (the spec keeps the keys)
+KIND_NAMES = {"values": QT_TRANSLATE_NOOP("SpecEditor", "values"), "range": QT_TRANSLATE_NOOP("SpecEditor", "range"),
+              "uniform": QT_TRANSLATE_NOOP("SpecEditor", "uniform"), "normal": QT_TRANSLATE_NOOP("SpecEditor", "normal")}
 
 SPREAD = 0.2  # a new entry varies its value by ±20 % (±1 around 0)
 GRID_COUNT = 5  # values of a new grid range
@@ -155,7 +159,7 @@ class SpecEditor(QWidget):
         combo.blockSignals(True)
         combo.clear()
         for k in KINDS[self.current_mode]:
-            combo.addItem(k, k)
+            combo.addItem(QCoreApplication.translate("SpecEditor", KIND_NAMES[k]) if k in KIND_NAMES else k, k)
         if combo.findData(kind) < 0:
             combo.addItem(kind, kind)  # left as it is: the spec names it as not allowed in this mode
         combo.setCurrentIndex(combo.findData(kind))

@@ -8,9 +8,13 @@ begins the table again.
 """
 from __future__ import annotations
 
-from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QAbstractTableModel, QCoreApplication, QModelIndex, Qt
 
 from ...studies.output import variant_header, variant_row
+
+# the words among the columns of variants.csv (the others are the scene's places and figure names)
+HEADERS = {"variant": QT_TRANSLATE_NOOP("VariantsModel", "variant"),
+           "status": QT_TRANSLATE_NOOP("VariantsModel", "status")}
 
 
 class VariantsModel(QAbstractTableModel):
@@ -72,7 +76,8 @@ class VariantsModel(QAbstractTableModel):
 
     def headerData(self, section, orientation, role=Qt.ItemDataRole.DisplayRole):
         if role == Qt.ItemDataRole.DisplayRole and orientation == Qt.Orientation.Horizontal and section < len(self.header):
-            return self.header[section]
+            name = self.header[section]
+            return QCoreApplication.translate("VariantsModel", HEADERS[name]) if name in HEADERS else name
         return None
 
 
