@@ -5,7 +5,9 @@ and CSV tables.
 :func:`build_report` computes everything (a :class:`Report`); :meth:`Report.write` writes
 ``report.html``, ``drive_sizing.csv``, ``results.csv`` (the sized run with the torque-term and
 joint-reaction columns) and, when the scene has both a motion and a simulation,
-``simulation.csv`` (the simulation with its energy-balance columns), each atomically.
+``simulation.csv`` (the simulation with its energy-balance columns), each atomically. The page is
+in English or Russian (``build_report(..., language="ru")``, :mod:`.report_text`); the CSV files
+are always English.
 """
 from __future__ import annotations
 
