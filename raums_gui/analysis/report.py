@@ -30,6 +30,7 @@ from .inner import CrossCheck, InnerWorkings, RoundTrip, inner_workings_at, meth
 from .reactions import JointReactions, add_reaction_columns
 from .report_text import Words
 from .terms import TERM_LABELS, TERM_NAMES, add_torque_term_columns
+from ..problems.results import MOTION_LABELS
 
 TERM_COLORS = {"inertial": "#1f77b4", "coupling": "#ff7f0e", "gravity": "#2ca02c", "friction": "#8c564b",
                "loads": "#9467bd", "rotor": "#17becf"}
@@ -377,6 +378,26 @@ def _sizing_section(r: Report) -> str:
             + f'</p>{t2}</section>')
 
 
+def _motion_section(r: Report) -> str:
+    """The share of the run's samples in each character of motion, per joint (the result table's
+    ``motion1..motionn``)."""
+    t = r.words
+    rows = []
+    for j in range(r.n):
+        name = f"motion{j + 1}"
+        if name not in r.results.column_names:
+            return ""
+        codes = r.results.column(name)
+        shares = [float(np.mean(codes == k)) if len(codes) else float("nan") for k in range(len(MOTION_LABELS))]
+        rows.append([f"{j + 1}", escape(r.joint_names[j])] + [_pct(v) if v > 0 else "—" for v in shares])
+    tab = _table([t("Joint"), t("Link")] + [t(label) for label in MOTION_LABELS], rows, "compact", left=(0, 1))
+    return (f'<section id="motion"><h2>{t("Character of motion")}</h2><p class="note">'
+            + t("The share of the run's samples in which each link is at rest, accelerates (q̇·q̈ &gt; 0), "
+                "decelerates, moves uniformly, stands at a joint limit or is blocked by a contact (the columns "
+                "motion1…motion%1 of results.csv).", r.n)
+            + f"</p>{tab}</section>")
+
+
 def _torque_speed_section(r: Report) -> str:
     t, u = r.words, r.words.unit
     charts = []
@@ -601,10 +622,11 @@ def render_html(r: Report) -> str:
         warn = (f'<div class="warnings"><h2>{t("Warnings")}</h2><ul>'
                 + "".join(f"<li>{escape(w)}</li>" for w in r.warnings) + "</ul></div>")
     nav = "".join(f'<a href="#{a}">{t(b)}</a>' for a, b in (
-        ("sizing", "Drive sizing"), ("torque-speed", "Torque–speed"), ("terms", "Torque terms"),
+        ("sizing", "Drive sizing"), ("motion", "Motion"), ("torque-speed", "Torque–speed"), ("terms", "Torque terms"),
         ("reactions", "Joint reactions"), ("energy", "Energy"), ("verification", "Verification"),
         ("conventions", "Conventions"), *((("study", "Study"),) if r.study is not None else ())))
-    body = (_summary_cards(r) + warn + _sizing_section(r) + _torque_speed_section(r) + _terms_section(r)
+    body = (_summary_cards(r) + warn + _sizing_section(r) + _motion_section(r) + _torque_speed_section(r)
+            + _terms_section(r)
             + _reactions_section(r) + _energy_section(r) + _verification_section(r) + _study_section(r)
             + _conventions(t))
     files = "report.html, drive_sizing.csv, results.csv" + (

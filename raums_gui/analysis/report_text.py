@@ -3,7 +3,8 @@ and in Russian (:data:`RU`, a reviewed catalogue keyed by the English message, w
 docs/glossary.md and the GOST 8.417 unit symbols). Qt-free, so ``raums report --lang ru`` and the
 GUI's Write Report… share it; files (the CSV tables) stay English.
 
-Use: ``t = Words("ru")``; ``t("Joint %1 — %2", 2, "elbow")`` fills the placeholders %1, %2, …;
+Use: ``t = Words("ru")``; ``t("Joint %1 — %2", 2, "elbow")`` fills the placeholders %1, %2, …
+(``t("uniform", context="vary")``: a word of two meanings, keyed ``(context, message)`` in :data:`RU`);
 ``t.count(3, "%n joint(s)")`` takes the plural form (Russian has three); ``t.unit("N·m")`` the unit
 symbol in the language. A message without a Russian entry stays English (the tests walk the
 Russian report for English left in its headings and headers).
@@ -47,8 +48,11 @@ class Words:
         self.language = language
         self._table = RU if language == "ru" else {}
 
-    def __call__(self, message: str, *args) -> str:
-        text = self._table.get(message, message)
+    def __call__(self, message: str, *args, context: str = "") -> str:
+        """``message`` in the language (``context`` tells apart a message of two meanings), its
+        %1, %2, … replaced by ``args``."""
+        text = self._table.get((context, message), self._table.get(message, message)) if context else \
+            self._table.get(message, message)
         if not args:
             return text
         return _PLACEHOLDER.sub(lambda m: str(args[int(m.group(1)) - 1]) if 0 < int(m.group(1)) <= len(args)
@@ -161,6 +165,19 @@ RU = {
     "%1 envelope": "%1 характеристика",
     "rectangle": "прямоугольная",
     "linear": "линейная",
+    # the character of motion (glossary.md)
+    "Motion": "Характер движения",
+    "Character of motion": "Характер движения звеньев",
+    "rest": "покой",
+    "accelerating": "разгон",
+    "decelerating": "торможение",
+    "uniform": "равномерное",
+    "at-limit": "на упоре",
+    "blocked": "заблокировано",
+    "The share of the run's samples in which each link is at rest, accelerates (q̇·q̈ &gt; 0), decelerates, moves "
+    "uniformly, stands at a joint limit or is blocked by a contact (the columns motion1…motion%1 of results.csv).":
+        "Доля отсчётов расчёта, в которых звено находится в покое, разгоняется (q̇·q̈ &gt; 0), тормозится, "
+        "движется равномерно, стоит на упоре или заблокировано контактом (столбцы motion1…motion%1 в results.csv).",
     # torque–speed
     "Joint %1 — %2": "Сочленение %1 — %2",
     "run": "расчёт",
@@ -302,10 +319,10 @@ RU = {
     "peak |q̇|": "пиковая |q̇|",
     "peak |q̈|": "пиковое |q̈|",
     "peak |τq̇|": "пиковая |τq̇|",
-    "values": "значения",
-    "range": "диапазон",
-    "uniform": "равномерное распределение",
-    "normal": "нормальное распределение",
+    ("vary", "values"): "значения",
+    ("vary", "range"): "диапазон",
+    ("vary", "uniform"): "равномерное распределение",
+    ("vary", "normal"): "нормальное распределение",
     "grid": "сетка",
     "random": "случайные варианты",
     "local": "локально",

@@ -27,7 +27,7 @@ def _vary_rows(spec: dict, t: Words) -> list:
     rows = []
     for e in spec.get("vary", []):
         kind = next(k for k in ("values", "range", "uniform", "normal") if k in e)
-        rows.append([f'<span class="mono">{escape(e["path"])}</span>', t(kind), escape(json.dumps(e[kind]))])
+        rows.append([f'<span class="mono">{escape(e["path"])}</span>', t(kind, context="vary"), escape(json.dumps(e[kind]))])
     return rows
 
 

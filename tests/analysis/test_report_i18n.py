@@ -17,10 +17,10 @@ from test_report import SCENES, sized_scene
 
 PLANAR = os.path.join(SCENES, "planar_2link.json")
 # Latin letters a Russian page keeps: the scene's link names (sized_scene's, the planar arm's), symbols
-# (Fx…Mz, Jm, max, dt), the integrators' names as the scene file writes them, acronyms, file names
+# (Fx…Mz, Jm, max, dt), the integrators' names as the scene file writes them, acronyms, file and column names
 KEPT = {"base", "upper", "fore", "link", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "Jm", "max", "dt", "rk", "euler",
         "semi", "implicit", "RAUMS", "URDF", "RK", "LaTeX", "bmatrix", "CSV", "results", "csv", "report", "html",
-        "drive", "sizing", "simulation", "raums", "gui", "world"}
+        "drive", "sizing", "simulation", "raums", "gui", "world", "motion"}
 _WORD = re.compile(r"[A-Za-z][A-Za-z]+")
 CYRILLIC = re.compile(r"[А-Яа-яЁё]")
 
@@ -78,18 +78,20 @@ def test_the_russian_report_has_no_english_left(reports):
     assert not english_left(headings)
     assert not english_left([(tag, text) for tag, text in items if tag != "li"])  # the warnings stay as the core says them
     assert '<html lang="ru">' in ru and "2 сочленения" in ru and "метод Лагранжа–Эйлера" in ru
+    assert "<th>покой</th><th>разгон</th><th>торможение</th><th>равномерное</th><th>на упоре</th>" in ru
 
 
 def test_the_english_report_is_the_default_and_all_english(reports):
     r, en, _ = reports
     assert '<html lang="en">' in en and not CYRILLIC.search(en.replace("«", "").replace("»", ""))
-    for s in ("<h2>Drive sizing</h2>", "<th>Peak |τ|</th>", "<h3>Integrator comparison</h3>", "2 joints · method lagrange-euler",
+    for s in ("<h2>Drive sizing</h2>", "<th>rest</th><th>accelerating</th>", "<th>Peak |τ|</th>", "<h3>Integrator comparison</h3>", "2 joints · method lagrange-euler",
               "inverse dynamics (RAUMS: direct problem)"):
         assert s in en, s
 
 
 def test_every_russian_entry_keeps_its_placeholders():
     for message, text in RU.items():
+        message = message[1] if isinstance(message, tuple) else message
         assert sorted(re.findall(r"%\d", message)) == sorted(re.findall(r"%\d", text)), message
 
 
