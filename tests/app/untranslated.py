@@ -30,6 +30,8 @@ ALLOWED = {
     "ixx", "iyy", "izz", "ixy", "ixz", "iyz",
     # the language's own name in View → Language
     "English",
+    # robot names of the bundled examples (Help → Examples)
+    "PUMA", "SCARA", "Adept", "Cobra", "UR",
 }
 
 _WORD = re.compile(r"[A-Za-z][A-Za-z]+")
