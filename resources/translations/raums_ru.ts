@@ -1184,7 +1184,7 @@ Motor line: |τ| ≤ τmax·(1 − |speed|/speed max), a DC motor at constant vo
     </message>
     <message>
         <source>Torque–speed points of the run over the drive&apos;s envelope</source>
-        <translation>Точки «момент–скорость» расчёта на фоне характеристики привода</translation>
+        <translation>Рабочие точки на фоне характеристики привода</translation>
     </message>
     <message>
         <source>Write the torque–speed plot as a PNG image or an SVG drawing</source>
