@@ -3225,7 +3225,7 @@ values: a, b, c …  range: start, stop, count  uniform: low, high  normal: mean
     </message>
     <message>
         <source>envelope of peak |τ| [N·m]</source>
-        <translation>огибающая пикового |τ| [Н·м]</translation>
+        <translation>огибающая |τ| [Н·м]</translation>
     </message>
     <message>
         <source>joint</source>
