@@ -25,7 +25,6 @@ _FILLED = re.compile(r"t|(q|qd|qdd|tau)\d+|kinetic_energy|potential_energy|total
 
 REST, ACCELERATING, DECELERATING, UNIFORM, AT_LIMIT, BLOCKED = range(6)
 MOTION_LABELS = ("rest", "accelerating", "decelerating", "uniform", "at-limit", "blocked")
-MOTION_LABELS_RU = ("покой", "разгон", "торможение", "равномерно", "на упоре", "заблокировано")
 
 
 def classify_motion(qd, qdd, at_limit=None, blocked=None, velocity_tol=1e-6, acceleration_tol=1e-6) -> np.ndarray:
