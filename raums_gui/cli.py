@@ -192,7 +192,14 @@ def _cmd_gui(a) -> int:
                      "session or under xvfb-run, or use `raums solve` headless")
     from .app import run
 
-    return run(a.scene, a.lang)
+    return run(a.scene, a.lang, preload=_gui_preload)
+
+
+def _gui_preload() -> list:
+    """The kernels' warm-up steps the window loads in the background (imported off the GUI thread)."""
+    from .warmup import steps
+
+    return steps()
 
 
 COMMANDS = {

@@ -81,6 +81,19 @@ def warm_collision() -> float:
     return time.perf_counter() - t0
 
 
+def warm_frames() -> float:
+    """The link-frame kernels (what the 3D view draws with) on the 2-joint arm; returns the seconds."""
+    t0 = time.perf_counter()
+    body_transforms(compile_manipulator(Manipulator(links=_arm())), np.zeros(2))
+    return time.perf_counter() - t0
+
+
+def steps() -> list:
+    """The warm-up in steps, [(name, fn)], the one the 3D view needs first: what the desktop
+    application loads in the background after its window shows (``raums gui``)."""
+    return [("frames", warm_frames), ("dynamics", warm_dynamics), ("collision", warm_collision)]
+
+
 def main() -> None:
     print(f"dynamics kernels ready ({warm_dynamics():.1f} s)")
     print(f"collision kernels ready ({warm_collision():.1f} s)")

@@ -32,19 +32,21 @@ def plural(count: int, word: str) -> str:
     return f"{count} {word}{'s' if count != 1 else ''}"
 
 
-def create_main_window(scene_path=None):
-    """The main window on ``scene_path`` (or on the bundled example scene, else a new one)."""
+def create_main_window(scene_path=None, deferred: bool = False):
+    """The main window on ``scene_path`` (or on the bundled example scene, else a new one);
+    ``deferred``: its analysis views and Study dock made after it shows."""
     from .main_window import create_main_window as _create
 
-    return _create(scene_path)
+    return _create(scene_path, deferred)
 
 
-def run(scene_path=None, language=None) -> int:
+def run(scene_path=None, language=None, preload=None) -> int:
     """Run the desktop application (in ``language``, "en" or "ru"; None: the chosen or the
-    system's); returns the exit status."""
+    system's); returns the exit status. ``preload``: a callable giving the kernels' warm-up steps,
+    loaded in the background once the window shows (see :mod:`raums_gui.app.threads.kernel_preload`)."""
     from .application import run as _run
 
-    return _run(scene_path, language)
+    return _run(scene_path, language, preload)
 
 
 __all__ = ["create_main_window", "run", "icon", "plural", "ORGANIZATION", "APPLICATION"]

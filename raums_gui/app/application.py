@@ -10,12 +10,12 @@ import time
 import traceback
 from typing import Optional
 
-from PySide6.QtCore import QCoreApplication, QObject, QTimer
+from PySide6.QtCore import QCoreApplication, QEvent, QObject, QTimer
 from PySide6.QtGui import QColor, QPalette
 from PySide6.QtWidgets import QApplication
 
 from . import APPLICATION, ORGANIZATION, RESOURCES, compat, i18n, icon
-from .threads import running
+from .threads import kernel_preload, running
 
 # The interpreter hands its lock to a waiting thread every SWITCH_INTERVAL s (Python's default:
 # 5 ms). While a run or an analysis job computes in a worker thread, the GUI thread enters Python
@@ -122,14 +122,47 @@ def application(language: Optional[str] = None) -> QApplication:
     return app
 
 
-def run(scene_path=None, language: Optional[str] = None) -> int:
+class _FirstPaint(QObject):
+    """Calls ``fn()`` on the event loop's next turn after ``widget``'s first paint, once
+    (:func:`after_first_paint`)."""
+
+    def __init__(self, widget, fn):
+        super().__init__(widget)
+        self.fn = fn
+        widget.installEventFilter(self)
+
+    def eventFilter(self, obj, event):
+        if event.type() == QEvent.Type.Paint and self.fn is not None:
+            fn, self.fn = self.fn, None
+            obj.removeEventFilter(self)
+            QTimer.singleShot(0, fn)
+        return False
+
+
+def after_first_paint(widget, fn) -> None:
+    """Call ``fn()`` once ``widget`` has painted for the first time (on the next turn of the
+    event loop): the window is on the screen, the rest can load."""
+    _FirstPaint(widget, fn)
+
+
+def run(scene_path=None, language: Optional[str] = None, preload=None) -> int:
     """Run the desktop application on ``scene_path`` (see :func:`create_main_window`) in
     ``language`` (None: :func:`raums_gui.app.i18n.choose_language`); returns the exit status. An
-    unexpected error is printed, the work autosaved, the status bar told."""
+    unexpected error is printed, the work autosaved, the status bar told. The window shows first;
+    its analysis views and Study dock are made after (``deferred``). ``preload``: a callable
+    giving the kernels' warm-up steps, loaded off the GUI thread once the window has painted
+    (:mod:`raums_gui.app.threads.kernel_preload`; the 3D view draws the arm when its step is done)."""
     from .main_window import create_main_window
 
     app = application(language)
-    window = create_main_window(scene_path)
+    if preload is not None:
+        kernel_preload.announce(app)
+    window = create_main_window(scene_path, deferred=True)
+    if preload is not None:
+        from .viewport.gl_view import gl_available
+
+        imports = ("pyqtgraph.opengl",) if gl_available() else ()  # the 3D view's, off the GUI thread
+        after_first_paint(window, lambda: kernel_preload.start(preload, imports))
     window.show()
 
     def excepthook(kind, value, tb):
@@ -142,4 +175,4 @@ def run(scene_path=None, language: Optional[str] = None) -> int:
     return app.exec()
 
 
-__all__ = ["application", "run", "light_palette", "GuiThreadCollector", "SWITCH_INTERVAL"]
+__all__ = ["application", "run", "after_first_paint", "light_palette", "GuiThreadCollector", "SWITCH_INTERVAL"]

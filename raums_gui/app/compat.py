@@ -8,6 +8,7 @@ import importlib
 import pyqtgraph
 
 _INSTALLED: dict = {"workarounds": None}
+_GL_PENDING: list = []  # workarounds installed with the first GL view (gl_ready)
 
 
 def _version() -> tuple:
@@ -18,7 +19,19 @@ def _version() -> tuple:
 def per_context_shader_programs() -> None:
     """One compiled shader program per OpenGL context for the line and scatter items: pyqtgraph
     keeps one per item class, valid only in the context that compiled it, so a second 3D view
-    (or a view whose context was made again) fails with GL_INVALID_VALUE."""
+    (or a view whose context was made again) fails with GL_INVALID_VALUE. Installed with the
+    first GL view (:func:`gl_ready`): importing pyqtgraph's OpenGL side takes a good part of a
+    second, which a window without a 3D view (offscreen) never needs."""
+    _GL_PENDING.append(_shader_programs_per_context)
+
+
+def gl_ready() -> None:
+    """Install the OpenGL workarounds :func:`apply` left for the first GL view (its maker calls this)."""
+    while _GL_PENDING:
+        _GL_PENDING.pop(0)()
+
+
+def _shader_programs_per_context() -> None:
     from pyqtgraph.opengl.items.GLLinePlotItem import GLLinePlotItem
     from pyqtgraph.opengl.items.GLScatterPlotItem import GLScatterPlotItem
     from PySide6.QtGui import QOpenGLContext

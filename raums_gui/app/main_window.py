@@ -17,7 +17,7 @@ from PySide6.QtWidgets import QAbstractButton, QDockWidget, QMainWindow, QTabWid
 from . import icon, threads
 from .actions import ACTIONS, MENUS, TOOLBAR, build_actions, build_menus, build_toolbar
 from .analysis.controller import AnalysisController
-from .application import application
+from .application import after_first_paint, application
 from .document.autosave import Autosave
 from ..model.edits import new_scene
 from .document.files import FileController, dropped_file
@@ -32,7 +32,8 @@ from .studies.dock import StudyPanel
 from .studies.vary_menu import VaryEntries
 from .viewport.view3d import Viewport3D
 from .widgets.dock_tabs import DockTabs
-from .window_status import RunStatus, fill_status_bar, path_text, window_title
+from .threads import kernel_preload
+from .window_status import KernelStatus, RunStatus, fill_status_bar, path_text, window_title
 
 STATE_VERSION = 2  # 2: the analysis docks
 DOCK_FEATURES = (QDockWidget.DockWidgetFeature.DockWidgetMovable | QDockWidget.DockWidgetFeature.DockWidgetFloatable
@@ -83,8 +84,9 @@ def _toggle(widget, name: str) -> QAction:
 class MainWindow(QMainWindow):
     """The main window on ``document`` (a new scene when None); see the module docstring."""
 
-    def __init__(self, document: Optional[SceneDocument] = None, parent=None):
+    def __init__(self, document: Optional[SceneDocument] = None, parent=None, deferred: bool = False):
         super().__init__(parent)
+        self.deferred = deferred  # the analysis views and the Study dock are made after the first paint
         self.setObjectName("mainWindow")
         self.setWindowIcon(icon("raums"))
         self.setDockNestingEnabled(True)
@@ -103,6 +105,8 @@ class MainWindow(QMainWindow):
         self.view_toggles = [_toggle(d, d.objectName()) for d in self.docks] + [_toggle(self.toolbar, "mainToolbar")]
         self.menus = build_menus(self, MENUS, self.declared_actions)
         self.path_label, self.problems_button = fill_status_bar(self.statusBar(), doc, self.component_tree.tree_model)
+        preload = kernel_preload.preload()
+        self.kernel_status = KernelStatus(preload, self.statusBar()) if preload is not None else None
         self._connect_dynamics()
         doc.dirtyChanged.connect(self.setWindowModified)
         for signal in (doc.pathChanged, doc.sceneReset, doc.changed):
@@ -110,6 +114,8 @@ class MainWindow(QMainWindow):
         self._update_title()
         restore_window(self, STATE_VERSION)
         self.actionDegrees.setChecked(as_bool(settings().value("view/degrees"), True))
+        if deferred:
+            after_first_paint(self, lambda: self.analysis.make_views_later(then=self.ensure_study_panel))
 
     # ------------------------------------------------------------------ widgets and docks
     def _make_widgets(self) -> None:
@@ -128,10 +134,17 @@ class MainWindow(QMainWindow):
         self.results_table = ResultsTableView()
         self.results_plot = ResultsPlot()
         self.dynamics_panel = DynamicsPanel(doc, self)
-        self.analysis = AnalysisController(self, self.dynamics_panel, doc)
-        self.study_panel = StudyPanel(doc, self)
+        self.analysis = AnalysisController(self, self.dynamics_panel, doc, deferred=self.deferred)
+        self.study_panel = None if self.deferred else StudyPanel(doc, self)
         self.vary_entries = VaryEntries(doc, [self.property_editor, self.dynamics_panel], self)
-        self.vary_entries.requested.connect(self.study_panel.add_path)
+        self.vary_entries.requested.connect(lambda path, value: self.ensure_study_panel().add_path(path, value))
+
+    def ensure_study_panel(self) -> StudyPanel:
+        """The Study dock's panel (made now if the window deferred it)."""
+        if self.study_panel is None:
+            self.study_panel = StudyPanel(self.document, self)
+            self.study_dock.setWidget(self.study_panel)
+        return self.study_panel
 
     def _make_docks(self) -> None:
         for corner, area in CORNERS:
@@ -142,7 +155,10 @@ class MainWindow(QMainWindow):
         self.table_dock = _dock(self, "resultsTableDock", "Results Table", self.results_table)
         self.plot_dock = _dock(self, "resultsPlotDock", "Results Plot", self.results_plot)
         self.analysis_docks = self.analysis.make_docks(lambda name, title, widget: _dock(self, name, title, widget))
-        self.study_dock = _dock(self, "studyDock", self.tr("Study"), self.study_panel)
+        self.study_dock = _dock(self, "studyDock", self.tr("Study"), self.study_panel or QWidget())
+        for d in self.analysis_docks:  # a deferred view the user turns to is made at once
+            d.visibilityChanged.connect(lambda visible: visible and self.analysis.ensure_views())
+        self.study_dock.visibilityChanged.connect(lambda visible: visible and self.ensure_study_panel())
         self.docks = [self.tree_dock, self.property_dock, self.dynamics_dock, self.table_dock, self.plot_dock]
         self.docks += self.analysis_docks + [self.study_dock]
         self.dock_tabs = DockTabs(self, self.docks)
@@ -220,12 +236,13 @@ class MainWindow(QMainWindow):
         event.accept()
 
 
-def create_main_window(scene_path=None) -> MainWindow:
+def create_main_window(scene_path=None, deferred: bool = False) -> MainWindow:
     """The main window on ``scene_path``; without one, on the bundled example (an unsaved copy
     of ``scenes/puma560.json``), else on a new scene. A scene that cannot be read is reported
-    in a dialog and the window starts on a new scene."""
+    in a dialog and the window starts on a new scene. ``deferred``: the analysis views and the
+    Study dock are made after the window's first paint (the desktop application's way)."""
     application()
-    window = MainWindow()
+    window = MainWindow(deferred=deferred)
     window.files.open_initial(scene_path)
     return window
 

@@ -1,12 +1,13 @@
 """What the main window's title and status bar say: the scene's name and file, the scene's
-errors and warnings (:class:`ProblemsIndicator`), and how the last run went (:class:`RunStatus`)."""
+errors and warnings (:class:`ProblemsIndicator`), how the last run went (:class:`RunStatus`),
+and that the compiled kernels are being prepared on a first start (:class:`KernelStatus`)."""
 from __future__ import annotations
 
 import os
 from typing import Optional
 
 from PySide6.QtCore import QCoreApplication, QObject, Qt
-from PySide6.QtWidgets import QLabel, QStatusBar, QToolButton
+from PySide6.QtWidgets import QHBoxLayout, QLabel, QProgressBar, QStatusBar, QToolButton, QWidget
 
 from . import icon
 from .i18n import finding_text, severity_text
@@ -135,6 +136,51 @@ class RunStatus(QObject):
             self.status_bar.showMessage(QCoreApplication.translate("StatusBar", "Run ended without results"), 8000)
             return
         self.status_bar.showMessage(run_end_text(table.status, table.n_rows), 8000)
+
+
+class KernelStatus(QWidget):
+    """In the status bar while numba compiles the kernels the background preload needs (the
+    cache missed: a first start, or a numba upgrade): "Preparing compiled kernels — first start
+    only" (objectName ``kernelStatus``) and a progress bar of the preload's steps
+    (``kernelProgress``, busy until the first step is done). Hidden otherwise; "Compiled kernels
+    ready" for a while once the preload ends after compiling."""
+
+    def __init__(self, preload, status_bar: QStatusBar):
+        super().__init__(status_bar)
+        self.setObjectName("kernelStatusBox")
+        self.status_bar = status_bar
+        lay = QHBoxLayout(self)
+        lay.setContentsMargins(0, 0, 6, 0)
+        self.label = QLabel(self.tr("Preparing compiled kernels — first start only"), self)
+        self.label.setObjectName("kernelStatus")
+        self.label.setToolTip(self.tr("The numerical kernels are compiled once for this installation "
+                                      "(a minute or more) and then kept; the window stays usable meanwhile."))
+        self.progress = QProgressBar(self)
+        self.progress.setObjectName("kernelProgress")
+        self.progress.setRange(0, 0)  # busy until the first step is done
+        self.progress.setMaximumWidth(140)
+        self.progress.setFormat("%v / %m")
+        lay.addWidget(self.label)
+        lay.addWidget(self.progress)
+        self.setVisible(False)
+        status_bar.addPermanentWidget(self)
+        preload.compiling.connect(self.on_compiling)
+        preload.stepDone.connect(self.on_step)
+        preload.ready.connect(self.on_ready)
+        if preload.is_compiling:
+            self.on_compiling()
+
+    def on_compiling(self) -> None:
+        self.setVisible(True)
+
+    def on_step(self, _name: str, done: int, total: int) -> None:
+        self.progress.setRange(0, total)
+        self.progress.setValue(done)
+
+    def on_ready(self) -> None:
+        if self.isVisible():
+            self.setVisible(False)
+            self.status_bar.showMessage(self.tr("Compiled kernels ready"), 6000)
 
 
 def run_end_text(status: str, n_rows: int) -> str:

@@ -953,6 +953,21 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
 </context>
 <context>
+    <name>KernelStatus</name>
+    <message>
+        <source>Preparing compiled kernels — first start only</source>
+        <translation>Подготовка скомпилированных ядер — только при первом запуске</translation>
+    </message>
+    <message>
+        <source>The numerical kernels are compiled once for this installation (a minute or more) and then kept; the window stays usable meanwhile.</source>
+        <translation>Вычислительные ядра компилируются один раз для этой установки (минута и более) и затем сохраняются; окно тем временем остаётся доступным.</translation>
+    </message>
+    <message>
+        <source>Compiled kernels ready</source>
+        <translation>Скомпилированные ядра готовы</translation>
+    </message>
+</context>
+<context>
     <name>Language</name>
     <message>
         <source>The interface will be in %1 from the next start of RAUMS.</source>
@@ -2605,6 +2620,10 @@ Run the application on a desktop, or under Xvfb with Mesa
     <message>
         <source>The scene has errors: the manipulator is not drawn (see the property editor).</source>
         <translation>В сцене есть ошибки: манипулятор не отображается (см. редактор свойств).</translation>
+    </message>
+    <message>
+        <source>Preparing the 3D view…</source>
+        <translation>Подготовка трёхмерного вида…</translation>
     </message>
     <message>
         <source>shape %1 (%2): %3</source>

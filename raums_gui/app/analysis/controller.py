@@ -33,6 +33,7 @@ from html import escape
 from typing import Optional
 
 from PySide6.QtCore import QObject, QTimer, QUrl, Signal
+from PySide6.QtWidgets import QWidget
 
 from ...dynamics import DEFAULT_METHOD
 from ..dialogs.service import dialogs
@@ -76,18 +77,13 @@ class AnalysisController(QObject):
     reportWritten = Signal(list)  # the paths written
     reportFailed = Signal(str)
 
-    def __init__(self, window, panel, document):
+    def __init__(self, window, panel, document, deferred: bool = False):
         super().__init__(window)
         self.window = window
         self.panel = panel
         self.document = document
         self.history = RunHistory(self)
-        self.terms = TorqueTermsView()
-        self.reactions = JointReactionsView()
-        self.drives = DriveSizingView()
-        self.energy = EnergyView()
-        self.inner = InnerWorkingsView()
-        self.runs = RunHistoryView(self.history)
+        self.built: list = []  # the attributes of the views made so far (VIEWS order)
         self.docks: dict = {}
         self.first_run = 1  # the number of the open scene's first run: the views follow no earlier one
         self.report_paths: list = []
@@ -100,7 +96,8 @@ class AnalysisController(QObject):
         self._report_timer = QTimer(self)
         self._report_timer.setInterval(REPORT_TICK_MS)
         self._report_timer.timeout.connect(self._show_report_stage)
-        self.drives.reportRequested.connect(lambda: self.write_report())
+        if not deferred:
+            self.ensure_views()
 
         finished = getattr(panel, "runFinished", None)
         if finished is not None:
@@ -111,13 +108,50 @@ class AnalysisController(QObject):
         document.sceneReset.connect(self.on_scene_reset)
 
     # ---------------------------------------------------------------- window parts
+    def _make_view(self, attr: str) -> None:
+        view = {"terms": TorqueTermsView, "reactions": JointReactionsView, "drives": DriveSizingView,
+                "energy": EnergyView, "inner": InnerWorkingsView}.get(attr)
+        view = view() if view is not None else RunHistoryView(self.history)
+        setattr(self, attr, view)
+        self.built.append(attr)
+        if attr == "drives":
+            view.reportRequested.connect(lambda: self.write_report())
+        if attr in self.docks:
+            self.docks[attr].setWidget(view)
+
+    def views_ready(self) -> bool:
+        return len(self.built) == len(VIEWS)
+
+    def ensure_views(self) -> None:
+        """Make the views not made yet (a window made with ``deferred`` makes them after it shows:
+        :meth:`make_views_later`), and give them their runs."""
+        if self.views_ready():
+            return
+        for attr, *_ in VIEWS:
+            if attr not in self.built:
+                self._make_view(attr)
+        self.route()
+
+    def make_views_later(self, then=None) -> None:
+        """Make the views one an event-loop turn (the window stays responsive), then call ``then()``."""
+        missing = [attr for attr, *_ in VIEWS if attr not in self.built]
+        if not missing:
+            self.route()
+            if then is not None:
+                then()
+            return
+        self._make_view(missing[0])
+        QTimer.singleShot(0, lambda: self.make_views_later(then))
+
     def make_docks(self, make_dock) -> list:
-        """The views as dock widgets (``make_dock(name, title, widget)`` of the main window)."""
+        """The views as dock widgets (``make_dock(name, title, widget)`` of the main window; an
+        empty widget stands in for a view not made yet)."""
         for attr, name, title, *_ in VIEWS:
-            self.docks[attr] = make_dock(name, title, getattr(self, attr))
+            self.docks[attr] = make_dock(name, title, getattr(self, attr) if attr in self.built else QWidget())
         return list(self.docks.values())
 
     def show_view(self, attr: str) -> None:
+        self.ensure_views()
         d = self.docks.get(attr)
         if d is not None:
             d.show()
@@ -137,11 +171,16 @@ class AnalysisController(QObject):
         """A different scene was loaded: the views show none of the earlier runs (their jobs are
         dropped); the history keeps them."""
         self.first_run = self.history.next_number
+        if not self.views_ready():
+            return  # the views, made later, follow the runs from here on
         self.route()
         self.inner.set_record(None)
 
     def route(self) -> None:
         """Give every view the run it follows (see the module docstring)."""
+        if not self.views_ready():
+            self.ensure_views()  # a run ended before they were all made: made now (route() again)
+            return
         h, since = self.history, self.first_run
         sized = h.latest("inverse-dynamics", since) or h.latest("forward-dynamics", since)
         for view in (self.terms, self.reactions, self.drives):
@@ -157,6 +196,8 @@ class AnalysisController(QObject):
             self.inner.set_record(latest, row)
 
     def on_frame(self, row: int) -> None:
+        if not self.views_ready():
+            return
         rec = self.inner.record
         playback = getattr(self.panel, "playback", None)
         if rec is not None and playback is not None and getattr(playback, "_table", None) is rec.table:
@@ -164,7 +205,7 @@ class AnalysisController(QObject):
 
     # ---------------------------------------------------------------- actions
     def compare_integrators(self) -> bool:
-        self.show_view("energy")
+        self.show_view("energy")  # (the views made, if need be)
         rec = self.energy.record
         scene = rec.scene if rec is not None else self.document.snapshot()
         method = rec.method if rec is not None else self._method()
@@ -215,6 +256,7 @@ class AnalysisController(QObject):
         except OSError as e:
             dialogs.error(self.window, "Cannot write the report", f"{folder}: {e.strerror or e}")
             return False
+        self.ensure_views()
         self.report_paths, self.report_error, self.report_folder = [], None, folder
         self._report_enabled(False)
         method, envelope = self._method(), self.drives.envelope
@@ -281,10 +323,13 @@ class AnalysisController(QObject):
 
     # ---------------------------------------------------------------- jobs
     def jobs(self) -> list:
-        """The jobs of the analysis side (the report's and the views')."""
-        e, inner = self.energy, self.inner
-        return [self.report_runner, self.terms.runner, self.reactions.runner, self.drives.runner, e.runner,
-                e.compare, inner.runner, inner.cross_runner, inner.rt_job, self.runs.runner]
+        """The jobs of the analysis side (the report's and the views' made so far)."""
+        jobs = [self.report_runner]
+        for attr in self.built:
+            view = getattr(self, attr)
+            jobs += [j for j in (getattr(view, name, None) for name in ("runner", "compare", "cross_runner", "rt_job"))
+                     if isinstance(j, Job)]
+        return jobs
 
     def busy(self) -> bool:
         return any(j.is_busy() for j in self.jobs())

@@ -96,6 +96,9 @@ def make_gl_view(parent: QWidget, background):
     GL (Mesa llvmpipe, Xvfb) every repaint of any widget of the main window (a table, a plot)
     costs a full-window texture upload: 50-70 ms a frame at 1600x1000. The native child window
     keeps the rest of the window on the raster path."""
+    from .. import compat
+
+    compat.gl_ready()
     import pyqtgraph.opengl as gl
     from pyqtgraph.opengl import shaders
     from pyqtgraph.opengl.GLViewWidget import GLViewMixin

@@ -28,6 +28,7 @@ from PySide6.QtWidgets import QLabel, QSizePolicy, QToolBar, QVBoxLayout, QWidge
 
 from ...model.components import Manipulator, Motion, Simulation
 from ...spatial import transform
+from ..threads import kernel_preload
 from . import geometry as geo
 from .gl_view import (
     clip_T_world, container_item, gl_available, grab_framebuffer, item_T_world, make_gl_view, mesh_item,
@@ -88,6 +89,7 @@ class Viewport3D(QWidget):
         self.placeholder = None
         self._reach = 1.0
         self._radius = 0.04
+        self._deferred = False  # the picture waits for the background load of the link-frame kernels
         self._clear_items()
 
         lay = QVBoxLayout(self)
@@ -99,18 +101,11 @@ class Viewport3D(QWidget):
         lay.addWidget(self.toolbar)
         self._make_actions()
         self.gl = gl_available()
-        if self.gl:
-            try:
-                self.view, self.gl_widget, self._shader = make_gl_view(self, BACKGROUND)
-            except Exception as exc:  # no usable OpenGL after all
-                self.gl = False
-                self.view = self.gl_widget = None
-                self.warnings.append(self.tr("OpenGL view unavailable: %1").replace("%1", str(exc)))
         self._camera_touched = False
         self._press = None  # where the left button went down in the GL view
-        if self.view is not None:
-            self.view.installEventFilter(self)
-            lay.addWidget(self.gl_widget, 1)
+        if self.gl:
+            self._gl_pending = True  # made with the first picture (after the window shows, in the application)
+            lay.addStretch(1)
         else:
             text = self.tr("The 3D view needs OpenGL, which this display does not provide\n"
                            "(Qt platform “%1”).\n\n"
@@ -124,6 +119,7 @@ class Viewport3D(QWidget):
             self.placeholder.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Expanding)
             lay.addWidget(self.placeholder, 1)
             self.toolbar.setEnabled(False)
+            self._gl_pending = False
         self.loading = QLabel("", self)
         self.loading.setObjectName("viewportLoading")
         self.loading.setVisible(False)
@@ -241,8 +237,13 @@ class Viewport3D(QWidget):
 
     # ---------------------------------------------------------------- building
     def rebuild(self) -> None:
-        """Make all items again from the document's scene."""
+        """Make all items again from the document's scene (once the link-frame kernels are
+        loaded: while the application loads them in the background, the picture waits)."""
         self._changed_timer.stop()
+        if self._wait_for_kernels():
+            return
+        if self._gl_pending:
+            self._make_gl_view()
         model = self._compile()
         self._model = model
         scene = self.document.scene
@@ -269,6 +270,40 @@ class Viewport3D(QWidget):
         self._apply_colors()
         self._apply_visibility()
         self._show_loading()
+
+    def _wait_for_kernels(self) -> bool:
+        """True while the link-frame kernels are still being loaded in the background (the
+        picture is made when they are: :meth:`_kernels_loaded`)."""
+        if kernel_preload.is_ready(kernel_preload.FRAMES):
+            return False
+        if not self._deferred:
+            self._deferred = True
+            self.loading.setText(self.tr("Preparing the 3D view…"))
+            self.loading.setVisible(True)
+            kernel_preload.when_ready(kernel_preload.FRAMES, self._kernels_loaded, self)
+        return True
+
+    def _kernels_loaded(self) -> None:
+        self._deferred = False
+        self.loading.setVisible(False)
+        self.rebuild()
+        self._auto_fit()
+
+    def _make_gl_view(self) -> None:
+        """The GL view, in place of the stretch it was waiting behind (OpenGL and pyqtgraph's GL
+        items load here: after the window shows, when the application preloads the kernels)."""
+        self._gl_pending = False
+        try:
+            self.view, self.gl_widget, self._shader = make_gl_view(self, BACKGROUND)
+        except Exception as exc:  # no usable OpenGL after all
+            self.gl = False
+            self.view = self.gl_widget = None
+            self.warnings.append(self.tr("OpenGL view unavailable: %1").replace("%1", str(exc)))
+            return
+        self.view.installEventFilter(self)
+        lay = self.layout()
+        lay.removeItem(lay.itemAt(1))  # the stretch
+        lay.insertWidget(1, self.gl_widget, 1)
 
     def _compile(self):
         """The robot model: the document's, or — when only other parts of the scene (its motion,
@@ -629,6 +664,8 @@ class Viewport3D(QWidget):
     def fit_to_scene(self, bounds=None) -> None:
         """Centre the scene (or the box ``bounds`` = (lo, hi)) and pick a distance at which all of
         it shows (the viewing direction stays)."""
+        if self._deferred:
+            return  # fitted once the picture is made
         lo, hi = self.scene_bounds() if bounds is None else bounds
         center = 0.5 * (lo + hi)
         radius = max(0.5 * float(np.linalg.norm(hi - lo)), 0.05)
