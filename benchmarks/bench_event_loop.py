@@ -31,7 +31,8 @@ from PySide6.QtWidgets import QApplication, QHBoxLayout, QWidget  # noqa: E402
 from raums_gui.app import SCENES  # noqa: E402
 from raums_gui.app.document.scene_document import SceneDocument  # noqa: E402
 from raums_gui.app.panels.dynamics_panel import DynamicsPanel  # noqa: E402
-from raums_gui.app.panels.results_view import ResultsPlot, ResultsTableModel, ResultsTableView  # noqa: E402
+from raums_gui.app.panels.results_plot import ResultsPlot  # noqa: E402
+from raums_gui.app.panels.results_table import ResultsTableModel, ResultsTableView  # noqa: E402
 from raums_gui.io import load_scene  # noqa: E402
 from raums_gui.problems.runner import solve  # noqa: E402
 

@@ -85,7 +85,12 @@ def standard_columns(model: RobotModel) -> list[Column]:
 
 @dataclass
 class ResultTable:
-    """A growing table of samples. ``data`` is (capacity, C) float; label columns hold codes."""
+    """A growing table of samples. ``data`` is (capacity, C) float; label columns hold codes.
+
+    Rows are NaN from the start up to the last one written (a column no chunk fills stays NaN);
+    the rows beyond are allocated but neither read nor touched — a long run's table of a million
+    rows costs nothing until its rows come (the system maps the memory as it is written), where
+    filling all of it with NaN at the start took a quarter of a second of a 600 s run's start."""
 
     columns: list
     capacity: int
@@ -99,8 +104,18 @@ class ResultTable:
 
     def __post_init__(self):
         if self.data is None:
-            self.data = np.full((max(self.capacity, 1), len(self.columns)), np.nan)
+            self.data = np.empty((max(self.capacity, 1), len(self.columns)))
+            self._filled = 0  # rows [0, _filled) are initialised (NaN, or written)
+        else:
+            self._filled = self.data.shape[0]
         self._index = {c.name: k for k, c in enumerate(self.columns)}
+
+    def _initialise(self, end: int) -> None:
+        """Rows up to ``end`` NaN where nothing was written yet (within the allocation)."""
+        end = min(end, self.data.shape[0])
+        if end > self._filled:
+            self.data[self._filled : end] = np.nan
+            self._filled = end
 
     @classmethod
     def for_model(cls, model: RobotModel, capacity: int, extra=(), **meta) -> "ResultTable":
@@ -131,6 +146,8 @@ class ResultTable:
         """Add (or overwrite) several columns at once; ``values`` (rows, len(columns)) or None
         (NaN). New columns are appended in one block (one copy of the table, not one each)."""
         values = None if values is None else np.asarray(values, dtype=float)
+        if values is not None:
+            self._initialise(len(values))
         new = [k for k, c in enumerate(columns) if c.name not in self._index]
         for k, c in enumerate(columns):
             if c.name in self._index:
@@ -140,13 +157,15 @@ class ResultTable:
                     self.data[: len(values), j] = values[:, k]
         if not new:
             return
-        block = np.full((self.data.shape[0], len(new)), np.nan)
+        old, filled = self.data, self._filled
+        self.data = np.empty((old.shape[0], old.shape[1] + len(new)))  # only the initialised rows copied
+        self.data[:filled, : old.shape[1]] = old[:filled]
+        self.data[:filled, old.shape[1] :] = np.nan
         if values is not None:
-            block[: len(values)] = values[:, new]
+            self.data[: len(values), old.shape[1] :] = values[:, new]
         for k in new:
             self.columns.append(columns[k])
             self._index[columns[k].name] = len(self.columns) - 1
-        self.data = np.hstack([self.data, block])
 
     def append(self, rows: dict) -> None:
         """Append a chunk: ``rows`` maps a column name, or a joint block prefix ("q", "tau",
@@ -155,8 +174,10 @@ class ResultTable:
         start = self.n_rows
         end = start + m
         if end > self.data.shape[0]:
-            grow = np.full((max(end, 2 * self.data.shape[0]) - self.data.shape[0], self.data.shape[1]), np.nan)
-            self.data = np.vstack([self.data, grow])
+            old = self.data
+            self.data = np.empty((max(end, 2 * old.shape[0]), old.shape[1]))
+            self.data[: self._filled] = old[: self._filled]
+        self._initialise(end)
         for name, values in rows.items():
             values = np.asarray(values)
             if values.ndim == 2:

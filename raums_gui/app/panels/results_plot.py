@@ -38,6 +38,7 @@ QUANTITY_TIPS = {
 DEFAULT_QUANTITIES = ("q", "tau")
 
 MAX_BINS = 1024  # a curve shows at most ~2 points a bin (min and max), so ~4,000 points
+LIVE_NEW_CURVES = 3  # curves made a frame while a run streams in (a curve with its legend entry: ~4 ms)
 
 _JOINT_COLORS = [
     (31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189),
@@ -573,6 +574,11 @@ class ResultsPlot(QWidget):
         self._rows = n
         self._envelope.update(data, n)
         shown = [s for s in self._series.values() if self._series_visible(s)]
+        if self._live:  # a run streams in: a few new curves a frame, the rest at the next ones
+            new = [s for s in shown if s.curve is None][LIVE_NEW_CURVES:]
+            if new:
+                shown = [s for s in shown if s not in new]
+                self._timer.start(0)
         zoom = self._visible_rows()
         self._zoomed = zoom
         if zoom is not None:
