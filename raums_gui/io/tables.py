@@ -72,8 +72,12 @@ def remove_stale_openpyxl_files(now=None) -> list[str]:
     return removed
 
 
-def write_table(table, path) -> None:
-    """Write a :class:`~raums_gui.problems.results.ResultTable` as .tsv or .xlsx, atomically."""
+XLSX_PROGRESS_ROWS = 2000  # rows of a workbook between two progress reports
+
+
+def write_table(table, path, on_progress=None) -> None:
+    """Write a :class:`~raums_gui.problems.results.ResultTable` as .tsv or .xlsx, atomically;
+    ``on_progress(fraction)``, when given, hears how far a workbook's rows are (0..1)."""
     ext = os.path.splitext(os.fspath(path))[1].lower()
     if ext == ".csv":
         table.write_csv(path)
@@ -89,14 +93,16 @@ def write_table(table, path) -> None:
                                        "Excel opens: write .csv or .tsv instead", os.fspath(path))
         remove_stale_openpyxl_files()
 
-        wb = Workbook(write_only=True)
-        ws = wb.create_sheet("results")
-        ws.append(table.header(units=True))
-        labels = {k: c.labels for k, c in enumerate(table.columns) if c.kind == "label"}
-        for row in table.data[: table.n_rows].tolist():
-            ws.append([(lab[int(v)] if (lab := labels.get(k)) is not None and v == v else (None if v != v else v))
-                       for k, v in enumerate(row)])
-        with atomic_path(path) as tmp:
+        with atomic_path(path) as tmp:  # first: a folder that cannot take the file fails before the work
+            wb = Workbook(write_only=True)
+            ws = wb.create_sheet("results")
+            ws.append(table.header(units=True))
+            labels = {k: c.labels for k, c in enumerate(table.columns) if c.kind == "label"}
+            for r, row in enumerate(table.data[: table.n_rows].tolist()):
+                ws.append([(lab[int(v)] if (lab := labels.get(k)) is not None and v == v else (None if v != v else v))
+                           for k, v in enumerate(row)])
+                if on_progress is not None and r % XLSX_PROGRESS_ROWS == 0:
+                    on_progress(0.9 * r / max(table.n_rows, 1))  # the rest: the workbook saved
             wb.save(tmp)
     else:
         raise ValueError(f"{path}: unknown table format {ext!r} (use one of {', '.join(FORMATS)})")

@@ -224,12 +224,13 @@ class ResultTable:
                 f.write(",".join(self.column_names) + "\n")
                 f.writelines(table_text(self.data[: self.n_rows], self.label_columns()))
 
-    def write(self, path) -> None:
-        """Write by the file's ending: ``.csv`` (others as the io.tables module supports)."""
+    def write(self, path, on_progress=None) -> None:
+        """Write by the file's ending: ``.csv`` (others as the io.tables module supports;
+        ``on_progress(fraction)`` hears how far a workbook is)."""
         ext = os.path.splitext(os.fspath(path))[1].lower()
         if ext == ".csv":
             self.write_csv(path)
             return
         from ..io.tables import write_table
 
-        write_table(self, path)
+        write_table(self, path, on_progress)

@@ -951,6 +951,26 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
         <source>Name the scene after its file</source>
         <translation>Назвать сцену по имени файла</translation>
     </message>
+    <message>
+        <source>A table is being exported already: wait for it to end</source>
+        <translation>Таблица уже экспортируется: дождитесь окончания</translation>
+    </message>
+    <message>
+        <source>Exporting the results to %1… %2 %</source>
+        <translation>Экспорт результатов в %1… %2 %</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Экспортировано: %1</translation>
+    </message>
+    <message>
+        <source>The export failed: %1</source>
+        <translation>Экспорт не удался: %1</translation>
+    </message>
+    <message>
+        <source>Cannot export the results</source>
+        <translation>Не удалось экспортировать результаты</translation>
+    </message>
 </context>
 <context>
     <name>KernelStatus</name>

@@ -13,7 +13,7 @@ import copy
 import os
 from typing import Optional
 
-from PySide6.QtCore import QObject, Qt, Signal
+from PySide6.QtCore import QObject, Qt, QTimer, Signal
 from PySide6.QtWidgets import QApplication
 
 from ...io.meshes import rebased_mesh_files
@@ -23,6 +23,7 @@ from .. import SCENES, plural
 from ..dialogs import dialogs
 from ..dialogs.service import start_folder
 from ..settings import as_list, settings
+from ..threads.table_export import TableExport, is_table_file
 from ...model.edits import AttrChange, file_scene_name, new_scene
 
 MAX_RECENT = 10
@@ -58,6 +59,9 @@ def _prepare_imported(scene) -> tuple:
     return allowed, started
 
 
+EXPORT_TICK_MS = 200  # how often a table export's progress is shown
+
+
 class FileController(QObject):
     """The file operations on ``document`` (see the module docstring). ``window`` is the
     dialogs' parent, ``autosave`` the document's :class:`~raums_gui.app.document.autosave.Autosave`,
@@ -71,6 +75,12 @@ class FileController(QObject):
         self.document = document
         self.autosave = autosave
         self.panel = panel
+        self.table_export = TableExport(self)  # a table written off the GUI thread
+        self.table_export.finished.connect(self._on_exported)
+        self.table_export.failed.connect(self._on_export_failed)
+        self._export_timer = QTimer(self)
+        self._export_timer.setInterval(EXPORT_TICK_MS)
+        self._export_timer.timeout.connect(self._show_export_progress)
 
     # ------------------------------------------------------------------ folders, recent files
     def last_dir(self) -> str:
@@ -290,14 +300,19 @@ class FileController(QObject):
 
     # ------------------------------------------------------------------ results
     def export_results(self, path: Optional[str] = None) -> bool:
-        """Export the results to ``path`` (.csv, .xlsx: the table; .png, .svg: the plot), asked
-        for when None. False when nothing was written (the error shown in a dialog)."""
+        """Export the results to ``path`` (.csv, .tsv, .xlsx: the table; .png, .svg: the plot),
+        asked for when None. A table is written off the GUI thread (``table_export``: its progress
+        in the status bar, a failure in a dialog): True when it started. False when nothing was
+        written (the error shown in a dialog)."""
         if path is None:
             stem = os.path.splitext(os.path.basename(self.document.path or "results"))[0]
             path = dialogs.export_results(self.window, dialogs.start_path(self.window, stem + "_results.csv"))
             if not path:
                 return False
         path = os.fspath(path)
+        table = getattr(self.panel, "last_table", None)
+        if table is not None and is_table_file(path):
+            return self._export_table(table, path)
         try:
             self.panel.export_results(path)
         except (ValueError, OSError) as e:
@@ -306,6 +321,34 @@ class FileController(QObject):
         dialogs.remember_export(self.window, path)
         self.message.emit(f"Exported {path}", 6000)
         return True
+
+    def _export_table(self, table, path: str) -> bool:
+        """The last run's table written to ``path`` off the GUI thread (its progress in the status
+        bar, a dialog if it fails); True when the export started."""
+        if self.table_export.is_busy():
+            self.message.emit(self.tr("A table is being exported already: wait for it to end"), 6000)
+            return False
+        self.table_export.start_export(table, path)
+        self._show_export_progress()
+        self._export_timer.start()
+        return True
+
+    def _show_export_progress(self) -> None:
+        token = self.table_export.token
+        percent = int(round(100 * token.fraction)) if token is not None else 0
+        self.message.emit(self.tr("Exporting the results to %1… %2 %").replace("%1", self.table_export.path or "")
+                          .replace("%2", str(percent)), 0)
+
+    def _on_exported(self, path: str) -> None:
+        self._export_timer.stop()
+        dialogs.remember_export(self.window, path)
+        self.message.emit(self.tr("Exported %1").replace("%1", path), 6000)
+
+    def _on_export_failed(self, message: str) -> None:
+        self._export_timer.stop()
+        path = self.table_export.path or ""
+        self.message.emit(self.tr("The export failed: %1").replace("%1", path), 10000)
+        dialogs.error(self.window, self.tr("Cannot export the results"), f"{path}: {message}")
 
     # ------------------------------------------------------------------ recovery
     def check_recovery(self) -> bool:
