@@ -8,7 +8,9 @@ start to
   then: less sensitive to other processes on a loaded machine than the wall-clock time);
 - ``kernels``: the background load of the compiled kernels ended (:mod:`raums_gui.app.threads.kernel_preload`);
 - ``first_run``: a first inverse-dynamics run (F5 as soon as the kernels are loaded) finished, and
-  how long that run itself took (``run_s``: Run pressed → "Done").
+  how long that run itself took (``run_s``: Run pressed → "Done"); then how long the Torque Terms
+  and Joint Reactions views took to show it (``views_s``), and a first forward-dynamics run
+  (``run_forward_s``).
 
 With ``--importtime`` it prints instead the modules that take longest to import before the window
 shows (``python -X importtime``, self time). Prints figures; nothing here is a pass/fail test.
@@ -41,7 +43,10 @@ from PySide6.QtCore import QEvent, QObject, QTimer
 
 from raums_gui import cli
 from raums_gui.app.application import application
-from raums_gui.app.threads import kernel_preload
+try:
+    from raums_gui.app.threads import kernel_preload
+except ImportError:  # a tree before the preload (for a comparison)
+    kernel_preload = None
 
 app = application()
 out = {}
@@ -63,21 +68,40 @@ class Watch(QObject):
 def wire():
     w = window()
     panel = w.dynamics_panel
-    panel.set_problem("inverse-dynamics")
+    views = lambda: (w.analysis.terms.runner, w.analysis.reactions.runner)  # made after the first paint
 
-    def ran(table):
+    def ran_inverse(table):
         out["first_run"] = now()
         out["run_s"] = panel.last_run_seconds
+        panel.runFinished.disconnect(ran_inverse)
+        done = now()
+
+        def poll():
+            if all(job.state == "finished" for job in views()):
+                out["views_s"] = now() - done
+                timer.stop()
+                panel.set_problem("forward-dynamics")
+                panel.runFinished.connect(ran_forward)
+                w.actionRun.trigger()
+
+        timer = QTimer(w)
+        timer.setInterval(5)
+        timer.timeout.connect(poll)
+        timer.start()
+
+    def ran_forward(table):
+        out["run_forward_s"] = panel.last_run_seconds
         if sys.argv[3] == "quit":
             w.files.maybe_save = lambda: True
             w.close()
 
     def ready():
         out["kernels"] = now()
+        panel.set_problem("inverse-dynamics")
+        panel.runFinished.connect(ran_inverse)
         w.actionRun.trigger()
 
-    panel.runFinished.connect(ran)
-    job = kernel_preload.preload()
+    job = kernel_preload.preload() if kernel_preload is not None else None
     if job is None or job.is_ready:
         ready()
     else:
@@ -91,6 +115,20 @@ status = cli.main(["gui", sys.argv[1]])
 print("RESULT " + json.dumps(out), flush=True)
 sys.exit(status)
 '''
+
+
+LABELS = (("shown", "window shown"), ("shown_cpu", "  CPU until shown"), ("kernels", "kernels loaded"),
+          ("first_run", "first run finished"), ("run_s", "first inverse-dynamics run"),
+          ("views_s", "Torque Terms + Joint Reactions after it"), ("run_forward_s", "first forward-dynamics run"))
+
+
+def window_runs(repeats: int = 3) -> list[dict]:
+    """``repeats`` fresh processes (after one that fills the system's file cache): their figures."""
+    with tempfile.TemporaryDirectory() as tmp:
+        driver = Path(tmp) / "driver.py"
+        driver.write_text(DRIVER)
+        one(driver, tmp)
+        return [one(driver, tmp) for _ in range(repeats)]
 
 
 def one(driver: Path, tmp: str) -> dict:
@@ -134,20 +172,16 @@ def importtime(tmp: str, top: int = 25) -> None:
 
 def main(argv) -> int:
     repeats = int(argv[0]) if argv and argv[0].isdigit() else 3
-    with tempfile.TemporaryDirectory() as tmp:
-        if "--importtime" in argv:
+    if "--importtime" in argv:
+        with tempfile.TemporaryDirectory() as tmp:
             importtime(tmp)
-            return 0
-        driver = Path(tmp) / "driver.py"
-        driver.write_text(DRIVER)
-        one(driver, tmp)  # files in the system's cache, kernels in numba's
-        runs = [one(driver, tmp) for _ in range(repeats)]
-        for key, label in (("shown", "window shown"), ("shown_cpu", "  CPU until shown"), ("kernels", "kernels loaded"),
-                           ("first_run", "first run finished"), ("run_s", "first run itself")):
-            values = [r[key] for r in runs if key in r]
-            if values:
-                print(f"  {label:22s} {min(values):6.2f}–{max(values):6.2f} s   median "
-                      f"{statistics.median(values):6.2f} s   ({len(values)} runs, from process start)")
+        return 0
+    runs = window_runs(repeats)
+    for key, label in LABELS:
+        values = [r[key] for r in runs if key in r]
+        if values:
+            print(f"  {label:40s} {min(values):6.2f}–{max(values):6.2f} s   median "
+                  f"{statistics.median(values):6.2f} s   ({len(values)} runs)")
     return 0
 
 
