@@ -15,6 +15,7 @@ cell of a real run's table (the tests check the behaviour; the timings live here
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import sys
 import time
@@ -102,6 +103,100 @@ def table_model_timings() -> dict:
             model.data(model.index(r, c))
     read = (time.perf_counter() - t0) / (1000 * model.columnCount())
     return {"grow_100000_rows_s": grow, "read_cell_us": read * 1e6}
+
+
+class GapWatch:
+    """A 10 ms timer on the GUI thread: the longest gap between its ticks (wall, ms) and the
+    most CPU the GUI thread spent between two ticks (ms: its own work in one event-loop turn,
+    which other processes on a loaded machine do not lengthen as much)."""
+
+    def __init__(self):
+        self.max_wall = self.max_cpu = 0.0
+        self.timer = QTimer()
+        self.timer.setInterval(10)
+        self.timer.timeout.connect(self.tick)
+
+    def start(self):
+        self.last, self.last_cpu = time.perf_counter(), time.thread_time()
+        self.timer.start()
+
+    def tick(self):
+        now, cpu = time.perf_counter(), time.thread_time()
+        self.max_wall = max(self.max_wall, 1000 * (now - self.last))
+        self.max_cpu = max(self.max_cpu, 1000 * (cpu - self.last_cpu))
+        self.last, self.last_cpu = now, cpu
+
+    def stop(self):
+        self.timer.stop()
+        self.tick()
+
+
+def long_run_start(app, seconds: float = 2.0, repeats: int = 3) -> list[tuple[float, float]]:
+    """The first ``seconds`` of a 600 s forward simulation of the PUMA 560 at 0.5 ms (1,200,001
+    samples) through the dynamics panel, its table and plot, cancelled then: per repeat, the
+    longest event-loop gap and the most GUI-thread CPU in one turn (ms)."""
+    scene = load_scene(SCENES / "puma560.json")
+    solve(scene, "forward-dynamics")  # kernels loaded before the measurement
+    scene.simulation.duration, scene.simulation.dt = 600.0, 5e-4
+    out = []
+    for _ in range(repeats):
+        window = QWidget()
+        lay = QHBoxLayout(window)
+        panel, table, plot = DynamicsPanel(SceneDocument(scene.copy())), ResultsTableView(), ResultsPlot()
+        for w in (panel, table, plot):
+            lay.addWidget(w)
+        panel.attach_results(table, plot)
+        panel.show_error = lambda message: None
+        window.resize(1600, 800)
+        window.show()
+        panel.set_problem("forward-dynamics")
+        for _ in range(20):
+            app.processEvents()
+        watch = GapWatch()
+        QTimer.singleShot(int(seconds * 1000), panel.cancel)
+        panel.runFinished.connect(lambda _table: QTimer.singleShot(100, app.quit))
+        watch.start()
+        panel.run()
+        app.exec()
+        watch.stop()
+        out.append((watch.max_wall, watch.max_cpu))
+        panel.shutdown()
+        window.close()
+        window.deleteLater()
+        app.processEvents()
+        gc.collect()  # the last repeat's widgets gone: every repeat starts as the first (a young
+        # collection of their garbage inside the next one took 80 ms of the GUI thread)
+    return out
+
+
+def xlsx_export(app, tmp) -> tuple[float, float, float]:
+    """File → Export Results… of the PUMA 560's inverse-dynamics table (201 rows) as .xlsx in a
+    real main window: (seconds the export took, longest event-loop gap meanwhile, most GUI-thread
+    CPU in one turn meanwhile; ms)."""
+    os.environ.setdefault("RAUMS_GUI_CONFIG_DIR", f"{tmp}/config")
+    os.environ.setdefault("RAUMS_GUI_DATA_DIR", f"{tmp}/data")
+    from raums_gui.app import create_main_window
+
+    window = create_main_window(str(SCENES / "puma560.json"))
+    window.show()
+    panel = window.dynamics_panel
+    panel.set_problem("inverse-dynamics")
+    panel.runFinished.connect(lambda _table: app.quit())
+    panel.run()
+    app.exec()
+    job = window.files.table_export
+    job.finished.connect(lambda _path: app.quit())
+    job.failed.connect(lambda message: (print("export failed:", message), app.quit()))
+    watch = GapWatch()
+    watch.start()
+    t0 = time.perf_counter()
+    window.files.export_results(f"{tmp}/results.xlsx")
+    app.exec()
+    seconds = time.perf_counter() - t0
+    watch.stop()
+    window.document.undo_stack.setClean()
+    window.close()
+    return seconds, watch.max_wall, watch.max_cpu
 
 
 def main() -> int:
