@@ -83,6 +83,7 @@ def test_open_shows_none_of_the_previous_scenes_results(puma_window, qtbot, fake
     planar = run_f5(w, qtbot)
     out = tmp_path / "planar.csv"
     assert w.files.export_results(str(out))
+    qtbot.waitUntil(lambda: w.files.table_export.state == "finished", timeout=60000)  # written off the GUI thread
     with open(out, newline="") as f:
         header = next(csv.reader(f))
     assert "q2" in " ".join(header) and not any(h.startswith("q3") for h in header)
