@@ -103,8 +103,8 @@ class Viewport3D(QWidget):
         self.gl = gl_available()
         self._camera_touched = False
         self._press = None  # where the left button went down in the GL view
+        self._gl_pending = self.gl  # the GL view is made with the first picture (after the window shows)
         if self.gl:
-            self._gl_pending = True  # made with the first picture (after the window shows, in the application)
             lay.addStretch(1)
         else:
             text = self.tr("The 3D view needs OpenGL, which this display does not provide\n"
@@ -119,7 +119,6 @@ class Viewport3D(QWidget):
             self.placeholder.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Expanding)
             lay.addWidget(self.placeholder, 1)
             self.toolbar.setEnabled(False)
-            self._gl_pending = False
         self.loading = QLabel("", self)
         self.loading.setObjectName("viewportLoading")
         self.loading.setVisible(False)
