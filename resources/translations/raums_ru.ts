@@ -1627,6 +1627,26 @@ Motor line: |τ| ≤ τmax·(1 − |speed|/speed max), a DC motor at constant vo
         <source>Name the scene after its file</source>
         <translation>Назвать сцену по имени файла</translation>
     </message>
+    <message>
+        <source>A table is being exported already: wait for it to end</source>
+        <translation>Таблица уже экспортируется: дождитесь окончания</translation>
+    </message>
+    <message>
+        <source>Exporting the results to %1… %2 %</source>
+        <translation>Экспорт результатов в %1… %2 %</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Экспортировано: %1</translation>
+    </message>
+    <message>
+        <source>The export failed: %1</source>
+        <translation>Экспорт не удался: %1</translation>
+    </message>
+    <message>
+        <source>Cannot export the results</source>
+        <translation>Не удалось экспортировать результаты</translation>
+    </message>
 </context>
 <context>
     <name>InnerWorkingsView</name>
@@ -1842,6 +1862,21 @@ Motor line: |τ| ≤ τmax·(1 − |speed|/speed max), a DC motor at constant vo
     <message>
         <source>Force and moment through joint %1, in joint %1&apos;s frame (moments about the joint&apos;s origin)</source>
         <translation>Сила и момент в сочленении %1, в системе координат сочленения %1 (моменты относительно её начала)</translation>
+    </message>
+</context>
+<context>
+    <name>KernelStatus</name>
+    <message>
+        <source>Preparing compiled kernels — first start only</source>
+        <translation>Подготовка скомпилированных ядер — только при первом запуске</translation>
+    </message>
+    <message>
+        <source>The numerical kernels are compiled once for this installation (a minute or more) and then kept; the window stays usable meanwhile.</source>
+        <translation>Вычислительные ядра компилируются один раз для этой установки (минута и более) и затем сохраняются; окно тем временем остаётся доступным.</translation>
+    </message>
+    <message>
+        <source>Compiled kernels ready</source>
+        <translation>Скомпилированные ядра готовы</translation>
     </message>
 </context>
 <context>
@@ -3877,6 +3912,10 @@ Run the application on a desktop, or under Xvfb with Mesa
     <message>
         <source>The scene has errors: the manipulator is not drawn (see the property editor).</source>
         <translation>В сцене есть ошибки: манипулятор не отображается (см. редактор свойств).</translation>
+    </message>
+    <message>
+        <source>Preparing the 3D view…</source>
+        <translation>Подготовка трёхмерного вида…</translation>
     </message>
     <message>
         <source>shape %1 (%2): %3</source>
