@@ -17,7 +17,7 @@ import numpy as np
 from ..model.robot import RobotModel, as_model
 from . import kernels
 from .kernels.single import (
-    ONE_NONFINITE, ONE_SINGULAR, OP_FORWARD, OP_MASS, OP_TAU, model_view, one_sample, pack_model, work_size,
+    ONE_OK, ONE_SINGULAR, model_view, one_forward, one_mass, one_tau, pack_model, work_size,
 )
 
 METHODS = {"lagrange-euler": kernels.METHOD_LE, "newton-euler": kernels.METHOD_NE}
@@ -41,7 +41,7 @@ def model_arrays(model: RobotModel) -> kernels.ModelArrays:
     """The kinematic and inertial arrays the kernels read, named: views of the model's packed
     array (:func:`_packed_model`), writable like :func:`drive_arrays` (numba checks writable
     arrays fastest), never written."""
-    return _packed_model(model)[1]
+    return _packed_model(model)[2]
 
 
 def drive_arrays(model: RobotModel) -> kernels.DriveArrays:
@@ -57,59 +57,89 @@ def no_drives(n: int) -> kernels.DriveArrays:
     return kernels.DriveArrays(*(np.zeros(n) for _ in range(4)))
 
 
-# model -> (its arrays packed into one flat array, the ModelArrays viewing it)
-_packed: "weakref.WeakKeyDictionary[RobotModel, tuple]" = weakref.WeakKeyDictionary()
+# id(model) -> (a weak reference to it, its arrays packed into one flat array, the ModelArrays viewing it)
+_packed: dict = {}
 _local = threading.local()  # per thread: {n: flat workspace of work_size(n)}
 DEFAULT_GRAVITY = (0.0, 0.0, -9.81)
 _DEFAULT_G = np.array(DEFAULT_GRAVITY)
 
 
 def _packed_model(model: RobotModel) -> tuple:
-    """The model's arrays packed for :func:`~.kernels.single.one_sample` and their named views,
-    made once per model."""
-    entry = _packed.get(model)
-    if entry is None:
+    """The model's arrays packed for the single-sample kernels (:mod:`.kernels.single`) and their
+    named views, made once per model (kept while the model lives)."""
+    entry = _packed.get(id(model))
+    if entry is None or entry[0]() is not model:
         buf = pack_model(kernels.ModelArrays(model.joint_type, model.parent_T_joint, model.pseudo_inertia,
                                              model.mass, model.com, model.inertia))
-        entry = _packed[model] = (buf, model_view(buf, model.n))
+        ref = weakref.ref(model, lambda _, key=id(model): _packed.pop(key, None))
+        entry = _packed[id(model)] = (ref, buf, model_view(buf, model.n))
     return entry
 
 
 def _thread_work(n: int) -> np.ndarray:
     """This thread's flat workspace for n joints, made once."""
-    works = getattr(_local, "works", None)
-    if works is None:
-        works = _local.works = {}
-    work = works.get(n)
-    if work is None:
-        work = works[n] = np.zeros(work_size(n))
+    try:
+        return _local.works[n]
+    except AttributeError:
+        _local.works = {}
+    except KeyError:
+        pass
+    work = _local.works[n] = np.zeros(work_size(n))
     return work
 
 
-def _one(op, model: RobotModel, method, q, qd, x, gravity, out_rows):
-    """One sample by the thin path (``q``, ``qd``, ``x`` (n,) float arrays): the result (n,) or
-    (n, n), or None when an input is not finite (the batch path then says which)."""
-    g = _DEFAULT_G if gravity is DEFAULT_GRAVITY else np.asarray(gravity, dtype=float).reshape(3)
-    out = np.empty((out_rows, model.n))
-    code = one_sample(op, method_code(method), _packed_model(model)[0], _thread_work(model.n), q, qd, x, g, out)
-    if code == ONE_NONFINITE:
+def _vector(x):
+    """``x`` as a writable, aligned, C-contiguous float64 vector (the one type the single-sample
+    kernels are compiled for), or None when it is not a vector."""
+    x = np.asarray(x, dtype=float)
+    if x.ndim != 1:
         return None
-    if code == ONE_SINGULAR:
-        raise DynamicsError(singular_message(model, q))
-    return out if op == OP_MASS else out[0]
+    return x if x.flags.carray else np.array(x)
 
 
-def _vectors(model: RobotModel, *xs):
-    """``xs`` as writable, C-contiguous float64 (n,) arrays (the one type the kernel is compiled
-    for), or None unless every one is a single sample."""
-    out = []
-    for x in xs:
-        a = np.asarray(x, dtype=float)
-        if a.shape != (model.n,):
+# the single-sample kernels compiled (or loaded) for their one argument type, their compilation
+# then disabled: any other argument type raises TypeError at once instead of compiling
+_ready: set = set()
+_ready_lock = threading.Lock()
+
+
+def _first_call(kernel, *args):
+    """``kernel(*args)`` (the arguments of its type), then its compilation disabled if it was not."""
+    if kernel in _ready:
+        return kernel(*args)
+    with _ready_lock:
+        code = kernel(*args)
+        if kernel not in _ready:
+            kernel.disable_compile()
+            _ready.add(kernel)
+    return code
+
+
+def _one(kernel, model: RobotModel, method, xs: tuple, gravity, shape):
+    """One sample by the thin path: ``kernel`` (:mod:`.kernels.single`) on ``xs`` (q first) and
+    ``gravity`` (None: not an argument) into a fresh array of ``shape``. Arrays of the kernel's
+    type go straight in (the kernel checks their lengths and values), others are converted. None
+    when the inputs are not one finite sample (the batch path then takes them and says what is
+    wrong)."""
+    buf = _packed_model(model)[1]
+    work = _thread_work(model.n)
+    out = np.empty(shape)
+    if gravity is not None:
+        xs += (_DEFAULT_G if gravity is DEFAULT_GRAVITY else gravity,)
+    code = None
+    if kernel in _ready:
+        try:
+            code = kernel(METHODS.get(method, -1), buf, work, *xs, out)
+        except TypeError:  # not the kernel's argument types: converted below
+            pass
+    if code is None:
+        xs = tuple(map(_vector, xs))
+        if any(x is None for x in xs):
             return None
-        flags = a.flags
-        out.append(a if flags.c_contiguous and flags.writeable else np.array(a))
-    return out
+        code = _first_call(kernel, METHODS.get(method, -1), buf, work, *xs, out)
+    if code == ONE_SINGULAR:
+        raise DynamicsError(singular_message(model, xs[0]))
+    return out if code == ONE_OK else None
 
 
 def _batch(model: RobotModel, name: str, x) -> tuple[np.ndarray, bool]:
@@ -143,12 +173,10 @@ def _broadcast(arrays):
 
 def inverse_dynamics(robot, q, qd, qdd, gravity=DEFAULT_GRAVITY, method="lagrange-euler"):
     """Generalized forces τ = D(q) q̈ + h(q, q̇) + c(q) (N·m for revolute, N for prismatic)."""
-    model = as_model(robot)
-    one = _vectors(model, q, qd, qdd)
-    if one is not None:
-        tau = _one(OP_TAU, model, method, *one, gravity, 1)
-        if tau is not None:
-            return tau
+    model = robot if type(robot) is RobotModel else as_model(robot)
+    tau = _one(one_tau, model, method, (q, qd, qdd), gravity, model.n)
+    if tau is not None:
+        return tau
     (q, s1), (qd, s2), (qdd, s3) = (_batch(model, k, v) for k, v in (("q", q), ("qd", qd), ("qdd", qdd)))
     q, qd, qdd = _broadcast([q, qd, qdd])
     out = np.empty_like(q)
@@ -158,12 +186,10 @@ def inverse_dynamics(robot, q, qd, qdd, gravity=DEFAULT_GRAVITY, method="lagrang
 
 def mass_matrix(robot, q, method="lagrange-euler"):
     """Joint-space inertia (mass) matrix D(q), (n, n) or (S, n, n)."""
-    model = as_model(robot)
-    one = _vectors(model, q)
-    if one is not None:
-        D = _one(OP_MASS, model, method, one[0], one[0], one[0], DEFAULT_GRAVITY, model.n)
-        if D is not None:
-            return D
+    model = robot if type(robot) is RobotModel else as_model(robot)
+    D = _one(one_mass, model, method, (q,), None, (model.n, model.n))
+    if D is not None:
+        return D
     q, single = _batch(model, "q", q)
     out = np.empty((q.shape[0], model.n, model.n))
     kernels.batch_mass(method_code(method), model_arrays(model), q, out)
@@ -173,12 +199,10 @@ def mass_matrix(robot, q, method="lagrange-euler"):
 def forward_dynamics(robot, q, qd, tau, gravity=DEFAULT_GRAVITY, method="lagrange-euler"):
     """Joint accelerations solving D(q) q̈ = τ − h(q, q̇) − c(q). Raises :class:`DynamicsError`
     where D is singular (a massless chain end, for instance)."""
-    model = as_model(robot)
-    one = _vectors(model, q, qd, tau)
-    if one is not None:
-        qdd = _one(OP_FORWARD, model, method, *one, gravity, 1)
-        if qdd is not None:
-            return qdd
+    model = robot if type(robot) is RobotModel else as_model(robot)
+    qdd = _one(one_forward, model, method, (q, qd, tau), gravity, model.n)
+    if qdd is not None:
+        return qdd
     (q, s1), (qd, s2), (tau, s3) = (_batch(model, k, v) for k, v in (("q", q), ("qd", qd), ("tau", tau)))
     q, qd, tau = _broadcast([q, qd, tau])
     out = np.empty_like(q)

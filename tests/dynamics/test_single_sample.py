@@ -89,3 +89,29 @@ def test_threads_each_use_their_own_workspace():
         t.join()
     for i in range(4):
         assert np.array_equal(results[i], expected)
+
+
+def test_other_argument_types_are_converted_not_compiled():
+    """After its first call each single-sample kernel has one compiled type: integers, lists,
+    read-only, strided or big-endian arrays are converted to it (the same numbers), never
+    compiled anew (a compile takes minutes on a loaded machine)."""
+    from raums_gui.dynamics.kernels.single import one_forward, one_mass, one_tau
+
+    rng = np.random.default_rng(9)
+    model = compile_manipulator(random_arm(rng, 3))
+    q, qd, qdd = random_state(rng, 3)
+    tau = inverse_dynamics(model, q, qd, qdd, method="newton-euler")
+    mass_matrix(model, q)
+    forward_dynamics(model, q, qd, tau)
+    q_int = np.array([1, 0, -1])
+    strided = np.repeat(q_int.astype(float), 2)[::2]
+    for x in (q_int, [1, 0, -1], strided, q_int.astype(">f8"), q_int.astype(np.float32)):
+        assert np.array_equal(inverse_dynamics(model, x, qd, qdd, method="newton-euler"),
+                              inverse_dynamics(model, q_int.astype(float), qd, qdd, method="newton-euler"))
+        assert np.array_equal(mass_matrix(model, x), mass_matrix(model, q_int.astype(float)))
+    for kernel in (one_tau, one_mass, one_forward):
+        assert len(kernel.signatures) == 1
+    with pytest.raises(ValueError, match="unknown method"):
+        inverse_dynamics(model, q, qd, qdd, method="euler-lagrange")
+    with pytest.raises(ValueError, match="expected shape"):
+        mass_matrix(model, np.zeros(4))
