@@ -14,6 +14,10 @@ simulation command, in processes started the same way). Prints ratios; lower is 
    ``raums solve ... --problem forward-dynamics`` process against a process doing the same with
    Pinocchio's ``aba`` and writing the same CSV (target <= 2.0).
 
+Each of 1-3 is a function returning its rows as (name, ratio, target or None), for a script that
+prints every benchmark in one run. Timing on a loaded machine: the functions compared run in
+turn, round after round, and the least time of each is kept (:func:`interleaved_best`).
+
 Run:  .venv/bin/python benchmarks/bench_dynamics.py [--no-process]   (needs ``pip install pin``;
 ``--no-process`` leaves out 4)
 """
@@ -33,9 +37,17 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def median_per_call(fn, number, repeat=7):
-    """The median over ``repeat`` runs of the time (s) of one call of ``fn``, timed over ``number`` calls."""
-    return float(np.median(timeit.repeat(fn, number=number, repeat=repeat))) / number
+def interleaved_best(calls, number=1, repeat=40):
+    """Per call, the least time (s) of each of ``calls`` (name -> function) over ``repeat`` rounds,
+    each round timing every function in turn over ``number`` calls: on a loaded machine, the
+    ratio of two least times taken side by side is the steadiest figure."""
+    for fn in calls.values():
+        fn()
+    best = dict.fromkeys(calls, np.inf)
+    for _ in range(repeat):
+        for name, fn in calls.items():
+            best[name] = min(best[name], timeit.timeit(fn, number=number) / number)
+    return best
 
 
 def random_arm(n, seed=0):
@@ -55,7 +67,8 @@ def random_arm(n, seed=0):
     return Manipulator(name=f"random {n}", links=links)
 
 
-def bench_per_call(repeat=7):
+def bench_per_call(repeat=100):
+    """One sample of the PUMA 560 against Pinocchio: rows (name, ratio, target)."""
     import pinocchio as pin
 
     from raums_gui.dynamics import forward_dynamics, inverse_dynamics, mass_matrix
@@ -71,28 +84,29 @@ def bench_per_call(repeat=7):
     rng = np.random.default_rng(1)
     q, qd, qdd = (rng.uniform(-np.pi, np.pi, model.n) for _ in range(3))
     tau = pin.rnea(pm, data, q, qd, qdd).copy()
-    rows = [
-        ("inverse_dynamics(manipulator) NE", lambda: inverse_dynamics(manipulator, q, qd, qdd, g, "newton-euler"),
-         "rnea", lambda: pin.rnea(pm, data, q, qd, qdd)),
-        ("inverse_dynamics(model) NE", lambda: inverse_dynamics(model, q, qd, qdd, g, "newton-euler"),
-         "rnea", lambda: pin.rnea(pm, data, q, qd, qdd)),
-        ("inverse_dynamics(model) LE", lambda: inverse_dynamics(model, q, qd, qdd, g),
-         "rnea", lambda: pin.rnea(pm, data, q, qd, qdd)),
-        ("mass_matrix(model) NE", lambda: mass_matrix(model, q, "newton-euler"), "crba", lambda: pin.crba(pm, data, q)),
-        ("mass_matrix(model) LE", lambda: mass_matrix(model, q), "crba", lambda: pin.crba(pm, data, q)),
-        ("forward_dynamics(model) NE", lambda: forward_dynamics(model, q, qd, tau, g, "newton-euler"),
-         "aba", lambda: pin.aba(pm, data, q, qd, tau)),
-        ("forward_dynamics(model) LE", lambda: forward_dynamics(model, q, qd, tau, g),
-         "aba", lambda: pin.aba(pm, data, q, qd, tau)),
-    ]
-    print("one sample, PUMA 560 (median per call; target ratio <= 3.0):")
-    for name, ours, ref_name, ref in rows:
-        ours()
-        t, t_ref = median_per_call(ours, 2000, repeat), median_per_call(ref, 2000, repeat)
-        print(f"  {name:34s} {t * 1e6:8.2f} us   Pinocchio {ref_name} {t_ref * 1e6:6.2f} us   ratio {t / t_ref:6.2f}")
+    refs = {"rnea": lambda: pin.rnea(pm, data, q, qd, qdd), "crba": lambda: pin.crba(pm, data, q),
+            "aba": lambda: pin.aba(pm, data, q, qd, tau)}
+    ours = {
+        "inverse_dynamics(manipulator) NE": ("rnea", lambda: inverse_dynamics(manipulator, q, qd, qdd, g, "newton-euler")),
+        "inverse_dynamics(model) NE": ("rnea", lambda: inverse_dynamics(model, q, qd, qdd, g, "newton-euler")),
+        "inverse_dynamics(model) LE": ("rnea", lambda: inverse_dynamics(model, q, qd, qdd, g)),
+        "mass_matrix(model) NE": ("crba", lambda: mass_matrix(model, q, "newton-euler")),
+        "mass_matrix(model) LE": ("crba", lambda: mass_matrix(model, q)),
+        "forward_dynamics(model) NE": ("aba", lambda: forward_dynamics(model, q, qd, tau, g, "newton-euler")),
+        "forward_dynamics(model) LE": ("aba", lambda: forward_dynamics(model, q, qd, tau, g)),
+    }
+    best = interleaved_best({**refs, **{name: fn for name, (_, fn) in ours.items()}}, number=300, repeat=repeat)
+    print("one sample, PUMA 560 (least of interleaved runs; target ratio <= 3.0):")
+    rows = []
+    for name, (ref, _) in ours.items():
+        t, t_ref = best[name], best[ref]
+        print(f"  {name:34s} {t * 1e6:8.2f} us   Pinocchio {ref} {t_ref * 1e6:6.2f} us   ratio {t / t_ref:6.2f}")
+        rows.append((f"one sample, {name} vs {ref}", t / t_ref, 3.0))
+    return rows
 
 
-def bench_batches(samples=2000, sizes=(6, 12, 25, 50), repeat=7):
+def bench_batches(samples=2000, sizes=(6, 12, 25, 50), repeat=40):
+    """Batches of ``samples`` against a Pinocchio rnea loop: rows (name, ratio, target or None)."""
     import pinocchio as pin
 
     from raums_gui.dynamics import inverse_dynamics
@@ -101,7 +115,8 @@ def bench_batches(samples=2000, sizes=(6, 12, 25, 50), repeat=7):
     from raums_gui.model.robot import compile_manipulator
 
     targets = {("newton-euler", 6): 0.5, ("newton-euler", 50): 0.7, ("lagrange-euler", 6): 1.0}
-    print(f"batches of {samples} samples against a Pinocchio rnea loop (median of {repeat}):")
+    print(f"batches of {samples} samples against a Pinocchio rnea loop (least of {repeat} interleaved runs):")
+    rows = []
     for n in sizes:
         arm = load_scene(ROOT / "scenes" / "puma560.json").manipulator if n == 6 else random_arm(n)
         model = compile_manipulator(arm)
@@ -110,16 +125,20 @@ def bench_batches(samples=2000, sizes=(6, 12, 25, 50), repeat=7):
         g = np.array(pm.gravity.linear)
         rng = np.random.default_rng(n)
         q, qd, qdd = (rng.uniform(-np.pi, np.pi, (samples, n)) for _ in range(3))
-        rows = [(q[k], qd[k], qdd[k]) for k in range(samples)]
-        t_pin = median_per_call(lambda: [pin.rnea(pm, data, a, b, c) for a, b, c in rows], 1, repeat)
-        for method in ("newton-euler", "lagrange-euler"):
-            call = lambda: inverse_dynamics(model, q, qd, qdd, g, method)  # noqa: E731
-            call()
-            t = median_per_call(call, 1, repeat)
+        samples_in_rows = [(q[k], qd[k], qdd[k]) for k in range(samples)]
+        methods = ("newton-euler", "lagrange-euler")
+        calls = {"pin": lambda: [pin.rnea(pm, data, a, b, c) for a, b, c in samples_in_rows]}
+        for method in methods:
+            calls[method] = lambda method=method: inverse_dynamics(model, q, qd, qdd, g, method)
+        best = interleaved_best(calls, repeat=repeat)
+        for method in methods:
             target = targets.get((method, n))
             note = f" (target <= {target})" if target else ""
-            print(f"  n = {n:2d} {method:15s} {t * 1e3:7.2f} ms   Pinocchio {t_pin * 1e3:7.2f} ms   "
-                  f"ratio {t / t_pin:5.2f}{note}")
+            ratio = best[method] / best["pin"]
+            print(f"  n = {n:2d} {method:15s} {best[method] * 1e3:7.2f} ms   Pinocchio {best['pin'] * 1e3:7.2f} ms   "
+                  f"ratio {ratio:5.2f}{note}")
+            rows.append((f"{samples} samples, {method} batch vs an rnea loop, n = {n}", ratio, target))
+    return rows
 
 
 def best_of(fn, repeat=5):
@@ -132,6 +151,7 @@ def best_of(fn, repeat=5):
 
 
 def bench_inverse_dynamics(samples=10_000):
+    """The PUMA 560 over ``samples`` samples, one batch call: rows (name, ratio, target)."""
     import pinocchio as pin
 
     from raums_gui.dynamics import inverse_dynamics
@@ -158,10 +178,12 @@ def bench_inverse_dynamics(samples=10_000):
         t = best_of(lambda: inverse_dynamics(model, q, qd, qdd, gravity=pm.gravity.linear, method=method))
         results[method] = (t, t / t_pin, err)
     print(f"inverse dynamics, PUMA 560, {samples} samples: Pinocchio rnea loop {t_pin * 1e3:.1f} ms")
+    rows = []
     for method, (t, ratio, err) in results.items():
         target = 1.0 if method == "newton-euler" else 3.0
         print(f"  {method:15s} {t * 1e3:7.1f} ms   ratio {ratio:5.2f} (target <= {target})   max rel. diff {err:.1e}")
-    return results
+        rows.append((f"inverse dynamics, PUMA 560, {samples} samples, {method} batch vs an rnea loop", ratio, target))
+    return rows
 
 
 def bench_forward_process(duration=20.0, dt=1e-3, repeat=3):

@@ -16,7 +16,9 @@ from .newton_euler import ne_mass, ne_tau
 from .work import JIT, METHOD_LE, make_work
 
 
-@njit(**JIT)
+# the method's choice inlined into each caller: a call through one more layer passes every
+# field of the ModelArrays and the Work again, measured ~0.1-0.2 us a sample (PUMA)
+@njit(inline="always", **JIT)
 def rigid_tau(method, model, q, qd, qdd, g, fext, next_, tau, wk):
     """Rigid-body τ minus the generalized forces of the body wrenches ``fext``/``next_``."""
     if method == METHOD_LE:
@@ -28,7 +30,7 @@ def rigid_tau(method, model, q, qd, qdd, g, fext, next_, tau, wk):
         ne_tau(model, q, qd, qdd, g, fext, next_, tau, wk)
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def rigid_mass(method, model, q, M, wk):
     """Mass matrix M (n, n) at q; leaves ``wk.world_T_body`` set."""
     if method == METHOD_LE:
