@@ -71,4 +71,5 @@ def batch_load_forces(model, t, q, loads, out):
             continue
         loads_at(model, loads, q[k], t[k], wk)
         wrench_generalized_forces(model.joint_type, wk.world_T_body, wk.f_ext, wk.n_ext, wk.gen_force)
-        out[k, :] = wk.gen_force
+        for i in range(n):  # element by element: an array assignment compiles numba's shape-error text
+            out[k, i] = wk.gen_force[i]

@@ -159,7 +159,7 @@ def le_mass(model, q, D, wk):
         for r in range(4):
             for s in range(4):
                 acc[r, s] += Jt[r, s]
-        C[j, :, :] = acc
+                C[j, r, s] = acc[r, s]
     for k in range(n):
         _gen_mul(W[k], C[k], P)
         for i in range(k + 1):

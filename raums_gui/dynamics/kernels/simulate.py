@@ -81,10 +81,10 @@ def _source_tau(method, model, g, src, t, q, qd, out, wk):
     n = q.shape[0]
     if src.kind == SRC_TABLE:
         m = src.t.shape[0]
-        if m == 1 or t <= src.t[0]:
-            out[:] = src.tau[0]
-        elif t >= src.t[m - 1]:
-            out[:] = src.tau[m - 1]
+        if m == 1 or t <= src.t[0] or t >= src.t[m - 1]:
+            row = 0 if m == 1 or t <= src.t[0] else m - 1
+            for i in range(n):  # element by element: an array assignment compiles numba's shape-error text
+                out[i] = src.tau[row, i]
         else:
             k = np.searchsorted(src.t, t, side="right") - 1
             u = (t - src.t[k]) / (src.t[k + 1] - src.t[k])
