@@ -79,8 +79,9 @@ def build_sphere_tree(tri, leaf_size):
             for v in range(3):
                 d = (tri[f, v, 0] - mid_pt[0]) ** 2 + (tri[f, v, 1] - mid_pt[1]) ** 2 + (tri[f, v, 2] - mid_pt[2]) ** 2
                 r2 = max(r2, d)
-        centre[node] = mid_pt
-        half[node] = (hi - lo) / 2.0
+        for c in range(3):  # element by element: an array assignment compiles numba's shape-error text
+            centre[node, c] = mid_pt[c]
+            half[node, c] = (hi[c] - lo[c]) / 2.0
         radius[node] = math.sqrt(r2) * (1.0 + 1e-12) + 1e-12
         if e - b <= leaf_size:
             start[node] = b

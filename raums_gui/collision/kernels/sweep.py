@@ -56,8 +56,10 @@ def _place_parts(s, link_T, parts, WT, E):
         if owner[k] >= 0 or s == 0:
             if owner[k] >= 0:
                 affine_mul(link_T[s, owner[k]], base_T[k], WT[k])
-            else:
-                WT[k] = base_T[k]
+            else:  # element by element: an array assignment compiles numba's shape-error text (seconds)
+                for r in range(4):
+                    for c in range(4):
+                        WT[k, r, c] = base_T[k, r, c]
             T = WT[k]
             for e in range(2):
                 x, y, z = bseg[k, e, 0], bseg[k, e, 1], bseg[k, e, 2]
