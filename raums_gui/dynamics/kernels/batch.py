@@ -108,8 +108,12 @@ def batch_tau(method, model, q, qd, qdd, g, out):
     """Rigid-body inverse dynamics for a batch (S, n) of samples, no loads."""
     S, n = q.shape
     wk = make_work(n)
-    for k in range(S):
-        rigid_tau(method, model, q[k], qd[k], qdd[k], g, wk.no_wrench, wk.no_wrench, out[k], wk)
+    if method == METHOD_LE:
+        for k in range(S):
+            rigid_tau(method, model, q[k], qd[k], qdd[k], g, wk.no_wrench, wk.no_wrench, out[k], wk)
+    else:  # the method chosen once, outside the loop: ~0.1 us a sample less (PUMA)
+        for k in range(S):
+            ne_tau(model, q[k], qd[k], qdd[k], g, wk.no_wrench, wk.no_wrench, out[k], wk)
 
 
 @njit(**JIT)
