@@ -16,7 +16,9 @@ from .newton_euler import ne_mass, ne_tau
 from .work import JIT, METHOD_LE, make_work
 
 
-@njit(**JIT)
+# the method's choice inlined into each caller: a call through one more layer passes every
+# field of the ModelArrays and the Work again, measured ~0.1-0.2 us a sample (PUMA)
+@njit(inline="always", **JIT)
 def rigid_tau(method, model, q, qd, qdd, g, fext, next_, tau, wk):
     """Rigid-body τ minus the generalized forces of the body wrenches ``fext``/``next_``."""
     if method == METHOD_LE:
@@ -28,7 +30,7 @@ def rigid_tau(method, model, q, qd, qdd, g, fext, next_, tau, wk):
         ne_tau(model, q, qd, qdd, g, fext, next_, tau, wk)
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def rigid_mass(method, model, q, M, wk):
     """Mass matrix M (n, n) at q; leaves ``wk.world_T_body`` set."""
     if method == METHOD_LE:
@@ -106,8 +108,12 @@ def batch_tau(method, model, q, qd, qdd, g, out):
     """Rigid-body inverse dynamics for a batch (S, n) of samples, no loads."""
     S, n = q.shape
     wk = make_work(n)
-    for k in range(S):
-        rigid_tau(method, model, q[k], qd[k], qdd[k], g, wk.no_wrench, wk.no_wrench, out[k], wk)
+    if method == METHOD_LE:
+        for k in range(S):
+            rigid_tau(method, model, q[k], qd[k], qdd[k], g, wk.no_wrench, wk.no_wrench, out[k], wk)
+    else:  # the method chosen once, outside the loop: ~0.1 us a sample less (PUMA)
+        for k in range(S):
+            ne_tau(model, q[k], qd[k], qdd[k], g, wk.no_wrench, wk.no_wrench, out[k], wk)
 
 
 @njit(**JIT)
