@@ -825,7 +825,7 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
     <message>
         <source>Terms</source>
-        <translation>Составляющие</translation>
+        <translation>Вклады</translation>
     </message>
     <message>
         <source>Reactions</source>
@@ -849,7 +849,7 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
     <message>
         <source>Study</source>
-        <translation>Исследование</translation>
+        <translation>Серии</translation>
     </message>
 </context>
 <context>

@@ -45,8 +45,9 @@ def laptop(make_window, scene_file, qtbot):
 
 
 def bottom_tabs(window) -> QTabBar:
+    tabs = window.dock_tabs
     bars = [b for b in window.findChildren(QTabBar) if b.isVisible()
-            and any(b.tabText(i) == window.plot_dock.windowTitle() for i in range(b.count()))]
+            and any(tabs.dock_at(b, i) is window.plot_dock for i in range(b.count()))]
     assert len(bars) == 1, [[b.tabText(i) for i in range(b.count())] for b in bars]
     return bars[0]
 
@@ -63,25 +64,78 @@ def run(window, qtbot, problem):
     assert not errors, errors
 
 
-def test_tabs_show_short_titles_whole_with_icons_and_the_full_title_as_tool_tip(laptop):
-    bar = bottom_tabs(laptop)
-    docks = {d.windowTitle(): d for d in laptop.docks}
-    assert bar.count() == len(FULL_TITLES)  # on a small screen the Results Table is a tab here too
+def _tab_tip(bar, index) -> str:
+    rect = bar.tabRect(index)
+    QApplication.sendEvent(bar, QHelpEvent(QEvent.Type.ToolTip, rect.center(), bar.mapToGlobal(rect.center())))
+    tip = QToolTip.text()
+    QToolTip.hideText()
+    return tip
+
+
+def _check_tabs(window, bar):
+    """Every tab in sight with an icon and its dock's full title as tool tip; each text shown
+    whole; the raised dock's tab shows its short title, and a tab without its title would not
+    have room for it. Returns the tabs' texts."""
+    from raums_gui.app.widgets.dock_tabs import full_title
+
     fm = bar.fontMetrics()
+    texts = []
     for i in range(bar.count()):
-        text, rect = bar.tabText(i), bar.tabRect(i)
-        dock = docks[text]
-        assert len(text) <= 9 and not bar.tabIcon(i).isNull()
+        text, rect, dock = bar.tabText(i), bar.tabRect(i), window.dock_tabs.dock_at(bar, i)
+        assert dock is not None and not bar.tabIcon(i).isNull()
+        assert len(text) <= 9 and text in ("", window.dock_tabs.short[dock]), text
         assert rect.width() >= fm.horizontalAdvance(text) + bar.iconSize().width(), text  # not elided
         assert rect.right() <= bar.width(), text  # every tab in sight, no scrolling
-        # hovering a tab shows the dock's full title
-        QApplication.sendEvent(bar, QHelpEvent(QEvent.Type.ToolTip, rect.center(), bar.mapToGlobal(rect.center())))
-        assert QToolTip.text() == FULL_TITLES[dock.objectName()]
-        QToolTip.hideText()
+        assert _tab_tip(bar, i) == full_title(dock) and full_title(dock) not in ("", text)
+        texts.append(text)
+    used = sum(bar.tabRect(i).width() for i in range(bar.count()))
+    for i, text in enumerate(texts):
+        if not text:
+            assert used + fm.horizontalAdvance(window.dock_tabs.short[window.dock_tabs.dock_at(bar, i)]) > bar.width()
+    assert texts[bar.currentIndex()] == window.dock_tabs.short[window.dock_tabs.dock_at(bar, bar.currentIndex())]
+    return texts
+
+
+def test_tabs_show_short_titles_whole_with_icons_and_the_full_title_as_tool_tip(laptop):
+    bar = bottom_tabs(laptop)
+    assert bar.count() == len(FULL_TITLES)  # on a small screen the Results Table is a tab here too
+    texts = _check_tabs(laptop, bar)
+    assert texts[0] == "Plot" and texts.count("") <= 2  # in English nearly every short title fits
+    for i in range(bar.count()):
+        assert _tab_tip(bar, i) == FULL_TITLES[laptop.dock_tabs.dock_at(bar, i).objectName()]
     # the View menu names the docks in full
     toggles = {a.objectName(): a.text() for a in laptop.view_toggles}
     assert toggles["actionShow_torqueTermsDock"] == "Torque Terms"
     assert toggles["actionShow_energyDock"] == "Energy and Integrators"
+
+
+@pytest.fixture
+def russian_laptop(russian, laptop):
+    return laptop
+
+
+def test_russian_tabs_fit_with_the_raised_one_named(russian_laptop, qtbot):
+    """Nine Russian short titles do not fit 1366×768: the raised tab shows its title, then those
+    that fit, the others their icons (the full title in the tool tip); raising a tab names it."""
+    from raums_gui.app.widgets.dock_tabs import full_title
+
+    w = russian_laptop
+    bar = bottom_tabs(w)
+    qtbot.waitUntil(lambda: any(not bar.tabText(i) for i in range(bar.count())), timeout=5000)
+    texts = _check_tabs(w, bar)
+    assert texts[bar.currentIndex()] == "Графики" and texts.count("") >= 3
+    energy = next(i for i in range(bar.count()) if w.dock_tabs.dock_at(bar, i).objectName() == "energyDock")
+    bar.setCurrentIndex(energy)
+    qtbot.waitUntil(lambda: bar.tabText(energy) == "Энергия", timeout=5000)
+    assert _check_tabs(w, bar)[energy] == "Энергия"
+    toggles = {a.objectName(): a.text() for a in w.view_toggles}
+    named = {d.objectName(): full_title(d) for d in w.dock_tabs.short}
+    assert all(toggles[f"actionShow_{name}"] == title != "" for name, title in named.items())  # in full, tab or not
+    # a dock taken out of the bar has its title again
+    dock = w.dock_tabs.dock_at(bar, (energy + 1) % bar.count())
+    dock.setFloating(True)
+    qtbot.waitUntil(lambda: dock.windowTitle() == w.dock_tabs.short[dock], timeout=5000)
+    dock.setFloating(False)
 
 
 def test_the_window_picks_its_layout_by_the_screen(window):
