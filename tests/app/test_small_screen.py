@@ -267,3 +267,48 @@ def test_every_export_dialog_starts_in_the_scene_folder(window, scene_file, fake
     assert fake_dialogs.export_plot_path.exists()
     window.results_plot._export_dialog("svg")
     assert os.path.dirname(fake_dialogs.calls[-1][1]) == str(elsewhere)
+
+
+def test_russian_property_fields_fit_the_dock(russian_laptop):
+    """The manipulator's properties in Russian at 1366×768: no field reaches past the visible
+    area (the z column included), a long group title is elided with the full title as tool tip,
+    the DH convention combo shows the convention's name."""
+    from raums_gui.app.widgets.elided import SectionBox
+
+    w = russian_laptop
+    editor = w.property_editor
+    w.document.select(w.document.scene.manipulator)
+    QApplication.processEvents()
+    viewport = editor.scroll.viewport()
+    assert editor.fields and editor.content.width() <= viewport.width()
+    for name, field in editor.fields.items():
+        left = field.mapTo(viewport, QPoint(0, 0)).x()
+        assert field.isVisible() and 0 <= left and left + field.width() <= viewport.width(), name
+    boxes = {b.full_title: b for b in editor.content.findChildren(SectionBox)}
+    tool = boxes["Точка инструмента (в системе координат последнего звена)"]
+    assert tool.title().endswith("…") and tool.toolTip() == tool.full_title
+    assert tool.fontMetrics().horizontalAdvance(tool.title()) <= tool.width()
+    manipulator = boxes["Манипулятор"]
+    assert manipulator.title() == manipulator.full_title and manipulator.toolTip() == ""
+    dh = next(f for f in editor.fields.values() if f.metaObject().className() == "ChoiceEdit")
+    assert dh.currentText().startswith("Стандартная (") and dh.shown_text() == "Стандартная"
+
+
+def test_problem_combo_shows_a_short_name_closed_and_the_full_one_open(laptop, qtbot):
+    combo = laptop.dynamics_panel.problemSelector
+    full = combo.currentText()
+    assert full.startswith("Inverse dynamics — ")
+    assert combo.shown_text() == "Inverse dynamics"  # the name, not a cut sentence
+    pos = combo.rect().center()
+    QApplication.sendEvent(combo, QHelpEvent(QEvent.Type.ToolTip, pos, combo.mapToGlobal(pos)))
+    assert QToolTip.text().startswith(full + "\n")  # then the combo's own tip
+    QToolTip.hideText()
+    combo.showPopup()
+    view = combo.view()
+    qtbot.waitUntil(view.isVisible, timeout=5000)
+    assert all(view.visualRect(combo.model().index(i, 0)).width() >= view.fontMetrics().horizontalAdvance(
+        combo.itemText(i)) for i in range(combo.count()))  # the list shows every item whole
+    combo.hidePopup()
+    # where there is room, the whole text shows
+    combo.resize(combo.fontMetrics().horizontalAdvance(full) + 80, combo.height())
+    assert combo.shown_text() == full

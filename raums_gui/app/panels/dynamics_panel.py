@@ -49,6 +49,7 @@ from ...model.components import INTEGRATORS, MOTION_TYPES, ON_CONTACT, TORQUE_TY
 from ...model.edits import POINT_TO_POINT, AttrChange, InputBinding
 from ...model.motion_grid import GRID_MOTIONS
 from ...problems.motion_samples import motion_type_changes
+from ..widgets.elided import ElidedComboBox
 from ..widgets.fields import CheckEdit, ChoiceEdit, FieldForm, FieldRow, NumberEdit, VectorEdit, add_row
 from ..widgets.motion_table import MotionTableEditor
 from ..dialogs.cartesian_goal import cartesian_goal_button
@@ -145,7 +146,7 @@ class DynamicsPanel(QWidget, FieldForm):
     def _build_problem_box(self) -> QGroupBox:
         box = QGroupBox("Problem")
         form = QFormLayout(box)
-        self.problemSelector = QComboBox()
+        self.problemSelector = ElidedComboBox()
         self.problemSelector.setObjectName("problemSelector")
         for text, data in PROBLEM_ITEMS:
             self.problemSelector.addItem(text, data)
@@ -155,7 +156,7 @@ class DynamicsPanel(QWidget, FieldForm):
         self.problemSelector.currentIndexChanged.connect(self._on_problem_changed)
         self.problemSelector.currentIndexChanged.connect(lambda _i: self._choose("problem", self._problem()))
         form.addRow("Problem", self.problemSelector)
-        self.methodSelector = QComboBox()
+        self.methodSelector = ElidedComboBox()
         self.methodSelector.setObjectName("methodSelector")
         for method, (title, _abbreviation) in METHOD_LABELS.items():
             self.methodSelector.addItem(title, method)

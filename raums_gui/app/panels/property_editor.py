@@ -18,7 +18,7 @@ from typing import Optional
 from PySide6.QtCore import QSize, Qt, Signal
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import (
-    QFormLayout, QFrame, QGroupBox, QHBoxLayout, QLabel, QPushButton, QScrollArea, QSizePolicy, QToolButton,
+    QFormLayout, QFrame, QHBoxLayout, QLabel, QPushButton, QScrollArea, QSizePolicy, QToolButton,
     QVBoxLayout, QWidget,
 )
 
@@ -31,6 +31,7 @@ from ...model.edits import SHAPE_DEFAULTS, AttrChange, Binding, rename_link_chan
 from .. import icon
 from ..dialogs.service import dialogs
 from ..i18n import finding_text, number, problem_text, severity_text
+from ..widgets.elided import SectionBox
 from ..widgets.units import unit_text
 from .component_tree import kind_name, shape_summary
 from ..widgets.fields import ChoiceEdit, FieldForm, FieldRow, NumberEdit, TextEdit, add_row
@@ -326,7 +327,7 @@ class PropertyEditor(QWidget, FieldForm):
 
     # ------------------------------------------------------------------ form helpers
     def _section(self, title: str) -> QFormLayout:
-        box = QGroupBox(title)
+        box = SectionBox(title)
         box.setObjectName("propertySection")
         form = QFormLayout(box)
         form.setContentsMargins(8, 12, 8, 8)

@@ -22,11 +22,12 @@ from typing import Optional
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QEvent, QLocale, Qt
 from PySide6.QtWidgets import (
-    QCheckBox, QComboBox, QFormLayout, QHBoxLayout, QLabel, QLineEdit, QMenu, QVBoxLayout, QWidget,
+    QCheckBox, QFormLayout, QHBoxLayout, QLabel, QLineEdit, QMenu, QVBoxLayout, QWidget,
 )
 
 from ...model.expressions import format_number, format_vector, parse_number, parse_vector
 from ..i18n import finding_text, problem_text
+from .elided import ElidedComboBox
 
 AXIS_COLORS = ("#d32f2f", "#388e3c", "#1976d2")
 _MENU_HOOKS: list = []
@@ -301,7 +302,7 @@ class TextEdit(_LineField):
         return self.form.commit(self, self.changes_for(text))
 
 
-class ChoiceEdit(QComboBox, _FieldMixin):
+class ChoiceEdit(ElidedComboBox, _FieldMixin):
     """One of ``choices`` = [(value, text)]; ``getter()`` may give the shown value in place of
     the binding's. Choosing an item (or setting the current index) commits."""
 
@@ -310,7 +311,6 @@ class ChoiceEdit(QComboBox, _FieldMixin):
         self._init_field(form, binding, name, changes_fn)
         self.getter = getter
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
-        self.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
         self.setMinimumContentsLength(6)
         for value, text in choices:
             self.addItem(text, value)
