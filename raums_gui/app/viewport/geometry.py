@@ -235,13 +235,30 @@ def grid_spacing(reach_m: float) -> tuple[float, float]:
     return math.ceil(span / step) * step * 2, step
 
 
-def fit_distance(radius: float, fov_deg: float, width: int, height: int) -> float:
-    """The camera's distance (m) from a sphere's centre at which the sphere of ``radius`` shows
-    whole, with a margin of 12 %, for a horizontal field of view ``fov_deg`` (degrees) on a
-    picture of width x height pixels."""
-    half = 0.5 * math.radians(fov_deg)
-    half_v = math.atan(math.tan(half) * max(height, 1) / max(width, 1))
-    return radius / math.sin(min(half, half_v)) * 1.12
+def camera_axes(elevation_deg: float, azimuth_deg: float):
+    """(back, right, up): unit vectors of an orbit camera at ``elevation_deg`` and ``azimuth_deg``
+    (pyqtgraph's GLViewWidget convention): from its centre towards the eye, the picture's right and up."""
+    e, a = math.radians(elevation_deg), math.radians(azimuth_deg)
+    back = np.array([math.cos(e) * math.cos(a), math.cos(e) * math.sin(a), math.sin(e)])
+    right = np.array([-math.sin(a), math.cos(a), 0.0])
+    return back, right, np.cross(back, right)
+
+
+def fit_distance(lo, hi, elevation_deg: float, azimuth_deg: float, fov_deg: float, width: int, height: int,
+                 margin: float = 1.08) -> float:
+    """The distance (m) from the centre of the box (lo, hi) at which an orbit camera (looking at
+    that centre from ``elevation_deg``, ``azimuth_deg``; horizontal field of view ``fov_deg`` on
+    a width x height picture) shows all the box's corners, the farthest out ``margin`` times
+    inside the picture's edge: an arm stretched across the picture fills it."""
+    back, right, up = camera_axes(elevation_deg, azimuth_deg)
+    tan_x = math.tan(0.5 * math.radians(fov_deg)) / margin
+    tan_y = tan_x * max(height, 1) / max(width, 1)
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    c = 0.5 * (lo + hi)
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]) - c
+    toward, across, along_up = corners @ back, np.abs(corners @ right), np.abs(corners @ up)
+    need = np.maximum(across / tan_x, along_up / tan_y) + toward
+    return max(float(need.max()), float(toward.max()) + 0.05, 0.1)
 
 
 def box_in_view(clip_T_world: np.ndarray, lo, hi, margin: float = 0.02) -> bool:

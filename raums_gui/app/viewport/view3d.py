@@ -627,15 +627,15 @@ class Viewport3D(QWidget):
         return geo.scene_bounds(self.document.scene, self._model, qs, self._radius, self.show_collision)
 
     def fit_to_scene(self, bounds=None) -> None:
-        """Centre the scene (or the box ``bounds`` = (lo, hi)) and pick a distance at which all of
-        it shows (the viewing direction stays)."""
+        """Centre the scene (or the box ``bounds`` = (lo, hi)) and pick the distance at which all
+        of it shows and fills the picture (the viewing direction stays; :func:`geometry.fit_distance`)."""
+        if self.view is None:
+            return
         lo, hi = self.scene_bounds() if bounds is None else bounds
         center = 0.5 * (lo + hi)
-        radius = max(0.5 * float(np.linalg.norm(hi - lo)), 0.05)
-        if self.view is None:
-            self._camera = (center, radius)
-            return
-        dist = geo.fit_distance(radius, self.view.opts.get("fov", 45), self.view.width(), self.view.height())
+        o = self.view.opts
+        dist = geo.fit_distance(lo, hi, o["elevation"], o["azimuth"], o.get("fov", 45), self.view.width(),
+                                self.view.height())
         self.view.setCameraPosition(pos=QVector3D(*map(float, center)), distance=dist)
 
     def in_view(self, lo, hi, margin: float = 0.02) -> bool:

@@ -191,16 +191,35 @@ def test_grid_spacing_steps_one_two_five():
     assert np.allclose(geo.grid_spacing(4.0), (16.0, 1.0))
 
 
-@pytest.mark.parametrize("width,height", [(640, 480), (300, 900)])
-def test_a_fitted_sphere_shows_whole(width, height):
+def _ndc(clip_T_world, points):
+    clip = np.c_[points, np.ones(len(points))] @ clip_T_world.T
+    return clip[:, :2] / clip[:, 3:4]
+
+
+@pytest.mark.parametrize("width,height", [(640, 480), (300, 900), (660, 260)])
+def test_a_fitted_box_shows_whole_and_fills_the_picture(width, height):
+    """A flat, long box (an arm stretched out, seen from above): every corner inside the
+    picture, the farthest 1/margin from its edge, so the box fills the picture's width or height."""
     rng = np.random.default_rng(11)
     center = rng.normal(size=3)
-    radius = 0.7
-    lo, hi = center - radius / math.sqrt(3), center + radius / math.sqrt(3)  # a box inside the sphere
-    dist = geo.fit_distance(radius, 45.0, width, height)
-    assert geo.box_in_view(perspective(45.0, width, height, center + [0, 0, dist]), lo, hi)
-    assert not geo.box_in_view(perspective(45.0, width, height, center + [0, 0, 0.5 * dist]), lo, hi)
+    half = np.array([0.9, 0.15, 0.05])
+    lo, hi = center - half, center + half
+    margin = 1.08
+    dist = geo.fit_distance(lo, hi, 90.0, -90.0, 45.0, width, height, margin)  # looking down -z, x to the right
+    back, right, up = geo.camera_axes(90.0, -90.0)
+    assert np.allclose(back, [0, 0, 1]) and np.allclose(right, [1, 0, 0]) and np.allclose(up, [0, 1, 0])
+    camera = perspective(45.0, width, height, center + [0, 0, dist])
+    assert geo.box_in_view(camera, lo, hi)
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    assert np.abs(_ndc(camera, corners)).max() == pytest.approx(1 / margin, rel=1e-9)
+    assert not geo.box_in_view(perspective(45.0, width, height, center + [0, 0, 0.8 * dist]), lo, hi, margin=0.0)
     assert not geo.box_in_view(perspective(45.0, width, height, center - [0, 0, dist]), lo, hi)  # behind
+
+
+def test_the_fit_is_tighter_than_the_bounding_sphere_for_a_stretched_arm():
+    lo, hi = np.array([-0.1, -0.25, -0.2]), np.array([0.9, 0.42, 0.38])  # the UR5 at q = 0
+    sphere = 0.5 * np.linalg.norm(hi - lo) / math.sin(math.atan(math.tan(math.radians(22.5)) * 260 / 660))
+    assert geo.fit_distance(lo, hi, 30.0, 45.0, 45.0, 660, 260) < 0.98 * sphere  # margin included, nearer than the bare sphere
 
 
 def test_the_ray_through_a_pixel_hits_what_it_shows():

@@ -528,3 +528,35 @@ def test_the_view_refits_as_the_arm_grows_until_the_user_moves_the_camera(make_v
     doc.apply_structural(edits.add_link(doc.scene))
     view.flush()
     assert view.view.opts["distance"] == zoomed
+
+
+def test_a_new_scene_is_fitted_even_after_the_user_moved_the_camera(make_view, qtbot):
+    """File → Open / New / Import URDF (the document's reset): the camera fits the new scene, its
+    box fills the picture's width or height, whatever the user did to the old scene's camera;
+    and the user's camera is kept through the new scene's edits only after the user moves it."""
+    from PySide6.QtCore import QPoint, QPointF, Qt
+    from PySide6.QtGui import QWheelEvent
+    from PySide6.QtWidgets import QApplication
+
+    from raums_gui.app.viewport import geometry as geo
+    from raums_gui.app.viewport.gl_view import clip_T_world
+
+    doc, view = make_view(standing_arm(shapes=True))
+    view.set_view("iso")
+    wheel = QWheelEvent(QPointF(100, 100), QPointF(100, 100), QPoint(0, 0), QPoint(0, -600), Qt.MouseButton.NoButton,
+                        Qt.KeyboardModifier.NoModifier, Qt.ScrollPhase.NoScrollPhase, False)
+    QApplication.sendEvent(view.view, wheel)  # zoomed far out: the old arm drawn tiny
+    far = view.view.opts["distance"]
+    lying = standing_arm(shapes=True)
+    lying.manipulator.base = Pose(xyz=(0.0, 0.0, 0.2), rpy=(0.0, math.pi / 2, 0.0))  # stretched across the floor
+    doc.reset(lying)
+    qtbot.wait(50)
+    lo, hi = view.scene_bounds()
+    o = view.view.opts
+    fitted = geo.fit_distance(lo, hi, o["elevation"], o["azimuth"], o["fov"], view.view.width(), view.view.height())
+    assert o["distance"] == pytest.approx(fitted) and o["distance"] < 0.5 * far
+    assert np.allclose([o["center"].x(), o["center"].y(), o["center"].z()], 0.5 * (lo + hi))
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    clip = np.c_[corners, np.ones(8)] @ clip_T_world(view.view).T
+    ndc = np.abs(clip[:, :2] / clip[:, 3:4])
+    assert ndc.max() <= 1.0 and ndc.max() > 0.85  # whole, and filling the picture
