@@ -1688,6 +1688,18 @@ Every edit can be undone (Ctrl+Z); values the scene cannot take are refused with
 <context>
     <name>RunView</name>
     <message>
+        <source>Latest inverse-dynamics run:</source>
+        <translation>Последний расчёт обратной задачи динамики:</translation>
+    </message>
+    <message>
+        <source>Latest simulation (forward dynamics):</source>
+        <translation>Последнее моделирование (прямая задача динамики):</translation>
+    </message>
+    <message>
+        <source>Latest run (no inverse-dynamics run yet):</source>
+        <translation>Последний расчёт (обратная задача ещё не решалась):</translation>
+    </message>
+    <message>
         <source>Computing the analysis of run #%1…</source>
         <translation>Вычисляется анализ расчёта № %1…</translation>
     </message>

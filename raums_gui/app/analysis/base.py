@@ -9,7 +9,7 @@ from typing import Optional
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QRectF, QSize, Qt, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QRectF, QSize, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QColor, QFont, QFontDatabase, QPainter, QPen
 from PySide6.QtWidgets import (
     QAbstractItemView, QButtonGroup, QComboBox, QFrame, QGroupBox, QHBoxLayout, QHeaderView, QLabel, QLayout, QMenu,
@@ -245,6 +245,7 @@ def header_label(name: str) -> QLabel:
     lab.setStyleSheet(f"QLabel {{ color: {TEXT}; }}")
     lab.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
     lab.setMinimumWidth(40)
+    lab.setWordWrap(True)  # a narrow dock shows the whole header on two lines
     return lab
 
 
@@ -536,6 +537,13 @@ def joint_items(combo: QComboBox, names, extra=()) -> None:
 
 PROGRESS_TICK_MS = 100  # how often a view shows its job's progress
 
+# what a view's header says of the run it shows, by the problem it follows (RunView.follows)
+FOLLOWS = {
+    "inverse-dynamics": QT_TRANSLATE_NOOP("RunView", "Latest inverse-dynamics run:"),
+    "forward-dynamics": QT_TRANSLATE_NOOP("RunView", "Latest simulation (forward dynamics):"),
+}
+FOLLOWS_ANY = QT_TRANSLATE_NOOP("RunView", "Latest run (no inverse-dynamics run yet):")
+
 
 class RunView(QWidget):
     """The base of the views of one run: ``set_record`` snapshots what the computation needs
@@ -546,6 +554,7 @@ class RunView(QWidget):
     "Computing…" over a progress bar (the share done when the job reports it, else busy)."""
 
     placeholder_text = "Run a problem (F5) to see this analysis."
+    follows: Optional[str] = None  # the problem whose latest run the view shows (the controller routes it)
     polls_cancel = False  # the job function takes should_cancel= and on_progress= (and uses them)
     computed = Signal()
 
@@ -570,6 +579,14 @@ class RunView(QWidget):
     def sizeHint(self):
         return VIEW_SIZE_HINT
 
+    def describe(self, record) -> str:
+        """The header's line on ``record``: which run it is (the latest of the problem the view
+        follows, or any run's until there is one) and the run's :meth:`describe`."""
+        if self.follows is None:
+            return record.describe()
+        said = FOLLOWS[self.follows] if record.problem == self.follows else FOLLOWS_ANY
+        return f"<span style='color:{MUTED}'>{QCoreApplication.translate('RunView', said)}</span> {record.describe()}"
+
     def set_record(self, record) -> None:
         """Show the analysis of ``record`` (None: the placeholder)."""
         self.record = record
@@ -579,7 +596,7 @@ class RunView(QWidget):
             self._progress_tick.stop()
             self.page.show_placeholder(self.placeholder_text)
             return
-        self.header.setText(record.describe() + f" <span style='color:{MUTED}'>— computing…</span>")
+        self.header.setText(self.describe(record) + f" <span style='color:{MUTED}'>— computing…</span>")
         self._submit()
 
     def _submit(self):
@@ -611,7 +628,7 @@ class RunView(QWidget):
         self.result = result
         self.error = None
         if self.record is not None:
-            self.header.setText(self.record.describe())
+            self.header.setText(self.describe(self.record))
         self._apply(result)
         self.page.show_content()
         self.computed.emit()

@@ -8,6 +8,7 @@ the run it is about, and does what the "Analysis" menu's actions ask (the menu i
 - torque terms, joint reactions and drive sizing follow the latest **inverse-dynamics** run (the
   latest forward run until there is one);
 - energy and integrators follow the latest **forward-dynamics** run;
+  (each view's ``follows``; its header says which: "Latest inverse-dynamics run: Run #2 · …");
 - inner workings follow the run the results table shows, at the playback's sample;
 - the run history lists every run (and compares two), with the scene it ran on.
 
@@ -143,13 +144,12 @@ class AnalysisController(QObject):
     def route(self) -> None:
         """Give every view the run it follows (see the module docstring)."""
         h, since = self.history, self.first_run
-        sized = h.latest("inverse-dynamics", since) or h.latest("forward-dynamics", since)
-        for view in (self.terms, self.reactions, self.drives):
-            if view.record is not sized:
-                view.set_record(sized)
-        forward = h.latest("forward-dynamics", since)
-        if self.energy.record is not forward:
-            self.energy.set_record(forward)
+        for view in (self.terms, self.reactions, self.drives, self.energy):  # each by its ``follows``
+            record = h.latest(view.follows, since)
+            if record is None and view.follows == "inverse-dynamics":
+                record = h.latest("forward-dynamics", since)
+            if view.record is not record:
+                view.set_record(record)
         latest = h.latest(since=since)
         if latest is not None and self.inner.record is not latest:
             playback = getattr(self.panel, "playback", None)

@@ -40,6 +40,8 @@ def _badge(ok, margin, util=None) -> tuple[str, str]:
 class DriveSizingView(RunView):
     """What each drive must deliver, against its limits (see the module docstring)."""
 
+    follows = "inverse-dynamics"
+
     placeholder_text = ("Run inverse dynamics (F5) to size the drives: peak and RMS torque, speed, power and "
                         "energy per joint, checked against the torque and speed limits.")
     reportRequested = Signal()

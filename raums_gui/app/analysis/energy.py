@@ -54,6 +54,8 @@ def _compare_job(scene, method, should_cancel=None, on_progress=None):
 class EnergyView(RunView):
     """Energy balance and integrator quality of a forward run (see the module docstring)."""
 
+    follows = "forward-dynamics"
+
     placeholder_text = ("Run forward dynamics (F5) to see the energy of the simulation: kinetic, potential, "
                         "total, and how well the integrator keeps the balance.")
 

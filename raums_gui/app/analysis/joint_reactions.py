@@ -38,6 +38,8 @@ BASE = -1  # the selector's entry for the base
 class JointReactionsView(RunView):
     """Force and moment through each joint (see the module docstring)."""
 
+    follows = "inverse-dynamics"
+
     polls_cancel = True
     placeholder_text = "Run a problem (F5) to see the forces and moments the joints and the base carry."
 
@@ -79,7 +81,7 @@ class JointReactionsView(RunView):
     def _apply(self, result):
         r, names, peaks, stride = result
         if stride > 1:
-            self.header.setText(self.record.describe() + f" <span style='color:{MUTED}'>(1 sample in {stride})</span>")
+            self.header.setText(self.describe(self.record) + f" <span style='color:{MUTED}'>(1 sample in {stride})</span>")
         joint_items(self.joint_box, names, extra=[("Base (what it exerts on link 1, world axes)", BASE)])
         if self.joint != BASE:
             self.joint = min(self.joint, len(names) - 1)

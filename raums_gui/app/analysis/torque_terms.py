@@ -61,6 +61,8 @@ def _terms_job(record, should_cancel=None, on_progress=None) -> TermsResult:
 class TorqueTermsView(RunView):
     """What each part of τ is for, per joint (see the module docstring)."""
 
+    follows = "inverse-dynamics"
+
     polls_cancel = True
     placeholder_text = ("Run inverse dynamics (F5) to see what the drive torques are for: inertia, velocity "
                         "coupling, gravity, friction, loads and the motor rotors.")
@@ -95,7 +97,7 @@ class TorqueTermsView(RunView):
 
     def _apply(self, r: TermsResult):
         if r.stride > 1:
-            self.header.setText(self.record.describe() + f" <span style='color:{MUTED}'>(1 sample in {r.stride})</span>")
+            self.header.setText(self.describe(self.record) + f" <span style='color:{MUTED}'>(1 sample in {r.stride})</span>")
         joint_items(self.joint_box, r.names)
         self.joint = min(self.joint, len(r.names) - 1)
         self._fill_peaks(r)

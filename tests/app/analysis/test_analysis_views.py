@@ -363,6 +363,20 @@ def test_views_follow_the_right_runs(window, qtbot):
     assert "Run #1" in a.terms.header.text() and "Run #2" in a.energy.header.text()
 
 
+def test_after_a_simulation_then_an_inverse_run_each_header_says_which_run_it_follows(window, qtbot):
+    """The user guide's order: F5 on forward dynamics (run #1), then on inverse dynamics (run #2).
+    Energy stays on the simulation, by design, and says so; the torque views take run #2."""
+    fwd = run(window, qtbot, "forward-dynamics")
+    inv = run(window, qtbot, "inverse-dynamics")
+    a = window.analysis
+    assert a.energy.record is fwd and all(v.record is inv for v in (a.terms, a.reactions, a.drives))
+    energy = a.energy.header.text()
+    assert "Latest simulation (forward dynamics):" in energy and "Run #1" in energy
+    for view in (a.terms, a.reactions, a.drives):
+        text = view.header.text()
+        assert "Latest inverse-dynamics run:" in text and "Run #2" in text, view.objectName()
+
+
 def test_a_forward_run_alone_is_sized(make_window, qtbot, tmp_path, scene):
     scene.motion = None
     path = tmp_path / "sim_only.json"
@@ -370,6 +384,7 @@ def test_a_forward_run_alone_is_sized(make_window, qtbot, tmp_path, scene):
     w = make_window(path)
     rec = run(w, qtbot, "forward-dynamics")
     assert w.analysis.drives.record is rec and w.analysis.drives.result is not None
+    assert "Latest run (no inverse-dynamics run yet):" in w.analysis.drives.header.text()  # not a mislabel
     assert not w.analysis.inner.rt_button.isEnabled()  # no motion: no round trip
 
 
