@@ -9,11 +9,12 @@ guide's set (``--guide``), in English or Russian (``--lang``).
 - ``--guide``: the pictures docs/guide.<lang>.md shows, ``docs/screenshots/<lang>/<name>.png`` (or in
   ``--out``): the PUMA 560's runs and views, a 3-link arm built from scratch through the GUI's
   commands with an obstacle it touches, a payload, the URDF import of the UR5 (example-robot-data),
-  the Study dock and the View → Language menu; ``--extras`` adds ``ur5_main_window.png`` (the
+  the Study dock and the View → Language menu open over the window; ``--extras`` adds ``ur5_main_window.png`` (the
   imported UR5 in the main window).
 
 Offscreen draws everything but the 3D view (it stays blank); under X (Xvfb) the 3D view is drawn
-too. Settings and recovery files go to fresh temporary folders, so the window starts in its default
+too. A window under 900 px high takes the small-screen layout (the Results Table among the bottom
+tabs), whatever the X screen's size; the status bar names scene files relative to the repository. Settings and recovery files go to fresh temporary folders, so the window starts in its default
 layout. PNGs are made smaller (256 colours with Pillow, optipng, when installed). Prints the path of each PNG written.
 """
 from __future__ import annotations
@@ -33,7 +34,7 @@ GUIDE = ("main_window", "dh_link", "environment_contact", "loads", "inverse_dyna
          "torque_terms", "joint_reactions", "drive_sizing", "energy_integrators", "inner_workings", "run_history",
          "urdf_import", "study", "language_menu")
 VIEWS = {"torque_terms": "terms", "joint_reactions": "reactions", "drive_sizing": "drives",
-         "energy_integrators": "energy", "inner_workings": "inner", "run_history": "history"}
+         "energy_integrators": "energy", "inner_workings": "inner", "run_history": "runs"}
 
 
 def _parse(argv):
@@ -58,7 +59,11 @@ class Shooter:
     def __init__(self, out: Path, width: int, height: int):
         from PySide6.QtTest import QTest
 
+        from raums_gui.app import main_window
         from raums_gui.app.application import application
+
+        shown_path = main_window.path_text  # the status bar names the scene's file from the repository, not /work/…
+        main_window.path_text = lambda doc: _relative(shown_path(doc))
 
         self.app = application()
         self._wait = QTest.qWait
@@ -76,15 +81,19 @@ class Shooter:
 
     def open(self, scene_path=None):
         from raums_gui.app import create_main_window
+        from raums_gui.app.main_window import SMALL_SCREEN_HEIGHT
 
         if self.window is not None:
             self.window.document.undo_stack.setClean()
             self.window.close()
         w = self.window = create_main_window(scene_path)
         w.resize(*self.size)
+        if self.size[1] < SMALL_SCREEN_HEIGHT:
+            w.apply_default_layout(small=True)  # what a screen of this size gets, whatever Xvfb's is
         w.show()
         w.dynamics_panel.show_error = lambda m: print("run error:", m)
         self.pump(600)
+        w.statusBar().clearMessage()  # "Opened /work/…/scene.json"
         return w
 
     def run(self, problem: str) -> None:
@@ -101,15 +110,27 @@ class Shooter:
         view = self.window.findChild(Viewport3D, "viewport3d")
         self.pump(400, until=lambda: not self.window.analysis.busy() and not (view and view.meshes_pending))
 
-    def save(self, name: str, widget=None) -> Path:
+    def save(self, name: str, widget=None, popups=()) -> Path:
         from raums_gui.app.viewport.view3d import grab_with_gl
 
         path = self.out / f"{name}.png"
         image = grab_with_gl(self.window) if widget is None else widget.grab()
+        if widget is None and popups:
+            from PySide6.QtGui import QPainter
+
+            painter = QPainter(image)
+            for popup in popups:  # menus are windows of their own: painted in where they show
+                painter.drawPixmap(self.window.mapFromGlobal(popup.pos()), popup.grab())
+            painter.end()
         image.save(str(path))
         shrink(path)
         print(path)
         return path
+
+
+def _relative(text: str) -> str:
+    """A path under the repository as a relative one (other texts as they are)."""
+    return os.path.relpath(text, ROOT) if os.path.isabs(text) and text.startswith(str(ROOT)) else text
 
 
 def shrink(path: Path) -> None:
@@ -177,6 +198,24 @@ def ur5_import(s: Shooter):
     return result
 
 
+def language_menu(s: Shooter) -> None:
+    """View → Language, open over the window."""
+    from PySide6.QtWidgets import QMenu
+
+    w = s.window
+    language = w.findChild(QMenu, "languageMenu")
+    view = next(m for m in w.findChildren(QMenu) if language.menuAction() in m.actions())
+    bar = w.menuBar()
+    view.popup(bar.mapToGlobal(bar.actionGeometry(view.menuAction()).bottomLeft()))
+    s.pump(300)
+    view.setActiveAction(language.menuAction())
+    language.popup(view.mapToGlobal(view.actionGeometry(language.menuAction()).topRight()))
+    s.pump(300)
+    s.save("language_menu", popups=(view, language))
+    language.close()
+    view.close()
+
+
 def guide_shots(s: Shooter, args) -> None:
     """The user guide's pictures (:data:`GUIDE`), and with ``--extras`` the UR5 in the main window."""
     from raums_gui.app.dialogs.service import dialogs
@@ -204,12 +243,7 @@ def guide_shots(s: Shooter, args) -> None:
     w.document.select(w.document.scene.manipulator.links[1])
     s.pump(300)
     s.save("dh_link", w.property_dock)
-    menu = w.findChild(type(w.menuBar().actions()[0].menu()), "languageMenu")
-    if menu is not None:
-        menu.popup(w.mapToGlobal(w.rect().center()))
-        s.pump(300)
-        s.save("language_menu", menu)
-        menu.close()
+    language_menu(s)
     w = s.open(ROOT / "scenes" / "payload_cell.json")
     if w.document.scene.loads:
         w.document.select(w.document.scene.loads[0])
