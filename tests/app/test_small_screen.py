@@ -270,20 +270,23 @@ def test_every_export_dialog_starts_in_the_scene_folder(window, scene_file, fake
 
 
 def test_russian_property_fields_fit_the_dock(russian_laptop):
-    """The manipulator's properties in Russian at 1366×768: no field reaches past the visible
-    area (the z column included), a long group title is elided with the full title as tool tip,
-    the DH convention combo shows the convention's name."""
+    """A link's, joint's, drive's and the manipulator's properties in Russian at 1366×768: no
+    field reaches past the visible area (the z column included; a row with a long label puts
+    its fields under it), a long group title is elided with the full title as tool tip, the DH
+    convention combo shows the convention's name."""
     from raums_gui.app.widgets.elided import SectionBox
 
     w = russian_laptop
     editor = w.property_editor
-    w.document.select(w.document.scene.manipulator)
-    QApplication.processEvents()
-    viewport = editor.scroll.viewport()
-    assert editor.fields and editor.content.width() <= viewport.width()
-    for name, field in editor.fields.items():
-        left = field.mapTo(viewport, QPoint(0, 0)).x()
-        assert field.isVisible() and 0 <= left and left + field.width() <= viewport.width(), name
+    man = w.document.scene.manipulator
+    for component in (man.links[1], man.links[1].joint, man.links[1].drive, man):  # the link's long labels wrap
+        w.document.select(component)
+        QApplication.processEvents()
+        viewport = editor.scroll.viewport()
+        assert editor.fields and editor.content.width() <= viewport.width()
+        for name, field in editor.fields.items():
+            left = field.mapTo(viewport, QPoint(0, 0)).x()
+            assert field.isVisible() and 0 <= left and left + field.width() <= viewport.width(), name
     boxes = {b.full_title: b for b in editor.content.findChildren(SectionBox)}
     tool = boxes["Точка инструмента (в системе координат последнего звена)"]
     assert tool.title().endswith("…") and tool.toolTip() == tool.full_title
