@@ -136,6 +136,11 @@ def test_russian_tabs_fit_with_the_raised_one_named(russian_laptop, qtbot):
     dock.setFloating(True)
     qtbot.waitUntil(lambda: dock.windowTitle() == w.dock_tabs.short[dock], timeout=5000)
     dock.setFloating(False)
+    # laid out again (View → Reset Layout; Qt's old tab bars show a moment): every title that fits shows
+    w.apply_default_layout(small=True)
+    qtbot.waitUntil(lambda: bar.isVisible() and bar.tabText(bar.currentIndex()) == "Графики", timeout=5000)
+    QApplication.processEvents()
+    _check_tabs(w, bottom_tabs(w))
 
 
 def test_the_window_picks_its_layout_by_the_screen(window):

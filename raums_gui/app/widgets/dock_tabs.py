@@ -128,7 +128,7 @@ class DockTabs(QObject):
 
     def fit_titles(self) -> None:
         """Short titles on the tabs where they fit (see :meth:`titled_tabs`), icons on the others."""
-        bare = set()
+        bare, titled = set(), set()  # a dock in two bars (Qt's old one, while it rearranges): titled
         for bar in list(self._bars):
             if not shiboken6.isValid(bar) or not bar.isVisible():
                 continue
@@ -136,21 +136,24 @@ class DockTabs(QObject):
             if not docks or None in docks:
                 continue
             shown = self.titled_tabs(bar, docks)
-            bare.update(d for i, d in enumerate(docks) if i not in shown)
+            for i, d in enumerate(docks):
+                (titled if i in shown else bare).add(d)
         for d, short in self.short.items():
-            self._set_title(d, "" if d in bare else short)
+            self._set_title(d, "" if d in bare - titled else short)
 
     def eventFilter(self, obj, event):
         kind = event.type()
         if kind == QEvent.Type.ChildPolished and obj is self.window and isinstance(event.child(), QTabBar):
             self._watch(event.child())
             self.refresh()
+        elif kind == QEvent.Type.LayoutRequest and obj is self.window:  # docks tabbed, moved or restored
+            self.refresh()
         elif kind == QEvent.Type.ToolTip and isinstance(obj, QTabBar):
             tip = self.tab_tip(obj, obj.tabAt(event.pos()))
             if tip:
                 QToolTip.showText(event.globalPos(), tip, obj)
                 return True
-        elif kind in (QEvent.Type.Resize, QEvent.Type.Show) and isinstance(obj, QTabBar):
+        elif kind in (QEvent.Type.Resize, QEvent.Type.Show, QEvent.Type.Hide) and isinstance(obj, QTabBar):
             self.refresh()
         return False
 
