@@ -136,11 +136,33 @@ def test_russian_tabs_fit_with_the_raised_one_named(russian_laptop, qtbot):
     dock.setFloating(True)
     qtbot.waitUntil(lambda: dock.windowTitle() == w.dock_tabs.short[dock], timeout=5000)
     dock.setFloating(False)
-    # laid out again (View → Reset Layout; Qt's old tab bars show a moment): every title that fits shows
-    w.apply_default_layout(small=True)
-    qtbot.waitUntil(lambda: bar.isVisible() and bar.tabText(bar.currentIndex()) == "Графики", timeout=5000)
-    QApplication.processEvents()
-    _check_tabs(w, bottom_tabs(w))
+
+
+def test_russian_tabs_fit_in_a_window_that_restores_the_layout(russian, make_window, scene_file, qtbot):
+    """The next window restores the layout the last one left and is laid out afresh (Qt shows an
+    old tab bar a moment while it does): every title that fits shows there too."""
+    first = make_window(scene_file)
+    first.resize(1366, 768)
+    first.show()
+    qtbot.waitExposed(first)
+    first.close()  # its layout saved
+    w = make_window(scene_file)
+    w.resize(1366, 768)
+    w.apply_default_layout(small=True)  # and laid out afresh on it (View → Reset Layout)
+    w.show()
+    qtbot.waitExposed(w)
+
+    def one_bar():
+        try:
+            return bottom_tabs(w)
+        except AssertionError:  # Qt's old bar still shows
+            return None
+
+    qtbot.waitUntil(lambda: one_bar() is not None, timeout=5000)
+    bar = bottom_tabs(w)
+    qtbot.waitUntil(lambda: any(not bar.tabText(i) for i in range(bar.count())), timeout=5000)
+    qtbot.wait(100)  # the titles are fitted on the next event-loop turns
+    _check_tabs(w, bar)
 
 
 def test_the_window_picks_its_layout_by_the_screen(window):
