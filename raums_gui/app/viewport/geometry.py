@@ -174,6 +174,22 @@ def load_transform(load, world_T_link: np.ndarray) -> np.ndarray:
     return transform(rotation_z_to(v), p)
 
 
+def shape_extent(shape: Shape, scene_path: Optional[str] = None):
+    """Points with radii [(point (3,) in the shape's parent frame, radius), ...] whose spheres
+    hold the shape: a box's eight corners (a box is often long and flat: a table, a wall), any
+    other shape's bounding sphere; None for a mesh not read yet."""
+    if shape.type == "box":
+        try:
+            half = 0.5 * np.asarray(shape.size, dtype=float).reshape(3)
+        except (TypeError, ValueError):
+            return [shape_bounding_sphere(shape, scene_path)]
+        o = shape.origin.matrix() if shape.origin is not None else np.eye(4)
+        corners = np.array([[x, y, z, 1.0] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * np.r_[half, 1.0]
+        return [(p, 0.0) for p in (corners @ o.T)[:, :3]]
+    sphere = shape_bounding_sphere(shape, scene_path)
+    return None if sphere is None else [sphere]
+
+
 def home_configuration(scene, n: int) -> np.ndarray:
     """(n,) joint values to show a scene in: the motion's start, else the simulation's initial
     q, else zeros (a candidate of the wrong length or not numbers is skipped)."""
@@ -206,14 +222,15 @@ def scene_bounds(scene, model, configurations, radius: float, collision: bool = 
         W = link_transforms(model, np.asarray(q, dtype=float))
         pts.append((man.base.matrix()[:3, 3], 2.2 * radius))
         for i, link in enumerate(man.links):
-            spheres = [shape_bounding_sphere(s, path) for s in drawn_shapes(link, collision)]
-            if not spheres or None in spheres:
+            extents = [shape_extent(s, path) for s in drawn_shapes(link, collision)]
+            if not extents or None in extents:
                 spheres = [(p, radius) for p in link_segments(model, man.links, man.dh_convention, i)]
+            else:
+                spheres = [pr for e in extents for pr in e]
             pts.extend(((W[i] @ np.append(c, 1.0))[:3], r) for c, r in spheres)
     for obj in scene.environment:
-        sphere = shape_bounding_sphere(obj.shape, path)
-        c, r = sphere if sphere is not None else (np.zeros(3), 0.0)  # a mesh not read yet: its frame
-        pts.append(((obj.pose.matrix() @ np.append(c, 1.0))[:3], r))
+        extent = shape_extent(obj.shape, path) or [(np.zeros(3), 0.0)]  # a mesh not read yet: its frame
+        pts.extend(((obj.pose.matrix() @ np.append(c, 1.0))[:3], r) for c, r in extent)
     if not pts:
         return np.array([-0.5, -0.5, 0.0]), np.array([0.5, 0.5, 1.0])
     P = np.array([p for p, _ in pts])

@@ -74,6 +74,21 @@ def test_bounding_spheres_contain_the_shapes_and_follow_the_origin():
     assert r == 0.0 and np.allclose(c, [1.0, 2.0, 3.0])
 
 
+def test_a_box_extends_to_its_corners_not_its_bounding_sphere():
+    """A table 1.4 × 1.2 × 0.05 m: the scene's box is the table's, not a 0.9 m ball's around it."""
+    table = Shape(type="box", size=(1.4, 1.2, 0.05), origin=Pose(xyz=(0.3, 0.0, -0.025), rpy=(0.0, 0.0, math.pi / 2)))
+    points = geo.shape_extent(table)
+    assert len(points) == 8 and all(r == 0.0 for _, r in points)
+    P = np.array([p for p, _ in points])
+    assert np.allclose(P.min(axis=0), [0.3 - 0.6, -0.7, -0.05]) and np.allclose(P.max(axis=0), [0.3 + 0.6, 0.7, 0.0])
+    scene = Scene(environment=[EnvironmentObject(name="table", shape=table)])
+    lo, hi = geo.scene_bounds(scene, None, [None], 0.04)
+    assert np.allclose(lo, [-0.3, -0.7, -0.05]) and np.allclose(hi, [0.9, 0.7, 0.0])
+    sphere = Shape(type="sphere", radius=0.3, origin=Pose(xyz=(1.0, 0.0, 0.0)))
+    (c, r), = geo.shape_extent(sphere)
+    assert np.allclose(c, [1.0, 0.0, 0.0]) and r == 0.3
+
+
 def test_a_mesh_not_read_yet_has_no_geometry_and_its_key_is_absolute(tmp_path):
     shape = Shape(type="mesh", file="parts/never_read.stl", scale=(2, 2, 2))
     key = geo.mesh_key(shape, str(tmp_path / "scene.json"))
@@ -176,8 +191,7 @@ def test_scene_bounds_cover_arm_and_environment():
     scene = Scene(manipulator=man, environment=[table])
     r = 0.04
     lo, hi = geo.scene_bounds(scene, model, [np.zeros(3)], r)
-    box_r = 0.5 * math.sqrt(3 * 0.04)
-    assert np.isclose(hi[0], 2.0 + box_r) and np.isclose(hi[2], 1.1 + r) and np.isclose(lo[0], -2.2 * r)
+    assert np.isclose(hi[0], 2.0 + 0.1) and np.isclose(hi[2], 1.1 + r) and np.isclose(lo[0], -2.2 * r)  # the box's face
     # joint 2 at 90°: the upper arm and forearm lie flat at 0.4 m, 0.7 m from the z axis
     scene.environment = []
     lo, hi = geo.scene_bounds(scene, model, [np.zeros(3), np.array([0.0, np.pi / 2, 0.0]), np.full(3, np.nan)], r)
