@@ -1049,7 +1049,7 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
     <message>
         <source>Terms</source>
-        <translation>Составляющие</translation>
+        <translation>Вклады</translation>
     </message>
     <message>
         <source>Reactions</source>
@@ -1073,7 +1073,7 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
     <message>
         <source>Study</source>
-        <translation>Исследование</translation>
+        <translation>Серии</translation>
     </message>
 </context>
 <context>
@@ -2828,6 +2828,21 @@ Every edit can be undone (Ctrl+Z); values the scene cannot take are refused with
             <numerusform>%n отсчёта</numerusform>
             <numerusform>%n отсчётов</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>RunView</name>
+    <message>
+        <source>Latest inverse-dynamics run:</source>
+        <translation>Последний расчёт обратной задачи динамики:</translation>
+    </message>
+    <message>
+        <source>Latest simulation (forward dynamics):</source>
+        <translation>Последнее моделирование (прямая задача динамики):</translation>
+    </message>
+    <message>
+        <source>Latest run (no inverse-dynamics run yet):</source>
+        <translation>Последний расчёт (обратная задача ещё не решалась):</translation>
     </message>
 </context>
 <context>

@@ -255,6 +255,7 @@ def header_label(name: str) -> QLabel:
     lab.setStyleSheet(f"QLabel {{ color: {TEXT}; }}")
     lab.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
     lab.setMinimumWidth(40)
+    lab.setWordWrap(True)  # a narrow dock shows the whole header on two lines
     return lab
 
 
@@ -558,6 +559,13 @@ def stride_note(stride: int) -> str:
 
 PROGRESS_TICK_MS = 100  # how often a view shows its job's progress
 
+# what a view's header says of the run it shows, by the problem it follows (RunView.follows)
+FOLLOWS = {
+    "inverse-dynamics": QT_TRANSLATE_NOOP("RunView", "Latest inverse-dynamics run:"),
+    "forward-dynamics": QT_TRANSLATE_NOOP("RunView", "Latest simulation (forward dynamics):"),
+}
+FOLLOWS_ANY = QT_TRANSLATE_NOOP("RunView", "Latest run (no inverse-dynamics run yet):")
+
 
 class RunView(QWidget):
     """The base of the views of one run: ``set_record`` snapshots what the computation needs
@@ -568,6 +576,7 @@ class RunView(QWidget):
     "Computing…" over a progress bar (the share done when the job reports it, else busy)."""
 
     placeholder_text = QT_TRANSLATE_NOOP("AnalysisViews", "Run a problem (F5) to see this analysis.")
+    follows: Optional[str] = None  # the problem whose latest run the view shows (the controller routes it)
     polls_cancel = False  # the job function takes should_cancel= and on_progress= (and uses them)
     computed = Signal()
 
@@ -596,6 +605,14 @@ class RunView(QWidget):
         """:attr:`placeholder_text` in the installed language."""
         return QCoreApplication.translate("AnalysisViews", self.placeholder_text)
 
+    def describe(self, record) -> str:
+        """The header's line on ``record``: which run it is (the latest of the problem the view
+        follows, or any run's until there is one) and the run's :meth:`describe`."""
+        if self.follows is None:
+            return record.describe()
+        said = FOLLOWS[self.follows] if record.problem == self.follows else FOLLOWS_ANY
+        return f"<span style='color:{MUTED}'>{QCoreApplication.translate('RunView', said)}</span> {record.describe()}"
+
     def set_record(self, record) -> None:
         """Show the analysis of ``record`` (None: the placeholder)."""
         self.record = record
@@ -605,7 +622,7 @@ class RunView(QWidget):
             self._progress_tick.stop()
             self.page.show_placeholder(self.placeholder())
             return
-        self.header.setText(record.describe() + f" <span style='color:{MUTED}'>"
+        self.header.setText(self.describe(self.record) + f" <span style='color:{MUTED}'>"
                             + QCoreApplication.translate("AnalysisViews", "— computing…") + "</span>")
         self._submit()
 
@@ -639,7 +656,7 @@ class RunView(QWidget):
         self.result = result
         self.error = None
         if self.record is not None:
-            self.header.setText(self.record.describe())
+            self.header.setText(self.describe(self.record))
         self._apply(result)
         self.page.show_content()
         self.computed.emit()

@@ -69,6 +69,8 @@ def envelope_name(kind: str) -> str:
 class DriveSizingView(RunView):
     """What each drive must deliver, against its limits (see the module docstring)."""
 
+    follows = "inverse-dynamics"
+
     placeholder_text = QT_TRANSLATE_NOOP("AnalysisViews", "Run inverse dynamics (F5) to size the drives: peak and RMS "
                                          "torque, speed, power and energy per joint, checked against the torque and "
                                          "speed limits.")

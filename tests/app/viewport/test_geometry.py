@@ -74,6 +74,21 @@ def test_bounding_spheres_contain_the_shapes_and_follow_the_origin():
     assert r == 0.0 and np.allclose(c, [1.0, 2.0, 3.0])
 
 
+def test_a_box_extends_to_its_corners_not_its_bounding_sphere():
+    """A table 1.4 × 1.2 × 0.05 m: the scene's box is the table's, not a 0.9 m ball's around it."""
+    table = Shape(type="box", size=(1.4, 1.2, 0.05), origin=Pose(xyz=(0.3, 0.0, -0.025), rpy=(0.0, 0.0, math.pi / 2)))
+    points = geo.shape_extent(table)
+    assert len(points) == 8 and all(r == 0.0 for _, r in points)
+    P = np.array([p for p, _ in points])
+    assert np.allclose(P.min(axis=0), [0.3 - 0.6, -0.7, -0.05]) and np.allclose(P.max(axis=0), [0.3 + 0.6, 0.7, 0.0])
+    scene = Scene(environment=[EnvironmentObject(name="table", shape=table)])
+    lo, hi = geo.scene_bounds(scene, None, [None], 0.04)
+    assert np.allclose(lo, [-0.3, -0.7, -0.05]) and np.allclose(hi, [0.9, 0.7, 0.0])
+    sphere = Shape(type="sphere", radius=0.3, origin=Pose(xyz=(1.0, 0.0, 0.0)))
+    (c, r), = geo.shape_extent(sphere)
+    assert np.allclose(c, [1.0, 0.0, 0.0]) and r == 0.3
+
+
 def test_a_mesh_not_read_yet_has_no_geometry_and_its_key_is_absolute(tmp_path):
     shape = Shape(type="mesh", file="parts/never_read.stl", scale=(2, 2, 2))
     key = geo.mesh_key(shape, str(tmp_path / "scene.json"))
@@ -176,8 +191,7 @@ def test_scene_bounds_cover_arm_and_environment():
     scene = Scene(manipulator=man, environment=[table])
     r = 0.04
     lo, hi = geo.scene_bounds(scene, model, [np.zeros(3)], r)
-    box_r = 0.5 * math.sqrt(3 * 0.04)
-    assert np.isclose(hi[0], 2.0 + box_r) and np.isclose(hi[2], 1.1 + r) and np.isclose(lo[0], -2.2 * r)
+    assert np.isclose(hi[0], 2.0 + 0.1) and np.isclose(hi[2], 1.1 + r) and np.isclose(lo[0], -2.2 * r)  # the box's face
     # joint 2 at 90°: the upper arm and forearm lie flat at 0.4 m, 0.7 m from the z axis
     scene.environment = []
     lo, hi = geo.scene_bounds(scene, model, [np.zeros(3), np.array([0.0, np.pi / 2, 0.0]), np.full(3, np.nan)], r)
@@ -191,16 +205,35 @@ def test_grid_spacing_steps_one_two_five():
     assert np.allclose(geo.grid_spacing(4.0), (16.0, 1.0))
 
 
-@pytest.mark.parametrize("width,height", [(640, 480), (300, 900)])
-def test_a_fitted_sphere_shows_whole(width, height):
+def _ndc(clip_T_world, points):
+    clip = np.c_[points, np.ones(len(points))] @ clip_T_world.T
+    return clip[:, :2] / clip[:, 3:4]
+
+
+@pytest.mark.parametrize("width,height", [(640, 480), (300, 900), (660, 260)])
+def test_a_fitted_box_shows_whole_and_fills_the_picture(width, height):
+    """A flat, long box (an arm stretched out, seen from above): every corner inside the
+    picture, the farthest 1/margin from its edge, so the box fills the picture's width or height."""
     rng = np.random.default_rng(11)
     center = rng.normal(size=3)
-    radius = 0.7
-    lo, hi = center - radius / math.sqrt(3), center + radius / math.sqrt(3)  # a box inside the sphere
-    dist = geo.fit_distance(radius, 45.0, width, height)
-    assert geo.box_in_view(perspective(45.0, width, height, center + [0, 0, dist]), lo, hi)
-    assert not geo.box_in_view(perspective(45.0, width, height, center + [0, 0, 0.5 * dist]), lo, hi)
+    half = np.array([0.9, 0.15, 0.05])
+    lo, hi = center - half, center + half
+    margin = 1.08
+    dist = geo.fit_distance(lo, hi, 90.0, -90.0, 45.0, width, height, margin)  # looking down -z, x to the right
+    back, right, up = geo.camera_axes(90.0, -90.0)
+    assert np.allclose(back, [0, 0, 1]) and np.allclose(right, [1, 0, 0]) and np.allclose(up, [0, 1, 0])
+    camera = perspective(45.0, width, height, center + [0, 0, dist])
+    assert geo.box_in_view(camera, lo, hi)
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    assert np.abs(_ndc(camera, corners)).max() == pytest.approx(1 / margin, rel=1e-9)
+    assert not geo.box_in_view(perspective(45.0, width, height, center + [0, 0, 0.8 * dist]), lo, hi, margin=0.0)
     assert not geo.box_in_view(perspective(45.0, width, height, center - [0, 0, dist]), lo, hi)  # behind
+
+
+def test_the_fit_is_tighter_than_the_bounding_sphere_for_a_stretched_arm():
+    lo, hi = np.array([-0.1, -0.25, -0.2]), np.array([0.9, 0.42, 0.38])  # the UR5 at q = 0
+    sphere = 0.5 * np.linalg.norm(hi - lo) / math.sin(math.atan(math.tan(math.radians(22.5)) * 260 / 660))
+    assert geo.fit_distance(lo, hi, 30.0, 45.0, 45.0, 660, 260) < 0.98 * sphere  # margin included, nearer than the bare sphere
 
 
 def test_the_ray_through_a_pixel_hits_what_it_shows():
