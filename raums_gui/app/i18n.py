@@ -15,7 +15,8 @@ from typing import Optional
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QLibraryInfo, QLocale, QTranslator
 
-from ..model.validation_messages import CONTEXT as VALIDATION, MESSAGES, fill
+from ..model.validation import SceneError
+from ..model.validation_messages import CONTEXT as VALIDATION, KIND_ARGS, KINDS, TEMPLATES, fill
 from . import RESOURCES
 from .settings import settings
 
@@ -118,11 +119,21 @@ def severity_text(severity: str) -> str:
     return QCoreApplication.translate(VALIDATION, SEVERITIES[severity]) if severity in SEVERITIES else severity
 
 
+def coded_text(code: str, args, english: str) -> str:
+    """The message ``code`` with ``args`` in the installed language (a JSON value's kind among
+    the arguments translated too); ``english`` when ``code`` is not one of the messages."""
+    if code not in TEMPLATES:
+        return english
+    args = list(args)
+    k = KIND_ARGS.get(code)
+    if k is not None and k < len(args) and args[k] in KINDS:
+        args[k] = QCoreApplication.translate(VALIDATION, KINDS[args[k]])
+    return fill(QCoreApplication.translate(VALIDATION, TEMPLATES[code]), args)
+
+
 def problem_text(finding) -> str:
     """A finding's problem in the installed language (its English text when it has no code)."""
-    if finding.code in MESSAGES:
-        return fill(QCoreApplication.translate(VALIDATION, MESSAGES[finding.code]), finding.args)
-    return finding.problem
+    return coded_text(finding.code, finding.args, finding.problem)
 
 
 def finding_text(finding) -> str:
@@ -130,5 +141,22 @@ def finding_text(finding) -> str:
     return f"{finding.place}: {problem_text(finding)}"
 
 
-__all__ = ["LANGUAGES", "choose_language", "install", "language", "save_language", "saved_language",
+def scene_error_text(error) -> str:
+    """A :class:`~raums_gui.model.validation.SceneError`'s message ("file: place: problem") in the
+    installed language (its English problem when it has no code)."""
+    problem = coded_text(error.code, error.params, error.problem)
+    where = ": ".join(p for p in (error.file, error.place) if p)
+    return f"{where}: {problem}" if where else problem
+
+
+def error_text(error: Exception) -> str:
+    """What a ValueError says, in the installed language when it has a code (a
+    :class:`~raums_gui.model.validation.SceneError`, a
+    :class:`~raums_gui.model.validation_messages.CodedValueError`), else as it is."""
+    if isinstance(error, SceneError):
+        return scene_error_text(error)
+    return coded_text(getattr(error, "code", ""), getattr(error, "params", ()), str(error))
+
+
+__all__ = ["coded_text", "error_text", "scene_error_text", "LANGUAGES", "choose_language", "install", "language", "save_language", "saved_language",
            "system_language", "override", "number", "finding_text", "problem_text", "severity_text"]

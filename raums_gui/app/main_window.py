@@ -16,6 +16,7 @@ from PySide6.QtWidgets import QAbstractButton, QDockWidget, QMainWindow, QTabWid
 
 from . import icon, threads
 from .actions import ACTIONS, MENUS, TOOLBAR, build_actions, build_menus, build_toolbar
+from .actions.builder import translated
 from .analysis.controller import AnalysisController
 from .application import application
 from .document.autosave import Autosave
@@ -136,12 +137,13 @@ class MainWindow(QMainWindow):
     def _make_docks(self) -> None:
         for corner, area in CORNERS:
             self.setCorner(corner, area)
-        self.tree_dock = _dock(self, "componentTreeDock", "Components", self.tree_panel)
-        self.property_dock = _dock(self, "propertyEditorDock", "Properties", self.property_editor)
-        self.dynamics_dock = _dock(self, "dynamicsPanelDock", "Dynamics", self.dynamics_panel)
-        self.table_dock = _dock(self, "resultsTableDock", "Results Table", self.results_table)
-        self.plot_dock = _dock(self, "resultsPlotDock", "Results Plot", self.results_plot)
-        self.analysis_docks = self.analysis.make_docks(lambda name, title, widget: _dock(self, name, title, widget))
+        self.tree_dock = _dock(self, "componentTreeDock", self.tr("Components"), self.tree_panel)
+        self.property_dock = _dock(self, "propertyEditorDock", self.tr("Properties"), self.property_editor)
+        self.dynamics_dock = _dock(self, "dynamicsPanelDock", self.tr("Dynamics"), self.dynamics_panel)
+        self.table_dock = _dock(self, "resultsTableDock", self.tr("Results Table"), self.results_table)
+        self.plot_dock = _dock(self, "resultsPlotDock", self.tr("Results Plot"), self.results_plot)
+        self.analysis_docks = self.analysis.make_docks(  # the views' titles: marked in actions/table.py
+            lambda name, title, widget: _dock(self, name, translated(title), widget))
         self.study_dock = _dock(self, "studyDock", self.tr("Study"), self.study_panel)
         self.docks = [self.tree_dock, self.property_dock, self.dynamics_dock, self.table_dock, self.plot_dock]
         self.docks += self.analysis_docks + [self.study_dock]

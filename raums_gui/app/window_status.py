@@ -8,15 +8,19 @@ from typing import Optional
 from PySide6.QtCore import QCoreApplication, QObject, Qt
 from PySide6.QtWidgets import QLabel, QStatusBar, QToolButton
 
+from ..model.edits import UNTITLED
 from . import icon
 from .i18n import finding_text, severity_text
 
 
 def window_title(document) -> str:
-    """"arm.json[*] — Scene name — RAUMS" (the scene's name left out when the file says it)."""
+    """"arm.json[*] — Scene name — RAUMS" (the scene's name left out when the file says it, and
+    a new scene's "Untitled" when the window says it in its language)."""
     name = document.display_name
     scene_name = document.scene.name or ""
     parts = [f"{name}[*]"]
+    if scene_name == UNTITLED and not document.path:
+        scene_name = ""
     if scene_name and scene_name != os.path.splitext(name)[0]:
         parts.append(scene_name)
     parts.append("RAUMS")

@@ -17,13 +17,13 @@ def read_input(path, limit: int = MAX_INPUT_BYTES) -> bytes:
     try:
         st = os.stat(file)
         if not stat.S_ISREG(st.st_mode):
-            raise SceneError("", "not a regular file (a folder, device or pipe cannot be read)", file)
+            raise SceneError.coded("", "not-a-regular-file", file=file)
         if st.st_size > limit:
-            raise SceneError("", f"the file has {st.st_size:,} bytes, more than the limit of {limit:,}", file)
+            raise SceneError.coded("", "file-too-large", f"{st.st_size:,}", f"{limit:,}", file=file)
         with open(file, "rb") as f:
             data = f.read(limit + 1)
     except OSError as e:
-        raise SceneError("", f"cannot read the file: {e.strerror or e}", file) from None
+        raise SceneError.coded("", "cannot-read", e.strerror or e, file=file) from None
     if len(data) > limit:
-        raise SceneError("", f"the file grew past the limit of {limit:,} bytes while being read", file)
+        raise SceneError.coded("", "file-grew", f"{limit:,}", file=file)
     return data

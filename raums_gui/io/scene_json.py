@@ -47,18 +47,15 @@ class _Reader:
 
     def __init__(self, obj: Any, place: str, allowed: tuple):
         if not isinstance(obj, dict):
-            raise SceneError(place or "(top level)", f"expected an object, got {_kind(obj)}")
+            raise SceneError.coded(place or "(top level)", "expected-object", _kind(obj))
         self.obj = obj
         self.place = place
         duplicate = getattr(obj, "duplicate", None)
         if duplicate is not None:
-            raise SceneError(self._at(duplicate), f"the key {duplicate!r} is given twice")
+            raise SceneError.coded(self._at(duplicate), "duplicate-key", repr(duplicate))
         unknown = [k for k in obj if k not in allowed and not str(k).startswith("x-")]
         if unknown:
-            raise SceneError(
-                self._at(unknown[0]),
-                f"unknown key {unknown[0]!r} (allowed here: {', '.join(allowed)})",
-            )
+            raise SceneError.coded(self._at(unknown[0]), "unknown-key", repr(unknown[0]), ", ".join(allowed))
 
     def _at(self, key) -> str:
         return f"{self.place}.{key}" if self.place else str(key)
@@ -72,7 +69,7 @@ class _Reader:
     def number(self, key, default=None, required=False):
         if key not in self.obj:
             if required:
-                raise SceneError(self._at(key), "missing (a number is required)")
+                raise SceneError.coded(self._at(key), "missing-number")
             return default
         return _number(self.obj[key], self._at(key))
 
@@ -83,14 +80,14 @@ class _Reader:
     def string(self, key, default=None, required=False):
         if key not in self.obj:
             if required:
-                raise SceneError(self._at(key), "missing (a string is required)")
+                raise SceneError.coded(self._at(key), "missing-string")
             return default
         return _text(self.obj[key], self._at(key))
 
     def vector(self, key, length=3, default=None, required=False):
         if key not in self.obj:
             if required:
-                raise SceneError(self._at(key), f"missing (a list of {length} numbers is required)")
+                raise SceneError.coded(self._at(key), "missing-vector", length)
             return default
         return _vector(self.obj[key], self._at(key), length)
 
@@ -98,31 +95,31 @@ class _Reader:
         """A list of numbers of any length (joint vectors: their length is validated later)."""
         if key not in self.obj:
             if required:
-                raise SceneError(self._at(key), "missing (a list of numbers is required)")
+                raise SceneError.coded(self._at(key), "missing-numbers")
             return None
         return _vector(self.obj[key], self._at(key), None)
 
     def rows(self, key, required=False):
         if key not in self.obj:
             if required:
-                raise SceneError(self._at(key), "missing (a list of rows is required)")
+                raise SceneError.coded(self._at(key), "missing-rows")
             return None
         v = self.obj[key]
         if not isinstance(v, list):
-            raise SceneError(self._at(key), f"expected a list of rows, got {_kind(v)}")
+            raise SceneError.coded(self._at(key), "expected-rows", _kind(v))
         return [_vector(r, f"{self._at(key)}[{k}]", None) for k, r in enumerate(v)]
 
     def child(self, key, allowed, required=False):
         if key not in self.obj:
             if required:
-                raise SceneError(self._at(key), "missing")
+                raise SceneError.coded(self._at(key), "missing")
             return None
         return _Reader(self.obj[key], self._at(key), allowed)
 
     def list(self, key) -> list:
         v = self.obj.get(key, [])
         if not isinstance(v, list):
-            raise SceneError(self._at(key), f"expected a list, got {_kind(v)}")
+            raise SceneError.coded(self._at(key), "expected-list", _kind(v))
         return v
 
 
@@ -134,31 +131,32 @@ def _kind(v) -> str:
 
 def _text(v, place) -> str:
     if not isinstance(v, str):
-        raise SceneError(place, f"expected a string, got {_kind(v)}")
+        raise SceneError.coded(place, "expected-string", _kind(v))
     try:
         v.encode("utf-8")
     except UnicodeEncodeError as e:
-        raise SceneError(place, f"not valid Unicode: a lone surrogate {v[e.start]!a} at character {e.start + 1}") from None
+        raise SceneError.coded(place, "lone-surrogate", ascii(v[e.start]), e.start + 1) from None
     return v
 
 
 def _number(v, place) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise SceneError(place, f"expected a number, got {_kind(v)} {v!a}" if not isinstance(v, (dict, list)) else f"expected a number, got {_kind(v)}")
+        raise (SceneError.coded(place, "expected-number-value", _kind(v), ascii(v)) if not isinstance(v, (dict, list))
+               else SceneError.coded(place, "expected-number-kind", _kind(v)))
     try:
         v = float(v)
     except OverflowError:
-        raise SceneError(place, f"the number has {len(str(abs(v)))} digits: too large for a float") from None
+        raise SceneError.coded(place, "too-many-digits", len(str(abs(v)))) from None
     if not math.isfinite(v):
-        raise SceneError(place, f"must be finite, got {v}")
+        raise SceneError.coded(place, "not-finite", v)
     return v
 
 
 def _vector(v, place, length):
     if not isinstance(v, list):
-        raise SceneError(place, f"expected a list of numbers, got {_kind(v)}")
+        raise SceneError.coded(place, "expected-numbers", _kind(v))
     if length is not None and len(v) != length:
-        raise SceneError(place, f"expected {length} numbers, got {len(v)}")
+        raise SceneError.coded(place, "wrong-length", length, len(v))
     return [_number(x, f"{place}[{k}]") for k, x in enumerate(v)]
 
 
@@ -201,7 +199,7 @@ def _link(obj, place) -> Link:
     limits = Limits() if lim_r is None else Limits(*(lim_r.optional_number(k) for k in ("lower", "upper", "velocity", "effort")))
     origin_r = jr.child("origin", POSE_KEYS)
     if dh is None and origin_r is None and not jr.has("axis"):
-        raise SceneError(f"{place}.joint", "a joint needs 'dh', or 'origin' and 'axis'")
+        raise SceneError.coded(f"{place}.joint", "joint-needs-dh-or-origin")
     joint = Joint(
         type=jr.string("type", required=True),
         dh=dh,
@@ -213,7 +211,7 @@ def _link(obj, place) -> Link:
     if mass != 0:  # only a massless link may leave its centre of mass and inertia out
         for key in ("com", "inertia"):
             if not r.has(key):
-                raise SceneError(r._at(key), 'missing (required when the mass is not 0; a massless link writes "mass": 0)')
+                raise SceneError.coded(r._at(key), "missing-inertia")
     ir = r.child("inertia", INERTIA_KEYS)
     # principal moments required; products of inertia default to 0 (principal axes)
     inertia = Inertia() if ir is None else Inertia(*(ir.number(k, 0.0, required=k in INERTIA_KEYS[:3]) for k in INERTIA_KEYS))
@@ -248,8 +246,7 @@ def _coulomb(dr: _Reader):
     if not isinstance(v, list):
         return dr.number("coulomb_friction", 0.0)
     if len(v) != 2:
-        raise SceneError(dr._at("coulomb_friction"), "expected a number c or a pair [c_pos, c_neg] (the magnitudes "
-                                                    f"while q̇ > 0 and while q̇ < 0), got a list of {len(v)}")
+        raise SceneError.coded(dr._at("coulomb_friction"), "coulomb-list", len(v))
     return tuple(dr.vector("coulomb_friction", 2))
 
 
@@ -281,7 +278,7 @@ def _simulation(r: _Reader) -> Simulation:
         tau = tr.rows("tau") if kind == "table" else tr.numbers("tau")
         gc = tr.raw("gravity_compensation", True)
         if not isinstance(gc, bool):
-            raise SceneError(f"{tr.place}.gravity_compensation", f"expected true or false, got {_kind(gc)}")
+            raise SceneError.coded(f"{tr.place}.gravity_compensation", "expected-bool", _kind(gc))
         torques = TorqueInput(
             type=kind, tau=tau, t=tr.numbers("t"), kp=tr.numbers("kp"), kd=tr.numbers("kd"),
             target=tr.numbers("target"), gravity_compensation=gc,
@@ -309,7 +306,7 @@ def _name_pairs(items: list, place: str) -> list:
     pairs = []
     for k, item in enumerate(items):
         if not (isinstance(item, list) and len(item) == 2 and all(isinstance(x, str) for x in item)):
-            raise SceneError(f"{place}[{k}]", f"expected a pair of names [\"a\", \"b\"], got {item!a}")
+            raise SceneError.coded(f"{place}[{k}]", "expected-name-pair", ascii(item))
         pairs.append(tuple(_text(x, f"{place}[{k}][{side}]") for side, x in enumerate(item)))
     return pairs
 
@@ -331,7 +328,7 @@ def _scene_v1(doc: dict) -> Scene:
         orr = _Reader(o, f"environment[{k}]", ("name", "shape", "pose"))
         shape = orr.raw("shape")
         if shape is None:
-            raise SceneError(f"environment[{k}].shape", "missing")
+            raise SceneError.coded(f"environment[{k}].shape", "missing")
         env.append(EnvironmentObject(
             name=orr.string("name", required=True),
             shape=_shape(shape, f"environment[{k}].shape"),
@@ -374,15 +371,15 @@ def scene_from_dict(doc: Any, file: str | None = None, validate: bool = True) ->
     as the problems' runners do)."""
     try:
         if not isinstance(doc, dict):
-            raise SceneError("(top level)", f"expected a JSON object, got {_kind(doc)}")
+            raise SceneError.coded("(top level)", "expected-json-object", _kind(doc))
         fmt = doc.get("format")
         if fmt != FORMAT:
-            raise SceneError("format", f"expected {FORMAT!r}, got {fmt!r}")
+            raise SceneError.coded("format", "wrong-format", repr(FORMAT), repr(fmt))
         version = doc.get("version")
         if isinstance(version, bool) or not isinstance(version, int):
-            raise SceneError("version", f"expected a whole number, got {version!r}")
+            raise SceneError.coded("version", "expected-whole-number", repr(version))
         if version not in LOADERS:
-            raise SceneError("version", f"version {version} is not supported (this program reads {', '.join(map(str, LOADERS))})")
+            raise SceneError.coded("version", "unsupported-version", version, ", ".join(map(str, LOADERS)))
         scene = LOADERS[version](doc)
         scene.source_path = file  # mesh files are found next to it
         if validate:
@@ -418,9 +415,9 @@ def parse_json(text: str, file: str | None = None):
     try:
         return json.loads(text, object_pairs_hook=_object, parse_int=_integer)
     except json.JSONDecodeError as e:
-        raise SceneError(f"line {e.lineno}, column {e.colno}", f"not valid JSON: {e.msg}", file) from None
+        raise SceneError.coded(f"line {e.lineno}, column {e.colno}", "not-json", e.msg, file=file) from None
     except RecursionError:
-        raise SceneError("", "not a scene: lists or objects nested too deeply", file) from None
+        raise SceneError.coded("", "nested-too-deeply", file=file) from None
 
 
 def load_scene(path) -> Scene:
@@ -430,7 +427,7 @@ def load_scene(path) -> Scene:
     try:
         text = read_input(path).decode("utf-8")
     except UnicodeDecodeError:
-        raise SceneError("", "not a UTF-8 text file", path) from None
+        raise SceneError.coded("", "not-utf8", file=path) from None
     return scene_from_dict(parse_json(text, path), path)
 
 

@@ -179,16 +179,16 @@ def _write_dynamics(w: _Writer, i: int, d: Drive, warnings: list) -> None:
     c_pos, c_neg = d.coulomb_pair
     friction = 0.5 * (c_pos + c_neg)  # exactly c when both are c
     if c_pos != c_neg:
-        warnings.append(Finding("warning", f"manipulator.links[{i}].drive.coulomb_friction",
-                                f"asymmetric Coulomb friction [{c_pos:g}, {c_neg:g}] written as its mean "
-                                f"{friction:g} (URDF has one friction value)"))
+        warnings.append(Finding.coded("warning", f"manipulator.links[{i}].drive.coulomb_friction",
+                                      "urdf-export-coulomb-mean", f"{c_pos:g}", f"{c_neg:g}", f"{friction:g}"))
     if d.viscous_friction or friction:
         w.add(2, f'<dynamics damping="{_f(d.viscous_friction)}" friction="{_f(friction)}"/>')
     default = Drive()
-    lost = [k for k in ("gear_ratio", "rotor_inertia") if getattr(d, k) != getattr(default, k)]
+    lost = tuple(k for k in ("gear_ratio", "rotor_inertia") if getattr(d, k) != getattr(default, k))
     if lost:
-        warnings.append(Finding("warning", f"manipulator.links[{i}].drive",
-                                f"{' and '.join(lost)} not exported (URDF has no element for them)"))
+        code = {("gear_ratio",): "urdf-export-gear-ratio", ("rotor_inertia",): "urdf-export-rotor-inertia"}.get(
+            lost, "urdf-export-drive")
+        warnings.append(Finding.coded("warning", f"manipulator.links[{i}].drive", code))
 
 
 def _write_joint(w: _Writer, i: int, link, joint_type, parent: str, origin: str, axis, warnings: list) -> None:
@@ -208,8 +208,8 @@ def _write_joint(w: _Writer, i: int, link, joint_type, parent: str, origin: str,
     attrs = ""
     if jtype != "continuous":
         if (lim.lower is None) != (lim.upper is None) and jtype == "revolute":
-            warnings.append(Finding("warning", f"manipulator.links[{i}].joint.limits",
-                                    f"one-sided limits: the missing bound is written as +-{BIG:g} (read back as none)"))
+            warnings.append(Finding.coded("warning", f"manipulator.links[{i}].joint.limits", "urdf-export-one-sided",
+                                          f"{BIG:g}"))
         lower = -BIG if lim.lower is None else lim.lower
         upper = BIG if lim.upper is None else lim.upper
         attrs = f'lower="{_f(lower)}" upper="{_f(upper)}" '
@@ -274,9 +274,8 @@ def urdf_text(scene, out_path=None):
     _write_tool(w, m, model, E, same, parent, unique)
     w.add(0, "</robot>")
     if scene.environment:
-        warnings.append(Finding("warning", "environment",
-                                f"{len(scene.environment)} environment object(s) not exported (a URDF holds the robot only): "
-                                + ", ".join(o.name for o in scene.environment)))
+        warnings.append(Finding.coded("warning", "environment", "urdf-export-environment", len(scene.environment),
+                                      ", ".join(o.name for o in scene.environment)))
     return "\n".join(w.lines) + "\n", warnings
 
 

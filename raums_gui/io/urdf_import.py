@@ -194,8 +194,9 @@ class _Context:
         suffix = f" (line {line})" if line else ""
         return SceneError(place, problem + suffix, self.file)
 
-    def warn(self, place, problem):
-        self.warnings.append(Finding("warning", place, problem))
+    def warn(self, place, code, *args):
+        """A warning of ``code`` (model.validation_messages.READING) with ``args`` at ``place``."""
+        self.warnings.append(Finding.coded("warning", place, code, *args))
 
     # ------------------------------------------------------------------ numbers
 
@@ -277,7 +278,7 @@ class _Context:
 def _geometry(ctx: _Context, el, place) -> Optional[Shape]:
     g = el.find("geometry")
     if g is None or not g.children:
-        ctx.warn(place, f"has no <geometry>: left out (line {el.line})")
+        ctx.warn(place, "urdf-no-geometry", el.line)
         return None
     kind = g.children[0]
     gp = f"{place}.geometry.{kind.tag}"
@@ -285,7 +286,7 @@ def _geometry(ctx: _Context, el, place) -> Optional[Shape]:
 
     def positive(values, what):
         if any(v <= 0 for v in values):
-            ctx.warn(gp, f"{what} must be positive, got {list(values)}: the shape is left out (line {kind.line})")
+            ctx.warn(gp, "urdf-not-positive", what, list(values), kind.line)
             return False
         return True
 
@@ -312,33 +313,32 @@ def _geometry(ctx: _Context, el, place) -> Optional[Shape]:
         else:
             scale = ctx.floats(kind, "scale", 3, f"{gp}.scale", (1.0, 1.0, 1.0))
         if any(v == 0 for v in scale):
-            ctx.warn(gp, f"scale {list(scale)} has a zero: the shape is left out (line {kind.line})")
+            ctx.warn(gp, "urdf-zero-scale", list(scale), kind.line)
             return None
         path, tried = ctx.resolve(uri)
         if path is None:
-            if uri.startswith("package://"):
-                pkg = uri[len("package://"):].partition("/")[0]
-                hint = (f"; pass the folder that holds the package '{pkg}' (or the package folder itself) "
-                        "in package_dirs (--package-dir)")
-            elif "://" in uri:
-                hint = "; only package://, file:// and plain paths are supported"
+            kind_of = "-package" if uri.startswith("package://") else "-scheme" if "://" in uri else ""
+            hint = (uri[len("package://"):].partition("/")[0],) if kind_of == "-package" else ()
+            if tried:
+                looked = f"{', '.join(repr(t) for t in tried[:4])}{', ...' if len(tried) > 4 else ''}"
+                ctx.warn(gp, f"urdf-mesh-missing{kind_of}", repr(uri), looked, *hint, kind.line)
             else:
-                hint = ""
-            looked = f" (looked for {', '.join(repr(t) for t in tried[:4])}{', ...' if len(tried) > 4 else ''})" if tried else ""
-            ctx.warn(gp, f"mesh {uri!r} not found{looked}: the shape is left out{hint} (line {kind.line})")
+                ctx.warn(gp, f"urdf-mesh-unresolved{kind_of}", repr(uri), *hint, kind.line)
             return None
         return Shape("mesh", file=path, scale=tuple(float(v) for v in scale), origin=origin)
-    ctx.warn(gp, f"geometry <{kind.tag}> is not supported: the shape is left out (line {kind.line})")
+    ctx.warn(gp, "urdf-unsupported-geometry", kind.tag, kind.line)
     return None
 
 
 LINK_CHILDREN = ("inertial", "visual", "collision")
+IGNORED_CODES = {"in links": "urdf-ignored-in-links", "in joints": "urdf-ignored-in-joints",
+                 "at the top level": "urdf-ignored-at-top"}  # where an element was ignored -> its warning
 
 
 def _rgba(ctx: _Context, color_el, place) -> tuple:
     rgba = ctx.floats(color_el, "rgba", 4, f"{place}.color.rgba")
     if any(not 0.0 <= v <= 1.0 for v in rgba):
-        ctx.warn(place, f"colour {list(rgba)} outside 0..1: clipped (line {color_el.line})")
+        ctx.warn(place, "urdf-colour-clipped", list(rgba), color_el.line)
     return tuple(min(max(float(v), 0.0), 1.0) for v in rgba)
 
 
@@ -443,17 +443,19 @@ def _joint(ctx: _Context, el) -> _UJoint:
                 j.lower = _bound(ctx.number(le, "lower", f"{lp}.lower", required=False))
                 j.upper = _bound(ctx.number(le, "upper", f"{lp}.upper", required=False))
                 missing = [k for k in ("lower", "upper") if le.get(k) is None]
-                if missing:
-                    ctx.warn(lp, f"no {' or '.join(missing)} bound: taken as no limit (URDF readers take 0) (line {le.line})")
+                if len(missing) == 2:
+                    ctx.warn(lp, "urdf-no-bounds", le.line)
+                elif missing:
+                    ctx.warn(lp, "urdf-no-bound", missing[0], le.line)
                 if j.lower is not None and j.upper is not None and j.lower > j.upper:
                     raise ctx.error(lp, f"lower ({j.lower}) is above upper ({j.upper})", le.line)
             for k in ("effort", "velocity"):
                 v = ctx.number(le, k, f"{lp}.{k}", required=False)
                 if v is not None and v < 0:
-                    ctx.warn(f"{lp}.{k}", f"negative ({v}): taken as no limit (line {le.line})")
+                    ctx.warn(f"{lp}.{k}", "urdf-negative-limit", v, le.line)
                 setattr(j, k, v if v is not None and v > 0 else None)
         elif jtype != "continuous":
-            ctx.warn(place, f"a {jtype} joint without <limit>: taken as unlimited (line {el.line})")
+            ctx.warn(place, "urdf-no-limit", jtype, el.line)
         de = el.find("dynamics")
         if de is not None:
             for k in ("damping", "friction"):
@@ -546,10 +548,9 @@ def _read_tree(path, package_dirs) -> _Tree:
         else:
             ctx.ignored[(f"<{el.tag}>", "at the top level")] += 1
     if transmissions:
-        ctx.warn("robot", f"{len(transmissions)} <transmission> element(s) ignored ({', '.join(transmissions)}): "
-                          "gear ratios and actuators are not read from URDF; set them in the links' drive data")
+        ctx.warn("robot", "urdf-transmissions", len(transmissions), ", ".join(transmissions))
     for (what, where), count in sorted(ctx.ignored.items()):
-        ctx.warn("robot", f"{count} {what} element(s) {where} ignored (not used by this program)")
+        ctx.warn("robot", IGNORED_CODES[where], count, what)
     if not links:
         raise ctx.error("robot", "the URDF has no links")
 

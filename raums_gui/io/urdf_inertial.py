@@ -16,10 +16,11 @@ def indefinite(I: np.ndarray) -> Optional[list]:
     return np.round(eig, 12).tolist() if eig[0] < -1e-12 * max(1.0, float(np.abs(I).max())) else None
 
 
-def check_merged(ctx, body: str, part_links: list, I: np.ndarray) -> None:
-    """Refuse a merged body whose inertia is not positive semi-definite, naming its URDF links;
-    warn about indefinite links merged into a semi-definite body, and about links without
-    ``<inertial>`` (massless) that move with a joint."""
+def check_merged(ctx, link: Optional[str], part_links: list, I: np.ndarray) -> None:
+    """Refuse a merged body (URDF link ``link``'s, the base's for None) whose inertia is not
+    positive semi-definite, naming its URDF links; warn about indefinite links merged into a
+    semi-definite body, and about links without ``<inertial>`` (massless) that move with a joint."""
+    body = f"link '{link}'" if link is not None else "the base"
     bad = [ul for ul in part_links if ul.indefinite is not None]
     eig = indefinite(I)
     if eig is not None:
@@ -28,12 +29,13 @@ def check_merged(ctx, body: str, part_links: list, I: np.ndarray) -> None:
         raise ctx.error(f"link '{culprit.name}'.inertial.inertia", "the inertia tensor is not positive semi-definite "
                         f"(eigenvalues {culprit.indefinite or eig}){merged}", culprit.line)
     for ul in bad:
-        ctx.warn(f"link '{ul.name}'.inertial.inertia",
-                 f"not positive semi-definite (eigenvalues {ul.indefinite}); merged into {body}, whose inertia is, "
-                 "so it is kept")
+        if link is not None:
+            ctx.warn(f"link '{ul.name}'.inertial.inertia", "urdf-indefinite-into-link", ul.indefinite, link)
+        else:
+            ctx.warn(f"link '{ul.name}'.inertial.inertia", "urdf-indefinite-into-base", ul.indefinite)
     for ul in part_links:
-        if not ul.has_inertial and body != "the base":
-            ctx.warn(f"link '{ul.name}'", f"has no <inertial>: taken as massless (mass 0), merged into {body}")
+        if not ul.has_inertial and link is not None:
+            ctx.warn(f"link '{ul.name}'", "urdf-massless", link)
 
 
 def merge_inertial(parts):

@@ -44,12 +44,11 @@ def link_owners(tree: _Tree, tip: str, body_joints: list) -> dict:
                 owner[j.child] = (body_index[j.name], np.eye(4), True)
                 continue
             if j.type != "fixed":
-                why = (f"mimics joint '{j.mimic}' (the mimic relation is not modelled)" if j.mimic
-                       else f"is off the chain {root_name} -> {tip}")
-                into = f"link '{body_joints[k].child}'" if k >= 0 else f"the base (root link '{root_name}')"
-                ctx.warn(f"joint '{j.name}'", f"this {j.type} joint {why}: locked at 0 and merged into {into}")
+                why = ("urdf-mimic", j.mimic) if j.mimic else ("urdf-off-chain", root_name, tip)
+                into = ("-into-link", body_joints[k].child) if k >= 0 else ("-into-base", root_name)
+                ctx.warn(f"joint '{j.name}'", why[0] + into[0], j.type, *why[1:], into[1])
                 if (j.lower is not None and j.lower > 0) or (j.upper is not None and j.upper < 0):
-                    ctx.warn(f"joint '{j.name}'", f"locked at 0, outside its limits [{j.lower}, {j.upper}]")
+                    ctx.warn(f"joint '{j.name}'", "urdf-locked-outside-limits", j.lower, j.upper)
             owner[j.child] = (k, T @ j.T, exact and j.origin.is_identity())
     return owner
 
@@ -78,7 +77,7 @@ def scene_link(ctx: _Context, k: int, j: _UJoint, owner: dict, part_list: list, 
         limits=Limits(lower=j.lower, upper=j.upper, velocity=j.velocity, effort=j.effort),
     )
     mass, com, I = merge_inertial([(T_, ul) for T_, _, ul in part_list])
-    check_merged(ctx, f"link '{j.child}'", [ul for _, _, ul in part_list], I)
+    check_merged(ctx, j.child, [ul for _, _, ul in part_list], I)
     shapes, visuals = merged_shapes(part_list, f"manipulator.links[{k}]", places)
     link = Link(
         name=j.child,
@@ -102,7 +101,7 @@ def base_objects(ctx: _Context, part_list: list, used: set, places: dict) -> lis
     """The shapes of the base group (``part_list``) as environment objects, named after their URDF
     link and unlike the names in ``used``."""
     environment = []
-    check_merged(ctx, "the base", [ul for _, _, ul in part_list], np.zeros((3, 3)))  # no dynamics there
+    check_merged(ctx, None, [ul for _, _, ul in part_list], np.zeros((3, 3)))  # no dynamics there
     for T, exact, ul in part_list:
         geoms = ul.collisions or ul.visuals
         for n, g in enumerate(geoms):

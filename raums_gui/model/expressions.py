@@ -24,6 +24,8 @@ import operator
 import re
 from typing import Optional
 
+from .validation_messages import CodedValueError
+
 _OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
         ast.Pow: operator.pow, ast.USub: operator.neg, ast.UAdd: operator.pos}
 _NAMES = {"pi": math.pi, "e": math.e, "inf": math.inf}
@@ -65,9 +67,9 @@ def parse_number(text: str, scale: float = 1.0) -> float:
     try:
         value = float(_evaluate(ast.parse(t, mode="eval")))
     except (SyntaxError, ValueError, ZeroDivisionError, OverflowError, TypeError):
-        raise ValueError(f"expected a number, got {text.strip()!r}") from None
+        raise CodedValueError("not-a-number", repr(text.strip())) from None
     if math.isnan(value):
-        raise ValueError(f"expected a number, got {text.strip()!r}")
+        raise CodedValueError("not-a-number", repr(text.strip()))
     return value * scale
 
 
@@ -126,11 +128,11 @@ def parse_vector(text: str, scale: float = 1.0) -> Optional[list[float]]:
     out = []
     for k, item in enumerate(items):
         if not item:
-            raise ValueError(f"entry {k + 1} of {text.strip()!r} is empty")
+            raise CodedValueError("entry-empty", k + 1, repr(text.strip()))
         try:
             out.append(parse_number(item, scale))
-        except ValueError as exc:
-            raise ValueError(f"entry {k + 1}: {exc}") from None
+        except CodedValueError as exc:
+            raise CodedValueError("entry-not-a-number", k + 1, *exc.params) from None
     return out
 
 

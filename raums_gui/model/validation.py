@@ -48,20 +48,30 @@ def sample_count(duration: float, dt: float) -> float:
 
 
 class SceneError(ValueError):
-    """A wrong value in a scene: ``file`` (may be None), ``place`` and ``problem``."""
+    """A wrong value in a scene: ``file`` (may be None), ``place`` and ``problem`` (English); most
+    also carry ``code`` and ``params`` (:data:`~raums_gui.model.validation_messages.TEMPLATES`),
+    from which ``problem`` is made (:meth:`coded`), so that the GUI can say it in its language."""
 
-    def __init__(self, place: str, problem: str, file: Optional[str] = None):
+    def __init__(self, place: str, problem: str, file: Optional[str] = None, code: str = "", params: tuple = ()):
         self.place = place
         self.problem = problem
         self.file = file
+        self.code = code
+        self.params = tuple(params)
         super().__init__(self.message())
+
+    @classmethod
+    def coded(cls, place: str, code: str, *params, file: Optional[str] = None) -> "SceneError":
+        """The error of ``code`` with ``params`` (made strings) at ``place``."""
+        params = tuple(str(p) for p in params)
+        return cls(place, message(code, params), file, code, params)
 
     def message(self) -> str:
         where = ": ".join(p for p in (self.file, self.place) if p)
         return f"{where}: {self.problem}" if where else self.problem
 
     def with_file(self, file: str) -> "SceneError":
-        return SceneError(self.place, self.problem, file)
+        return SceneError(self.place, self.problem, file, self.code, self.params)
 
 
 @dataclass(frozen=True)
@@ -79,6 +89,13 @@ class Finding:
 
     def __str__(self) -> str:
         return f"{self.place}: {self.problem}"
+
+    @classmethod
+    def coded(cls, severity: str, place: str, code: str, *args) -> "Finding":
+        """The finding of ``code`` (:data:`~raums_gui.model.validation_messages.TEMPLATES`) with
+        ``args`` (made strings) at ``place``."""
+        args = tuple(str(a) for a in args)
+        return cls(severity, place, message(code, args), code, args)
 
 
 class _Collector:
@@ -409,4 +426,4 @@ def raise_on_errors(findings: list[Finding], file: Optional[str] = None) -> None
     """Raise a :class:`SceneError` for the first error among ``findings``."""
     for f in findings:
         if f.severity == "error":
-            raise SceneError(f.place, f.problem, file)
+            raise SceneError(f.place, f.problem, file, f.code, f.args)

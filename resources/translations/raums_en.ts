@@ -36,6 +36,47 @@
     </message>
 </context>
 <context>
+    <name>DynamicsPanel</name>
+    <message numerus="yes">
+        <source>Done: %n sample(s) in %1 s</source>
+        <translation>
+            <numerusform>Done: %n sample in %1 s</numerusform>
+            <numerusform>Done: %n samples in %1 s</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled at t = %1 s (%n sample(s) kept)</source>
+        <translation>
+            <numerusform>Cancelled at t = %1 s (%n sample kept)</numerusform>
+            <numerusform>Cancelled at t = %1 s (%n samples kept)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>FileController</name>
+    <message numerus="yes">
+        <source>%n warning(s) (File → Import URDF lists them)</source>
+        <translation>
+            <numerusform>%n warning (File → Import URDF lists it)</numerusform>
+            <numerusform>%n warnings (File → Import URDF lists them)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pair(s) touching at q = 0 allowed</source>
+        <translation>
+            <numerusform>%n pair touching at q = 0 allowed</numerusform>
+            <numerusform>%n pairs touching at q = 0 allowed</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %1: %n joint(s) up to %2</source>
+        <translation>
+            <numerusform>Imported %1: %n joint up to %2</numerusform>
+            <numerusform>Imported %1: %n joints up to %2</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>PropertyEditor</name>
     <message numerus="yes">
         <source>… and %n more</source>

@@ -2,24 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ru" sourcelanguage="en">
 <context>
-    <name></name>
-    <message>
-        <source>Dialogs</source>
-        <comment>Write the report into the folder</comment>
-        <translation>Записать отчёт в папку</translation>
-    </message>
-    <message>
-        <source>Dialogs</source>
-        <comment>Report folder:</comment>
-        <translation>Папка отчёта:</translation>
-    </message>
-    <message>
-        <source>Dialogs</source>
-        <comment>Write Report</comment>
-        <translation>Составить отчёт</translation>
-    </message>
-</context>
-<context>
     <name>Actions</name>
     <message>
         <source>RAUMS — modelling of robot manipulators and their working environment.
@@ -44,6 +26,86 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>About RAUMS</source>
         <translation>О программе RAUMS</translation>
+    </message>
+    <message>
+        <source>Torque Terms</source>
+        <translation>Составляющие моментов</translation>
+    </message>
+    <message>
+        <source>&amp;Torque Terms</source>
+        <translation>&amp;Составляющие моментов</translation>
+    </message>
+    <message>
+        <source>Joint Reactions</source>
+        <translation>Реакции в сочленениях</translation>
+    </message>
+    <message>
+        <source>Joint &amp;Reactions</source>
+        <translation>&amp;Реакции в сочленениях</translation>
+    </message>
+    <message>
+        <source>Drive Sizing</source>
+        <translation>Подбор приводов</translation>
+    </message>
+    <message>
+        <source>&amp;Drive Sizing</source>
+        <translation>&amp;Подбор приводов</translation>
+    </message>
+    <message>
+        <source>Energy and Integrators</source>
+        <translation>Энергия и методы интегрирования</translation>
+    </message>
+    <message>
+        <source>&amp;Energy and Integrators</source>
+        <translation>&amp;Энергия и методы интегрирования</translation>
+    </message>
+    <message>
+        <source>Inner Workings</source>
+        <translation>Внутренние величины</translation>
+    </message>
+    <message>
+        <source>&amp;Inner Workings</source>
+        <translation>&amp;Внутренние величины</translation>
+    </message>
+    <message>
+        <source>Run History</source>
+        <translation>История расчётов</translation>
+    </message>
+    <message>
+        <source>Run &amp;History</source>
+        <translation>&amp;История расчётов</translation>
+    </message>
+    <message>
+        <source>Show the Torque Terms view</source>
+        <translation>Показать составляющие обобщённых сил: инерционную, скоростную, гравитационную и другие</translation>
+    </message>
+    <message>
+        <source>Show the Joint Reactions view</source>
+        <translation>Показать реакции в сочленениях (силы и моменты)</translation>
+    </message>
+    <message>
+        <source>Show the Drive Sizing view</source>
+        <translation>Показать подбор приводов: точки «момент–скорость» и пиковые значения</translation>
+    </message>
+    <message>
+        <source>Show the Energy and Integrators view</source>
+        <translation>Показать энергию моделирования и сравнение методов интегрирования</translation>
+    </message>
+    <message>
+        <source>Show the Inner Workings view</source>
+        <translation>Показать внутренние величины метода Лагранжа–Эйлера в любом отсчёте</translation>
+    </message>
+    <message>
+        <source>Show the Run History view</source>
+        <translation>Показать историю расчётов этого сеанса и сравнить два расчёта</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Отменить: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Повторить: %1</translation>
     </message>
     <message>
         <source>&amp;New</source>
@@ -391,6 +453,61 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>Set the motion&apos;s goal from a Cartesian target</source>
         <translation>Задать цель движения по декартовым координатам</translation>
+    </message>
+</context>
+<context>
+    <name>Columns</name>
+    <message>
+        <source>motion</source>
+        <translation>движение</translation>
+    </message>
+    <message>
+        <source>kinetic energy</source>
+        <translation>кинетическая энергия</translation>
+    </message>
+    <message>
+        <source>potential energy</source>
+        <translation>потенциальная энергия</translation>
+    </message>
+    <message>
+        <source>total energy</source>
+        <translation>полная энергия</translation>
+    </message>
+    <message>
+        <source>least distance</source>
+        <translation>наименьшее расстояние</translation>
+    </message>
+    <message>
+        <source>contact</source>
+        <translation>контакт</translation>
+    </message>
+    <message>
+        <source>contact pair</source>
+        <translation>пара контакта</translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation>покой</translation>
+    </message>
+    <message>
+        <source>accelerating</source>
+        <translation>разгон</translation>
+    </message>
+    <message>
+        <source>decelerating</source>
+        <translation>торможение</translation>
+    </message>
+    <message>
+        <source>uniform</source>
+        <translation>равномерное</translation>
+    </message>
+    <message>
+        <source>at limit</source>
+        <translation>на упоре</translation>
+    </message>
+    <message>
+        <source>blocked</source>
+        <translation>заблокировано</translation>
     </message>
 </context>
 <context>
@@ -777,8 +894,56 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
 <context>
     <name>Dialogs</name>
     <message>
+        <source>RAUMS scenes (*.json);;All files (*)</source>
+        <translation>Сцены RAUMS (*.json);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>URDF robot descriptions (*.urdf);;All files (*)</source>
+        <translation>Описания роботов URDF (*.urdf);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>Meshes (*.stl *.obj *.ply *.dae *.glb *.gltf *.off);;All files (*)</source>
+        <translation>Полигональные модели (*.stl *.obj *.ply *.dae *.glb *.gltf *.off);;Все файлы (*)</translation>
+    </message>
+    <message>
         <source>JSON files (*.json);;All files (*)</source>
         <translation>Файлы JSON (*.json);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>CSV table (*.csv)</source>
+        <translation>Таблица CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Excel workbook (*.xlsx)</source>
+        <translation>Книга Excel (*.xlsx)</translation>
+    </message>
+    <message>
+        <source>PNG image of the plot (*.png)</source>
+        <translation>Графики, изображение PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>SVG image of the plot (*.svg)</source>
+        <translation>Графики, рисунок SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>Изображение PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg)</source>
+        <translation>Рисунок SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>Open scene</source>
+        <translation>Открыть сцену</translation>
+    </message>
+    <message>
+        <source>Save scene as</source>
+        <translation>Сохранить сцену как</translation>
+    </message>
+    <message>
+        <source>Mesh file</source>
+        <translation>Файл полигональной модели</translation>
     </message>
     <message>
         <source>Import the motion&apos;s rows</source>
@@ -787,6 +952,54 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>Tables (*.csv *.tsv *.txt);;All files (*)</source>
         <translation>Таблицы (*.csv *.tsv *.txt);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>Export results</source>
+        <translation>Экспорт результатов</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Экспорт графиков</translation>
+    </message>
+    <message>
+        <source>Write the report into the folder</source>
+        <translation>Записать отчёт в папку</translation>
+    </message>
+    <message>
+        <source>Report folder:</source>
+        <translation>Папка отчёта:</translation>
+    </message>
+    <message>
+        <source>Write Report</source>
+        <translation>Составить отчёт</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Несохранённые изменения</translation>
+    </message>
+    <message>
+        <source>Save the changes to %1?</source>
+        <translation>Сохранить изменения в %1?</translation>
+    </message>
+    <message>
+        <source>Your changes will be lost if you don&apos;t save them.</source>
+        <translation>Если их не сохранить, изменения будут потеряны.</translation>
+    </message>
+    <message>
+        <source>Recover unsaved changes?</source>
+        <translation>Восстановить несохранённые изменения?</translation>
+    </message>
+    <message>
+        <source>Recover them, or discard them for good?</source>
+        <translation>Восстановить их или удалить безвозвратно?</translation>
+    </message>
+    <message>
+        <source>Recover</source>
+        <translation>Восстановить</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Удалить</translation>
     </message>
     <message>
         <source>Load study</source>
@@ -799,6 +1012,10 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     <message>
         <source>Drive catalog</source>
         <translation>Каталог приводов</translation>
+    </message>
+    <message>
+        <source>Export the manipulator as URDF</source>
+        <translation>Экспорт манипулятора в URDF</translation>
     </message>
 </context>
 <context>
@@ -855,12 +1072,250 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
 <context>
     <name>DynamicsPanel</name>
     <message>
+        <source>Inverse dynamics — direct problem (RAUMS)</source>
+        <translation>Обратная задача динамики — τ по движению («прямая» в RAUMS)</translation>
+    </message>
+    <message>
+        <source>Forward dynamics — inverse problem (RAUMS)</source>
+        <translation>Прямая задача динамики — движение по τ («обратная» в RAUMS)</translation>
+    </message>
+    <message>
+        <source>Lagrange–Euler</source>
+        <translation>Лагранжа–Эйлера</translation>
+    </message>
+    <message>
+        <source>Newton–Euler</source>
+        <translation>Ньютона–Эйлера (рекуррентный)</translation>
+    </message>
+    <message>
+        <source>quintic</source>
+        <translation>полином пятой степени</translation>
+    </message>
+    <message>
+        <source>trapezoidal</source>
+        <translation>трапецеидальный профиль скорости</translation>
+    </message>
+    <message>
+        <source>via-points</source>
+        <translation>опорные точки</translation>
+    </message>
+    <message>
+        <source>table</source>
+        <translation>таблица</translation>
+    </message>
+    <message>
+        <source>euler</source>
+        <translation>явный метод Эйлера</translation>
+    </message>
+    <message>
+        <source>semi-implicit-euler</source>
+        <translation>полунеявный метод Эйлера</translation>
+    </message>
+    <message>
+        <source>rk4</source>
+        <translation>метод Рунге–Кутты 4-го порядка</translation>
+    </message>
+    <message>
+        <source>zero</source>
+        <translation>нулевые</translation>
+    </message>
+    <message>
+        <source>constant</source>
+        <translation>постоянные</translation>
+    </message>
+    <message>
+        <source>from-motion</source>
+        <translation>по заданному движению</translation>
+    </message>
+    <message>
+        <source>pd</source>
+        <translation>ПД-регулятор</translation>
+    </message>
+    <message>
+        <source>stop</source>
+        <translation>остановить расчёт</translation>
+    </message>
+    <message>
+        <source>continue</source>
+        <translation>продолжить расчёт</translation>
+    </message>
+    <message>
+        <source>motion</source>
+        <translation>движение</translation>
+    </message>
+    <message>
+        <source>simulation</source>
+        <translation>моделирование</translation>
+    </message>
+    <message>
+        <source>drive torques</source>
+        <translation>моменты приводов</translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation>Задача</translation>
+    </message>
+    <message>
+        <source>Inverse dynamics (the direct problem of RAUMS): the drive forces τ(t) of the motion.
+Forward dynamics (the inverse problem of RAUMS): the motion q(t) under the drive torques.</source>
+        <translation>Обратная задача динамики («прямая» в RAUMS): обобщённые силы τ(t), создающие заданное движение.
+Прямая задача динамики («обратная» в RAUMS): движение q(t) под действием моментов приводов.</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Метод</translation>
+    </message>
+    <message>
         <source>Choose the problem</source>
-        <translation>Выберите задачу</translation>
+        <translation>Выбор задачи</translation>
     </message>
     <message>
         <source>Choose the method</source>
-        <translation>Выберите метод</translation>
+        <translation>Выбор метода</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Вид</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Длительность</translation>
+    </message>
+    <message>
+        <source>Step dt</source>
+        <translation>Шаг dt</translation>
+    </message>
+    <message>
+        <source>Start q</source>
+        <translation>Начальное q</translation>
+    </message>
+    <message>
+        <source>Goal q</source>
+        <translation>Целевое q</translation>
+    </message>
+    <message>
+        <source>Integrator</source>
+        <translation>Интегрирование</translation>
+    </message>
+    <message>
+        <source>euler: the seed paper&apos;s equations (8)–(9)</source>
+        <translation>Явный метод Эйлера — уравнения (8)–(9) исходной статьи RAUMS</translation>
+    </message>
+    <message>
+        <source>Initial q</source>
+        <translation>Начальное q</translation>
+    </message>
+    <message>
+        <source>Initial qd</source>
+        <translation>Начальное q̇</translation>
+    </message>
+    <message>
+        <source>Torques</source>
+        <translation>Моменты</translation>
+    </message>
+    <message>
+        <source>τ (constant)</source>
+        <translation>τ (постоянные)</translation>
+    </message>
+    <message>
+        <source>PD target</source>
+        <translation>Цель ПД-регулятора</translation>
+    </message>
+    <message>
+        <source>gravity compensation</source>
+        <translation>компенсация силы тяжести</translation>
+    </message>
+    <message>
+        <source>On contact</source>
+        <translation>При контакте</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Расчёт</translation>
+    </message>
+    <message>
+        <source>Run the selected problem on the open scene (in the background)</source>
+        <translation>Решить выбранную задачу для открытой сцены (в фоновом режиме)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Прервать</translation>
+    </message>
+    <message>
+        <source>Stop the run (the results so far are kept)</source>
+        <translation>Прервать расчёт (полученные результаты сохраняются)</translation>
+    </message>
+    <message>
+        <source>Change the %1: %2</source>
+        <translation>Изменить: %1 — %2</translation>
+    </message>
+    <message>
+        <source>Motion (input of inverse dynamics)</source>
+        <translation>Движение (исходные данные обратной задачи)</translation>
+    </message>
+    <message>
+        <source>Simulation (input of forward dynamics)</source>
+        <translation>Моделирование (исходные данные прямой задачи)</translation>
+    </message>
+    <message>
+        <source>The scene has no motion yet: editing a field makes one.</source>
+        <translation>В сцене ещё нет движения: оно появится, как только будет изменено любое поле.</translation>
+    </message>
+    <message>
+        <source>Running %1 (%2)…</source>
+        <translation>Идёт расчёт: %1 (%2)…</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>Расчёт прерывается…</translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n sample(s) in %1 s</source>
+        <translation>
+            <numerusform>Готово: %n отсчёт за %1 с</numerusform>
+            <numerusform>Готово: %n отсчёта за %1 с</numerusform>
+            <numerusform>Готово: %n отсчётов за %1 с</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 — warnings: %2</source>
+        <translation>%1 — предупреждения: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled at t = %1 s (%n sample(s) kept)</source>
+        <translation>
+            <numerusform>Прервано при t = %1 с (сохранён %n отсчёт)</numerusform>
+            <numerusform>Прервано при t = %1 с (сохранено %n отсчёта)</numerusform>
+            <numerusform>Прервано при t = %1 с (сохранено %n отсчётов)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the run failed</source>
+        <translation>расчёт не удался</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Ошибка: %1</translation>
+    </message>
+    <message>
+        <source>Run failed</source>
+        <translation>Расчёт не удался</translation>
+    </message>
+    <message>
+        <source>The run failed.</source>
+        <translation>Расчёт не удался.</translation>
+    </message>
+    <message>
+        <source>there are no results to export yet: run a problem first</source>
+        <translation>результатов для экспорта пока нет: сначала выполните расчёт</translation>
+    </message>
+    <message>
+        <source>%1: results export as .csv, .tsv, .xlsx, .png or .svg, not %2</source>
+        <translation>%1: результаты экспортируются в .csv, .tsv, .xlsx, .png или .svg, а не в %2</translation>
+    </message>
+    <message>
+        <source>no ending</source>
+        <translation>файл без расширения</translation>
     </message>
 </context>
 <context>
@@ -948,8 +1403,104 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
 <context>
     <name>FileController</name>
     <message>
+        <source>(no recent files)</source>
+        <translation>(недавних файлов нет)</translation>
+    </message>
+    <message>
+        <source>Clear Recent Files</source>
+        <translation>Очистить список недавних файлов</translation>
+    </message>
+    <message>
+        <source>New scene</source>
+        <translation>Новая сцена</translation>
+    </message>
+    <message>
+        <source>Cannot open the scene</source>
+        <translation>Не удаётся открыть сцену</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>Открыт файл %1</translation>
+    </message>
+    <message>
+        <source>Cannot open the example scene: %1</source>
+        <translation>Не удаётся открыть сцену-пример: %1</translation>
+    </message>
+    <message>
+        <source>Cannot save the scene</source>
+        <translation>Не удаётся сохранить сцену</translation>
+    </message>
+    <message>
         <source>Name the scene after its file</source>
         <translation>Назвать сцену по имени файла</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Сохранено в %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s) (File → Import URDF lists them)</source>
+        <translation>
+            <numerusform>%n предупреждение (их список — в «Файл → Импорт URDF»)</numerusform>
+            <numerusform>%n предупреждения (их список — в «Файл → Импорт URDF»)</numerusform>
+            <numerusform>%n предупреждений (их список — в «Файл → Импорт URDF»)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pair(s) touching at q = 0 allowed</source>
+        <translation>
+            <numerusform>разрешена %n пара, касающаяся при q = 0</numerusform>
+            <numerusform>разрешены %n пары, касающиеся при q = 0</numerusform>
+            <numerusform>разрешено %n пар, касающихся при q = 0</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>a starter motion and simulation added (Dynamics panel)</source>
+        <translation>добавлены начальные движение и моделирование (панель «Динамика»)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %1: %n joint(s) up to %2</source>
+        <translation>
+            <numerusform>Импортирован %1: %n сочленение до %2</numerusform>
+            <numerusform>Импортирован %1: %n сочленения до %2</numerusform>
+            <numerusform>Импортирован %1: %n сочленений до %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cannot export URDF</source>
+        <translation>Не удаётся экспортировать в URDF</translation>
+    </message>
+    <message>
+        <source>URDF written, with warnings</source>
+        <translation>URDF записан, есть предупреждения</translation>
+    </message>
+    <message>
+        <source>Wrote %1.</source>
+        <translation>Записан файл %1.</translation>
+    </message>
+    <message>
+        <source>Exported the manipulator to %1</source>
+        <translation>Манипулятор экспортирован в %1</translation>
+    </message>
+    <message>
+        <source>Cannot export the results</source>
+        <translation>Не удаётся экспортировать результаты</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Экспортировано в %1</translation>
+    </message>
+    <message>
+        <source>Discarded the recovered changes</source>
+        <translation>Восстановленные изменения удалены</translation>
+    </message>
+    <message>
+        <source>Cannot recover the changes</source>
+        <translation>Не удаётся восстановить изменения</translation>
+    </message>
+    <message>
+        <source>Recovered the unsaved changes — save them to keep them</source>
+        <translation>Несохранённые изменения восстановлены — сохраните сцену, чтобы их не потерять</translation>
     </message>
 </context>
 <context>
@@ -969,6 +1520,26 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
 </context>
 <context>
     <name>MainWindow</name>
+    <message>
+        <source>Components</source>
+        <translation>Компоненты</translation>
+    </message>
+    <message>
+        <source>Properties</source>
+        <translation>Свойства</translation>
+    </message>
+    <message>
+        <source>Dynamics</source>
+        <translation>Динамика</translation>
+    </message>
+    <message>
+        <source>Results Table</source>
+        <translation>Таблица результатов</translation>
+    </message>
+    <message>
+        <source>Results Plot</source>
+        <translation>Графики результатов</translation>
+    </message>
     <message>
         <source>Study</source>
         <translation>Исследование</translation>
@@ -1679,6 +2250,88 @@ Every edit can be undone (Ctrl+Z); values the scene cannot take are refused with
     </message>
 </context>
 <context>
+    <name>ResultsPlot</name>
+    <message>
+        <source>energies</source>
+        <translation>энергия</translation>
+    </message>
+    <message>
+        <source>other</source>
+        <translation>прочее</translation>
+    </message>
+    <message>
+        <source>generalized coordinates q (rad or m)</source>
+        <translation>обобщённые координаты q (рад или м)</translation>
+    </message>
+    <message>
+        <source>velocities qd (rad/s or m/s)</source>
+        <translation>скорости q̇ (рад/с или м/с)</translation>
+    </message>
+    <message>
+        <source>accelerations qdd (rad/s² or m/s²)</source>
+        <translation>ускорения q̈ (рад/с² или м/с²)</translation>
+    </message>
+    <message>
+        <source>generalized forces τ (N·m or N)</source>
+        <translation>обобщённые силы τ (Н·м или Н)</translation>
+    </message>
+    <message>
+        <source>kinetic, potential and total energy (J)</source>
+        <translation>кинетическая, потенциальная и полная энергия (Дж)</translation>
+    </message>
+    <message>
+        <source>further columns (least distance, …)</source>
+        <translation>прочие столбцы (наименьшее расстояние, …)</translation>
+    </message>
+    <message>
+        <source>Joints</source>
+        <translation>Сочленения</translation>
+    </message>
+    <message>
+        <source>The joints whose curves show</source>
+        <translation>Сочленения, кривые которых показаны</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Экспорт…</translation>
+    </message>
+    <message>
+        <source>Write the shown graphs as a PNG image or an SVG drawing</source>
+        <translation>Записать показанные графики в изображение PNG или рисунок SVG</translation>
+    </message>
+    <message>
+        <source>PNG image…</source>
+        <translation>Изображение PNG…</translation>
+    </message>
+    <message>
+        <source>SVG drawing…</source>
+        <translation>Рисунок SVG…</translation>
+    </message>
+    <message>
+        <source>energy [%1]</source>
+        <translation>энергия [%1]</translation>
+    </message>
+    <message>
+        <source>All joints</source>
+        <translation>Все сочленения</translation>
+    </message>
+    <message>
+        <source>Joint %1</source>
+        <translation>Сочленение %1</translation>
+    </message>
+</context>
+<context>
+    <name>ResultsTableView</name>
+    <message>
+        <source>Copy</source>
+        <translation>Копировать</translation>
+    </message>
+    <message>
+        <source>Copy with headers</source>
+        <translation>Копировать с заголовками</translation>
+    </message>
+</context>
+<context>
     <name>RunHistoryView</name>
     <message>
         <source>Scene</source>
@@ -1690,6 +2343,13 @@ Every edit can be undone (Ctrl+Z); values the scene cannot take are refused with
     <message>
         <source>Computing the analysis of run #%1…</source>
         <translation>Вычисляется анализ расчёта № %1…</translation>
+    </message>
+</context>
+<context>
+    <name>SceneDocument</name>
+    <message>
+        <source>Untitled</source>
+        <translation>Без имени</translation>
     </message>
 </context>
 <context>
@@ -2128,6 +2788,10 @@ values: a, b, c …  range: начало, конец, количество  unif
         <translation>рад/с</translation>
     </message>
     <message>
+        <source>rad/s²</source>
+        <translation>рад/с²</translation>
+    </message>
+    <message>
         <source>/s</source>
         <translation>/с</translation>
     </message>
@@ -2479,6 +3143,294 @@ The user guide (guide.%1.md) was not found. It was looked for in:
     <message>
         <source>ends (%1 s) before it starts (%2 s)</source>
         <translation>заканчивается (%1 с) раньше, чем начинается (%2 с)</translation>
+    </message>
+    <message>
+        <source>expected an object, got %1</source>
+        <translation>ожидался объект, задано %1</translation>
+    </message>
+    <message>
+        <source>expected a JSON object, got %1</source>
+        <translation>ожидался объект JSON, задано %1</translation>
+    </message>
+    <message>
+        <source>the key %1 is given twice</source>
+        <translation>ключ %1 задан дважды</translation>
+    </message>
+    <message>
+        <source>unknown key %1 (allowed here: %2)</source>
+        <translation>неизвестный ключ %1 (здесь допустимы: %2)</translation>
+    </message>
+    <message>
+        <source>missing</source>
+        <translation>не задано</translation>
+    </message>
+    <message>
+        <source>missing (a number is required)</source>
+        <translation>не задано (требуется число)</translation>
+    </message>
+    <message>
+        <source>missing (a string is required)</source>
+        <translation>не задано (требуется строка)</translation>
+    </message>
+    <message>
+        <source>missing (a list of %1 numbers is required)</source>
+        <translation>не задано (требуется список из %1 чисел)</translation>
+    </message>
+    <message>
+        <source>missing (a list of numbers is required)</source>
+        <translation>не задано (требуется список чисел)</translation>
+    </message>
+    <message>
+        <source>missing (a list of rows is required)</source>
+        <translation>не задано (требуется список строк таблицы)</translation>
+    </message>
+    <message>
+        <source>missing (required when the mass is not 0; a massless link writes &quot;mass&quot;: 0)</source>
+        <translation>не задано (требуется, если масса не равна 0; для звена без массы пишут &quot;mass&quot;: 0)</translation>
+    </message>
+    <message>
+        <source>expected a list, got %1</source>
+        <translation>ожидался список, задано %1</translation>
+    </message>
+    <message>
+        <source>expected a list of rows, got %1</source>
+        <translation>ожидался список строк таблицы, задано %1</translation>
+    </message>
+    <message>
+        <source>expected a string, got %1</source>
+        <translation>ожидалась строка, задано %1</translation>
+    </message>
+    <message>
+        <source>expected a number, got %1 %2</source>
+        <translation>ожидалось число, задано %1 %2</translation>
+    </message>
+    <message>
+        <source>expected a list of numbers, got %1</source>
+        <translation>ожидался список чисел, задано %1</translation>
+    </message>
+    <message>
+        <source>expected true or false, got %1</source>
+        <translation>ожидалось true или false, задано %1</translation>
+    </message>
+    <message>
+        <source>expected a pair of names [&quot;a&quot;, &quot;b&quot;], got %1</source>
+        <translation>ожидалась пара имён [&quot;a&quot;, &quot;b&quot;], задано %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number, got %1</source>
+        <translation>ожидалось целое число, задано %1</translation>
+    </message>
+    <message>
+        <source>not valid Unicode: a lone surrogate %1 at character %2</source>
+        <translation>недопустимый Unicode: одиночный суррогат %1 в символе %2</translation>
+    </message>
+    <message>
+        <source>the number has %1 digits: too large for a float</source>
+        <translation>в числе %1 цифр: слишком велико для числа с плавающей точкой</translation>
+    </message>
+    <message>
+        <source>a joint needs &apos;dh&apos;, or &apos;origin&apos; and &apos;axis&apos;</source>
+        <translation>для сочленения нужны &apos;dh&apos; либо &apos;origin&apos; и &apos;axis&apos;</translation>
+    </message>
+    <message>
+        <source>expected a number c or a pair [c_pos, c_neg] (the magnitudes while q̇ &gt; 0 and while q̇ &lt; 0), got a list of %1</source>
+        <translation>ожидалось число c или пара [c_pos, c_neg] (значения при q̇ &gt; 0 и при q̇ &lt; 0), задан список из %1</translation>
+    </message>
+    <message>
+        <source>expected %1, got %2</source>
+        <translation>ожидалось %1, задано %2</translation>
+    </message>
+    <message>
+        <source>version %1 is not supported (this program reads %2)</source>
+        <translation>версия %1 не поддерживается (программа читает версии %2)</translation>
+    </message>
+    <message>
+        <source>not valid JSON: %1</source>
+        <translation>недопустимый JSON: %1</translation>
+    </message>
+    <message>
+        <source>not a scene: lists or objects nested too deeply</source>
+        <translation>это не сцена: слишком глубокая вложенность списков или объектов</translation>
+    </message>
+    <message>
+        <source>not a UTF-8 text file</source>
+        <translation>это не текстовый файл UTF-8</translation>
+    </message>
+    <message>
+        <source>not a regular file (a folder, device or pipe cannot be read)</source>
+        <translation>это не обычный файл (папку, устройство или канал прочитать нельзя)</translation>
+    </message>
+    <message>
+        <source>the file has %1 bytes, more than the limit of %2</source>
+        <translation>размер файла %1 байт, больше предела %2</translation>
+    </message>
+    <message>
+        <source>the file grew past the limit of %1 bytes while being read</source>
+        <translation>файл вырос больше предела %1 байт во время чтения</translation>
+    </message>
+    <message>
+        <source>cannot read the file: %1</source>
+        <translation>не удаётся прочитать файл: %1</translation>
+    </message>
+    <message>
+        <source>entry %1 of %2 is empty</source>
+        <translation>элемент %1 в %2 пуст</translation>
+    </message>
+    <message>
+        <source>entry %1: expected a number, got %2</source>
+        <translation>элемент %1: ожидалось число, задано %2</translation>
+    </message>
+    <message>
+        <source>has no &lt;geometry&gt;: left out (line %1)</source>
+        <translation>нет &lt;geometry&gt;: не учтено (строка %1)</translation>
+    </message>
+    <message>
+        <source>%1 must be positive, got %2: the shape is left out (line %3)</source>
+        <translation>%1 должно быть положительным, задано %2: форма не учтена (строка %3)</translation>
+    </message>
+    <message>
+        <source>scale %1 has a zero: the shape is left out (line %2)</source>
+        <translation>в масштабе %1 есть ноль: форма не учтена (строка %2)</translation>
+    </message>
+    <message>
+        <source>mesh %1 not found (looked for %2): the shape is left out; pass the folder that holds the package &apos;%3&apos; (or the package folder itself) in package_dirs (--package-dir) (line %4)</source>
+        <translation>полигональная модель %1 не найдена (искали %2): форма не учтена; укажите папку, в которой лежит пакет &apos;%3&apos; (или саму папку пакета), в package_dirs (--package-dir) (строка %4)</translation>
+    </message>
+    <message>
+        <source>mesh %1 not found (looked for %2): the shape is left out; only package://, file:// and plain paths are supported (line %3)</source>
+        <translation>полигональная модель %1 не найдена (искали %2): форма не учтена; поддерживаются только package://, file:// и обычные пути (строка %3)</translation>
+    </message>
+    <message>
+        <source>mesh %1 not found (looked for %2): the shape is left out (line %3)</source>
+        <translation>полигональная модель %1 не найдена (искали %2): форма не учтена (строка %3)</translation>
+    </message>
+    <message>
+        <source>mesh %1 not found: the shape is left out; pass the folder that holds the package &apos;%2&apos; (or the package folder itself) in package_dirs (--package-dir) (line %3)</source>
+        <translation>полигональная модель %1 не найдена: форма не учтена; укажите папку, в которой лежит пакет &apos;%2&apos; (или саму папку пакета), в package_dirs (--package-dir) (строка %3)</translation>
+    </message>
+    <message>
+        <source>mesh %1 not found: the shape is left out; only package://, file:// and plain paths are supported (line %2)</source>
+        <translation>полигональная модель %1 не найдена: форма не учтена; поддерживаются только package://, file:// и обычные пути (строка %2)</translation>
+    </message>
+    <message>
+        <source>mesh %1 not found: the shape is left out (line %2)</source>
+        <translation>полигональная модель %1 не найдена: форма не учтена (строка %2)</translation>
+    </message>
+    <message>
+        <source>geometry &lt;%1&gt; is not supported: the shape is left out (line %2)</source>
+        <translation>геометрия &lt;%1&gt; не поддерживается: форма не учтена (строка %2)</translation>
+    </message>
+    <message>
+        <source>colour %1 outside 0..1: clipped (line %2)</source>
+        <translation>цвет %1 вне диапазона 0..1: приведён к нему (строка %2)</translation>
+    </message>
+    <message>
+        <source>no %1 bound: taken as no limit (URDF readers take 0) (line %2)</source>
+        <translation>нет границы %1: считается, что предела нет (программы чтения URDF принимают 0) (строка %2)</translation>
+    </message>
+    <message>
+        <source>no lower or upper bound: taken as no limit (URDF readers take 0) (line %1)</source>
+        <translation>нет границ lower и upper: считается, что предела нет (программы чтения URDF принимают 0) (строка %1)</translation>
+    </message>
+    <message>
+        <source>negative (%1): taken as no limit (line %2)</source>
+        <translation>отрицательное значение (%1): считается, что предела нет (строка %2)</translation>
+    </message>
+    <message>
+        <source>a %1 joint without &lt;limit&gt;: taken as unlimited (line %2)</source>
+        <translation>сочленение типа %1 без &lt;limit&gt;: считается неограниченным (строка %2)</translation>
+    </message>
+    <message>
+        <source>%1 &lt;transmission&gt; element(s) ignored (%2): gear ratios and actuators are not read from URDF; set them in the links&apos; drive data</source>
+        <translation>не учтены элементы &lt;transmission&gt; (%1: %2): передаточные числа и приводы из URDF не читаются; задайте их в данных приводов звеньев</translation>
+    </message>
+    <message>
+        <source>%1 %2 element(s) in links ignored (not used by this program)</source>
+        <translation>не учтены элементы %2 в звеньях (%1): программа их не использует</translation>
+    </message>
+    <message>
+        <source>%1 %2 element(s) in joints ignored (not used by this program)</source>
+        <translation>не учтены элементы %2 в сочленениях (%1): программа их не использует</translation>
+    </message>
+    <message>
+        <source>%1 %2 element(s) at the top level ignored (not used by this program)</source>
+        <translation>не учтены элементы %2 верхнего уровня (%1): программа их не использует</translation>
+    </message>
+    <message>
+        <source>not positive semi-definite (eigenvalues %1); merged into link &apos;%2&apos;, whose inertia is, so it is kept</source>
+        <translation>тензор инерции не положительно полуопределён (собственные значения %1); звено объединено со звеном &apos;%2&apos;, у которого он полуопределён, поэтому оставлено</translation>
+    </message>
+    <message>
+        <source>not positive semi-definite (eigenvalues %1); merged into the base, whose inertia is, so it is kept</source>
+        <translation>тензор инерции не положительно полуопределён (собственные значения %1); звено объединено с основанием, у которого он полуопределён, поэтому оставлено</translation>
+    </message>
+    <message>
+        <source>has no &lt;inertial&gt;: taken as massless (mass 0), merged into link &apos;%1&apos;</source>
+        <translation>нет &lt;inertial&gt;: звено считается безмассовым (масса 0) и объединено со звеном &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>this %1 joint mimics joint &apos;%2&apos; (the mimic relation is not modelled): locked at 0 and merged into link &apos;%3&apos;</source>
+        <translation>это сочленение типа %1 повторяет сочленение &apos;%2&apos; (связь mimic не моделируется): зафиксировано в 0 и объединено со звеном &apos;%3&apos;</translation>
+    </message>
+    <message>
+        <source>this %1 joint mimics joint &apos;%2&apos; (the mimic relation is not modelled): locked at 0 and merged into the base (root link &apos;%3&apos;)</source>
+        <translation>это сочленение типа %1 повторяет сочленение &apos;%2&apos; (связь mimic не моделируется): зафиксировано в 0 и объединено с основанием (корневое звено &apos;%3&apos;)</translation>
+    </message>
+    <message>
+        <source>this %1 joint is off the chain %2 -&gt; %3: locked at 0 and merged into link &apos;%4&apos;</source>
+        <translation>это сочленение типа %1 вне цепи %2 -&gt; %3: зафиксировано в 0 и объединено со звеном &apos;%4&apos;</translation>
+    </message>
+    <message>
+        <source>this %1 joint is off the chain %2 -&gt; %3: locked at 0 and merged into the base (root link &apos;%4&apos;)</source>
+        <translation>это сочленение типа %1 вне цепи %2 -&gt; %3: зафиксировано в 0 и объединено с основанием (корневое звено &apos;%4&apos;)</translation>
+    </message>
+    <message>
+        <source>locked at 0, outside its limits [%1, %2]</source>
+        <translation>зафиксировано в 0 — вне своих пределов [%1, %2]</translation>
+    </message>
+    <message>
+        <source>asymmetric Coulomb friction [%1, %2] written as its mean %3 (URDF has one friction value)</source>
+        <translation>несимметричное кулоново трение [%1, %2] записано как среднее %3 (в URDF одно значение трения)</translation>
+    </message>
+    <message>
+        <source>gear_ratio not exported (URDF has no element for them)</source>
+        <translation>gear_ratio не экспортировано (в URDF нет такого элемента)</translation>
+    </message>
+    <message>
+        <source>rotor_inertia not exported (URDF has no element for them)</source>
+        <translation>rotor_inertia не экспортировано (в URDF нет такого элемента)</translation>
+    </message>
+    <message>
+        <source>gear_ratio and rotor_inertia not exported (URDF has no element for them)</source>
+        <translation>gear_ratio и rotor_inertia не экспортированы (в URDF нет таких элементов)</translation>
+    </message>
+    <message>
+        <source>one-sided limits: the missing bound is written as +-%1 (read back as none)</source>
+        <translation>односторонние пределы: недостающая граница записана как ±%1 (при чтении — как отсутствующая)</translation>
+    </message>
+    <message>
+        <source>%1 environment object(s) not exported (a URDF holds the robot only): %2</source>
+        <translation>объекты рабочей среды не экспортированы (%1; URDF описывает только робота): %2</translation>
+    </message>
+    <message>
+        <source>null</source>
+        <translation>значение null</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>значение типа «объект»</translation>
+    </message>
+    <message>
+        <source>a list</source>
+        <translation>значение типа «список»</translation>
+    </message>
+    <message>
+        <source>a string</source>
+        <translation>значение типа «строка»</translation>
+    </message>
+    <message>
+        <source>true/false</source>
+        <translation>логическое значение</translation>
     </message>
 </context>
 <context>

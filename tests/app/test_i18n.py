@@ -2,7 +2,6 @@
 status bar), View → Language, plural forms, Qt's own buttons, numbers, the validator's messages."""
 from __future__ import annotations
 
-import re
 
 import pytest
 from PySide6.QtCore import QCoreApplication, QLocale
@@ -13,19 +12,8 @@ from raums_gui.model.components import Inertia
 
 from untranslated import english_words, leftovers, menu_texts, widget_texts
 
-# entries of the menus and the toolbar that other modules make (the docks' show/hide actions, the
-# analysis views' actions from app/analysis/controller.py, the recent-files menu): their texts are
-# translated in the pass over those modules; this list then shrinks to nothing
-MADE_ELSEWHERE = [
-    r"/viewMenu/actionShow_\w+Dock\.",
-    r"/analysisMenu/actionShow(TorqueTerms|JointReactions|DriveSizing|Energy|InnerWorkings|RunHistory)\.",
-    r"/fileMenu/recentMenu/Clear Recent Files\.",
-]
-
-
-def made_elsewhere(where: str) -> bool:
-    return any(re.search(p, where) for p in MADE_ELSEWHERE)
-
+# names in Help → Examples' tips: the arms' makers and models
+EXAMPLE_NAMES = {"SCARA", "Adept", "Cobra", "UR", "PUMA", "Stanford"}
 
 @pytest.fixture
 def no_override(monkeypatch):
@@ -76,16 +64,32 @@ def test_application_installs_the_language_asked_for():
 def test_menus_actions_and_toolbar_are_russian(russian, window):
     items = menu_texts(window.menuBar()) + widget_texts(window.toolbar)
     assert ("/fileMenu.title", "&Файл") in items
-    assert not [(w, t) for w, t in leftovers(items) if not made_elsewhere(w)]
+    assert ("/fileMenu/recentMenu/Очистить список недавних файлов.text", "Очистить список недавних файлов") in items
+    assert ("/viewMenu/actionShow_resultsPlotDock.text", "Графики результатов") in items
+    assert ("/analysisMenu/actionShowTorqueTerms.text", "&Составляющие моментов") in items
+    assert not leftovers(items, allowed=EXAMPLE_NAMES)
 
 
-def test_the_entries_made_elsewhere_are_the_ones_still_english(russian, window):
-    """When the pass over the other modules translates one, its line in MADE_ELSEWHERE goes."""
-    items = menu_texts(window.menuBar()) + widget_texts(window.toolbar)
-    for pattern in MADE_ELSEWHERE:
-        matched = [(w, t) for w, t in items if re.search(pattern, w)]
-        assert matched, pattern
-        assert all(english_words(t) for w, t in matched if w.endswith(".text") or w.endswith(".title")), matched
+def test_the_analysis_views_names_are_all_translated(russian):
+    """The analysis views' titles and menu texts (analysis/controller.py VIEWS) are marked for
+    translation in actions/table.py: each has its Russian text there."""
+    from raums_gui.app.actions.builder import translated
+    from raums_gui.app.actions.table import VIEW_TIPS
+    from raums_gui.app.analysis.controller import VIEWS
+
+    for _attr, _dock, title, action_name, text, _shortcut in VIEWS:
+        for source in (title, text, VIEW_TIPS[action_name]):
+            assert not english_words(translated(source)), source
+
+
+def test_the_undo_and_redo_actions_name_the_command_after_a_colon_in_russian(russian, window):
+    doc = window.document
+    assert window.actionUndo.text() == "&Отменить" and not window.actionUndo.isEnabled()
+    window.tree_panel.add_link()
+    assert window.actionUndo.text() == f"&Отменить: {doc.undo_stack.undoText()}"
+    doc.undo_stack.undo()
+    assert window.actionUndo.text() == "&Отменить"
+    assert window.actionRedo.text() == f"&Повторить: {doc.undo_stack.redoText()}"
 
 
 @pytest.fixture
@@ -193,7 +197,7 @@ def test_view_language_saves_the_choice_for_the_next_start(window, fake_dialogs,
         i18n.install(i18n.choose_language())
         again = make_window()
         assert again.menus["fileMenu"].title() == "&Файл"
-        assert not [(w, t) for w, t in leftovers(menu_texts(again.menus["fileMenu"])) if not made_elsewhere(w)]
+        assert not leftovers(menu_texts(again.menus["fileMenu"]))
     finally:
         i18n.install("en")
 
@@ -203,3 +207,35 @@ def test_view_language_says_when_the_environment_decides(window, fake_dialogs, m
     _language_actions(window)["actionLanguage_ru"].trigger()
     assert i18n.saved_language() == "ru"
     assert "RAUMS_LANG=en" in fake_dialogs.infos[-1][1]
+
+
+def test_the_scene_readers_errors_are_russian_in_the_gui_and_english_in_the_core(russian, tmp_path, fake_dialogs,
+                                                                                make_window):
+    import json
+
+    from raums_gui.io import load_scene
+    from raums_gui.model.validation import SceneError
+
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps({"format": "raums-scene", "version": 1, "manipulator": {"links": "two"}}))
+    with pytest.raises(SceneError) as info:
+        load_scene(path)
+    assert info.value.problem == "expected a list, got a string"
+    assert i18n.scene_error_text(info.value) == f"{path}: manipulator.links: ожидался список, задано значение типа «строка»"
+    window = make_window()
+    assert not window.files.open_file(str(path))
+    assert fake_dialogs.errors[-1] == ("Не удаётся открыть сцену", i18n.scene_error_text(info.value))
+
+
+def test_a_number_that_is_not_one_is_refused_in_russian(russian):
+    from raums_gui.model.expressions import parse_number, parse_vector
+
+    with pytest.raises(ValueError) as info:
+        parse_number("two")
+    assert str(info.value) == "expected a number, got 'two'"
+    assert i18n.error_text(info.value) == "ожидалось число, задано 'two'"
+    with pytest.raises(ValueError) as info:
+        parse_vector("1, x, 3")
+    assert str(info.value) == "entry 2: expected a number, got 'x'"
+    assert i18n.error_text(info.value) == "элемент 2: ожидалось число, задано 'x'"
+    assert i18n.error_text(ValueError("no code")) == "no code"

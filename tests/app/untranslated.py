@@ -14,7 +14,7 @@ import re
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import (
     QAbstractButton, QAbstractItemView, QComboBox, QDockWidget, QGroupBox, QLabel, QLineEdit, QMenu, QTableView,
-    QTabWidget, QToolButton, QTreeView, QWidget,
+    QTabBar, QTabWidget, QToolButton, QTreeView, QWidget,
 )
 
 # words that stay as they are in a Russian interface
@@ -95,12 +95,15 @@ def _model_headers(view: QAbstractItemView) -> list:
     return [str(h) for h in heads if h]
 
 
-def widget_texts(root: QWidget) -> list:
+def widget_texts(root: QWidget, skip=None) -> list:
     """(where, text) of the visible texts of ``root`` and its child widgets: window and dock titles,
-    labels, buttons, group boxes, tabs, combo-box items, placeholders, column headers, tool tips,
-    and the texts of the toolbars' and widgets' own actions."""
+    labels, buttons, group boxes, tabs (of tab widgets and of tabbed docks), combo-box items, placeholders, column headers, tool tips,
+    and the texts of the toolbars' and widgets' own actions; the widgets for which ``skip(widget)``
+    is true are left out."""
     out = []
     for w in [root, *root.findChildren(QWidget)]:
+        if skip is not None and skip(w):
+            continue
         action = w.defaultAction() if isinstance(w, QToolButton) else None
         where = w.objectName() or (action.objectName() if action is not None else "") or type(w).__name__
         if isinstance(w, QMenu):
@@ -116,6 +119,9 @@ def widget_texts(root: QWidget) -> list:
             texts.append(("placeholder", w.placeholderText()))
         if isinstance(w, QTabWidget):
             texts += [(f"tab{k}", w.tabText(k)) for k in range(w.count())]
+        if isinstance(w, QTabBar):  # the tabs of docks tabbed together
+            texts += [(f"tab{k}", w.tabText(k)) for k in range(w.count())]
+            texts += [(f"tabTip{k}", w.tabToolTip(k)) for k in range(w.count())]
         if isinstance(w, QComboBox):
             texts += [(f"item{k}", w.itemText(k)) for k in range(w.count())]
         if isinstance(w, (QTableView, QTreeView)):  # the views with column headers

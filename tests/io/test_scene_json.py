@@ -11,6 +11,7 @@ from raums_gui.io import load_scene, save_scene
 from raums_gui.io.scene_json import scene_to_dict
 from raums_gui.model.components import EnvironmentObject, Load, Motion, Pose, Shape, Simulation, TorqueInput
 from raums_gui.model.validation import SceneError, validate_scene
+from raums_gui.model.validation_messages import TEMPLATES, message
 
 
 def _good_doc():
@@ -123,6 +124,9 @@ def test_bad_values_name_file_place_and_problem(tmp_path, place, value, where, p
     msg = str(info.value)
     assert msg.startswith(path + ": "), msg
     assert where in msg and problem in msg, msg
+    # a stable code, whose template gives the problem word for word (the GUI says it in its language)
+    e = info.value
+    assert e.code in TEMPLATES and e.problem == message(e.code, e.params), (e.code, e.problem)
     assert "\n" not in msg
 
 

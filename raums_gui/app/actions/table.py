@@ -8,7 +8,8 @@ and translated by the builder.
 """
 from __future__ import annotations
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
+import shiboken6
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QObject, Slot
 from PySide6.QtGui import QAction
 
 from ..analysis.controller import VIEWS
@@ -49,6 +50,54 @@ def _show_view(attr: str):
     return lambda window: window.analysis.show_view(attr)
 
 
+# the analysis views' names and menu texts (the titles and texts of analysis/controller.py's VIEWS,
+# translated where they are shown: the builder, the docks), and the tips of their menu entries
+VIEW_TEXTS = (
+    QT_TRANSLATE_NOOP("Actions", "Torque Terms"), QT_TRANSLATE_NOOP("Actions", "&Torque Terms"),
+    QT_TRANSLATE_NOOP("Actions", "Joint Reactions"), QT_TRANSLATE_NOOP("Actions", "Joint &Reactions"),
+    QT_TRANSLATE_NOOP("Actions", "Drive Sizing"), QT_TRANSLATE_NOOP("Actions", "&Drive Sizing"),
+    QT_TRANSLATE_NOOP("Actions", "Energy and Integrators"), QT_TRANSLATE_NOOP("Actions", "&Energy and Integrators"),
+    QT_TRANSLATE_NOOP("Actions", "Inner Workings"), QT_TRANSLATE_NOOP("Actions", "&Inner Workings"),
+    QT_TRANSLATE_NOOP("Actions", "Run History"), QT_TRANSLATE_NOOP("Actions", "Run &History"),
+)
+VIEW_TIPS = {
+    "actionShowTorqueTerms": QT_TRANSLATE_NOOP("Actions", "Show the Torque Terms view"),
+    "actionShowJointReactions": QT_TRANSLATE_NOOP("Actions", "Show the Joint Reactions view"),
+    "actionShowDriveSizing": QT_TRANSLATE_NOOP("Actions", "Show the Drive Sizing view"),
+    "actionShowEnergy": QT_TRANSLATE_NOOP("Actions", "Show the Energy and Integrators view"),
+    "actionShowInnerWorkings": QT_TRANSLATE_NOOP("Actions", "Show the Inner Workings view"),
+    "actionShowRunHistory": QT_TRANSLATE_NOOP("Actions", "Show the Run History view"),
+}
+UNDO_TEXTS = {"undo": QT_TRANSLATE_NOOP("Actions", "&Undo %1"), "redo": QT_TRANSLATE_NOOP("Actions", "&Redo %1")}
+
+
+class _StackText(QObject):
+    """Keeps an undo stack's Undo or Redo action reading ``text`` ("&Undo") alone, or "&Undo %1"
+    with the command's text, both in the installed language (Qt's own prefix would put the
+    command's text right after the verb, which Russian does not read)."""
+
+    def __init__(self, action: QAction, text: str, template: str):
+        super().__init__(action)  # goes with the action, and its connection with it
+        self.action, self.text, self.template = action, text, template
+
+    @Slot(str)
+    def show(self, command: str) -> None:
+        if not shiboken6.isValid(self.action):  # a window being deleted: its stack may outlive the action
+            return
+        self.action.setText(self.template.replace("%1", command) if command else self.text)
+
+
+def stack_action(window, text: str, kind: str) -> QAction:
+    """The undo stack's Undo (``kind`` "undo") or Redo action, its text kept by :class:`_StackText`."""
+    stack = window.document.undo_stack
+    undo = kind == "undo"
+    action = (stack.createUndoAction if undo else stack.createRedoAction)(window, text)
+    keeper = _StackText(action, text, translated(UNDO_TEXTS[kind]))
+    (stack.undoTextChanged if undo else stack.redoTextChanged).connect(keeper.show)
+    keeper.show(stack.undoText() if undo else stack.redoText())
+    return action
+
+
 FILE_ACTIONS = (
     Action("actionNew", QT_TRANSLATE_NOOP("Actions", "&New"), "files.new_file", ("Ctrl+N",), "new",
            QT_TRANSLATE_NOOP("Actions", "Start a new scene")),
@@ -71,9 +120,9 @@ FILE_ACTIONS = (
 
 EDIT_ACTIONS = (
     Action("actionUndo", QT_TRANSLATE_NOOP("Actions", "&Undo"), shortcuts=("Ctrl+Z",), icon="undo",
-           make=lambda window, text: window.document.undo_stack.createUndoAction(window, text)),
+           make=lambda window, text: stack_action(window, text, "undo")),
     Action("actionRedo", QT_TRANSLATE_NOOP("Actions", "&Redo"), shortcuts=("Ctrl+Shift+Z", "Ctrl+Y"), icon="redo",
-           make=lambda window, text: window.document.undo_stack.createRedoAction(window, text)),
+           make=lambda window, text: stack_action(window, text, "redo")),
 )
 
 VIEW_ACTIONS = (
@@ -93,8 +142,8 @@ RUN_ACTIONS = (
 )
 
 ANALYSIS_ACTIONS = tuple(
-    Action(action_name, text, _show_view(attr), (shortcut,), tip=f"Show the {title} view")
-    for attr, _dock, title, action_name, text, shortcut in VIEWS
+    Action(action_name, text, _show_view(attr), (shortcut,), tip=VIEW_TIPS[action_name])
+    for attr, _dock, _title, action_name, text, shortcut in VIEWS
 ) + (
     Action("actionCompareIntegrators", QT_TRANSLATE_NOOP("Actions", "&Compare Integrators"),
            "analysis.compare_integrators", tip=QT_TRANSLATE_NOOP(

@@ -26,7 +26,7 @@ from ...kinematics.ik import IKResult, solve_ik
 from ...model.edits import POINT_TO_POINT, input_changes
 from ...model.expressions import parse_number
 from ...spatial import matrix_to_rpy, pose_matrix
-from ..i18n import number
+from ..i18n import error_text, number
 from ..threads.jobs import Job
 from ..widgets.fields import field_number
 
@@ -148,7 +148,7 @@ class CartesianGoalDialog(QDialog):
             try:
                 values[key] = parse_number(field.text(), scale)
             except ValueError as e:
-                raise ValueError(self.tr("%1: %2").replace("%1", self.labels[key]).replace("%2", str(e))) from None
+                raise ValueError(self.tr("%1: %2").replace("%1", self.labels[key]).replace("%2", error_text(e))) from None
         return pose_matrix([values[k] for k in POSITION_KEYS], [values[k] for k in ANGLE_KEYS])
 
     # ------------------------------------------------------------------ slots

@@ -14,16 +14,23 @@ from PySide6.QtWidgets import QDialog, QFileDialog, QMessageBox
 
 from ..settings import settings
 
-SCENE_FILTER = "RAUMS scenes (*.json);;All files (*)"
-URDF_SAVE_FILTER = "URDF robot descriptions (*.urdf);;All files (*)"
-MESH_FILTER = "Meshes (*.stl *.obj *.ply *.dae *.glb *.gltf *.off);;All files (*)"
+# file-dialog filters, marked for translation and translated where they are used (:func:`_text`)
+SCENE_FILTER = QT_TRANSLATE_NOOP("Dialogs", "RAUMS scenes (*.json);;All files (*)")
+URDF_SAVE_FILTER = QT_TRANSLATE_NOOP("Dialogs", "URDF robot descriptions (*.urdf);;All files (*)")
+MESH_FILTER = QT_TRANSLATE_NOOP("Dialogs", "Meshes (*.stl *.obj *.ply *.dae *.glb *.gltf *.off);;All files (*)")
 _JSON_FILTER = QT_TRANSLATE_NOOP("Dialogs", "JSON files (*.json);;All files (*)")  # studies (raums-study), drive catalogs (raums-drives)
-RESULT_FILTERS = {
-    "CSV table (*.csv)": ".csv",
-    "Excel workbook (*.xlsx)": ".xlsx",
-    "PNG image of the plot (*.png)": ".png",
-    "SVG image of the plot (*.svg)": ".svg",
+RESULT_FILTERS = {  # filter -> the ending it adds
+    QT_TRANSLATE_NOOP("Dialogs", "CSV table (*.csv)"): ".csv",
+    QT_TRANSLATE_NOOP("Dialogs", "Excel workbook (*.xlsx)"): ".xlsx",
+    QT_TRANSLATE_NOOP("Dialogs", "PNG image of the plot (*.png)"): ".png",
+    QT_TRANSLATE_NOOP("Dialogs", "SVG image of the plot (*.svg)"): ".svg",
 }
+PLOT_FILTERS = (QT_TRANSLATE_NOOP("Dialogs", "PNG image (*.png)"), QT_TRANSLATE_NOOP("Dialogs", "SVG drawing (*.svg)"))
+
+
+def _text(text: str) -> str:
+    """A text of the dialogs in the installed language."""
+    return QCoreApplication.translate("Dialogs", text)
 
 
 def start_folder(parent) -> str:
@@ -57,15 +64,18 @@ class Dialogs:
         self._export_folders[start_folder(parent)] = os.path.dirname(os.path.abspath(os.fspath(path)))
 
     def open_scene(self, parent, directory: str = "") -> Optional[str]:
-        path, _ = QFileDialog.getOpenFileName(parent, "Open scene", directory, SCENE_FILTER)
+        path, _ = QFileDialog.getOpenFileName(parent, QCoreApplication.translate("Dialogs", "Open scene"), directory,
+                                              _text(SCENE_FILTER))
         return path or None
 
     def save_scene(self, parent, suggested: str = "") -> Optional[str]:
-        path, _ = QFileDialog.getSaveFileName(parent, "Save scene as", suggested, SCENE_FILTER)
+        path, _ = QFileDialog.getSaveFileName(parent, QCoreApplication.translate("Dialogs", "Save scene as"), suggested,
+                                              _text(SCENE_FILTER))
         return path or None
 
     def open_mesh(self, parent, directory: str = "") -> Optional[str]:
-        path, _ = QFileDialog.getOpenFileName(parent, "Mesh file", directory, MESH_FILTER)
+        path, _ = QFileDialog.getOpenFileName(parent, QCoreApplication.translate("Dialogs", "Mesh file"), directory,
+                                              _text(MESH_FILTER))
         return path or None
 
     def open_table(self, parent, directory: str = "") -> Optional[str]:
@@ -76,11 +86,12 @@ class Dialogs:
         return path or None
 
     def export_results(self, parent, suggested: str = "") -> Optional[str]:
-        filters = ";;".join(RESULT_FILTERS)
-        path, chosen = QFileDialog.getSaveFileName(parent, "Export results", suggested, filters)
+        endings = {_text(f): ext for f, ext in RESULT_FILTERS.items()}
+        path, chosen = QFileDialog.getSaveFileName(parent, QCoreApplication.translate("Dialogs", "Export results"),
+                                                   suggested, ";;".join(endings))
         if not path:
             return None
-        ext = RESULT_FILTERS.get(chosen)
+        ext = endings.get(chosen)
         if ext and not path.lower().endswith(tuple(RESULT_FILTERS.values())):
             path += ext
         return path
@@ -88,9 +99,10 @@ class Dialogs:
     def export_plot(self, parent, suggested: str = "") -> Optional[str]:
         """A .png or .svg file for a plot of an analysis view (the chosen filter's ending is added
         to a name without either)."""
-        png, svg = "PNG image (*.png)", "SVG drawing (*.svg)"
+        png, svg = (_text(f) for f in PLOT_FILTERS)
         start = svg if suggested.lower().endswith(".svg") else png
-        path, chosen = QFileDialog.getSaveFileName(parent, "Export plot", suggested, f"{png};;{svg}", start)
+        path, chosen = QFileDialog.getSaveFileName(parent, QCoreApplication.translate("Dialogs", "Export plot"),
+                                                   suggested, f"{png};;{svg}", start)
         if path and not path.lower().endswith((".png", ".svg")):
             path += ".svg" if chosen == svg else ".png"
         return path or None
@@ -99,14 +111,14 @@ class Dialogs:
         """A folder for the engineering report (report.html and its CSV tables): a save-style
         dialog in the folder of ``suggested`` with its name proposed, so a folder that does not
         exist yet can be chosen (the caller creates it)."""
-        tr = QCoreApplication.translate
-        dialog = QFileDialog(parent, tr("Dialogs", "Write the report into the folder"), os.path.dirname(suggested))
+        dialog = QFileDialog(parent, QCoreApplication.translate("Dialogs", "Write the report into the folder"),
+                             os.path.dirname(suggested))
         dialog.setObjectName("reportFolderDialog")
         dialog.setAcceptMode(QFileDialog.AcceptMode.AcceptSave)
         dialog.setFileMode(QFileDialog.FileMode.AnyFile)
         dialog.setOption(QFileDialog.Option.DontConfirmOverwrite)  # an existing folder is written into
-        dialog.setLabelText(QFileDialog.DialogLabel.FileName, tr("Dialogs", "Report folder:"))
-        dialog.setLabelText(QFileDialog.DialogLabel.Accept, tr("Dialogs", "Write Report"))
+        dialog.setLabelText(QFileDialog.DialogLabel.FileName, QCoreApplication.translate("Dialogs", "Report folder:"))
+        dialog.setLabelText(QFileDialog.DialogLabel.Accept, QCoreApplication.translate("Dialogs", "Write Report"))
         dialog.selectFile(os.path.basename(suggested))
         chosen = dialog.selectedFiles() if dialog.exec() == QDialog.DialogCode.Accepted else []
         dialog.deleteLater()
@@ -120,9 +132,9 @@ class Dialogs:
         """"save", "discard" or "cancel"."""
         box = QMessageBox(parent)
         box.setIcon(QMessageBox.Icon.Warning)
-        box.setWindowTitle("Unsaved changes")
-        box.setText(f"Save the changes to {name}?")
-        box.setInformativeText("Your changes will be lost if you don't save them.")
+        box.setWindowTitle(QCoreApplication.translate("Dialogs", "Unsaved changes"))
+        box.setText(QCoreApplication.translate("Dialogs", "Save the changes to %1?").replace("%1", name))
+        box.setInformativeText(QCoreApplication.translate("Dialogs", "Your changes will be lost if you don't save them."))
         box.setStandardButtons(QMessageBox.StandardButton.Save | QMessageBox.StandardButton.Discard
                                | QMessageBox.StandardButton.Cancel)
         box.setDefaultButton(QMessageBox.StandardButton.Save)
@@ -133,11 +145,12 @@ class Dialogs:
     def ask_recover(self, parent, info) -> bool:
         box = QMessageBox(parent)
         box.setIcon(QMessageBox.Icon.Question)
-        box.setWindowTitle("Recover unsaved changes?")
-        box.setText("Recover unsaved changes?")
-        box.setInformativeText(info.describe() + "\nRecover them, or discard them for good?")
-        recover = box.addButton("Recover", QMessageBox.ButtonRole.AcceptRole)
-        box.addButton("Discard", QMessageBox.ButtonRole.DestructiveRole)
+        box.setWindowTitle(QCoreApplication.translate("Dialogs", "Recover unsaved changes?"))
+        box.setText(QCoreApplication.translate("Dialogs", "Recover unsaved changes?"))
+        box.setInformativeText(info.describe() + "\n"
+                               + QCoreApplication.translate("Dialogs", "Recover them, or discard them for good?"))
+        recover = box.addButton(QCoreApplication.translate("Dialogs", "Recover"), QMessageBox.ButtonRole.AcceptRole)
+        box.addButton(QCoreApplication.translate("Dialogs", "Discard"), QMessageBox.ButtonRole.DestructiveRole)
         box.setDefaultButton(recover)
         box.exec()
         return box.clickedButton() is recover
@@ -168,23 +181,24 @@ class Dialogs:
 
     def open_study_spec(self, parent, directory: str = "") -> Optional[str]:
         path, _ = QFileDialog.getOpenFileName(parent, QCoreApplication.translate("Dialogs", "Load study"), directory,
-                                              QCoreApplication.translate("Dialogs", _JSON_FILTER))
+                                              _text(_JSON_FILTER))
         return path or None
 
     def save_study_spec(self, parent, suggested: str = "") -> Optional[str]:
         path, _ = QFileDialog.getSaveFileName(parent, QCoreApplication.translate("Dialogs", "Save study as"), suggested,
-                                              QCoreApplication.translate("Dialogs", _JSON_FILTER))
+                                              _text(_JSON_FILTER))
         if path and not os.path.splitext(path)[1]:
             path += ".json"
         return path or None
 
     def open_catalog(self, parent, directory: str = "") -> Optional[str]:
         path, _ = QFileDialog.getOpenFileName(parent, QCoreApplication.translate("Dialogs", "Drive catalog"), directory,
-                                              QCoreApplication.translate("Dialogs", _JSON_FILTER))
+                                              _text(_JSON_FILTER))
         return path or None
 
     def save_urdf(self, parent, suggested: str = "") -> Optional[str]:
-        path, _ = QFileDialog.getSaveFileName(parent, "Export the manipulator as URDF", suggested, URDF_SAVE_FILTER)
+        path, _ = QFileDialog.getSaveFileName(parent, QCoreApplication.translate("Dialogs", "Export the manipulator as URDF"),
+                                              suggested, _text(URDF_SAVE_FILTER))
         if path and not os.path.splitext(path)[1]:
             path += ".urdf"
         return path or None

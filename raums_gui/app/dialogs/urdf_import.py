@@ -24,6 +24,7 @@ from PySide6.QtWidgets import (
 from ...io.meshes import mesh_shapes
 from ...io.urdf import import_urdf_with_report, urdf_chain_ends
 from ...model.validation import SceneError
+from ..i18n import finding_text, scene_error_text
 from ..settings import as_list, settings
 
 URDF_FILTER = "URDF robot descriptions (*.urdf *.xml);;All files (*)"
@@ -246,7 +247,7 @@ class UrdfImportDialog(QDialog):
         try:
             return read(), True
         except SceneError as e:
-            message = self.tr("%1: %2").replace("%1", what).replace("%2", str(e))
+            message = self.tr("%1: %2").replace("%1", what).replace("%2", scene_error_text(e))
         except Exception as e:
             message = self.tr("%1: %2: %3: %4").replace("%1", what).replace("%2", path).replace(
                 "%3", type(e).__name__).replace("%4", str(e))
@@ -286,7 +287,7 @@ class UrdfImportDialog(QDialog):
         colour = "#b00020" if error else ("#8a5a00" if attention else "#1f4d2b")
         self.summary.setStyleSheet(f"QLabel {{ color: {colour}; }}")
         self.summary.setText(text)
-        self.warnings_view.setPlainText("\n".join(f"• {w}" for w in warnings))
+        self.warnings_view.setPlainText("\n".join(f"• {finding_text(w)}" for w in warnings))
         self.import_button.setEnabled(result is not None)
 
     def _describe(self, end) -> str:

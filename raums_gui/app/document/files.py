@@ -19,9 +19,10 @@ from PySide6.QtWidgets import QApplication
 from ...io.meshes import rebased_mesh_files
 from ...io.scene_json import load_scene, save_scene
 from ...model.validation import SceneError
-from .. import SCENES, plural
+from .. import SCENES
 from ..dialogs import dialogs
 from ..dialogs.service import start_folder
+from ..i18n import finding_text, scene_error_text
 from ..settings import as_list, settings
 from ...model.edits import AttrChange, file_scene_name, new_scene
 
@@ -98,9 +99,9 @@ class FileController(QObject):
             a.setEnabled(os.path.exists(p))
             a.triggered.connect(lambda _c=False, p=p: self.open_file(p))
         if not files:
-            menu.addAction("(no recent files)").setEnabled(False)
+            menu.addAction(self.tr("(no recent files)")).setEnabled(False)
         menu.addSeparator()
-        clear = menu.addAction("Clear Recent Files")
+        clear = menu.addAction(self.tr("Clear Recent Files"))
         clear.setEnabled(bool(files))
         clear.triggered.connect(lambda: settings().setValue("files/recent", []))
 
@@ -124,7 +125,7 @@ class FileController(QObject):
         if not self.maybe_save():
             return False
         self._replace(new_scene(), None)
-        self.message.emit("New scene", 4000)
+        self.message.emit(self.tr("New scene"), 4000)
         return True
 
     def open_file(self, path: Optional[str] = None, *, ask: bool = True) -> bool:
@@ -137,16 +138,16 @@ class FileController(QObject):
         try:
             scene = load_scene(path)
         except SceneError as e:
-            dialogs.error(self.window, "Cannot open the scene", str(e))
+            dialogs.error(self.window, self.tr("Cannot open the scene"), scene_error_text(e))
             return False
         except Exception as e:  # anything else the loader did not foresee: say so, do not crash
-            dialogs.error(self.window, "Cannot open the scene", f"{path}: {type(e).__name__}: {e}")
+            dialogs.error(self.window, self.tr("Cannot open the scene"), f"{path}: {type(e).__name__}: {e}")
             return False
         if ask and not self.maybe_save():
             return False
         self._replace(scene, path)
         self._add_recent(path)
-        self.message.emit(f"Opened {path}", 6000)
+        self.message.emit(self.tr("Opened %1").replace("%1", path), 6000)
         self.check_recovery()
         return True
 
@@ -155,7 +156,7 @@ class FileController(QObject):
         try:
             scene = load_scene(path)
         except SceneError as e:
-            self.message.emit(f"Cannot open the example scene: {e}", 10000)
+            self.message.emit(self.tr("Cannot open the example scene: %1").replace("%1", scene_error_text(e)), 10000)
             return False
         self.document.reset(scene, None)
         self.document.select(scene.manipulator)
@@ -201,7 +202,7 @@ class FileController(QObject):
             for shape, file in rebase:
                 memo[id(shape)].file = file
             scene.name = name or scene.name
-        if not self._written("Cannot save the scene", path, lambda: save_scene(scene, path)):
+        if not self._written(self.tr("Cannot save the scene"), path, lambda: save_scene(scene, path)):
             return False
         for shape, file in rebase:
             shape.file = file
@@ -210,7 +211,7 @@ class FileController(QObject):
         doc.mark_saved(path)
         self.autosave.discard()
         self._add_recent(path)
-        self.message.emit(f"Saved {path}", 6000)
+        self.message.emit(self.tr("Saved %1").replace("%1", path), 6000)
         return True
 
     def save_file_as(self, path: Optional[str] = None) -> bool:
@@ -232,7 +233,7 @@ class FileController(QObject):
         try:
             result = write()
         except SceneError as e:
-            dialogs.error(self.window, title, str(e))
+            dialogs.error(self.window, title, scene_error_text(e))
             return None
         except OSError as e:
             dialogs.error(self.window, title, f"{path}: {e.strerror or e}")
@@ -258,13 +259,14 @@ class FileController(QObject):
         self._replace(scene, None)
         notes = []
         if request.warnings:
-            notes.append(f"{plural(len(request.warnings), 'warning')} (File → Import URDF lists them)")
+            notes.append(self.tr("%n warning(s) (File → Import URDF lists them)", "", len(request.warnings)))
         if allowed:
-            notes.append(f"{plural(len(allowed), 'pair')} touching at q = 0 allowed")
+            notes.append(self.tr("%n pair(s) touching at q = 0 allowed", "", len(allowed)))
         if started:
-            notes.append("a starter motion and simulation added (Dynamics panel)")
-        self.message.emit(f"Imported {os.path.basename(request.path)}: {len(scene.manipulator.links)} joints up to "
-                          f"{request.tip or scene.manipulator.links[-1].name}; " + "; ".join(notes), 15000)
+            notes.append(self.tr("a starter motion and simulation added (Dynamics panel)"))
+        text = self.tr("Imported %1: %n joint(s) up to %2", "", len(scene.manipulator.links)).replace(
+            "%1", os.path.basename(request.path)).replace("%2", request.tip or scene.manipulator.links[-1].name)
+        self.message.emit("; ".join([text] + notes), 15000)
         return True
 
     def export_urdf(self, path: Optional[str] = None) -> bool:
@@ -279,13 +281,14 @@ class FileController(QObject):
             if not path:
                 return False
         path = os.path.abspath(os.fspath(path))
-        warnings = self._written("Cannot export URDF", path, lambda: export_urdf(doc.scene, path) or [])
+        warnings = self._written(self.tr("Cannot export URDF"), path, lambda: export_urdf(doc.scene, path) or [])
         if warnings is None:
             return False
         if warnings:
-            dialogs.info(self.window, "URDF written, with warnings",
-                         f"Wrote {path}.\n\n" + "\n".join(f"• {w}" for w in warnings))
-        self.message.emit(f"Exported the manipulator to {path}", 8000)
+            dialogs.info(self.window, self.tr("URDF written, with warnings"),
+                         self.tr("Wrote %1.").replace("%1", path) + "\n\n"
+                         + "\n".join(f"• {finding_text(w)}" for w in warnings))
+        self.message.emit(self.tr("Exported the manipulator to %1").replace("%1", path), 8000)
         return True
 
     # ------------------------------------------------------------------ results
@@ -301,10 +304,10 @@ class FileController(QObject):
         try:
             self.panel.export_results(path)
         except (ValueError, OSError) as e:
-            dialogs.error(self.window, "Cannot export the results", f"{path}: {e}")
+            dialogs.error(self.window, self.tr("Cannot export the results"), f"{path}: {e}")
             return False
         dialogs.remember_export(self.window, path)
-        self.message.emit(f"Exported {path}", 6000)
+        self.message.emit(self.tr("Exported %1").replace("%1", path), 6000)
         return True
 
     # ------------------------------------------------------------------ recovery
@@ -316,12 +319,12 @@ class FileController(QObject):
             return False
         if not dialogs.ask_recover(self.window, info):
             self.autosave.remove(info)
-            self.message.emit("Discarded the recovered changes", 5000)
+            self.message.emit(self.tr("Discarded the recovered changes"), 5000)
             return False
         try:
             scene = self.autosave.load(info)
         except SceneError as e:
-            dialogs.error(self.window, "Cannot recover the changes", str(e))
+            dialogs.error(self.window, self.tr("Cannot recover the changes"), scene_error_text(e))
             return False
         path = self.document.path
         self.document.reset(scene, path)
@@ -329,7 +332,7 @@ class FileController(QObject):
         self.document.select(scene.manipulator)
         self.autosave.remove(info)
         self.autosave.write_now()
-        self.message.emit("Recovered the unsaved changes — save them to keep them", 10000)
+        self.message.emit(self.tr("Recovered the unsaved changes — save them to keep them"), 10000)
         return True
 
 

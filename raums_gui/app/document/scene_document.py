@@ -104,12 +104,12 @@ class SceneDocument(QObject):
 
     @property
     def display_name(self) -> str:
-        """The file name, or "Untitled"."""
+        """The file name, or "Untitled" (in the installed language)."""
         if self.path:
             import os
 
             return os.path.basename(self.path)
-        return "Untitled"
+        return self.tr("Untitled")
 
     def reset(self, scene: Scene, path: Optional[str] = None) -> None:
         """Replace the whole scene (clears undo history and selection)."""

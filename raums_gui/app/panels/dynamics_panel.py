@@ -28,7 +28,7 @@ import time
 from typing import Optional
 
 import numpy as np
-from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QLocale, Qt, QTimer, Signal
 from PySide6.QtWidgets import (
     QComboBox,
     QFormLayout,
@@ -49,21 +49,47 @@ from ...model.components import INTEGRATORS, MOTION_TYPES, ON_CONTACT, TORQUE_TY
 from ...model.edits import POINT_TO_POINT, AttrChange, InputBinding
 from ...model.motion_grid import GRID_MOTIONS
 from ...problems.motion_samples import motion_type_changes
+from ..i18n import number
 from ..widgets.fields import CheckEdit, ChoiceEdit, FieldForm, FieldRow, NumberEdit, VectorEdit, add_row
 from ..widgets.motion_table import MotionTableEditor
 from ..dialogs.cartesian_goal import cartesian_goal_button
 from ..widgets.playback import PlaybackBar
 from ..threads.solve_worker import SolveWorker
 
-PROBLEM_ITEMS = (
-    ("Inverse dynamics — direct problem (RAUMS)", "inverse-dynamics"),
-    ("Forward dynamics — inverse problem (RAUMS)", "forward-dynamics"),
+PROBLEM_ITEMS = (  # texts marked for translation, translated where shown
+    (QT_TRANSLATE_NOOP("DynamicsPanel", "Inverse dynamics — direct problem (RAUMS)"), "inverse-dynamics"),
+    (QT_TRANSLATE_NOOP("DynamicsPanel", "Forward dynamics — inverse problem (RAUMS)"), "forward-dynamics"),
 )
+METHOD_TITLES = {"lagrange-euler": QT_TRANSLATE_NOOP("DynamicsPanel", "Lagrange–Euler"),  # dynamics.METHOD_LABELS
+                 "newton-euler": QT_TRANSLATE_NOOP("DynamicsPanel", "Newton–Euler")}
+# the scene file's words for the inputs' choices, as the selectors show them (English: the word itself)
+CHOICE_TEXTS = {
+    "motion": {"quintic": QT_TRANSLATE_NOOP("DynamicsPanel", "quintic"),
+               "trapezoidal": QT_TRANSLATE_NOOP("DynamicsPanel", "trapezoidal"),
+               "via-points": QT_TRANSLATE_NOOP("DynamicsPanel", "via-points"),
+               "table": QT_TRANSLATE_NOOP("DynamicsPanel", "table")},
+    "integrator": {"euler": QT_TRANSLATE_NOOP("DynamicsPanel", "euler"),
+                   "semi-implicit-euler": QT_TRANSLATE_NOOP("DynamicsPanel", "semi-implicit-euler"),
+                   "rk4": QT_TRANSLATE_NOOP("DynamicsPanel", "rk4")},
+    "torques": {"zero": QT_TRANSLATE_NOOP("DynamicsPanel", "zero"),
+                "constant": QT_TRANSLATE_NOOP("DynamicsPanel", "constant"),
+                "table": QT_TRANSLATE_NOOP("DynamicsPanel", "table"),
+                "from-motion": QT_TRANSLATE_NOOP("DynamicsPanel", "from-motion"),
+                "pd": QT_TRANSLATE_NOOP("DynamicsPanel", "pd")},
+    "on_contact": {"stop": QT_TRANSLATE_NOOP("DynamicsPanel", "stop"),
+                   "continue": QT_TRANSLATE_NOOP("DynamicsPanel", "continue")},
+}
 LIVE_TICK_MS = 40  # the live views' scheduler tick
 LIVE_PLOT_INTERVAL = 0.2  # s between redraws of the graphs while a run streams in (at least)
 LIVE_TABLE_INTERVAL = 0.3  # s between row announcements to the table (each one repaints it)
 LIVE_VIEWPORT_INTERVAL = 0.15  # s between viewport updates
-_PART_NAMES = {"motion": "motion", "simulation": "simulation", "torques": "drive torques"}
+_PART_NAMES = {"motion": QT_TRANSLATE_NOOP("DynamicsPanel", "motion"),
+               "simulation": QT_TRANSLATE_NOOP("DynamicsPanel", "simulation"),
+               "torques": QT_TRANSLATE_NOOP("DynamicsPanel", "drive torques")}
+
+
+def _translated(text: str) -> str:
+    return QCoreApplication.translate("DynamicsPanel", text)
 
 
 class DynamicsPanel(QWidget, FieldForm):
@@ -143,24 +169,24 @@ class DynamicsPanel(QWidget, FieldForm):
         return scroll
 
     def _build_problem_box(self) -> QGroupBox:
-        box = QGroupBox("Problem")
+        box = QGroupBox(self.tr("Problem"))
         form = QFormLayout(box)
         self.problemSelector = QComboBox()
         self.problemSelector.setObjectName("problemSelector")
         for text, data in PROBLEM_ITEMS:
-            self.problemSelector.addItem(text, data)
-        self.problemSelector.setToolTip(
+            self.problemSelector.addItem(_translated(text), data)
+        self.problemSelector.setToolTip(self.tr(
             "Inverse dynamics (the direct problem of RAUMS): the drive forces τ(t) of the motion.\n"
-            "Forward dynamics (the inverse problem of RAUMS): the motion q(t) under the drive torques.")
+            "Forward dynamics (the inverse problem of RAUMS): the motion q(t) under the drive torques."))
         self.problemSelector.currentIndexChanged.connect(self._on_problem_changed)
         self.problemSelector.currentIndexChanged.connect(lambda _i: self._choose("problem", self._problem()))
-        form.addRow("Problem", self.problemSelector)
+        form.addRow(self.tr("Problem"), self.problemSelector)
         self.methodSelector = QComboBox()
         self.methodSelector.setObjectName("methodSelector")
         for method, (title, _abbreviation) in METHOD_LABELS.items():
-            self.methodSelector.addItem(title, method)
+            self.methodSelector.addItem(_translated(METHOD_TITLES.get(method, title)), method)
         self.methodSelector.currentIndexChanged.connect(lambda _i: self._choose("method", self._method()))
-        form.addRow("Method", self.methodSelector)
+        form.addRow(self.tr("Method"), self.methodSelector)
         return box
 
     def _choose(self, attr: str, value: str) -> None:
@@ -185,15 +211,15 @@ class DynamicsPanel(QWidget, FieldForm):
             self._showing_choice = False
 
     def _build_motion_box(self) -> QGroupBox:
-        self.motion_box = QGroupBox("Motion (input of inverse dynamics)")
+        self.motion_box = QGroupBox()
         self.motion_box.setObjectName("motionInputs")
         form = QFormLayout(self.motion_box)
-        self.motionType = self._choice(form, "Type", "motion", "type", "motionType", MOTION_TYPES,
+        self.motionType = self._choice(form, self.tr("Type"), "motion", "type", "motionType", MOTION_TYPES,
                                        changes_fn=lambda kind: motion_type_changes(self.document.scene, kind))
-        self.motionDuration = self._number(form, "Duration", "motion", "duration", "motionDuration", "s")
-        self.motionDt = self._number(form, "Step dt", "motion", "dt", "motionDt", "s")
-        self.motionStart = self._vector(form, "Start q", "motion", "start", "motionStart", optional=False)
-        self.motionGoal = self._vector(form, "Goal q", "motion", "goal", "motionGoal", optional=False)
+        self.motionDuration = self._number(form, self.tr("Duration"), "motion", "duration", "motionDuration", "s")
+        self.motionDt = self._number(form, self.tr("Step dt"), "motion", "dt", "motionDt", "s")
+        self.motionStart = self._vector(form, self.tr("Start q"), "motion", "start", "motionStart", optional=False)
+        self.motionGoal = self._vector(form, self.tr("Goal q"), "motion", "goal", "motionGoal", optional=False)
         form.addRow("", cartesian_goal_button(self))
         self.motion_note = QLabel("")
         self.motion_note.setWordWrap(True)
@@ -206,37 +232,39 @@ class DynamicsPanel(QWidget, FieldForm):
         return self.motion_box
 
     def _build_sim_box(self) -> QGroupBox:
-        self.sim_box = QGroupBox("Simulation (input of forward dynamics)")
+        self.sim_box = QGroupBox()
         self.sim_box.setObjectName("simulationInputs")
         form = self._sim_form = QFormLayout(self.sim_box)
-        self.simIntegrator = self._choice(form, "Integrator", "simulation", "integrator", "simIntegrator",
-                                          INTEGRATORS, tip="euler: the seed paper's equations (8)–(9)")
-        self.simDt = self._number(form, "Step dt", "simulation", "dt", "simDt", "s")
-        self.simDuration = self._number(form, "Duration", "simulation", "duration", "simDuration", "s")
-        self.simInitialQ = self._vector(form, "Initial q", "simulation", "initial_q", "simInitialQ")
-        self.simInitialQd = self._vector(form, "Initial qd", "simulation", "initial_qd", "simInitialQd")
-        self.simTorqueType = self._choice(form, "Torques", "torques", "type", "simTorqueType", TORQUE_TYPES)
-        self.simTau = self._vector(form, "τ (constant)", "torques", "tau", "simTau")
+        self.simIntegrator = self._choice(form, self.tr("Integrator"), "simulation", "integrator", "simIntegrator",
+                                          INTEGRATORS, tip=self.tr("euler: the seed paper's equations (8)–(9)"))
+        self.simDt = self._number(form, self.tr("Step dt"), "simulation", "dt", "simDt", "s")
+        self.simDuration = self._number(form, self.tr("Duration"), "simulation", "duration", "simDuration", "s")
+        self.simInitialQ = self._vector(form, self.tr("Initial q"), "simulation", "initial_q", "simInitialQ")
+        self.simInitialQd = self._vector(form, self.tr("Initial qd"), "simulation", "initial_qd", "simInitialQd")
+        self.simTorqueType = self._choice(form, self.tr("Torques"), "torques", "type", "simTorqueType", TORQUE_TYPES)
+        self.simTau = self._vector(form, self.tr("τ (constant)"), "torques", "tau", "simTau")
         self.simKp = self._vector(form, "kp", "torques", "kp", "simKp")
         self.simKd = self._vector(form, "kd", "torques", "kd", "simKd")
-        self.simTarget = self._vector(form, "PD target", "torques", "target", "simTarget")
-        self.simGravityComp = CheckEdit(self, self._input("torques", "gravity_compensation"), "gravity compensation",
-                                        name="simGravityComp")
+        self.simTarget = self._vector(form, self.tr("PD target"), "torques", "target", "simTarget")
+        self.simGravityComp = CheckEdit(self, self._input("torques", "gravity_compensation"),
+                                        self.tr("gravity compensation"), name="simGravityComp")
         self._add(form, "", self.simGravityComp)
         self._torque_rows = {"constant": [self.simTau.row],
                              "pd": [f.row for f in (self.simKp, self.simKd, self.simTarget, self.simGravityComp)]}
-        self.simOnContact = self._choice(form, "On contact", "simulation", "on_contact", "simOnContact", ON_CONTACT)
+        self.simOnContact = self._choice(form, self.tr("On contact"), "simulation", "on_contact", "simOnContact",
+                                         ON_CONTACT)
         return self.sim_box
 
     def _build_run_row(self) -> QHBoxLayout:
         run_row = QHBoxLayout()
-        self.runButton = QPushButton("Run")
+        self.runButton = QPushButton(self.tr("Run"))
         self.runButton.setObjectName("runButton")
-        self.runButton.setToolTip("Run the selected problem on the open scene (in the background)")
+        self.runButton.setToolTip(self.tr("Run the selected problem on the open scene (in the background)"))
         self.runButton.clicked.connect(self.run)
         run_row.addWidget(self.runButton)
-        self.cancelButton = QPushButton("Cancel")
+        self.cancelButton = QPushButton(self.tr("Cancel"))
         self.cancelButton.setObjectName("cancelButton")
+        self.cancelButton.setToolTip(self.tr("Stop the run (the results so far are kept)"))
         self.cancelButton.setEnabled(False)
         self.cancelButton.clicked.connect(self.cancel)
         run_row.addWidget(self.cancelButton)
@@ -264,11 +292,14 @@ class DynamicsPanel(QWidget, FieldForm):
         return self._add(form, label, VectorEdit(self, self._input(part, attr), optional=optional, name=name))
 
     def _choice(self, form, label, part, attr, name, values, tip="", changes_fn=None) -> ChoiceEdit:
-        return self._add(form, label, ChoiceEdit(self, self._input(part, attr), [(v, v) for v in values], name=name,
+        texts = CHOICE_TEXTS["motion" if part == "motion" else attr if part == "simulation" else part]
+        choices = [(v, _translated(texts[v]) if v in texts else v) for v in values]
+        return self._add(form, label, ChoiceEdit(self, self._input(part, attr), choices, name=name,
                                                  changes_fn=changes_fn), tip=tip)
 
     def edit_text(self, field) -> str:
-        return f"Change the {_PART_NAMES[field.binding.part]}: {field.label_text}"
+        return self.tr("Change the %1: %2").replace("%1", _translated(_PART_NAMES[field.binding.part])).replace(
+            "%2", field.label_text)
 
     def edit_component(self, field):
         return field.binding.owner
@@ -333,8 +364,8 @@ class DynamicsPanel(QWidget, FieldForm):
     def _on_problem_changed(self, *_):
         inverse = self._problem() == "inverse-dynamics"
         self.motion_box.setProperty("active", inverse)
-        self.motion_box.setTitle("Motion (input of inverse dynamics)" + ("  ◀" if inverse else ""))
-        self.sim_box.setTitle("Simulation (input of forward dynamics)" + ("" if inverse else "  ◀"))
+        self.motion_box.setTitle(self.tr("Motion (input of inverse dynamics)") + ("  ◀" if inverse else ""))
+        self.sim_box.setTitle(self.tr("Simulation (input of forward dynamics)") + ("" if inverse else "  ◀"))
 
     def _on_scene_reset(self):
         self.clear_results()
@@ -374,7 +405,7 @@ class DynamicsPanel(QWidget, FieldForm):
         for w in (self.motionDuration, self.motionStart, self.motionGoal):
             w.setEnabled(simple)
         self.motionDt.setEnabled(m is None or m.type != "table")
-        self.motion_note.setText("The scene has no motion yet: editing a field makes one." if m is None else "")
+        self.motion_note.setText(self.tr("The scene has no motion yet: editing a field makes one.") if m is None else "")
         self._motion_form.setRowVisible(self.motionTable, m is not None and m.type in GRID_MOTIONS)
         self._show_torque_rows(self.simTorqueType.current_value())
 
@@ -411,7 +442,8 @@ class DynamicsPanel(QWidget, FieldForm):
         self.cancelButton.setEnabled(True)
         self.progress.setValue(0)
         problem = self._problem()
-        self.status.setText(f"Running {self.problemSelector.currentText()} ({self.methodSelector.currentText()})…")
+        self.status.setText(self.tr("Running %1 (%2)…").replace("%1", self.problemSelector.currentText()).replace(
+            "%2", self.methodSelector.currentText()))
         self.playback.pause()
         self.runStarted.emit()
         try:
@@ -427,7 +459,7 @@ class DynamicsPanel(QWidget, FieldForm):
         """Stop the run at the end of its current chunk (results so far are kept)."""
         if self.is_running():
             self.cancelButton.setEnabled(False)
-            self.status.setText("Cancelling…")
+            self.status.setText(self.tr("Cancelling…"))
             self._worker.cancel()
 
     def shutdown(self) -> None:
@@ -554,9 +586,10 @@ class DynamicsPanel(QWidget, FieldForm):
         self.last_run_seconds = self._elapsed()
         self._settle_views(table)
         self.progress.setValue(1000)
-        text = f"Done: {table.n_rows} samples in {self.last_run_seconds:.2f} s"
+        seconds = QLocale().toString(float(self.last_run_seconds or 0.0), "f", 2)
+        text = self.tr("Done: %n sample(s) in %1 s", "", table.n_rows).replace("%1", seconds)
         if table.warnings:
-            text += " — warnings: " + "; ".join(table.warnings)
+            text = self.tr("%1 — warnings: %2").replace("%1", text).replace("%2", "; ".join(table.warnings))
         self.status.setText(text)
         self.status.setToolTip("\n".join(table.warnings))
         self._end_buttons()
@@ -569,7 +602,7 @@ class DynamicsPanel(QWidget, FieldForm):
         self._settle_views(table)
         rows = 0 if table is None else table.n_rows
         t_end = float(table.data[rows - 1, 0]) if rows else 0.0
-        self.status.setText(f"Cancelled at t = {t_end:.6g} s ({rows} samples kept)")
+        self.status.setText(self.tr("Cancelled at t = %1 s (%n sample(s) kept)", "", rows).replace("%1", number(t_end)))
         self._end_buttons()
         self.runCancelled.emit(table)
         self.runFinished.emit(table)
@@ -586,8 +619,8 @@ class DynamicsPanel(QWidget, FieldForm):
 
     def _fail(self, message, table):
         self.last_error = message
-        first = message.strip().splitlines()[0] if message.strip() else "the run failed"
-        self.status.setText(f"Failed: {first}")
+        first = message.strip().splitlines()[0] if message.strip() else self.tr("the run failed")
+        self.status.setText(self.tr("Failed: %1").replace("%1", first))
         self.status.setToolTip(message)
         self.runFailed.emit(message)
         self.show_error(message)
@@ -595,8 +628,8 @@ class DynamicsPanel(QWidget, FieldForm):
 
     def show_error(self, message: str) -> None:
         """Tell the user (a window-modal message box that does not block; tests replace it)."""
-        box = QMessageBox(QMessageBox.Icon.Critical, "Run failed", message.strip().splitlines()[0][:500]
-                          if message.strip() else "The run failed.", QMessageBox.StandardButton.Ok, self)
+        box = QMessageBox(QMessageBox.Icon.Critical, self.tr("Run failed"), message.strip().splitlines()[0][:500]
+                          if message.strip() else self.tr("The run failed."), QMessageBox.StandardButton.Ok, self)
         box.setObjectName("runErrorBox")
         if "\n" in message.strip():
             box.setDetailedText(message)
@@ -611,7 +644,7 @@ class DynamicsPanel(QWidget, FieldForm):
         path = os.fspath(path)
         ext = os.path.splitext(path)[1].lower()
         if self.last_table is None:
-            raise ValueError("there are no results to export yet: run a problem first")
+            raise ValueError(self.tr("there are no results to export yet: run a problem first"))
         if ext in (".csv", ".tsv", ".xlsx"):
             self.last_table.write(path)
         elif ext in (".png", ".svg"):
@@ -627,7 +660,8 @@ class DynamicsPanel(QWidget, FieldForm):
                 plot.set_table(self.last_table)
             plot.export(path)
         else:
-            raise ValueError(f"{path}: results export as .csv, .tsv, .xlsx, .png or .svg, not {ext or 'no ending'}")
+            raise ValueError(self.tr("%1: results export as .csv, .tsv, .xlsx, .png or .svg, not %2").replace(
+                "%1", path).replace("%2", ext or self.tr("no ending")))
         return path
 
 

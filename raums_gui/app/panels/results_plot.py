@@ -14,11 +14,14 @@ from typing import Optional
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, QTimer, Signal
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import QCheckBox, QLabel, QMenu, QSizePolicy, QSplitter, QToolButton, QVBoxLayout, QWidget
 
+from ..i18n import number
+from ..widgets.columns import column_title
 from ..widgets.flow_layout import FlowLayout
+from ..widgets.units import unit_text
 from ..widgets.plot_export import EXPORT_SCALE, export_plots, export_plots_as
 
 JOINT_QUANTITIES = (
@@ -29,12 +32,24 @@ JOINT_QUANTITIES = (
 )
 ENERGY_COLUMNS = ("kinetic_energy", "potential_energy", "total_energy")
 QUANTITY_KEYS = ("q", "qd", "qdd", "tau", "energy", "other")
-QUANTITY_TITLES = {"q": "q", "qd": "qd", "qdd": "qdd", "tau": "τ", "energy": "energies", "other": "other"}
+# the chooser's boxes: the math names (the combining dots of q̇ do not show in every font), words translated
+QUANTITY_TITLES = {"q": "q", "qd": "qd", "qdd": "qdd", "tau": "τ", "energy": QT_TRANSLATE_NOOP("ResultsPlot", "energies"),
+                   "other": QT_TRANSLATE_NOOP("ResultsPlot", "other")}
 QUANTITY_TIPS = {
-    "q": "joint positions q (rad or m)", "qd": "joint velocities qd (rad/s or m/s)",
-    "qdd": "joint accelerations qdd (rad/s² or m/s²)", "tau": "drive forces τ (N·m or N)",
-    "energy": "kinetic, potential and total energy (J)", "other": "further columns (clearance, …)",
+    "q": QT_TRANSLATE_NOOP("ResultsPlot", "generalized coordinates q (rad or m)"),
+    "qd": QT_TRANSLATE_NOOP("ResultsPlot", "velocities qd (rad/s or m/s)"),
+    "qdd": QT_TRANSLATE_NOOP("ResultsPlot", "accelerations qdd (rad/s² or m/s²)"),
+    "tau": QT_TRANSLATE_NOOP("ResultsPlot", "generalized forces τ (N·m or N)"),
+    "energy": QT_TRANSLATE_NOOP("ResultsPlot", "kinetic, potential and total energy (J)"),
+    "other": QT_TRANSLATE_NOOP("ResultsPlot", "further columns (least distance, …)"),
 }
+
+
+def _translated(text: str) -> str:
+    """A text of the plot in the installed language (a symbol without a translation as it is)."""
+    return QCoreApplication.translate("ResultsPlot", text)
+
+
 DEFAULT_QUANTITIES = ("q", "tau")
 
 MAX_BINS = 1024  # a curve shows at most ~2 points a bin (min and max), so ~4,000 points
@@ -213,17 +228,17 @@ class ResultsPlot(QWidget):
         ch.addWidget = ch.add_widget
         self.quantity_boxes: dict[str, QCheckBox] = {}
         for key in QUANTITY_KEYS:
-            box = QCheckBox(QUANTITY_TITLES[key], chooser)
+            box = QCheckBox(_translated(QUANTITY_TITLES[key]), chooser)
             box.setObjectName(f"plotQuantity_{key}")
-            box.setToolTip(QUANTITY_TIPS[key])
+            box.setToolTip(_translated(QUANTITY_TIPS[key]))
             box.setChecked(key in self._selected_quantities)
             box.toggled.connect(self._on_chooser)
             self.quantity_boxes[key] = box
             ch.addWidget(box)
         self.joints_button = QToolButton(chooser)
         self.joints_button.setObjectName("plotJointsButton")
-        self.joints_button.setText("Joints")
-        self.joints_button.setToolTip("The joints whose curves show")
+        self.joints_button.setText(self.tr("Joints"))
+        self.joints_button.setToolTip(self.tr("The joints whose curves show"))
         self.joints_button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
         self._joints_menu = QMenu(self.joints_button)
         self.joints_button.setMenu(self._joints_menu)
@@ -237,12 +252,13 @@ class ResultsPlot(QWidget):
         self.readout.setStyleSheet("QLabel { color: #445; }")
         ch.add_widget(self.readout, fill=True)
         self.export_button = QToolButton(chooser)
-        self.export_button.setText("Export…")
+        self.export_button.setText(self.tr("Export…"))
+        self.export_button.setToolTip(self.tr("Write the shown graphs as a PNG image or an SVG drawing"))
         self.export_button.setObjectName("plotExportButton")
         self.export_button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
         menu = QMenu(self.export_button)
-        menu.addAction("PNG image…", lambda: self._export_dialog("png"))
-        menu.addAction("SVG drawing…", lambda: self._export_dialog("svg"))
+        menu.addAction(self.tr("PNG image…"), lambda: self._export_dialog("png"))
+        menu.addAction(self.tr("SVG drawing…"), lambda: self._export_dialog("svg"))
         self.export_button.setMenu(menu)
         self.export_button.setProperty("flowRight", True)
         ch.addWidget(self.export_button)
@@ -264,7 +280,7 @@ class ResultsPlot(QWidget):
             _legend_above(pi)
             for side in ("left", "bottom"):  # plain ticks in the label's unit: rad stays rad, never "(x0.001)"
                 pi.getAxis(side).enableAutoSIPrefix(False)
-            pi.setLabel("left", QUANTITY_TITLES[key])
+            pi.setLabel("left", _translated(QUANTITY_TITLES[key]))
             cursor = pg.InfiniteLine(angle=90, movable=True, pen=pg.mkPen((200, 40, 40), width=1.5),
                                      hoverPen=pg.mkPen((255, 0, 0), width=3))
             cursor.setZValue(20)
@@ -406,21 +422,22 @@ class ResultsPlot(QWidget):
             if units:
                 self._quantities_present.append(key)
                 u = sorted(set(units), key=units.index)
-                self.plots[key].getPlotItem().setLabel("left", f"{sym} [{' | '.join(u)}]")
+                self.plots[key].getPlotItem().setLabel("left", f"{sym} [{' | '.join(unit_text(x) for x in u)}]")
         energy = [nm for nm in ENERGY_COLUMNS if nm in index]
         if energy:
             self._quantities_present.append("energy")
             for k, nm in enumerate(energy):
                 used.add(nm)
-                self._series[("energy", nm)] = _Series(("energy", nm), "energy", index[nm], nm.replace("_", " "), k)
-            self.plots["energy"].getPlotItem().setLabel("left", "energy [J]")
+                self._series[("energy", nm)] = _Series(("energy", nm), "energy", index[nm], column_title(nm), k)
+            self.plots["energy"].getPlotItem().setLabel("left", self.tr("energy [%1]").replace("%1", unit_text("J")))
         other = [c for c in cols if c.name not in used and c.kind == "number"]
         if other:
             self._quantities_present.append("other")
-            units = sorted({c.unit for c in other if c.unit})
+            units = sorted({unit_text(c.unit) for c in other if c.unit})
             for k, c in enumerate(other):
-                self._series[("other", c.name)] = _Series(("other", c.name), "other", index[c.name], c.name, k)
-            self.plots["other"].getPlotItem().setLabel("left", f"other [{' | '.join(units)}]" if units else "other")
+                self._series[("other", c.name)] = _Series(("other", c.name), "other", index[c.name], column_title(c.name), k)
+            title = _translated(QUANTITY_TITLES["other"])
+            self.plots["other"].getPlotItem().setLabel("left", f"{title} [{' | '.join(units)}]" if units else title)
 
     def _ensure_curve(self, s: _Series):
         """Curves are made when first shown (a PlotDataItem with its legend entry costs ~4 ms)."""
@@ -472,11 +489,11 @@ class ResultsPlot(QWidget):
         menu = self._joints_menu
         menu.clear()
         self.joint_actions = []
-        every = menu.addAction("All joints")
+        every = menu.addAction(self.tr("All joints"))
         every.triggered.connect(lambda: self.set_joints(None))
         menu.addSeparator()
         for j in range(self._n):
-            a = menu.addAction(f"Joint {j + 1}")
+            a = menu.addAction(self.tr("Joint %1").replace("%1", str(j + 1)))
             a.setObjectName(f"plotJoint_{j + 1}")
             a.setCheckable(True)
             a.setChecked(self._selected_joints is None or j in self._selected_joints)
@@ -636,10 +653,10 @@ class ResultsPlot(QWidget):
             return ""
         r = self._row_at(t)
         data = self._table.data
-        parts = [f"t = {data[r, 0]:.6g} s"]
+        parts = [f"t = {number(data[r, 0])} {unit_text('s')}"]
         for s in self._series.values():
             if s.quantity == key and self._series_visible(s):
-                parts.append(f"{s.name} = {data[r, s.column]:.6g}")
+                parts.append(f"{s.name} = {number(data[r, s.column])}")
         return "   ".join(parts)
 
     def _on_mouse_moved(self, key, pos):

@@ -11,9 +11,11 @@ from __future__ import annotations
 from typing import Optional
 
 import numpy as np
-from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt
+from PySide6.QtCore import QAbstractTableModel, QLocale, QModelIndex, Qt
 from PySide6.QtGui import QAction, QGuiApplication, QKeySequence
 from PySide6.QtWidgets import QAbstractItemView, QHeaderView, QMenu, QTableView
+
+from ..widgets.columns import column_header, label_text
 
 
 _DISPLAY = Qt.ItemDataRole.DisplayRole.value
@@ -25,19 +27,30 @@ _RIGHT = int((Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter).value
 
 class _LiveLabels:
     """The label columns of a table, read live: a run may add labels to a column as it goes
-    (the contact pairs, for instance)."""
+    (the contact pairs, for instance). ``get`` gives them as shown (in the installed language),
+    ``raw`` as in the table."""
 
     def __init__(self, table):
         self._table = table
         self._cols = set() if table is None else {k for k, c in enumerate(table.columns) if c.kind == "label"}
+        self._shown = {}  # column -> (the table's labels, their texts)
 
     def __contains__(self, c) -> bool:
         return c in self._cols
 
-    def get(self, c):
+    def raw(self, c):
         if c not in self._cols:
             return None
         return self._table.columns[c].labels
+
+    def get(self, c):
+        labels = self.raw(c)
+        if labels is None:
+            return None
+        seen = self._shown.get(c)
+        if seen is None or seen[0] is not labels:
+            seen = self._shown[c] = (labels, tuple(label_text(x) for x in labels))
+        return seen[1]
 
 
 def _label(labels, v: float) -> str:
@@ -47,22 +60,28 @@ def _label(labels, v: float) -> str:
     return labels[k] if 0 <= k < len(labels) else str(k)
 
 
-def _fmt(v: float, digits: int) -> str:
+def _fmt(v: float, digits: int, point: str = ".") -> str:
+    """``v`` with ``digits`` significant digits and the decimal ``point`` of the installed locale."""
     if v != v:  # NaN
         return ""
-    return f"{v:.{digits}g}"
+    text = f"{v:.{digits}g}"
+    return text if point == "." else text.replace(".", point)
 
 
 class ResultsTableModel(QAbstractTableModel):
     """A read-only model over a :class:`ResultTable`: one row per sample, one column per table
-    column. Headers carry units ("tau1 [N·m]"); label columns (``motion1``…) show their text."""
+    column. Headers carry units in the installed language ("τ₁ [N·m]", «τ₁ [Н·м]»); label columns
+    (``motion1``…) show their text (the character of motion in words), numbers the locale's decimal
+    point. Copies (:meth:`tsv`) keep the table's own names, labels and full-precision numbers."""
 
     def __init__(self, table=None, parent=None):
         super().__init__(parent)
         self._table = None
         self._rows = 0
-        self._headers: list[str] = []
+        self._headers: list[str] = []  # as shown
+        self._names: list[str] = []  # as in the table ("tau1 [N·m]")
         self._labels = _LiveLabels(None)
+        self._point = "."
         if table is not None:
             self.set_table(table)
 
@@ -77,7 +96,7 @@ class ResultsTableModel(QAbstractTableModel):
         (rows are inserted), which keeps the start of a run cheap for the view."""
         rows_new = 0 if table is None else int(table.n_rows if rows is None else rows)
         if (table is not None and self._table is not None and self._rows == 0
-                and table.header(units=True) == self._headers):
+                and table.header(units=True) == self._names):
             self._table = table
             self._labels = _LiveLabels(table)
             self.set_row_count(rows_new)
@@ -85,11 +104,13 @@ class ResultsTableModel(QAbstractTableModel):
         self.beginResetModel()
         self._table = table
         self._rows = 0 if table is None else int(table.n_rows if rows is None else rows)
+        self._point = QLocale().decimalPoint()
         if table is not None:
-            self._headers = table.header(units=True)
+            self._names = table.header(units=True)
+            self._headers = [column_header(c) for c in table.columns]
             self._labels = _LiveLabels(table)
         else:
-            self._headers, self._labels = [], _LiveLabels(None)
+            self._names, self._headers, self._labels = [], [], _LiveLabels(None)
         self.endResetModel()
 
     def set_row_count(self, rows: int) -> None:
@@ -132,7 +153,7 @@ class ResultsTableModel(QAbstractTableModel):
             labels = self._labels.get(c)
             if labels is not None:
                 return _label(labels, v)
-            return _fmt(v, 10 if c == 0 else 7)
+            return _fmt(v, 10 if c == 0 else 7, self._point)
         if role == Qt.ItemDataRole.ToolTipRole:
             v = float(self._table.data[r, c])
             labels = self._labels.get(c)
@@ -161,7 +182,7 @@ class ResultsTableModel(QAbstractTableModel):
                 if labels is not None:
                     rd.setData(_label(labels, v))
                 else:
-                    rd.setData(_fmt(v, 10 if c == 0 else 7))
+                    rd.setData(_fmt(v, 10 if c == 0 else 7, self._point))
             elif role == _ALIGN:
                 rd.setData(_LEFT if c in self._labels else _RIGHT)
             elif role == _USER:
@@ -184,7 +205,7 @@ class ResultsTableModel(QAbstractTableModel):
     def cell_copy_text(self, r: int, c: int) -> str:
         """Full-precision text of a cell (as in the CSV export)."""
         v = float(self._table.data[r, c])
-        labels = self._labels.get(c)
+        labels = self._labels.raw(c)
         if labels is not None:
             return _label(labels, v)
         return "" if v != v else repr(v)
@@ -194,7 +215,7 @@ class ResultsTableModel(QAbstractTableModel):
         ``mask`` (bool, shape of the block) blanks unselected cells."""
         lines = []
         if headers:
-            lines.append("\t".join(self._headers[left : right + 1]))
+            lines.append("\t".join(self._names[left : right + 1]))
         data = self._table.data
         label_cols = self._labels
         for r in range(top, bottom + 1):
@@ -207,7 +228,7 @@ class ResultsTableModel(QAbstractTableModel):
                 elif v != v:
                     cells.append("")
                 elif c in label_cols:
-                    cells.append(_label(label_cols.get(c), v))
+                    cells.append(_label(label_cols.raw(c), v))
                 else:
                     cells.append(repr(v))
             lines.append("\t".join(cells))
@@ -254,12 +275,12 @@ class ResultsTableView(QTableView):
         hh = self.horizontalHeader()
         hh.setSectionResizeMode(QHeaderView.ResizeMode.Interactive)
         hh.setDefaultSectionSize(108)
-        self._copy_action = QAction("Copy", self)
+        self._copy_action = QAction(self.tr("Copy"), self)
         self._copy_action.setShortcut(QKeySequence.StandardKey.Copy)
         self._copy_action.setShortcutContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
         self._copy_action.triggered.connect(lambda: self.copy_selection())
         self.addAction(self._copy_action)
-        self._copy_headers_action = QAction("Copy with headers", self)
+        self._copy_headers_action = QAction(self.tr("Copy with headers"), self)
         self._copy_headers_action.triggered.connect(lambda: self.copy_selection(with_headers=True))
         self.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
         self.customContextMenuRequested.connect(self._context_menu)

@@ -26,7 +26,7 @@ from PySide6.QtWidgets import (
 )
 
 from ...model.expressions import format_number, format_vector, parse_number, parse_vector
-from ..i18n import finding_text, problem_text
+from ..i18n import error_text, finding_text, problem_text
 
 AXIS_COLORS = ("#d32f2f", "#388e3c", "#1976d2")
 _MENU_HOOKS: list = []
@@ -226,7 +226,7 @@ class _LineField(QLineEdit, _FieldMixin):
             try:
                 value = self.value_of(text)
             except ValueError as e:
-                return self.form.refuse(self, str(e), self.binding.get())
+                return self.form.refuse(self, error_text(e), self.binding.get())
         return self.form.commit(self, self.changes_for(value))
 
 

@@ -31,7 +31,7 @@ from ...model.motion_grid import (
 )
 from ...model.validation import SceneError
 from ..dialogs.service import dialogs
-from ..i18n import finding_text, problem_text
+from ..i18n import finding_text, problem_text, scene_error_text
 from .fields import error_label
 
 INVALID_CELL = QColor("#ffcdd2")
@@ -313,7 +313,7 @@ class MotionTableEditor(QWidget):
         except UnicodeDecodeError:
             return self._show_error(_fill(self.tr("%1 is not a text file (UTF-8)"), path))
         except SceneError as exc:  # not a regular file, too large, unreadable: says which
-            return self._show_error(str(exc))
+            return self._show_error(scene_error_text(exc))
         try:
             texts = table_from_text(text, self.document.scene.manipulator.n)
         except GridError as e:

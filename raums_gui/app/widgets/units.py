@@ -9,7 +9,8 @@ UNITS = frozenset((  # the symbols that have a translation
     QT_TRANSLATE_NOOP("Units", "m"), QT_TRANSLATE_NOOP("Units", "kg"), QT_TRANSLATE_NOOP("Units", "s"),
     QT_TRANSLATE_NOOP("Units", "N"), QT_TRANSLATE_NOOP("Units", "N·m"), QT_TRANSLATE_NOOP("Units", "kg·m²"),
     QT_TRANSLATE_NOOP("Units", "m/s"), QT_TRANSLATE_NOOP("Units", "m/s²"), QT_TRANSLATE_NOOP("Units", "rad"),
-    QT_TRANSLATE_NOOP("Units", "rad/s"), QT_TRANSLATE_NOOP("Units", "/s"), QT_TRANSLATE_NOOP("Units", "°/s"),
+    QT_TRANSLATE_NOOP("Units", "rad/s"), QT_TRANSLATE_NOOP("Units", "rad/s²"),
+    QT_TRANSLATE_NOOP("Units", "/s"), QT_TRANSLATE_NOOP("Units", "°/s"),
     QT_TRANSLATE_NOOP("Units", "N·m·s/rad"), QT_TRANSLATE_NOOP("Units", "N·s/m"), QT_TRANSLATE_NOOP("Units", "W"),
     QT_TRANSLATE_NOOP("Units", "J"),
 ))

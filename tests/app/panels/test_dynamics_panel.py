@@ -132,7 +132,7 @@ def test_inverse_dynamics_through_run_button(rig, method):
     assert rig.run_button.isEnabled() and not rig.cancel_button.isEnabled()
     model = rig.table.model()
     assert isinstance(model, ResultsTableModel) and model.rowCount() == 201
-    assert model.headerData(table.index("tau1"), Qt.Orientation.Horizontal) == "tau1 [N·m]"
+    assert model.headerData(table.index("tau1"), Qt.Orientation.Horizontal) == "τ₁ [N·m]"
     # the same numbers as the runner gives
     ref = solve(rig.document.scene, "inverse-dynamics", method)
     np.testing.assert_allclose(table.block("tau", 6), ref.block("tau", 6), rtol=1e-12, atol=1e-12)

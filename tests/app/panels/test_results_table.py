@@ -69,10 +69,11 @@ def test_headers_carry_units_and_labels_show_text():
     model = ResultsTableModel(table)
     headers = [model.headerData(c, Qt.Orientation.Horizontal) for c in range(model.columnCount())]
     assert headers[0] == "t [s]"
-    assert "q1 [rad]" in headers and "q3 [m]" in headers
-    assert "tau1 [N·m]" in headers and "tau3 [N]" in headers
-    assert "kinetic_energy [J]" in headers
-    assert "motion1" in headers
+    assert "q₁ [rad]" in headers and "q₃ [m]" in headers
+    assert "q̇₁ [rad/s]" in headers and "q̈₂ [rad/s²]" in headers
+    assert "τ₁ [N·m]" in headers and "τ₃ [N]" in headers
+    assert "kinetic energy [J]" in headers
+    assert "motion₁" in headers
     assert model.headerData(0, Qt.Orientation.Vertical) == "1"
     assert model.headerData(10**6, Qt.Orientation.Horizontal) is None
     c = table.index("motion2")
@@ -176,3 +177,25 @@ def test_label_columns_may_gain_labels_during_a_run():
     assert model.data(model.index(3, k)) == "hand/wall"
     table.data[4, k] = 7  # a code without a label yet: shown as the number, never an error
     assert model.data(model.index(4, k)) == "7"
+
+
+def test_in_russian_headers_follow_the_glossary_motion_is_in_words_and_numbers_take_a_comma(russian):
+    table = make_table(50, n=3)
+    model = ResultsTableModel(table)
+    headers = [model.headerData(c, Qt.Orientation.Horizontal) for c in range(model.columnCount())]
+    assert headers[0] == "t [с]"
+    assert {"q₁ [рад]", "q₃ [м]", "q̇₃ [м/с]", "q̇₁ [рад/с]", "q̈₁ [рад/с²]", "τ₂ [Н·м]", "τ₃ [Н]",
+            "кинетическая энергия [Дж]", "движение₁"} <= set(headers)
+    c = table.index("motion2")
+    words = {"rest": "покой", "accelerating": "разгон", "decelerating": "торможение", "uniform": "равномерное",
+             "at-limit": "на упоре", "blocked": "заблокировано"}
+    for r in range(50):
+        code = int(table.data[r, c])
+        assert model.data(model.index(r, c)) == words[table.columns[c].labels[code]]
+    q1 = table.index("q1")
+    value = float(table.data[7, q1])
+    assert model.data(model.index(7, q1)) == f"{value:.7g}".replace(".", ",")
+    # a copy keeps the table's own names, words and numbers (as the CSV export)
+    assert model.tsv(7, 7, 0, 1, headers=True).split("\n")[0] == "t [s]\tq1 [rad]"
+    assert model.tsv(7, 7, q1, q1) == f"{value!r}\n"
+    assert model.tsv(7, 7, c, c).strip() in words
