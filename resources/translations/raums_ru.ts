@@ -1113,7 +1113,7 @@ Build a manipulator from links (DH or URDF-style joints), place it among obstacl
     </message>
     <message>
         <source>rk4</source>
-        <translation>метод Рунге–Кутты 4-го порядка</translation>
+        <translation>Рунге–Кутты 4-го порядка</translation>
     </message>
     <message>
         <source>zero</source>
@@ -1207,7 +1207,7 @@ Forward dynamics (the inverse problem of RAUMS): the motion q(t) under the drive
     </message>
     <message>
         <source>Initial qd</source>
-        <translation>Начальное q̇</translation>
+        <translation>Начальная скорость</translation>
     </message>
     <message>
         <source>Torques</source>

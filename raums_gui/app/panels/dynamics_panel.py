@@ -54,6 +54,7 @@ from ..widgets.fields import CheckEdit, ChoiceEdit, FieldForm, FieldRow, NumberE
 from ..widgets.motion_table import MotionTableEditor
 from ..dialogs.cartesian_goal import cartesian_goal_button
 from ..widgets.playback import PlaybackBar
+from ..widgets.units import unit_text
 from ..threads.solve_worker import SolveWorker
 
 PROBLEM_ITEMS = (  # texts marked for translation, translated where shown
@@ -286,7 +287,7 @@ class DynamicsPanel(QWidget, FieldForm):
         return field
 
     def _number(self, form, label, part, attr, name, unit) -> NumberEdit:
-        return self._add(form, label, NumberEdit(self, self._input(part, attr), name=name), unit)
+        return self._add(form, label, NumberEdit(self, self._input(part, attr), name=name), unit_text(unit))
 
     def _vector(self, form, label, part, attr, name, optional=True) -> VectorEdit:
         return self._add(form, label, VectorEdit(self, self._input(part, attr), optional=optional, name=name))

@@ -557,7 +557,7 @@ class ResultsPlot(QWidget):
                 pw.setXLink(target)
         for k, key in enumerate(shown):
             pi = self.plots[key].getPlotItem()
-            pi.setLabel("bottom", "t [s]" if k == len(shown) - 1 else None)
+            pi.setLabel("bottom", f"t [{unit_text('s')}]" if k == len(shown) - 1 else None)
             pi.showAxis("bottom", True)
 
     # ---------------------------------------------------------------- drawing

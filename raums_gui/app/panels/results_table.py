@@ -12,12 +12,13 @@ from typing import Optional
 
 import numpy as np
 from PySide6.QtCore import QAbstractTableModel, QLocale, QModelIndex, Qt
-from PySide6.QtGui import QAction, QGuiApplication, QKeySequence
+from PySide6.QtGui import QAction, QFont, QFontMetrics, QGuiApplication, QKeySequence
 from PySide6.QtWidgets import QAbstractItemView, QHeaderView, QMenu, QTableView
 
 from ..widgets.columns import column_header, label_text
 
 
+HEADER_PADDING = 18  # px beside a header's text (the sort indicator's room and the margins)
 _DISPLAY = Qt.ItemDataRole.DisplayRole.value
 _ALIGN = Qt.ItemDataRole.TextAlignmentRole.value
 _USER = Qt.ItemDataRole.UserRole.value
@@ -284,6 +285,23 @@ class ResultsTableView(QTableView):
         self._copy_headers_action.triggered.connect(lambda: self.copy_selection(with_headers=True))
         self.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
         self.customContextMenuRequested.connect(self._context_menu)
+
+    def setModel(self, model) -> None:
+        super().setModel(model)
+        if model is not None:
+            model.modelReset.connect(self._fit_headers)
+            self._fit_headers()
+
+    def _fit_headers(self) -> None:
+        """Every column at least as wide as its header («кинетическая энергия [Дж]»), from the
+        header texts alone (no cell is measured)."""
+        model, hh = self.model(), self.horizontalHeader()
+        font = QFont(hh.font())
+        font.setBold(True)  # the widest a style draws a header in
+        fm = QFontMetrics(font)
+        for c in range(model.columnCount()):
+            text = model.headerData(c, Qt.Orientation.Horizontal) or ""
+            hh.resizeSection(c, max(hh.defaultSectionSize(), fm.horizontalAdvance(text) + HEADER_PADDING))
 
     def results_model(self) -> ResultsTableModel:
         return self.model()

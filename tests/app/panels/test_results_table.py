@@ -199,3 +199,15 @@ def test_in_russian_headers_follow_the_glossary_motion_is_in_words_and_numbers_t
     assert model.tsv(7, 7, 0, 1, headers=True).split("\n")[0] == "t [s]\tq1 [rad]"
     assert model.tsv(7, 7, q1, q1) == f"{value!r}\n"
     assert model.tsv(7, 7, c, c).strip() in words
+
+
+def test_every_column_is_as_wide_as_its_header(russian, qtbot):
+    view = ResultsTableView()
+    qtbot.addWidget(view)
+    view.model().set_table(make_table(5, n=2))
+    hh, fm = view.horizontalHeader(), view.horizontalHeader().fontMetrics()
+    model = view.model()
+    for c in range(model.columnCount()):
+        text = model.headerData(c, Qt.Orientation.Horizontal)
+        assert hh.sectionSize(c) >= fm.horizontalAdvance(text), text
+    assert hh.sectionSize(model.table.index("q1")) == hh.defaultSectionSize()  # short ones keep the default
