@@ -4,6 +4,9 @@ motion table, the playback bar, the URDF import and Cartesian goal dialogs, the 
 the Edit menu's undo text; a validator message at a field; a decimal comma typed into a field."""
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import pytest
 from PySide6.QtCore import QCoreApplication, Qt
 
@@ -195,3 +198,24 @@ def test_recovery_texts_are_russian(russian, tmp_path):
     assert info.describe().startswith("Несохранённые изменения файла arm.json сохранены в резервной копии от ")
     assert "С тех пор файл arm.json изменился на диске" in info.describe()
     assert QCoreApplication.translate("Autosave", "Autosave failed: %1") == "Не удалось выполнить автосохранение: %1"
+
+
+def test_the_urdf_import_dialog_lists_the_warnings_in_russian(russian, qtbot):
+    from raums_gui.app.dialogs.urdf_import import UrdfImportDialog
+    from raums_gui.io.urdf import import_urdf_with_report
+
+    FEATURE_ARM = str(Path(__file__).resolve().parents[1] / "io" / "data" / "urdf" / "feature_arm.urdf")
+    _, warnings = import_urdf_with_report(FEATURE_ARM, tip="flange")
+    assert warnings and all(w.code for w in warnings)
+    d = UrdfImportDialog(None)
+    qtbot.addWidget(d)
+    d.set_path(FEATURE_ARM)
+    lines = d.warnings_view.toPlainText().splitlines()
+    assert len(lines) == len(warnings)
+    assert "зафиксировано в 0" in d.warnings_view.toPlainText()
+    # the problems, after the URDF's places ("link 'flange'"), without its element names (<inertial>);
+    # its keywords (joint types, the mimic relation) stay as the file writes them
+    problems = [re.sub(r"<\w+>", "", t.split(": ", 1)[1]) for t in lines]
+    keywords = {"revolute", "prismatic", "continuous", "mimic"}
+    keywords |= set(re.findall(r'name="(\w+)"', Path(FEATURE_ARM).read_text()))  # its links and joints
+    assert not [(t, english_words(t, keywords)) for t in problems if english_words(t, keywords)]

@@ -605,3 +605,23 @@ def test_ignored_elements_are_reported(tmp_path):
     extra = '<gazebo reference="a"><material>Gazebo/Grey</material></gazebo>'
     _, warnings = import_urdf_with_report(write_minimal(tmp_path, extra=extra))
     assert any("<gazebo>" in str(w) and "ignored" in str(w) for w in warnings)
+
+
+def test_every_import_warning_has_a_code_that_gives_it_word_for_word(tmp_path):
+    """The warnings carry codes (the GUI says them in its language); their English is the template's."""
+    from raums_gui.model.validation_messages import TEMPLATES, message
+
+    extra = ('<joint name="follower" type="revolute"><parent link="b"/><child link="c"/><axis xyz="1 0 0"/>'
+             '<limit lower="-1" upper="1" effort="-2" velocity="1"/><mimic joint="elbow" multiplier="2"/></joint>'
+             '<link name="c"><visual><geometry><mesh filename="package://nowhere/m.stl"/></geometry></visual>'
+             '<collision><geometry><box size="0 1 1"/></geometry></collision><visual/></link>'
+             '<joint name="slider" type="prismatic"><parent link="base"/><child link="d"/><axis xyz="1 0 0"/>'
+             '</joint><link name="d"/>'
+             '<transmission name="t1"/><gazebo reference="a"/>')
+    _, warnings = import_urdf_with_report(write_minimal(tmp_path, extra=extra), tip="b")
+    codes = {w.code for w in warnings}
+    assert {"urdf-mimic-into-link", "urdf-off-chain-into-base", "urdf-massless", "urdf-mesh-missing-package",
+            "urdf-not-positive", "urdf-no-geometry", "urdf-negative-limit", "urdf-no-limit", "urdf-transmissions",
+            "urdf-ignored-at-top"} <= codes, [str(w) for w in warnings]
+    for w in warnings:
+        assert w.code in TEMPLATES and w.problem == message(w.code, w.args), str(w)

@@ -21,6 +21,7 @@ from PySide6.QtWidgets import QCheckBox, QLabel, QMenu, QSizePolicy, QSplitter, 
 from ..i18n import number
 from ..widgets.columns import column_title
 from ..widgets.flow_layout import FlowLayout
+from ..widgets.locale_axis import locale_axes
 from ..widgets.units import unit_text
 from ..widgets.plot_export import EXPORT_SCALE, export_plots, export_plots_as
 
@@ -272,7 +273,7 @@ class ResultsPlot(QWidget):
         # QSplitter lists its widgets' QObjects newest first; made from the last quantity to the
         # first and each inserted on top, q is both the top plot and the first child found
         for key in reversed(QUANTITY_KEYS):
-            pw = pg.PlotWidget()
+            pw = pg.PlotWidget(axisItems=locale_axes())
             pw.setObjectName(f"resultsPlot_{key}")
             pw.setBackground("w")
             pi = pw.getPlotItem()

@@ -237,3 +237,14 @@ def test_export_menu_asks_for_the_file_and_reports_failures(qtbot, tmp_path, fak
     (title, text), = fake_dialogs.errors
     assert title == "Cannot export the plot" and "does not exist" in text
     assert not (tmp_path / "missing").exists()
+
+
+def test_in_russian_the_tick_labels_and_the_readout_take_a_decimal_comma(russian, qtbot):
+    plot = _plot(qtbot)
+    plot.set_table(make_table(100))
+    axis = plot.plots["q"].getPlotItem().getAxis("bottom")
+    plain = pg.AxisItem("bottom").tickStrings([0.0, 0.5, 1.0], 1.0, 0.5)  # pyqtgraph's own: "0.5"
+    assert "0.5" in plain
+    assert axis.tickStrings([0.0, 0.5, 1.0], 1.0, 0.5) == [t.replace(".", ",") for t in plain]
+    text = plot.readout_text("q", 0.025)
+    assert text.startswith("t = 0,025 с") and "q1 = " in text
