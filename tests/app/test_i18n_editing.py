@@ -219,3 +219,15 @@ def test_the_urdf_import_dialog_lists_the_warnings_in_russian(russian, qtbot):
     keywords = {"revolute", "prismatic", "continuous", "mimic"}
     keywords |= set(re.findall(r'name="(\w+)"', Path(FEATURE_ARM).read_text()))  # its links and joints
     assert not [(t, english_words(t, keywords)) for t in problems if english_words(t, keywords)]
+
+
+def test_the_dynamics_panel_speaks_russian_in_its_choices_and_undo_texts(russian, window):
+    panel = window.dynamics_panel
+    items = {panel.simIntegrator.itemData(k): panel.simIntegrator.itemText(k) for k in range(panel.simIntegrator.count())}
+    assert items == {"euler": "явный метод Эйлера", "semi-implicit-euler": "полунеявный метод Эйлера",
+                     "rk4": "Рунге–Кутты 4-го порядка"}
+    assert panel.problemSelector.itemText(1) == "Прямая задача динамики — движение по τ («обратная» в RAUMS)"
+    assert panel.simIntegrator.choose("euler")
+    assert window.document.undo_stack.undoText() == "Изменить: моделирование — интегрирование"
+    assert panel.motionType.findData("via-points") >= 0
+    assert panel.motionType.itemText(panel.motionType.findData("via-points")) == "опорные точки"

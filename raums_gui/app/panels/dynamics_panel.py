@@ -63,22 +63,27 @@ PROBLEM_ITEMS = (  # texts marked for translation, translated where shown
 )
 METHOD_TITLES = {"lagrange-euler": QT_TRANSLATE_NOOP("DynamicsPanel", "Lagrange–Euler"),  # dynamics.METHOD_LABELS
                  "newton-euler": QT_TRANSLATE_NOOP("DynamicsPanel", "Newton–Euler")}
-# the scene file's words for the inputs' choices, as the selectors show them (English: the word itself)
+# the scene file's words for the inputs' choices, by (part, attribute), as the selectors show them
+# (English: the word itself)
 CHOICE_TEXTS = {
-    "motion": {"quintic": QT_TRANSLATE_NOOP("DynamicsPanel", "quintic"),
-               "trapezoidal": QT_TRANSLATE_NOOP("DynamicsPanel", "trapezoidal"),
-               "via-points": QT_TRANSLATE_NOOP("DynamicsPanel", "via-points"),
-               "table": QT_TRANSLATE_NOOP("DynamicsPanel", "table")},
-    "integrator": {"euler": QT_TRANSLATE_NOOP("DynamicsPanel", "euler"),
-                   "semi-implicit-euler": QT_TRANSLATE_NOOP("DynamicsPanel", "semi-implicit-euler"),
-                   "rk4": QT_TRANSLATE_NOOP("DynamicsPanel", "rk4")},
-    "torques": {"zero": QT_TRANSLATE_NOOP("DynamicsPanel", "zero"),
-                "constant": QT_TRANSLATE_NOOP("DynamicsPanel", "constant"),
-                "table": QT_TRANSLATE_NOOP("DynamicsPanel", "table"),
-                "from-motion": QT_TRANSLATE_NOOP("DynamicsPanel", "from-motion"),
-                "pd": QT_TRANSLATE_NOOP("DynamicsPanel", "pd")},
-    "on_contact": {"stop": QT_TRANSLATE_NOOP("DynamicsPanel", "stop"),
-                   "continue": QT_TRANSLATE_NOOP("DynamicsPanel", "continue")},
+    ("motion", "type"): {
+        "quintic": QT_TRANSLATE_NOOP("DynamicsPanel", "quintic"),
+        "trapezoidal": QT_TRANSLATE_NOOP("DynamicsPanel", "trapezoidal"),
+        "via-points": QT_TRANSLATE_NOOP("DynamicsPanel", "via-points"),
+        "table": QT_TRANSLATE_NOOP("DynamicsPanel", "table")},
+    ("simulation", "integrator"): {
+        "euler": QT_TRANSLATE_NOOP("DynamicsPanel", "euler"),
+        "semi-implicit-euler": QT_TRANSLATE_NOOP("DynamicsPanel", "semi-implicit-euler"),
+        "rk4": QT_TRANSLATE_NOOP("DynamicsPanel", "rk4")},
+    ("torques", "type"): {
+        "zero": QT_TRANSLATE_NOOP("DynamicsPanel", "zero"),
+        "constant": QT_TRANSLATE_NOOP("DynamicsPanel", "constant"),
+        "table": QT_TRANSLATE_NOOP("DynamicsPanel", "table"),
+        "from-motion": QT_TRANSLATE_NOOP("DynamicsPanel", "from-motion"),
+        "pd": QT_TRANSLATE_NOOP("DynamicsPanel", "pd")},
+    ("simulation", "on_contact"): {
+        "stop": QT_TRANSLATE_NOOP("DynamicsPanel", "stop"),
+        "continue": QT_TRANSLATE_NOOP("DynamicsPanel", "continue")},
 }
 LIVE_TICK_MS = 40  # the live views' scheduler tick
 LIVE_PLOT_INTERVAL = 0.2  # s between redraws of the graphs while a run streams in (at least)
@@ -293,7 +298,7 @@ class DynamicsPanel(QWidget, FieldForm):
         return self._add(form, label, VectorEdit(self, self._input(part, attr), optional=optional, name=name))
 
     def _choice(self, form, label, part, attr, name, values, tip="", changes_fn=None) -> ChoiceEdit:
-        texts = CHOICE_TEXTS["motion" if part == "motion" else attr if part == "simulation" else part]
+        texts = CHOICE_TEXTS[(part, attr)]
         choices = [(v, _translated(texts[v]) if v in texts else v) for v in values]
         return self._add(form, label, ChoiceEdit(self, self._input(part, attr), choices, name=name,
                                                  changes_fn=changes_fn), tip=tip)
