@@ -149,11 +149,11 @@ class MainWindow(QMainWindow):
     def _make_docks(self) -> None:
         for corner, area in CORNERS:
             self.setCorner(corner, area)
-        self.tree_dock = _dock(self, "componentTreeDock", "Components", self.tree_panel)
-        self.property_dock = _dock(self, "propertyEditorDock", "Properties", self.property_editor)
-        self.dynamics_dock = _dock(self, "dynamicsPanelDock", "Dynamics", self.dynamics_panel)
-        self.table_dock = _dock(self, "resultsTableDock", "Results Table", self.results_table)
-        self.plot_dock = _dock(self, "resultsPlotDock", "Results Plot", self.results_plot)
+        self.tree_dock = _dock(self, "componentTreeDock", self.tr("Components"), self.tree_panel)
+        self.property_dock = _dock(self, "propertyEditorDock", self.tr("Properties"), self.property_editor)
+        self.dynamics_dock = _dock(self, "dynamicsPanelDock", self.tr("Dynamics"), self.dynamics_panel)
+        self.table_dock = _dock(self, "resultsTableDock", self.tr("Results Table"), self.results_table)
+        self.plot_dock = _dock(self, "resultsPlotDock", self.tr("Results Plot"), self.results_plot)
         self.analysis_docks = self.analysis.make_docks(lambda name, title, widget: _dock(self, name, title, widget))
         self.study_dock = _dock(self, "studyDock", self.tr("Study"), self.study_panel or QWidget())
         for d in self.analysis_docks:  # a deferred view the user turns to is made at once

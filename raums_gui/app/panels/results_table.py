@@ -12,12 +12,14 @@ from typing import Optional
 
 import numpy as np
 from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt
-from PySide6.QtGui import QAction, QGuiApplication, QKeySequence
+from PySide6.QtGui import QAction, QFont, QFontMetrics, QGuiApplication, QKeySequence
 from PySide6.QtWidgets import QAbstractItemView, QHeaderView, QMenu, QTableView
 
 from ..i18n import number
+from ..widgets.columns import column_header, label_text
 
 
+HEADER_PADDING = 18  # px beside a header's text (the sort indicator's room and the margins)
 _DISPLAY = Qt.ItemDataRole.DisplayRole.value
 _ALIGN = Qt.ItemDataRole.TextAlignmentRole.value
 _USER = Qt.ItemDataRole.UserRole.value
@@ -27,19 +29,30 @@ _RIGHT = int((Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter).value
 
 class _LiveLabels:
     """The label columns of a table, read live: a run may add labels to a column as it goes
-    (the contact pairs, for instance)."""
+    (the contact pairs, for instance). ``get`` gives them as shown (in the installed language),
+    ``raw`` as in the table."""
 
     def __init__(self, table):
         self._table = table
         self._cols = set() if table is None else {k for k, c in enumerate(table.columns) if c.kind == "label"}
+        self._shown = {}  # column -> (the table's labels, their texts)
 
     def __contains__(self, c) -> bool:
         return c in self._cols
 
-    def get(self, c):
+    def raw(self, c):
         if c not in self._cols:
             return None
         return self._table.columns[c].labels
+
+    def get(self, c):
+        labels = self.raw(c)
+        if labels is None:
+            return None
+        seen = self._shown.get(c)
+        if seen is None or seen[0] is not labels:
+            seen = self._shown[c] = (labels, tuple(label_text(x) for x in labels))
+        return seen[1]
 
 
 def _label(labels, v: float) -> str:
@@ -91,13 +104,16 @@ def _fmt(v: float, digits: int, scale: float) -> str:
 
 class ResultsTableModel(QAbstractTableModel):
     """A read-only model over a :class:`ResultTable`: one row per sample, one column per table
-    column. Headers carry units ("tau1 [N·m]"); label columns (``motion1``…) show their text."""
+    column. Headers carry units in the installed language ("τ₁ [N·m]", «τ₁ [Н·м]»); label columns
+    (``motion1``…) show their text (the character of motion in words), numbers the locale's decimal
+    point. Copies (:meth:`tsv`) keep the table's own names, labels and full-precision numbers."""
 
     def __init__(self, table=None, parent=None):
         super().__init__(parent)
         self._table = None
         self._rows = 0
-        self._headers: list[str] = []
+        self._headers: list[str] = []  # as shown
+        self._names: list[str] = []  # as in the table ("tau1 [N·m]")
         self._labels = _LiveLabels(None)
         self._scales = _UnitScales(None, self._labels)
         if table is not None:
@@ -114,7 +130,7 @@ class ResultsTableModel(QAbstractTableModel):
         (rows are inserted), which keeps the start of a run cheap for the view."""
         rows_new = 0 if table is None else int(table.n_rows if rows is None else rows)
         if (table is not None and self._table is not None and self._rows == 0
-                and table.header(units=True) == self._headers):
+                and table.header(units=True) == self._names):
             self._table = table
             self._labels = _LiveLabels(table)
             self._scales = _UnitScales(table, self._labels)
@@ -124,10 +140,11 @@ class ResultsTableModel(QAbstractTableModel):
         self._table = table
         self._rows = 0 if table is None else int(table.n_rows if rows is None else rows)
         if table is not None:
-            self._headers = table.header(units=True)
+            self._names = table.header(units=True)
+            self._headers = [column_header(c) for c in table.columns]
             self._labels = _LiveLabels(table)
         else:
-            self._headers, self._labels = [], _LiveLabels(None)
+            self._names, self._headers, self._labels = [], [], _LiveLabels(None)
         self._scales = _UnitScales(table, self._labels)
         self._scales.grow(self._rows)
         self.endResetModel()
@@ -226,7 +243,7 @@ class ResultsTableModel(QAbstractTableModel):
     def cell_copy_text(self, r: int, c: int) -> str:
         """Full-precision text of a cell (as in the CSV export)."""
         v = float(self._table.data[r, c])
-        labels = self._labels.get(c)
+        labels = self._labels.raw(c)
         if labels is not None:
             return _label(labels, v)
         return "" if v != v else repr(v)
@@ -236,7 +253,7 @@ class ResultsTableModel(QAbstractTableModel):
         ``mask`` (bool, shape of the block) blanks unselected cells."""
         lines = []
         if headers:
-            lines.append("\t".join(self._headers[left : right + 1]))
+            lines.append("\t".join(self._names[left : right + 1]))
         data = self._table.data
         label_cols = self._labels
         for r in range(top, bottom + 1):
@@ -249,7 +266,7 @@ class ResultsTableModel(QAbstractTableModel):
                 elif v != v:
                     cells.append("")
                 elif c in label_cols:
-                    cells.append(_label(label_cols.get(c), v))
+                    cells.append(_label(label_cols.raw(c), v))
                 else:
                     cells.append(repr(v))
             lines.append("\t".join(cells))
@@ -296,15 +313,32 @@ class ResultsTableView(QTableView):
         hh = self.horizontalHeader()
         hh.setSectionResizeMode(QHeaderView.ResizeMode.Interactive)
         hh.setDefaultSectionSize(108)
-        self._copy_action = QAction("Copy", self)
+        self._copy_action = QAction(self.tr("Copy"), self)
         self._copy_action.setShortcut(QKeySequence.StandardKey.Copy)
         self._copy_action.setShortcutContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
         self._copy_action.triggered.connect(lambda: self.copy_selection())
         self.addAction(self._copy_action)
-        self._copy_headers_action = QAction("Copy with headers", self)
+        self._copy_headers_action = QAction(self.tr("Copy with headers"), self)
         self._copy_headers_action.triggered.connect(lambda: self.copy_selection(with_headers=True))
         self.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
         self.customContextMenuRequested.connect(self._context_menu)
+
+    def setModel(self, model) -> None:
+        super().setModel(model)
+        if model is not None:
+            model.modelReset.connect(self._fit_headers)
+            self._fit_headers()
+
+    def _fit_headers(self) -> None:
+        """Every column at least as wide as its header («кинетическая энергия [Дж]»), from the
+        header texts alone (no cell is measured)."""
+        model, hh = self.model(), self.horizontalHeader()
+        font = QFont(hh.font())
+        font.setBold(True)  # the widest a style draws a header in
+        fm = QFontMetrics(font)
+        for c in range(model.columnCount()):
+            text = model.headerData(c, Qt.Orientation.Horizontal) or ""
+            hh.resizeSection(c, max(hh.defaultSectionSize(), fm.horizontalAdvance(text) + HEADER_PADDING))
 
     def results_model(self) -> ResultsTableModel:
         return self.model()
