@@ -40,6 +40,7 @@ from .patch import can_patch, keeps_geometry, patched
 from .spec import variant_document
 
 FIGURES = ("peak_tau", "rms_tau", "peak_qd", "peak_qdd", "peak_power")
+OVERFLOW = "the variant's figures overflow: its torques or speeds are too large to square as doubles"
 
 
 @dataclass
@@ -181,6 +182,8 @@ def evaluate(job: Job, values) -> VariantResult:
     tau, s = run.tau, run.samples
     figures = np.array([np.abs(tau).max(axis=0), np.sqrt(np.mean(tau * tau, axis=0)), s.peak_qd, s.peak_qdd,
                         np.abs(tau * s.qd).max(axis=0)])
+    if not np.all(np.isfinite(figures)):  # τ finite, but τ² or τ·q̇ beyond the largest double
+        return VariantResult(status=OVERFLOW)
     pairs = None
     if job.pairs is not None:
         pairs = pair_figures(job.pairs, _free_drive_torque(run, job.method), s.qd, s.qdd)

@@ -74,7 +74,7 @@ def test_every_text_of_the_main_window_is_russian_after_a_run(russian, make_wind
         window.actionRun.trigger()
     items = [(where, _without_commands(t)) for where, t in window_texts(window)]
     tabs = {t for where, t in items if ".tab" in where and "Tip" not in where}
-    assert {"Графики", "Составляющие", "Исследование"} <= tabs, tabs  # the bottom docks' tabs
+    assert {"Графики", "Вклады", "Серии"} <= tabs, tabs  # the bottom docks' tabs
     headers = [t for where, t in items if where.startswith("resultsTable.header")]
     assert "τ₂ [Н·м]" in headers and "q̇₃ [рад/с]" in headers and "движение₁" in headers
     assert window.dynamics_panel.status.text().startswith("Готово: 201 отсчёт за ")

@@ -118,6 +118,20 @@ def test_a_refused_variant_gets_its_line_and_the_study_goes_on(tmp_path):
     assert study["envelope"]["peak_tau1"]["variant"] in (0, 2)
 
 
+def test_a_variant_whose_figures_overflow_fails_instead_of_reporting_inf(tmp_path):
+    """A motion of 1e-120 s: its torques are finite doubles (~1e240 N·m) whose squares are not; the
+    variant's status says so and the study goes on (no inf RMS passed off as ok)."""
+    spec = write_spec(tmp_path, {"mode": "grid", "vary": [{"path": "motion.duration", "values": [1e-120]},
+                                                          {"path": "motion.dt", "values": [1e-120 / 4, 1e-120 / 2]}]})
+    assert main(["study", PLANAR, "--spec", str(spec), "--out", str(tmp_path / "out"), "--workers", "1"]) == 0
+    rows = read_rows(tmp_path / "out" / "variants.csv")
+    for row in rows:
+        assert row["status"].startswith("the variant's figures overflow"), row["status"]
+        assert row["rms_tau1"] == "" and row["peak_tau1"] == ""
+    study = json.loads((tmp_path / "out" / "study.json").read_text())
+    assert study["variants"] == {"total": 2, "ok": 0, "failed": 2}
+
+
 def test_every_local_pool_writes_the_same_files(tmp_path):
     spec = write_spec(tmp_path, {"mode": "random", "samples": 12, "seed": 5,
                                  "vary": [{"path": "manipulator.links[0].mass", "normal": [2.0, 0.2]},

@@ -19,7 +19,7 @@ def panel(window):
 
 def test_the_study_dock_is_russian_before_and_after_a_study(russian, qtbot, window, panel):
     items = walk(window.study_dock)
-    assert ("studyDock.windowTitle", "Исследование") in items
+    assert ("studyDock.windowTitle", "Серии") in items
     vary_from_property_editor(window, 2, "mass")
     panel.editor.set_numbers(0, "0.25, 2, 2")
     items += walk(window.study_dock)
