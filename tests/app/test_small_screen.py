@@ -342,3 +342,26 @@ def test_problem_combo_shows_a_short_name_closed_and_the_full_one_open(laptop, q
     # where there is room, the whole text shows
     combo.resize(combo.fontMetrics().horizontalAdvance(full) + 80, combo.height())
     assert combo.shown_text() == full
+
+
+def test_russian_dynamics_inputs_fit_the_dock(russian_laptop):
+    """The Dynamics panel in Russian at 1366×768, both problems: every field inside the visible
+    width (a right-aligned number is not pushed out of sight by long group titles); a title that
+    does not fit is elided, the full one in the tool tip."""
+    from raums_gui.app.widgets.elided import SectionBox
+
+    panel = russian_laptop.dynamics_panel
+    scroll = panel.findChild(QScrollArea)
+    for problem in ("inverse-dynamics", "forward-dynamics"):
+        panel.set_problem(problem)
+        QApplication.processEvents()
+        viewport = scroll.viewport()
+        assert scroll.widget().width() <= viewport.width()
+        for row in panel._rows:
+            for field in row.fields:
+                if field.isVisible():
+                    left = field.mapTo(viewport, QPoint(0, 0)).x()
+                    assert 0 <= left and left + field.width() <= viewport.width(), field.objectName()
+        for box in scroll.widget().findChildren(SectionBox):
+            assert box.fontMetrics().horizontalAdvance(box.title()) <= box.width()
+            assert box.toolTip() in ("", box.full_title)

@@ -50,7 +50,7 @@ from ...model.edits import POINT_TO_POINT, AttrChange, InputBinding
 from ...model.motion_grid import GRID_MOTIONS
 from ...problems.motion_samples import motion_type_changes
 from ..i18n import number
-from ..widgets.elided import ElidedComboBox
+from ..widgets.elided import ElidedComboBox, SectionBox
 from ..widgets.fields import CheckEdit, ChoiceEdit, FieldForm, FieldRow, NumberEdit, VectorEdit, add_row
 from ..widgets.motion_table import MotionTableEditor
 from ..dialogs.cartesian_goal import cartesian_goal_button
@@ -97,6 +97,14 @@ _PART_NAMES = {"motion": QT_TRANSLATE_NOOP("DynamicsPanel", "motion"),
 
 def _translated(text: str) -> str:
     return QCoreApplication.translate("DynamicsPanel", text)
+
+
+def _form(box) -> QFormLayout:
+    """The form of one of the panel's boxes: a row too wide for a narrow dock puts its fields under
+    the label (long Russian labels, the goal with its Cartesian… button)."""
+    form = QFormLayout(box)
+    form.setRowWrapPolicy(QFormLayout.RowWrapPolicy.WrapLongRows)
+    return form
 
 
 class DynamicsPanel(QWidget, FieldForm):
@@ -176,8 +184,8 @@ class DynamicsPanel(QWidget, FieldForm):
         return scroll
 
     def _build_problem_box(self) -> QGroupBox:
-        box = QGroupBox(self.tr("Problem"))
-        form = QFormLayout(box)
+        box = SectionBox(self.tr("Problem"))
+        form = _form(box)
         self.problemSelector = ElidedComboBox()
         self.problemSelector.setObjectName("problemSelector")
         for text, data in PROBLEM_ITEMS:
@@ -218,9 +226,9 @@ class DynamicsPanel(QWidget, FieldForm):
             self._showing_choice = False
 
     def _build_motion_box(self) -> QGroupBox:
-        self.motion_box = QGroupBox()
+        self.motion_box = SectionBox("")
         self.motion_box.setObjectName("motionInputs")
-        form = QFormLayout(self.motion_box)
+        form = _form(self.motion_box)
         self.motionType = self._choice(form, self.tr("Type"), "motion", "type", "motionType", MOTION_TYPES,
                                        changes_fn=lambda kind: motion_type_changes(self.document.scene, kind))
         self.motionDuration = self._number(form, self.tr("Duration"), "motion", "duration", "motionDuration", "s")
@@ -239,9 +247,9 @@ class DynamicsPanel(QWidget, FieldForm):
         return self.motion_box
 
     def _build_sim_box(self) -> QGroupBox:
-        self.sim_box = QGroupBox()
+        self.sim_box = SectionBox("")
         self.sim_box.setObjectName("simulationInputs")
-        form = self._sim_form = QFormLayout(self.sim_box)
+        form = self._sim_form = _form(self.sim_box)
         self.simIntegrator = self._choice(form, self.tr("Integrator"), "simulation", "integrator", "simIntegrator",
                                           INTEGRATORS, tip=self.tr("euler: the seed paper's equations (8)–(9)"))
         self.simDt = self._number(form, self.tr("Step dt"), "simulation", "dt", "simDt", "s")
@@ -371,8 +379,8 @@ class DynamicsPanel(QWidget, FieldForm):
     def _on_problem_changed(self, *_):
         inverse = self._problem() == "inverse-dynamics"
         self.motion_box.setProperty("active", inverse)
-        self.motion_box.setTitle(self.tr("Motion (input of inverse dynamics)") + ("  ◀" if inverse else ""))
-        self.sim_box.setTitle(self.tr("Simulation (input of forward dynamics)") + ("" if inverse else "  ◀"))
+        self.motion_box.set_full_title(self.tr("Motion (input of inverse dynamics)") + ("  ◀" if inverse else ""))
+        self.sim_box.set_full_title(self.tr("Simulation (input of forward dynamics)") + ("" if inverse else "  ◀"))
 
     def _on_scene_reset(self):
         self.clear_results()

@@ -79,8 +79,16 @@ class SectionBox(QGroupBox):
     def minimumSizeHint(self) -> QSize:
         return QSize(QWidget.minimumSizeHint(self).width(), super().minimumSizeHint().height())
 
+    def set_full_title(self, title: str) -> None:
+        """A new title (elided at once when it does not fit)."""
+        self.full_title = title
+        self._elide()
+
     def resizeEvent(self, event):
         super().resizeEvent(event)
+        self._elide()
+
+    def _elide(self) -> None:
         room = self.width() - TITLE_MARGIN  # the title's indent and padding (style.qss)
         shown = self.fontMetrics().elidedText(self.full_title, Qt.TextElideMode.ElideRight, room)
         if shown != self.title():
