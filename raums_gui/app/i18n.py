@@ -133,6 +133,13 @@ def coded_text(code: str, args, english: str) -> str:
     return fill(QCoreApplication.translate(VALIDATION, TEMPLATES[code]), args)
 
 
+def note_text(note) -> str:
+    """A core note (a run's warning: :class:`~raums_gui.model.validation_messages.Note`) in the
+    installed language; a plain string as it is."""
+    code = getattr(note, "code", None)
+    return str(note) if code is None else coded_text(code, note.params, str(note))
+
+
 def problem_text(finding) -> str:
     """A finding's problem in the installed language (its English text when it has no code)."""
     return coded_text(finding.code, finding.args, finding.problem)

@@ -193,7 +193,19 @@ READING = {
     "urdf-export-environment": QT_TRANSLATE_NOOP(
         "Validation", "%1 environment object(s) not exported (a URDF holds the robot only): %2"),
 }
-TEMPLATES = {**MESSAGES, **READING}  # every code
+# the notes a run leaves on its result table (``ResultTable.warnings``, as :class:`Note`)
+RUN = {
+    "run-no-geometry": QT_TRANSLATE_NOOP(
+        "Validation", "the scene has no environment objects and no link shapes: contacts were not checked"),
+    "run-contact": QT_TRANSLATE_NOOP("Validation", "contact %1 – %2 first at t = %3 s"),
+    "run-leaves-limits": QT_TRANSLATE_NOOP("Validation", "the motion leaves the limits of joint %1 (%2) at t = %3 s"),
+    "run-velocity-limit": QT_TRANSLATE_NOOP("Validation", "joint %1 exceeds its drive's velocity limit at t = %2 s"),
+    "run-stopped-on-contact": QT_TRANSLATE_NOOP("Validation", "the simulation stopped on contact at t = %1 s"),
+    "run-default-capsules": QT_TRANSLATE_NOOP(
+        "Validation", "links without shapes were given default capsules along their segments: %1"),
+    "run-links-without-geometry": QT_TRANSLATE_NOOP("Validation", "links with no geometry at all (not checked): %1"),
+}
+TEMPLATES = {**MESSAGES, **READING, **RUN}  # every code
 
 # the kinds of JSON value some messages name (the argument KIND_ARGS gives), translated with them
 KINDS = {
@@ -229,3 +241,20 @@ class CodedValueError(ValueError):
         self.code = code
         self.params = tuple(str(p) for p in params)
         super().__init__(message(code, self.params))
+
+
+class Note(str):
+    """A note in English (a ``str``: printed, joined and compared as its text) with the ``code``
+    (of :data:`RUN`) and ``params`` that let the GUI say it in its own language."""
+
+    code: str
+    params: tuple
+
+    def __new__(cls, code: str, *params):
+        params = tuple(str(p) for p in params)
+        note = super().__new__(cls, message(code, params))
+        note.code, note.params = code, params
+        return note
+
+    def __reduce__(self):  # pickled (to a worker process and back) with its code
+        return (Note, (self.code, *self.params))

@@ -20,6 +20,7 @@ import numpy as np
 
 from ..model.components import Scene
 from ..model.robot import RobotModel, compile_manipulator
+from ..model.validation_messages import Note
 from .results import BLOCKED, Column, ResultTable
 from .trajectories import Trajectory
 
@@ -43,11 +44,10 @@ def _contract_entry(contact: dict) -> dict:
 def _notes(world, result) -> list[str]:
     notes = []
     if result.default_capsules:
-        notes.append(f"links without shapes were given default capsules along their segments: "
-                     f"{', '.join(result.default_capsules)}")
+        notes.append(Note("run-default-capsules", ", ".join(result.default_capsules)))
     missing = getattr(world, "links_without_geometry", None)
     if missing:
-        notes.append(f"links with no geometry at all (not checked): {', '.join(missing)}")
+        notes.append(Note("run-links-without-geometry", ", ".join(missing)))
     return notes
 
 

@@ -23,6 +23,7 @@ from ..model.components import Scene
 from ..model.loads import compile_loads
 from ..model.robot import RobotModel, compile_manipulator
 from ..model.validation import SceneError, raise_on_errors, validate_scene
+from ..model.validation_messages import Note
 from .results import ResultTable, classify_motion
 from .trajectories import Trajectory, sample_times
 
@@ -90,7 +91,7 @@ def _contact_monitor(scene: Scene, model: RobotModel, table: ResultTable, check:
     if not check:
         return None
     if not scene.environment and not any(l.shapes for l in scene.manipulator.links):
-        table.warnings.append("the scene has no environment objects and no link shapes: contacts were not checked")
+        table.warnings.append(Note("run-no-geometry"))
         return None
     from .contacts import ContactMonitor
 
@@ -105,7 +106,7 @@ def _contact_warnings(monitor, table: ResultTable) -> None:
     for c in monitor.first_contacts.values():
         if c["t"] > t_end:  # swept past a stop on contact
             continue
-        table.warnings.append(f"contact {c['link']} – {c['object']} first at t = {c['t']:.6g} s")
+        table.warnings.append(Note("run-contact", c["link"], c["object"], f"{c['t']:.6g}"))
 
 
 def _capacity(rows: int) -> int:
@@ -149,13 +150,12 @@ def inverse_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
     at_limit = _limit_mask(model, q)
     if at_limit.any():
         k, j = np.argwhere(at_limit)[0]
-        table.warnings.append(
-            f"the motion leaves the limits of joint {j + 1} ({model.link_names[j]}) at t = {t[k]:.6g} s")
+        table.warnings.append(Note("run-leaves-limits", j + 1, model.link_names[j], f"{t[k]:.6g}"))
     vlim = model.velocity_limit
     over = np.abs(qd) > np.where(np.isnan(vlim), np.inf, vlim)
     if over.any():
         k, j = np.argwhere(over)[0]
-        table.warnings.append(f"joint {j + 1} exceeds its drive's velocity limit at t = {t[k]:.6g} s")
+        table.warnings.append(Note("run-velocity-limit", j + 1, f"{t[k]:.6g}"))
     loads = compile_loads(scene.loads, model)
     g = np.asarray(scene.gravity, dtype=float)
     arrays, drives = model_arrays(model), drive_arrays(model)
@@ -273,7 +273,7 @@ def forward_dynamics_run(scene: Scene, method="lagrange-euler", on_chunk=None, s
             monitor.block_contact_row(contact_row)
             stream.done_chunk(rows, final=True)
             _contact_warnings(monitor, table)
-            table.warnings.append(f"the simulation stopped on contact at t = {table.column('t')[-1]:.6g} s")
+            table.warnings.append(Note("run-stopped-on-contact", f"{table.column('t')[-1]:.6g}"))
             return _finish(scene, table, "stopped on contact")
         stream.done_chunk(rows, final=done >= total)
     _contact_warnings(monitor, table)

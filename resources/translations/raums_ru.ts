@@ -4644,6 +4644,34 @@ The user guide (guide.%1.md) was not found. It was looked for in:
         <translation>объекты рабочей среды не экспортированы (%1; URDF описывает только робота): %2</translation>
     </message>
     <message>
+        <source>the scene has no environment objects and no link shapes: contacts were not checked</source>
+        <translation>в сцене нет объектов рабочей среды и форм звеньев: контакты не проверялись</translation>
+    </message>
+    <message>
+        <source>contact %1 – %2 first at t = %3 s</source>
+        <translation>контакт %1 – %2 впервые при t = %3 с</translation>
+    </message>
+    <message>
+        <source>the motion leaves the limits of joint %1 (%2) at t = %3 s</source>
+        <translation>движение выходит за пределы сочленения %1 (%2) при t = %3 с</translation>
+    </message>
+    <message>
+        <source>joint %1 exceeds its drive&apos;s velocity limit at t = %2 s</source>
+        <translation>сочленение %1 превышает предельную скорость своего привода при t = %2 с</translation>
+    </message>
+    <message>
+        <source>the simulation stopped on contact at t = %1 s</source>
+        <translation>моделирование остановлено контактом при t = %1 с</translation>
+    </message>
+    <message>
+        <source>links without shapes were given default capsules along their segments: %1</source>
+        <translation>звеньям без форм даны капсулы по умолчанию вдоль их отрезков: %1</translation>
+    </message>
+    <message>
+        <source>links with no geometry at all (not checked): %1</source>
+        <translation>звенья без какой-либо геометрии (не проверялись): %1</translation>
+    </message>
+    <message>
         <source>null</source>
         <translation>значение null</translation>
     </message>

@@ -80,3 +80,19 @@ def test_every_text_of_the_main_window_is_russian_after_a_run(russian, make_wind
     assert window.dynamics_panel.status.text().startswith("Готово: 201 отсчёт за ")
     left = leftovers(items, allowed=scene_names(PUMA) | SYMBOLS | PLACES | PROGRAMS | EXAMPLE_NAMES)
     assert not left, "\n".join(f"{w}: {t!r}" for w, t in left)
+
+
+def test_a_runs_warnings_are_russian(russian, make_window, qtbot):
+    """The arm sweeping into a wall: the run's notes (contacts, …) in the status line and its tool
+    tip are Russian, the names of links and objects as in the scene."""
+    scene = PUMA.parent / "environment_demo.json"
+    window = make_window(scene)
+    window.dynamics_panel.set_problem("inverse-dynamics")
+    with qtbot.waitSignal(window.dynamics_panel.runFinished, timeout=RUN_TIMEOUT_MS) as blocker:
+        window.actionRun.trigger()
+    table = blocker.args[0]
+    assert table.warnings and all(getattr(w, "code", None) for w in table.warnings)
+    status = window.dynamics_panel.status
+    assert "контакт" in status.text() and "при t = " in status.toolTip()
+    left = leftovers([("status", status.text()), ("status.toolTip", status.toolTip())], allowed=scene_names(scene))
+    assert not left, left

@@ -168,3 +168,16 @@ def test_every_message_has_a_case_and_numbered_placeholders():
 
 def test_fill_replaces_in_one_pass():
     assert fill("%1 then %2", ("a %2", "b")) == "a %2 then b"
+
+
+def test_a_note_is_its_english_text_and_keeps_its_code_through_pickling():
+    import pickle
+
+    from raums_gui.model.validation_messages import RUN, Note
+
+    note = Note("run-contact", "link2", "wall", "0.86")
+    assert note == "contact link2 – wall first at t = 0.86 s" and note.code == "run-contact"
+    assert note.params == ("link2", "wall", "0.86") and "run-contact" in RUN
+    back = pickle.loads(pickle.dumps(note))
+    assert back == note and back.code == note.code and back.params == note.params
+    assert "; ".join([note, Note("run-no-geometry")]).startswith("contact link2")

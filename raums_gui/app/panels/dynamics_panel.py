@@ -49,7 +49,7 @@ from ...model.components import INTEGRATORS, MOTION_TYPES, ON_CONTACT, TORQUE_TY
 from ...model.edits import POINT_TO_POINT, AttrChange, InputBinding
 from ...model.motion_grid import GRID_MOTIONS
 from ...problems.motion_samples import motion_type_changes
-from ..i18n import number
+from ..i18n import note_text, number
 from ..widgets.elided import ElidedComboBox, SectionBox
 from ..widgets.fields import CheckEdit, ChoiceEdit, FieldForm, FieldRow, NumberEdit, VectorEdit, add_row
 from ..widgets.motion_table import MotionTableEditor
@@ -604,9 +604,10 @@ class DynamicsPanel(QWidget, FieldForm):
         seconds = QLocale().toString(float(self.last_run_seconds or 0.0), "f", 2)
         text = self.tr("Done: %n sample(s) in %1 s", "", table.n_rows).replace("%1", seconds)
         if table.warnings:
-            text = self.tr("%1 — warnings: %2").replace("%1", text).replace("%2", "; ".join(table.warnings))
+            notes = [note_text(w) for w in table.warnings]
+            text = self.tr("%1 — warnings: %2").replace("%1", text).replace("%2", "; ".join(notes))
         self.status.setText(text)
-        self.status.setToolTip("\n".join(table.warnings))
+        self.status.setToolTip("\n".join(note_text(w) for w in table.warnings))
         self._end_buttons()
         self.runFinished.emit(table)
 
