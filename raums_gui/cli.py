@@ -233,9 +233,9 @@ def main(argv=None) -> int:
         from .kernel_cache import on_first_compile
 
         on_first_compile(_tell_compiling)  # said on a terminal only: scripts read stderr for errors
-    from .dynamics.rigid import DynamicsError
+    from .dynamics.common import DynamicsError
     from .model.validation import SceneError
-    from .problems.runner import RunError
+    from .problems.errors import RunError
 
     try:
         return COMMANDS[args.command](args)

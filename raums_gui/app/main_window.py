@@ -8,7 +8,7 @@ File operations are the window's :class:`~raums_gui.app.document.files.FileContr
 """
 from __future__ import annotations
 
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 from PySide6.QtCore import QEvent, QObject, Qt
 from PySide6.QtGui import QAction, QGuiApplication
@@ -28,12 +28,15 @@ from .panels.property_editor import PropertyEditor
 from .panels.results_plot import ResultsPlot
 from .panels.results_table import ResultsTableView
 from .settings import as_bool, restore_window, save_window, settings
-from .studies.dock import StudyPanel
 from .studies.vary_menu import VaryEntries
 from .viewport.view3d import Viewport3D
 from .widgets.dock_tabs import DockTabs
 from .threads import kernel_preload
+from .threads.imports import import_once
 from .window_status import KernelStatus, RunStatus, fill_status_bar, path_text, window_title
+
+if TYPE_CHECKING:  # the Study dock's imports load compiled kernels: made after the first paint
+    from .studies.dock import StudyPanel
 
 STATE_VERSION = 2  # 2: the analysis docks
 DOCK_FEATURES = (QDockWidget.DockWidgetFeature.DockWidgetMovable | QDockWidget.DockWidgetFeature.DockWidgetFloatable
@@ -115,7 +118,13 @@ class MainWindow(QMainWindow):
         restore_window(self, STATE_VERSION)
         self.actionDegrees.setChecked(as_bool(settings().value("view/degrees"), True))
         if deferred:
-            after_first_paint(self, lambda: self.analysis.make_views_later(then=self.ensure_study_panel))
+            after_first_paint(self, self._load_the_rest)
+
+    def _load_the_rest(self) -> None:
+        """After the first paint: the kernels' modules (here, unless a job's thread already does),
+        then the analysis views and the Study dock."""
+        import_once()
+        self.analysis.make_views_later(then=self.ensure_study_panel)
 
     # ------------------------------------------------------------------ widgets and docks
     def _make_widgets(self) -> None:
@@ -135,14 +144,19 @@ class MainWindow(QMainWindow):
         self.results_plot = ResultsPlot()
         self.dynamics_panel = DynamicsPanel(doc, self)
         self.analysis = AnalysisController(self, self.dynamics_panel, doc, deferred=self.deferred)
-        self.study_panel = None if self.deferred else StudyPanel(doc, self)
+        self.study_panel = None if self.deferred else self._new_study_panel()
         self.vary_entries = VaryEntries(doc, [self.property_editor, self.dynamics_panel], self)
         self.vary_entries.requested.connect(lambda path, value: self.ensure_study_panel().add_path(path, value))
+
+    def _new_study_panel(self) -> StudyPanel:
+        from .studies.dock import StudyPanel
+
+        return StudyPanel(self.document, self)
 
     def ensure_study_panel(self) -> StudyPanel:
         """The Study dock's panel (made now if the window deferred it)."""
         if self.study_panel is None:
-            self.study_panel = StudyPanel(self.document, self)
+            self.study_panel = self._new_study_panel()
             self.study_dock.setWidget(self.study_panel)
         return self.study_panel
 

@@ -16,18 +16,12 @@ import numpy as np
 
 from ..model.robot import RobotModel, as_model
 from . import kernels
+from .common import DynamicsError
 from .kernels.single import (
     ONE_OK, ONE_SINGULAR, model_view, one_forward, one_mass, one_tau, pack_model, work_size,
 )
 
 METHODS = {"lagrange-euler": kernels.METHOD_LE, "newton-euler": kernels.METHOD_NE}
-DEFAULT_METHOD = "lagrange-euler"
-# how people name each method: (title, abbreviation)
-METHOD_LABELS = {"lagrange-euler": ("Lagrange–Euler", "LE"), "newton-euler": ("Newton–Euler", "NE")}
-
-
-class DynamicsError(ValueError):
-    """A configuration in which the dynamics are undefined (singular mass matrix, NaN input)."""
 
 
 def method_code(method: str) -> int:

@@ -23,6 +23,7 @@ from ..model.components import Scene
 from ..model.loads import compile_loads
 from ..model.robot import RobotModel, compile_manipulator
 from ..model.validation import SceneError, raise_on_errors, validate_scene
+from .errors import Cancelled, RunError
 from .results import ResultTable, classify_motion
 from .trajectories import Trajectory, sample_times
 
@@ -31,22 +32,6 @@ PROBLEMS = {
     "forward-dynamics": "Forward dynamics (RAUMS: inverse problem) — motion from forces",
 }
 INTEGRATOR_CODES = {"euler": kernels.EULER, "semi-implicit-euler": kernels.SEMI_IMPLICIT_EULER, "rk4": kernels.RK4}
-
-
-class Cancelled(Exception):
-    """The run was cancelled; ``table`` holds the rows computed so far."""
-
-    def __init__(self, table):
-        super().__init__("cancelled")
-        self.table = table
-
-
-class RunError(ValueError):
-    """A run that cannot go on (singular mass matrix, divergence); ``table`` holds the rows so far."""
-
-    def __init__(self, message, table=None):
-        super().__init__(message)
-        self.table = table
 
 
 class _Stream:

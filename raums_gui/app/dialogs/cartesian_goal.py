@@ -12,7 +12,7 @@ at the current goal. :func:`cartesian_goal_button` is the dynamics panel's "Cart
 from __future__ import annotations
 
 import math
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 import numpy as np
 from PySide6.QtCore import QCoreApplication
@@ -21,14 +21,15 @@ from PySide6.QtWidgets import (
     QVBoxLayout, QWidget,
 )
 
-from ...kinematics import tool_transform
-from ...kinematics.ik import IKResult, solve_ik
 from ...model.edits import POINT_TO_POINT, input_changes
 from ...model.expressions import parse_number
 from ...spatial import matrix_to_rpy, pose_matrix
 from ..i18n import error_text, number
 from ..threads.jobs import Job
 from ..widgets.fields import field_number
+
+if TYPE_CHECKING:  # the kinematics load compiled kernels: imported when used, not before the window shows
+    from ...kinematics.ik import IKResult
 
 POSITION_KEYS = ("x", "y", "z")
 ANGLE_KEYS = ("roll", "pitch", "yaw")
@@ -127,6 +128,8 @@ class CartesianGoalDialog(QDialog):
             return None
         m = self.document.scene.motion
         q = m.goal if m is not None and m.goal is not None and len(m.goal) == model.n else self._start()
+        from ...kinematics import tool_transform
+
         return tool_transform(model, np.asarray(q, dtype=float))
 
     def _angle_scale(self) -> float:
@@ -195,6 +198,8 @@ class CartesianGoalDialog(QDialog):
         start, orientation = self._start(), not self.position_only.isChecked()
         self._say(self.tr("Solving…"))
         self.solve_button.setEnabled(False)
+        from ...kinematics.ik import solve_ik
+
         self.job.start(lambda token: solve_ik(model, target, start, orientation=orientation))
         return True
 

@@ -33,8 +33,9 @@ from typing import Callable, Optional
 
 from PySide6.QtCore import QObject, QThread, Signal
 
-from ...problems.runner import Cancelled, RunError
+from ...problems.errors import Cancelled, RunError
 from . import registry
+from .imports import import_once
 
 WORKER_NICE = 10  # a worker thread's niceness above the process's (Linux: per thread)
 
@@ -99,6 +100,7 @@ class _Thread(QThread):
     def run(self):
         _lower_thread_priority()
         try:
+            import_once()  # the kernels' modules, if this is the first thread to need them
             value = self.compute(self.token)
         except Cancelled as exc:
             self.ended.emit(self.serial, "cancelled", exc.table, "")

@@ -23,7 +23,7 @@ from typing import Callable, Optional
 
 from PySide6.QtCore import QObject, Signal
 
-from ...problems.runner import Cancelled
+from ...problems.errors import Cancelled
 from .jobs import CancelToken, Job
 
 FRAMES = "frames"  # the step of the link-frame kernels the 3D view draws with

@@ -24,7 +24,6 @@ from typing import Optional
 from PySide6.QtCore import Signal
 
 from ...dynamics import DEFAULT_METHOD
-from ...problems.runner import solve
 from .jobs import CancelToken, Job
 
 MAX_RATE = 30.0  # signals a second, at most, for progress and for partial
@@ -42,6 +41,8 @@ def _solve_compute(scene, problem: str, method: str, min_interval: float):
             token.publish((table, int(table.n_rows), float(fraction)))
 
     def compute(token: CancelToken):
+        from ...problems.runner import solve  # the kernels: loaded off the GUI thread
+
         return solve(scene, problem, method, on_chunk=lambda table, f: on_chunk(token, table, f),
                      should_cancel=token.should_cancel)
 

@@ -14,7 +14,6 @@ from typing import Optional
 import numpy as np
 
 from ...io.meshes import DISPLAY_MAX_FACES, cached_display_mesh, resolve_shape_file
-from ...kinematics import link_transforms
 from ...model.components import Link, Shape
 from ...spatial import inverse, rotation_z_to, transform
 from .primitives import primitive
@@ -155,6 +154,8 @@ def joint_axis_segment(model, i: int, half_length: float) -> np.ndarray:
 def local_transforms(model, q):
     """(local, world), each (n, 4, 4), at joint values ``q`` (rad or m): world[i] =
     world_T_link[i]; local[0] = world[0], local[i] = inv(world[i-1]) @ world[i]."""
+    from ...kinematics import link_transforms  # compiled kernels: not imported before the window shows
+
     W = link_transforms(model, np.asarray(q, dtype=float))
     L = np.empty_like(W)
     L[0] = W[0]
@@ -213,6 +214,8 @@ def scene_bounds(scene, model, configurations, radius: float, collision: bool = 
     ((k, n); None or non-finite rows skipped) and of the environment; links without drawn
     shapes (or whose meshes are not read yet) count as their segments, ``radius`` thick. The
     box of an empty scene is [-0.5, 0.5] x [-0.5, 0.5] x [0, 1]."""
+    from ...kinematics import link_transforms  # compiled kernels: not imported before the window shows
+
     pts = []
     path = scene.source_path
     man = scene.manipulator

@@ -15,15 +15,17 @@ from concurrent.futures import ThreadPoolExecutor
 from typing import Optional
 
 from PySide6.QtCore import QObject, QTimer, Signal
+from PySide6.QtWidgets import QWidget
 
 from ...io.meshes import MeshError, cached_display_mesh, display_mesh
+from ..application import after_first_paint
 from ..threads import register
+from ..threads.imports import import_once
 
 
 def _import_readers() -> None:
     try:
-        import trimesh  # noqa: F401
-        import trimesh.exchange.dae  # noqa: F401  (pycollada)
+        import_once(("trimesh", "trimesh.exchange.dae"))  # .dae: pycollada
     except ImportError:  # reported when a mesh is read
         pass
 
@@ -40,9 +42,13 @@ class MeshLoader(QObject):
         self._stopped_pool: Optional[ThreadPoolExecutor] = None  # stopped, not waited for yet
         self._pending: set = set()
         self._done.connect(self._finish)
-        # trimesh and its readers take ~1 s to import: do it once the event loop runs (the
-        # window is up), before the first mesh is asked for
-        QTimer.singleShot(0, lambda: self._submit(_import_readers))
+        # trimesh and its readers take ~1 s to import, holding the interpreter lock: do it once
+        # the window has painted (not while it builds its first picture), before a mesh is asked for
+        warm = lambda: self._submit(_import_readers)  # noqa: E731
+        if isinstance(parent, QWidget):
+            after_first_paint(parent.window(), warm)
+        else:
+            QTimer.singleShot(0, warm)
         register(self)
 
     def request(self, key):
