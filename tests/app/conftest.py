@@ -233,9 +233,9 @@ def paced_solve(monkeypatch):
     timeout only keeps a broken build from hanging.)"""
     import threading
 
-    from raums_gui.app.threads import solve_worker
+    from raums_gui.problems import runner  # the solve worker imports runner.solve when a run starts
 
-    real = solve_worker.solve
+    real = runner.solve
 
     def install(signal):
         shown = threading.Event()
@@ -254,7 +254,7 @@ def paced_solve(monkeypatch):
 
             return real(scene, problem, method, on_chunk=chunk, should_cancel=should_cancel)
 
-        monkeypatch.setattr(solve_worker, "solve", paced)
+        monkeypatch.setattr(runner, "solve", paced)
 
     install.chunks = PACED_CHUNKS
     return install
