@@ -121,9 +121,13 @@ class MainWindow(QMainWindow):
             after_first_paint(self, self._load_the_rest)
 
     def _load_the_rest(self) -> None:
-        """After the first paint: the kernels' modules (here, unless a job's thread already does),
-        then the analysis views and the Study dock."""
-        import_once()
+        """After the first paint, once the kernels' modules are imported (by the preload's thread
+        when there is a preload: the GUI thread does not wait for them), the analysis views and
+        the Study dock."""
+        kernel_preload.when_ready(kernel_preload.IMPORTS, self._make_the_rest, self)
+
+    def _make_the_rest(self) -> None:
+        import_once()  # done already after the preload's import; here when there is no preload
         self.analysis.make_views_later(then=self.ensure_study_panel)
 
     # ------------------------------------------------------------------ widgets and docks

@@ -27,6 +27,7 @@ from ...problems.errors import Cancelled
 from .jobs import CancelToken, Job
 
 FRAMES = "frames"  # the step of the link-frame kernels the 3D view draws with
+IMPORTS = "imports"  # the kernels' modules imported (by the job's thread, before its steps): the step the views wait for
 
 
 def _steps_compute(make_steps: Callable[[], list], imports=()):
@@ -42,6 +43,7 @@ def _steps_compute(make_steps: Callable[[], list], imports=()):
             importlib.import_module(name)
         on_first_compile(lambda: _tell_compiling())
         steps = make_steps()
+        token.publish((IMPORTS, 0, len(steps)))  # Job.run imported the kernels' modules before this compute
         for done, (name, fn) in enumerate(steps, start=1):
             if token.should_cancel():
                 raise Cancelled(None)
@@ -156,4 +158,4 @@ def when_ready(step: str, fn: Callable[[], None], context: QObject) -> bool:
     return False
 
 
-__all__ = ["KernelPreload", "announce", "preload", "start", "is_ready", "when_ready", "FRAMES"]
+__all__ = ["KernelPreload", "announce", "preload", "start", "is_ready", "when_ready", "FRAMES", "IMPORTS"]
