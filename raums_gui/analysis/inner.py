@@ -19,8 +19,8 @@ from ..dynamics import kernels
 from ..dynamics.lagrange_euler import LagrangeEulerTerms, terms as le_terms
 from ..dynamics.rigid import method_code, model_arrays, no_drives
 from ._common import chunks, resolve, samples
+from .numbers import subscript
 
-_SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 
 
 @dataclass(frozen=True)
@@ -138,17 +138,17 @@ def inner_workings(source, q, qd, qdd=None, gravity=None, include_h_ikm=False, t
     le = le_terms(model, q, qd, gravity=src.gravity)
     mats = []
     for i in range(n):
-        mats.append(Matrix(f"A0_{i + 1}", f"⁰A{str(i + 1).translate(_SUB)}", f"{{}}^{{0}}A_{{{i + 1}}}", le.A0[i], "A0", "m"))
+        mats.append(Matrix(f"A0_{i + 1}", f"⁰A{subscript(i + 1)}", f"{{}}^{{0}}A_{{{i + 1}}}", le.A0[i], "A0", "m"))
     for i in range(n):
         for j in range(i + 1):
             ij = _idx(i + 1, j + 1)
-            mats.append(Matrix(f"U_{i + 1}_{j + 1}", f"U{ij.translate(_SUB)}", f"U_{{{ij}}}", le.U[i, j], "U"))
+            mats.append(Matrix(f"U_{i + 1}_{j + 1}", f"U{subscript(ij)}", f"U_{{{ij}}}", le.U[i, j], "U"))
     for j in range(n):
-        mats.append(Matrix(f"J_{j + 1}", f"J{str(j + 1).translate(_SUB)}", f"J_{{{j + 1}}}", le.J[j], "J", "kg·m²"))
+        mats.append(Matrix(f"J_{j + 1}", f"J{subscript(j + 1)}", f"J_{{{j + 1}}}", le.J[j], "J", "kg·m²"))
     mats.append(Matrix("D", "D", "D", le.D, "D", "kg·m² / kg"))
     if include_h_ikm:
         for i in range(n):
-            mats.append(Matrix(f"h_{i + 1}km", f"h{str(i + 1).translate(_SUB)}ₖₘ", f"h_{{{i + 1}km}}", le.h_ikm[i], "h_ikm"))
+            mats.append(Matrix(f"h_{i + 1}km", f"h{subscript(i + 1)}ₖₘ", f"h_{{{i + 1}km}}", le.h_ikm[i], "h_ikm"))
     mats.append(Matrix("h", "h", "h", le.h, "h", "N·m / N"))
     mats.append(Matrix("c", "c", "c", le.c, "c", "N·m / N"))
     qdd_a = None

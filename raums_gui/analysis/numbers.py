@@ -22,6 +22,14 @@ def column_scale(values) -> float:
     return max(finite, default=0.0)
 
 
+_SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+
+
+def subscript(number) -> str:
+    """``number`` in subscript digits (12 -> "₁₂"): the index of a joint or link in a symbol (τ₂, J₃)."""
+    return str(number).translate(_SUBSCRIPTS)
+
+
 def format_number(v, digits: int = 4, scale: float = 0.0, decimal: str = ".") -> str:
     """``v`` with ``digits`` significant digits ("1.234e−5" below 10⁻³ and from 10^(digits+1)),
     "0" for rounding noise beside ``scale`` (see the module docstring), "—" for None or nan,
@@ -50,4 +58,4 @@ def format_number(v, digits: int = 4, scale: float = 0.0, decimal: str = ".") ->
     return text if decimal == "." else text.replace(".", decimal)
 
 
-__all__ = ["NOISE", "column_scale", "format_number", "is_noise"]
+__all__ = ["NOISE", "column_scale", "format_number", "is_noise", "subscript"]

@@ -9,6 +9,7 @@ import re
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
 
+from ...analysis.numbers import subscript
 from .units import unit_text
 
 CONTEXT = "Columns"
@@ -31,14 +32,6 @@ MOTION_WORDS = {  # problems.results.MOTION_LABELS
     "blocked": QT_TRANSLATE_NOOP("Columns", "blocked"),
 }
 _PER_JOINT = re.compile(r"(qdd|qd|q|tau|motion)(\d+)")
-_SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
-
-
-def subscript(number) -> str:
-    """``number`` in subscript digits (12 -> "₁₂")."""
-    return str(number).translate(_SUBSCRIPTS)
-
-
 def column_title(name: str) -> str:
     """The title of the column ``name`` of a result table: "τ₂" for ``tau2``, "q̇₃" for ``qd3``,
     the word for a named column; an unknown name as it is."""
@@ -62,4 +55,4 @@ def label_text(label: str) -> str:
     return QCoreApplication.translate(CONTEXT, MOTION_WORDS[label]) if label in MOTION_WORDS else label
 
 
-__all__ = ["column_header", "column_title", "label_text", "subscript", "SYMBOLS"]
+__all__ = ["column_header", "column_title", "label_text", "SYMBOLS"]
